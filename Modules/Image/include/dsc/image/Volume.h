@@ -1,0 +1,44 @@
+// A 3-D scalar volume with its physical geometry, free of ITK so that the segmentation
+// model can use it without ITK headers. Geometry follows ITK: a physical point is
+// origin + direction * (index .* spacing), in LPS millimetres.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace dsc {
+
+struct ImageGeometry {
+  std::array<int, 3> size{0, 0, 0};               // voxels along i, j, k
+  std::array<double, 3> spacing{1.0, 1.0, 1.0};   // mm
+  std::array<double, 3> origin{0.0, 0.0, 0.0};    // LPS mm of voxel (0,0,0)'s centre
+  std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major, columns = axes
+
+  std::size_t voxelCount() const {
+    return static_cast<std::size_t>(size[0]) * size[1] * size[2];
+  }
+  bool operator==(const ImageGeometry& o) const {
+    return size == o.size && spacing == o.spacing && origin == o.origin && direction == o.direction;
+  }
+};
+
+// Voxels stored x fastest (index = i + size[0] * (j + size[1] * k)), as ITK stores them.
+template <typename T>
+struct Volume {
+  ImageGeometry geometry;
+  std::vector<T> voxels;
+
+  std::size_t linearIndex(int i, int j, int k) const {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(geometry.size[0]) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(geometry.size[1]) * k);
+  }
+  T& at(int i, int j, int k) { return voxels[linearIndex(i, j, k)]; }
+  const T& at(int i, int j, int k) const { return voxels[linearIndex(i, j, k)]; }
+};
+
+using FloatVolume = Volume<float>;
+using LabelVolume = Volume<unsigned char>;
+
+}  // namespace dsc
