@@ -29,6 +29,47 @@ include(cmake/DSCSegWarnings.cmake)
 # The engine needs only Eigen; everything ITK/VTK lives in the modules that face the outside.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# ITK: image input/output (Modules/IO) and, in the tests, the reference Otsu calculator.
+# ITK_USE_FILE is not included here: Modules/IO registers its IO factories explicitly.
+set(DSCSEG_ITK_COMPONENTS
+  ITKCommon ITKIOImageBase ITKIONRRD ITKIONIFTI ITKIOMeta ITKIOTIFF ITKIOGDCM
+  ITKStatistics ITKThresholding)
+find_package(ITK 5.2 REQUIRED COMPONENTS ${DSCSEG_ITK_COMPONENTS})
+
+# VTK: mesh export (.vtu/.vtk) later; found now so every module sees the same VTK.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
+
+# TCLAP: header-only command-line parser for the CLIs.
+find_path(TCLAP_INCLUDE_DIR tclap/CmdLine.h)
+if(NOT TCLAP_INCLUDE_DIR)
+  message(FATAL_ERROR "TCLAP not found (Debian: apt-get install libtclap-dev)")
+endif()
+add_library(dscseg_tclap INTERFACE)
+target_include_directories(dscseg_tclap SYSTEM INTERFACE ${TCLAP_INCLUDE_DIR})
+
+# TetGen 1.5 (AGPL-3.0): an optional component, ON when found. Binaries built with it
+# are covered by the AGPL-3.0; -DDSCSEG_USE_TETGEN=OFF builds a pure Apache-2.0 tree.
+find_path(TETGEN_INCLUDE_DIR tetgen.h)
+find_library(TETGEN_LIBRARY NAMES tet tetgen)
+if(TETGEN_INCLUDE_DIR AND TETGEN_LIBRARY)
+  set(DSCSEG_TETGEN_FOUND ON)
+else()
+  set(DSCSEG_TETGEN_FOUND OFF)
+endif()
+option(DSCSEG_USE_TETGEN "Build the optional TetGen (AGPL-3.0) component" ${DSCSEG_TETGEN_FOUND})
+if(DSCSEG_USE_TETGEN)
+  if(NOT DSCSEG_TETGEN_FOUND)
+    message(FATAL_ERROR "DSCSEG_USE_TETGEN=ON but tetgen.h/libtet were not found (Debian: libtet1.5-dev)")
+  endif()
+  add_library(dscseg_tetgen INTERFACE)
+  target_include_directories(dscseg_tetgen SYSTEM INTERFACE ${TETGEN_INCLUDE_DIR})
+  target_link_libraries(dscseg_tetgen INTERFACE ${TETGEN_LIBRARY})
+  target_compile_definitions(dscseg_tetgen INTERFACE TETLIBRARY)
+  message(STATUS "TetGen component: ON (${TETGEN_LIBRARY}); binaries are AGPL-3.0")
+else()
+  message(STATUS "TetGen component: OFF")
+endif()
+
 add_subdirectory(Modules)
 add_subdirectory(CLI)
 

@@ -1,2 +1,7 @@
-# Libraries, in dependency order: the DSC engine (no ITK), then what sits on it.
+# Libraries, in dependency order: shared pieces first, the DSC engine (no ITK), then
+# what faces the outside world (IO needs ITK).
+add_subdirectory(Common)
+add_subdirectory(Image)
+add_subdirectory(Phantom)
 add_subdirectory(Mesh)
+add_subdirectory(IO)
