@@ -1,0 +1,11 @@
+# dscimage: ITK-free volume type and intensity tools (statistics, rescaling, Otsu).
+add_library(dscimage
+  src/VolumeStatistics.cxx
+  src/IntensityRescale.cxx
+  src/IntensityHistogram.cxx
+  src/OtsuThresholds.cxx
+  src/GaussianBlur.cxx
+)
+target_include_directories(dscimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dscimage PUBLIC dsccommon)
+dscseg_warnings(dscimage)
