@@ -1,0 +1,68 @@
+#include "dsc/phantom/GeneratePhantom.h"
+
+#include "dsc/Error.h"
+#include "dsc/image/GaussianBlur.h"
+#include "dsc/phantom/DefaultPhantom.h"
+#include "dsc/phantom/GaussianNoise.h"
+
+namespace dsc {
+
+PhantomVolumes rasterizePhantom(const Phantom& phantom, const ImageGeometry& geometry,
+                                const std::vector<double>& intensities, int supersampling) {
+  if (static_cast<int>(intensities.size()) != phantom.phaseCount()) {
+    throw ParameterError("one intensity per phantom phase is needed");
+  }
+  if (supersampling < 1) throw ParameterError("supersampling must be >= 1");
+  PhantomVolumes out;
+  out.image.geometry = geometry;
+  out.labels.geometry = geometry;
+  out.image.voxels.resize(geometry.voxelCount());
+  out.labels.voxels.resize(geometry.voxelCount());
+  const auto& d = geometry.direction;
+  const auto& s = geometry.spacing;
+  // Physical point of continuous index (x, y, z).
+  auto world = [&](double x, double y, double z) {
+    const double lx = x * s[0], ly = y * s[1], lz = z * s[2];
+    return Point3{geometry.origin[0] + d[0] * lx + d[1] * ly + d[2] * lz,
+                  geometry.origin[1] + d[3] * lx + d[4] * ly + d[5] * lz,
+                  geometry.origin[2] + d[6] * lx + d[7] * ly + d[8] * lz};
+  };
+  const int n = supersampling;
+  const double weight = 1.0 / (static_cast<double>(n) * n * n);
+  for (int k = 0; k < geometry.size[2]; ++k) {
+    for (int j = 0; j < geometry.size[1]; ++j) {
+      for (int i = 0; i < geometry.size[0]; ++i) {
+        const std::size_t idx = out.image.linearIndex(i, j, k);
+        const int centreLabel = phantom.labelAt(world(i, j, k));
+        out.labels.voxels[idx] = static_cast<unsigned char>(centreLabel);
+        if (n == 1) {
+          out.image.voxels[idx] = static_cast<float>(intensities[static_cast<std::size_t>(centreLabel)]);
+          continue;
+        }
+        double sum = 0.0;
+        for (int c = 0; c < n; ++c) {
+          for (int b = 0; b < n; ++b) {
+            for (int a = 0; a < n; ++a) {
+              const int label = phantom.labelAt(world(i + (a + 0.5) / n - 0.5, j + (b + 0.5) / n - 0.5,
+                                                      k + (c + 0.5) / n - 0.5));
+              sum += intensities[static_cast<std::size_t>(label)];
+            }
+          }
+        }
+        out.image.voxels[idx] = static_cast<float>(sum * weight);
+      }
+    }
+  }
+  return out;
+}
+
+PhantomVolumes generatePhantom(const PhantomParameters& parameters) {
+  const Phantom phantom = makeDefaultPhantom(parameters);  // validates
+  PhantomVolumes out = rasterizePhantom(phantom, phantomGeometry(parameters), phaseIntensities(parameters),
+                                        parameters.supersampling);
+  if (parameters.blurSigma > 0.0) out.image = gaussianBlur(out.image, parameters.blurSigma);
+  addGaussianNoise(out.image, parameters.noiseVariance, parameters.seed);
+  return out;
+}
+
+}  // namespace dsc
