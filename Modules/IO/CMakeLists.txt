@@ -1,0 +1,14 @@
+# dscio: reading and writing volumes with ITK. Only the sources see ITK; the public
+# headers expose dsc::Volume, so the rest of the project compiles without ITK headers.
+add_library(dscio
+  src/ItkImageIOFactories.cxx
+  src/ItkErrorMessage.cxx
+  src/ImageReader.cxx
+  src/DicomSeriesReader.cxx
+  src/OutputPath.cxx
+  src/ImageWriter.cxx
+)
+target_include_directories(dscio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dscio SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES})
+dscseg_warnings(dscio)

@@ -1,0 +1,194 @@
+#include "DicomSeriesReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <itkGDCMImageIO.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImageSeriesReader.h>
+
+#include "ItkErrorMessage.h"
+#include "ItkVolumeConversion.h"
+#include "dsc/Error.h"
+
+namespace dsc::detail {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+std::string tag(itk::GDCMImageIO& io, const char* key) {
+  std::string value;
+  return io.GetValueFromTag(key, value) ? trim(value) : std::string();
+}
+
+struct Candidate {
+  std::string identifier;  // GDCMSeriesFileNames's series identifier
+  std::vector<std::string> files;
+  DicomSeriesSummary summary;
+};
+
+struct SlicePlacement {
+  itk::Vector<double, 3> position;
+  itk::Matrix<double, 3, 3> direction;  // columns: row axis, column axis, normal
+};
+
+SlicePlacement placement(const std::string& file) {
+  auto io = itk::GDCMImageIO::New();
+  io->SetFileName(file);
+  io->ReadImageInformation();
+  SlicePlacement p;
+  for (unsigned a = 0; a < 3; ++a) {
+    p.position[a] = io->GetOrigin(a);
+    const std::vector<double> axis = io->GetDirection(a);
+    for (unsigned r = 0; r < 3; ++r) p.direction(r, a) = axis.size() > r ? axis[r] : (r == a ? 1.0 : 0.0);
+  }
+  return p;
+}
+
+// Refuses series whose slices are not an evenly spaced stack along the slice normal.
+void checkSliceStack(const std::string& dir, const std::vector<std::string>& files) {
+  std::vector<SlicePlacement> slices;
+  for (const auto& f : files) slices.push_back(placement(f));
+  const auto& d0 = slices.front().direction;
+  itk::Vector<double, 3> rowAxis, colAxis;
+  for (unsigned r = 0; r < 3; ++r) {
+    rowAxis[r] = d0(r, 0);
+    colAxis[r] = d0(r, 1);
+  }
+  const itk::Vector<double, 3> normal = itk::CrossProduct(rowAxis, colAxis);
+  for (const auto& s : slices) {
+    for (unsigned r = 0; r < 3; ++r) {
+      for (unsigned c = 0; c < 2; ++c) {
+        if (std::abs(s.direction(r, c) - d0(r, c)) > 1e-4) {
+          throw InputError(dir + ": the slices of the series have different orientations");
+        }
+      }
+    }
+  }
+  std::vector<double> gaps;
+  for (std::size_t i = 1; i < slices.size(); ++i) {
+    const itk::Vector<double, 3> step = slices[i].position - slices[i - 1].position;
+    const double along = step * normal;
+    const double across = (step - normal * along).GetNorm();
+    if (std::abs(along) < 1e-3) {
+      throw InputError(dir + ": two slices share one position (several stacks or echoes in one series?)");
+    }
+    if (across > std::max(1e-3, 0.01 * std::abs(along))) {
+      std::ostringstream msg;
+      msg << dir << ": slice positions are offset across the slice plane by " << across << " mm per slice"
+          << " (gantry tilt or sheared stack); resample the series first";
+      throw InputError(msg.str());
+    }
+    gaps.push_back(along);
+  }
+  const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
+  if (*lo * *hi < 0.0) throw InputError(dir + ": slice positions are not monotonic along the slice normal");
+  const double mean = (slices.back().position - slices.front().position) * normal / static_cast<double>(gaps.size());
+  const double tolerance = std::max(1e-3, 0.01 * std::abs(mean));
+  if (std::abs(*lo - mean) > tolerance || std::abs(*hi - mean) > tolerance) {
+    std::ostringstream msg;
+    msg << dir << ": uneven slice gaps (" << std::abs(*lo) << " to " << std::abs(*hi)
+        << " mm; missing slices?); a regular grid is needed";
+    throw InputError(msg.str());
+  }
+}
+
+std::string listSeries(const std::vector<Candidate>& candidates) {
+  std::ostringstream os;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    os << (i ? ", " : "") << candidates[i].summary.uid << " (" << candidates[i].files.size() << " slices)";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+LoadedImage readDicomDirectory(const std::string& dir, const ReadOptions& options) {
+  auto names = itk::GDCMSeriesFileNames::New();
+  names->SetUseSeriesDetails(true);
+  names->SetRecursive(true);
+  names->SetDirectory(dir);
+  const std::vector<std::string> identifiers = names->GetSeriesUIDs();
+  if (identifiers.empty()) throw InputError(dir + ": directory holds no DICOM series");
+
+  std::vector<Candidate> candidates;
+  for (const auto& id : identifiers) {
+    Candidate c;
+    c.identifier = id;
+    c.files = names->GetFileNames(id);
+    if (c.files.empty()) continue;
+    auto io = itk::GDCMImageIO::New();
+    io->SetFileName(c.files.front());
+    try {
+      io->ReadImageInformation();
+    } catch (const itk::ExceptionObject& e) {
+      throw InputError(c.files.front() + ": cannot read the DICOM header: " + describe(e));
+    }
+    c.summary.uid = tag(*io, "0020|000e");
+    if (c.summary.uid.empty()) c.summary.uid = id;
+    c.summary.description = tag(*io, "0008|103e");
+    c.summary.modality = tag(*io, "0008|0060");
+    std::string imageType = tag(*io, "0008|0008");
+    std::transform(imageType.begin(), imageType.end(), imageType.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+    c.summary.localizer = imageType.find("LOCALIZER") != std::string::npos;
+    c.summary.sliceCount = c.files.size();
+    candidates.push_back(std::move(c));
+  }
+  if (candidates.empty()) throw InputError(dir + ": directory holds no DICOM series");
+
+  const Candidate* chosen = nullptr;
+  if (!options.seriesUid.empty()) {
+    for (const auto& c : candidates) {
+      if ((c.summary.uid == options.seriesUid || c.identifier == options.seriesUid) &&
+          (!chosen || c.files.size() > chosen->files.size())) {
+        chosen = &c;
+      }
+    }
+    if (!chosen) {
+      throw InputError(dir + ": no series with UID '" + options.seriesUid + "' (found: " + listSeries(candidates) + ")");
+    }
+  } else {
+    for (const auto& c : candidates) {
+      if (!c.summary.localizer && (!chosen || c.files.size() > chosen->files.size())) chosen = &c;
+    }
+    if (!chosen) throw InputError(dir + ": the directory holds only localizer series");
+  }
+  if (chosen->files.size() < 2) {
+    throw InputError(dir + ": series " + chosen->summary.uid + " has a single slice; a 3-D volume is needed");
+  }
+  checkSliceStack(dir, chosen->files);
+
+  using ImageType = itk::Image<float, 3>;
+  auto io = itk::GDCMImageIO::New();  // applies rescale slope/intercept itself
+  auto reader = itk::ImageSeriesReader<ImageType>::New();
+  reader->SetImageIO(io);
+  reader->SetFileNames(chosen->files);
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(dir + ": cannot read series " + chosen->summary.uid + ": " + describe(e));
+  }
+  LoadedImage out;
+  out.volume = fromItk(*reader->GetOutput());
+  out.info.path = dir;
+  out.info.format = "DICOM";
+  out.info.pixelType = itk::ImageIOBase::GetComponentTypeAsString(io->GetInternalComponentType());
+  out.info.series = chosen->summary;
+  if (io->GetRescaleSlope() != 1.0 || io->GetRescaleIntercept() != 0.0) {
+    std::ostringstream note;
+    note << "rescale slope " << io->GetRescaleSlope() << " and intercept " << io->GetRescaleIntercept()
+         << " applied (once, by GDCM)";
+    out.info.notes.push_back(note.str());
+  }
+  for (const auto& c : candidates) out.info.allSeries.push_back(c.summary);
+  return out;
+}
+
+}  // namespace dsc::detail

@@ -1,0 +1,120 @@
+#include "dsc/io/ImageReader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+
+#include <itkImageFileReader.h>
+#include <itkImageIOFactory.h>
+
+#include "DicomSeriesReader.h"
+#include "ItkErrorMessage.h"
+#include "ItkImageIOFactories.h"
+#include "ItkVolumeConversion.h"
+#include "dsc/Error.h"
+#include "dsc/image/VolumeStatistics.h"
+
+namespace dsc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string formatName(const itk::ImageIOBase& io) {
+  const std::string cls = io.GetNameOfClass();
+  if (cls == "NrrdImageIO") return "NRRD";
+  if (cls == "NiftiImageIO") return "NIfTI";
+  if (cls == "MetaImageIO") return "MetaImage";
+  if (cls == "TIFFImageIO") return "TIFF";
+  if (cls == "GDCMImageIO") return "DICOM";
+  return cls;
+}
+
+LoadedImage readImageFile(const std::string& path) {
+  itk::ImageIOBase::Pointer io =
+      itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  if (!io) {
+    throw InputError(path + ": not an image in a supported format (NRRD, NIfTI, MetaImage, TIFF, DICOM directory)");
+  }
+  LoadedImage out;
+  out.info.path = path;
+  out.info.format = formatName(*io);
+  io->SetFileName(path);
+  try {
+    io->ReadImageInformation();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path + ": cannot read the " + out.info.format + " header: " + detail::describe(e));
+  }
+  if (out.info.format == "DICOM") {
+    throw InputError(path + ": a single DICOM file; give the directory that holds the series");
+  }
+  out.info.pixelType = itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType());
+  const unsigned dims = io->GetNumberOfDimensions();
+  std::ostringstream sizeText;
+  for (unsigned a = 0; a < dims; ++a) sizeText << (a ? "x" : "") << io->GetDimensions(a);
+  if (dims < 3) throw InputError(path + ": " + std::to_string(dims) + "-D image (" + sizeText.str() + "); a 3-D volume is needed");
+  for (unsigned a = 3; a < dims; ++a) {
+    if (io->GetDimensions(a) != 1) {
+      throw InputError(path + ": " + std::to_string(dims) + "-D image (" + sizeText.str() + "); a 3-D volume is needed");
+    }
+  }
+  for (unsigned a = 0; a < 3; ++a) {
+    if (io->GetDimensions(a) == 0) throw InputError(path + ": empty image (" + sizeText.str() + ", 0 voxels)");
+  }
+  if (io->GetNumberOfComponents() != 1) {
+    throw InputError(path + ": pixels have " + std::to_string(io->GetNumberOfComponents()) +
+                     " components (colour or vector image); a scalar volume is needed");
+  }
+  if (io->GetDimensions(2) == 1) {
+    throw InputError(path + ": 2-D image (" + sizeText.str() + ", a single slice); a 3-D volume is needed");
+  }
+
+  using ImageType = itk::Image<float, 3>;
+  auto reader = itk::ImageFileReader<ImageType>::New();
+  reader->SetFileName(path);
+  reader->SetImageIO(io);
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path + ": cannot read the voxel data (truncated or corrupt file?): " + detail::describe(e));
+  }
+  out.volume = detail::fromItk(*reader->GetOutput());
+  if (out.info.format == "TIFF") {
+    out.info.notes.push_back("TIFF stores no slice spacing: z spacing is 1 unless overridden");
+  }
+  return out;
+}
+
+}  // namespace
+
+LoadedImage readImage(const std::string& path, const ReadOptions& options) {
+  detail::registerImageIOFactories();
+  if (options.spacing) {
+    for (const double s : *options.spacing) {
+      if (!(std::isfinite(s) && s > 0.0)) throw ParameterError("spacing override must be > 0 in every axis");
+    }
+  }
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (path.empty() || !fs::exists(status)) throw InputError(path + ": no such file or directory");
+
+  LoadedImage out;
+  try {
+    if (fs::is_directory(status)) {
+      out = detail::readDicomDirectory(path, options);
+    } else {
+      if (!options.seriesUid.empty()) throw InputError(path + ": --series-uid applies to a DICOM directory only");
+      out = readImageFile(path);
+    }
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path + ": " + detail::describe(e));
+  }
+  requireFiniteNonEmpty(out.volume, path);
+  if (options.spacing) {
+    out.volume.geometry.spacing = *options.spacing;
+    out.info.notes.push_back("spacing overridden by the user");
+  }
+  return out;
+}
+
+}  // namespace dsc
