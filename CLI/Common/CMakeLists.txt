@@ -1,0 +1,5 @@
+# dsccliutil: small helpers shared by the command-line programs.
+add_library(dsccliutil STATIC CommaList.cxx ErrorReporting.cxx)
+target_include_directories(dsccliutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dsccliutil PUBLIC dsccommon)
+dscseg_warnings(dsccliutil)

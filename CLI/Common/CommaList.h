@@ -1,0 +1,16 @@
+// Parsing of comma-separated option values such as "0.5,99.5" or "1,1,2.5".
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dsc::cli {
+
+// Exactly `count` finite numbers separated by commas (count = 0: any number >= 1).
+// Throws ParameterError("<option>: ...") otherwise.
+std::vector<double> parseDoubles(const std::string& text, std::size_t count, const std::string& option);
+
+// The same for integers.
+std::vector<long long> parseIntegers(const std::string& text, std::size_t count, const std::string& option);
+
+}  // namespace dsc::cli

@@ -1,0 +1,52 @@
+#include "ErrorReporting.h"
+
+#include <cctype>
+#include <exception>
+#include <iostream>
+
+#include "dsc/Error.h"
+
+namespace dsc::cli {
+
+std::string oneLine(const std::string& text) {
+  std::string out;
+  bool blank = false;
+  for (const char c : text) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      blank = !out.empty();
+      continue;
+    }
+    if (blank) out += ' ';
+    blank = false;
+    out += c;
+  }
+  return out;
+}
+
+void reportError(const std::string& program, const std::string& message) {
+  std::cout.flush();
+  std::cerr << program << ": error: " << oneLine(message) << std::endl;
+}
+
+int runGuarded(const std::string& program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ParameterError& e) {
+    reportError(program, e.what());
+    return 2;
+  } catch (const InternalError& e) {
+    reportError(program, std::string("internal error (a bug, please report it): ") + e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    reportError(program, "out of memory");
+    return 1;
+  } catch (const std::exception& e) {
+    reportError(program, e.what());
+    return 1;
+  } catch (...) {
+    reportError(program, "unexpected error");
+    return 1;
+  }
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,3 @@
+add_executable(DSCPhantom DSCPhantom.cxx)
+target_link_libraries(DSCPhantom PRIVATE dscphantom dscio dsccliutil dscseg_tclap)
+dscseg_warnings(DSCPhantom)

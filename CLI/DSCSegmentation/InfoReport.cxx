@@ -1,0 +1,44 @@
+#include "InfoReport.h"
+
+#include <iomanip>
+
+#include "dsc/image/VolumeStatistics.h"
+
+namespace dsc::cli {
+
+void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOptions& options,
+               const std::vector<double>& thresholds) {
+  const ImageInfo& info = input.image.info;
+  const ImageGeometry& g = input.image.volume.geometry;
+  const VolumeStatistics stats = computeStatistics(input.image.volume);
+  os << std::setprecision(10);
+  os << "input:      " << info.path << "\n";
+  os << "format:     " << info.format << " (" << info.pixelType << " voxels)\n";
+  if (info.format == "DICOM") {
+    os << "series:     " << info.series.uid << " \"" << info.series.description << "\" " << info.series.modality << ", "
+       << info.series.sliceCount << " slices\n";
+    for (const auto& s : info.allSeries) {
+      os << "  found:    " << s.uid << " \"" << s.description << "\" " << s.modality << ", " << s.sliceCount << " slices"
+         << (s.localizer ? " (localizer)" : "") << "\n";
+    }
+  }
+  os << "size:       " << g.size[0] << " x " << g.size[1] << " x " << g.size[2] << " voxels\n";
+  os << "spacing:    " << g.spacing[0] << " " << g.spacing[1] << " " << g.spacing[2] << " mm\n";
+  os << "origin:     " << g.origin[0] << " " << g.origin[1] << " " << g.origin[2] << " mm (LPS)\n";
+  os << "direction:  " << g.direction[0] << " " << g.direction[1] << " " << g.direction[2] << " / " << g.direction[3]
+     << " " << g.direction[4] << " " << g.direction[5] << " / " << g.direction[6] << " " << g.direction[7] << " "
+     << g.direction[8] << " (rows)\n";
+  os << "range:      " << stats.minimum << " to " << stats.maximum << ", mean " << stats.mean << "\n";
+  for (const auto& note : info.notes) os << "note:       " << note << "\n";
+  os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
+     << input.window.high << "] -> [0, 1]\n";
+  os << "phases:     " << options.phases << "\n";
+  os << "otsu:      ";
+  for (const double t : thresholds) os << " " << t;
+  os << " (rescaled);";
+  for (const double t : thresholds) os << " " << input.window.low + t * (input.window.high - input.window.low);
+  os << " (input units)\n";
+  os.flush();
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,22 @@
+#include "InputLoading.h"
+
+#include "dsc/Error.h"
+
+namespace dsc::cli {
+
+LoadedInput loadInput(const SegmentationOptions& options) {
+  LoadedInput in;
+  ReadOptions read;
+  read.seriesUid = options.seriesUid;
+  read.spacing = options.spacing;
+  in.image = readImage(options.input, read);
+  try {
+    in.window = rescaleWindow(in.image.volume, options.rescale);
+  } catch (const InputError& e) {
+    throw InputError(options.input + ": " + e.what());
+  }
+  in.rescaled = applyWindow(in.image.volume, in.window);
+  return in;
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,20 @@
+// Loading the input as the segmentation needs it: read (with geometry) and rescale.
+#pragma once
+
+#include "SegmentationOptions.h"
+#include "dsc/image/IntensityRescale.h"
+#include "dsc/io/ImageReader.h"
+
+namespace dsc::cli {
+
+struct LoadedInput {
+  LoadedImage image;       // as read, in input units (HU for CT)
+  IntensityWindow window;  // input interval mapped onto [0,1]
+  FloatVolume rescaled;    // intensities in [0,1], same geometry
+};
+
+// Reads options.input (series UID and spacing override applied) and rescales it.
+// Throws InputError / ParameterError with one-line messages naming the input.
+LoadedInput loadInput(const SegmentationOptions& options);
+
+}  // namespace dsc::cli

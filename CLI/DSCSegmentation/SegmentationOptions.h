@@ -1,0 +1,31 @@
+// The DSCSegmentation command line: INPUT OUTPUT.vtu [options].
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "dsc/image/IntensityRescale.h"
+
+namespace dsc::cli {
+
+struct SegmentationOptions {
+  std::string input;   // image file or DICOM directory
+  std::string output;  // mesh file (.vtu)
+  bool info = false;   // describe the input and the Otsu thresholds, write nothing
+  int phases = 3;      // N, 2..255
+  std::string seriesUid;                        // DICOM: series to read
+  RescaleSettings rescale;                      // intensities -> [0,1]
+  std::optional<std::array<double, 3>> spacing; // overrides the file's spacing (mm)
+};
+
+struct ParsedCommandLine {
+  SegmentationOptions options;
+  bool exitNow = false;  // --help or --version was printed
+};
+
+// Parses and validates argv. Throws ParameterError with a one-line message for an
+// unknown option, a missing argument or an invalid value.
+ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv);
+
+}  // namespace dsc::cli
