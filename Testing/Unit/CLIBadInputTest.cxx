@@ -1,0 +1,133 @@
+// The command-line programs on bad input: one error line naming the file, a non-zero
+// exit, no crash and no output file. Plus the happy path of --info.
+#include <gtest/gtest.h>
+
+#include "BadInputFiles.h"
+#include "SyntheticDicom.h"
+#include "TestSupport.h"
+
+namespace {
+
+using dsc::test::CommandResult;
+using dsc::test::runCommand;
+
+const std::string kSegmentation = dsc::test::binDir() + "/DSCSegmentation";
+const std::string kPhantom = dsc::test::binDir() + "/DSCPhantom";
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+class CLIBadInput : public ::testing::Test {
+ protected:
+  dsc::test::TempDir dir;
+  dsc::test::TempDir outDir;
+  std::string output = outDir.file("out.vtu");
+
+  // Runs DSCSegmentation and checks the error contract.
+  void expectError(const std::string& arguments, const std::string& fragment) {
+    const CommandResult r = runCommand(quote(kSegmentation) + " " + arguments);
+    EXPECT_NE(r.exitCode, 0) << arguments << "\n" << r.output;
+    EXPECT_LT(r.exitCode, 128) << "crashed: " << arguments << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("DSCSegmentation: error: ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "not one line: " << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << r.output;
+    EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u) << "output written for " << arguments;
+  }
+  void expectInputError(const std::string& input, const std::string& problem) {
+    expectError(quote(input) + " " + quote(output) + " --info", input + ": ");
+    expectError(quote(input) + " " + quote(output) + " --info", problem);
+  }
+};
+
+}  // namespace
+
+TEST_F(CLIBadInput, MissingPath) { expectInputError(dir.file("nothing.nrrd"), "no such file"); }
+
+TEST_F(CLIBadInput, TextFile) { expectInputError(dsc::test::BadInputFiles(dir).textFile, "not an image"); }
+
+TEST_F(CLIBadInput, TruncatedNrrd) { expectInputError(dsc::test::BadInputFiles(dir).truncatedNrrd, ""); }
+
+TEST_F(CLIBadInput, TwoDimensionalImage) {
+  const dsc::test::BadInputFiles bad(dir);
+  expectInputError(bad.image2d, "2-D");
+  expectInputError(bad.singleSlice, "2-D");
+}
+
+TEST_F(CLIBadInput, EmptyImage) { expectInputError(dsc::test::BadInputFiles(dir).emptyImage, ""); }
+
+TEST_F(CLIBadInput, NaNAndInfiniteVoxels) {
+  const dsc::test::BadInputFiles bad(dir);
+  expectInputError(bad.nanImage, "NaN or infinite");
+  expectInputError(bad.infImage, "NaN or infinite");
+}
+
+TEST_F(CLIBadInput, DirectoryWithoutDicom) {
+  expectInputError(dsc::test::BadInputFiles(dir).noDicomDir, "no DICOM");
+}
+
+TEST_F(CLIBadInput, SeveralSeriesAndAnUnknownSeriesUid) {
+  dsc::test::SyntheticSeries a, b;
+  a.seriesUid = "1.2.826.0.1.3680043.2.1125.8.1";
+  a.positions = dsc::test::stackPositions(4, 2.0);
+  b.seriesUid = "1.2.826.0.1.3680043.2.1125.8.2";
+  b.positions = dsc::test::stackPositions(3, 2.0);
+  const std::string dicom = dir.file("dicom");
+  dsc::test::writeSyntheticSeries(dicom, "a", a);
+  dsc::test::writeSyntheticSeries(dicom, "b", b);
+  expectError(quote(dicom) + " " + quote(output) + " --info --series-uid 9.9.9", dicom + ": no series with UID '9.9.9'");
+  // The known UID works.
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(dicom) + " " + quote(output) +
+                                     " --info --series-uid " + b.seriesUid);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("series:     " + b.seriesUid), std::string::npos) << r.output;
+}
+
+TEST_F(CLIBadInput, PhasesOutOfRange) {
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16 " + quote(image) + " " + quote(dir.file("labels.nrrd"))).exitCode, 0);
+  expectError(quote(image) + " " + quote(output) + " --info --phases 1", "--phases");
+  expectError(quote(image) + " " + quote(output) + " --info --phases 256", "--phases");
+}
+
+TEST_F(CLIBadInput, UnwritableOutput) {
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16 " + quote(image) + " " + quote(dir.file("labels.nrrd"))).exitCode, 0);
+  const std::string missing = outDir.file("no/such/dir/out.vtu");
+  expectError(quote(image) + " " + quote(missing) + " --info", missing + ": directory");
+  expectError(quote(image) + " " + quote(outDir.path().string()) + " --info", "is a directory");
+  if (std::filesystem::exists("/proc/self")) {  // unwritable even for root
+    expectError(quote(image) + " /proc/dscseg-out.vtu --info", "/proc/dscseg-out.vtu: directory '/proc' is not writable");
+  }
+}
+
+TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --no-such-option", "--no-such-option");
+  expectError("", "missing");
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --rescale cubic", "cubic");
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --window 5", "--window");
+}
+
+TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
+  const CommandResult r = runCommand(quote(kPhantom) + " --phases 9 " + quote(outDir.file("i.nrrd")) + " " +
+                                     quote(outDir.file("l.nrrd")));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.output.rfind("DSCPhantom: error: ", 0), 0u) << r.output;
+  EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
+}
+
+TEST(CLI, InfoDescribesAPhantomAndTheSegmentationStepWritesNothingYet) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd");
+  const CommandResult made = runCommand(quote(kPhantom) + " --size 40,36,30 --spacing 1,1,2 --phases 4 " + quote(image) +
+                                        " " + quote(dir.file("labels.nrrd")));
+  ASSERT_EQ(made.exitCode, 0) << made.output;
+  const CommandResult info = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                                        " --info --phases 4 --rescale percentile --percentiles 1,99");
+  EXPECT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("size:       40 x 36 x 30"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("spacing:    1 1 2 mm"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("otsu:"), std::string::npos) << info.output;
+  const CommandResult segment = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")));
+  EXPECT_NE(segment.exitCode, 0);
+  EXPECT_NE(segment.output.find("not implemented yet"), std::string::npos) << segment.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.vtu")));
+}

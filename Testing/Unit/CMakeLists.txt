@@ -1,0 +1,28 @@
+# dscseg_add_gtest(<name> SOURCES <files...> LIBS <targets...>)
+# One GoogleTest executable (in bin/), its tests discovered into CTest. Every test sees
+#   DSCSEG_DATA_DIR  the real scans (../shared/data; may be absent: GTEST_SKIP then)
+#   DSCSEG_BIN_DIR   where the project's executables are
+function(dscseg_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DSCSEG_DATA_DIR="${DSCSEG_DATA_DIR}"
+    DSCSEG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  dscseg_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Test helpers that need ITK (writing synthetic DICOM, the reference Otsu calculator).
+add_library(dscseg_itk_for_tests INTERFACE)
+target_include_directories(dscseg_itk_for_tests SYSTEM INTERFACE ${ITK_INCLUDE_DIRS})
+target_link_libraries(dscseg_itk_for_tests INTERFACE ${ITK_LIBRARIES})
+
+dscseg_add_gtest(PhantomTest SOURCES PhantomTest.cxx LIBS dscphantom)
+dscseg_add_gtest(RescaleTest SOURCES RescaleTest.cxx LIBS dscimage)
+dscseg_add_gtest(OtsuTest SOURCES OtsuTest.cxx LIBS dscimage dscphantom dscseg_itk_for_tests)
+dscseg_add_gtest(ImageWriterTest SOURCES ImageWriterTest.cxx LIBS dscio dscphantom)
+dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx LIBS dscio dscphantom dscseg_itk_for_tests)
+dscseg_add_gtest(DicomSeriesTest SOURCES DicomSeriesTest.cxx SyntheticDicom.cxx LIBS dscio dscseg_itk_for_tests)
+dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests)
+add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)

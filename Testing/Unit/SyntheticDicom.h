@@ -1,0 +1,31 @@
+// Test fixture: small synthetic DICOM series written with ITK's GDCMImageIO.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dsc::test {
+
+struct SyntheticSeries {
+  std::string seriesUid;
+  std::string description = "synthetic";
+  std::string imageType = "ORIGINAL\\PRIMARY\\AXIAL";
+  int columns = 8;
+  int rows = 6;
+  double pixelSpacing = 0.5;                // mm, rows and columns
+  std::vector<std::array<double, 3>> positions;  // ImagePositionPatient per slice
+  double rescaleIntercept = -1024.0;        // stored value = HU - intercept
+};
+
+// Evenly spaced positions (0, 0, z0 + k * dz).
+std::vector<std::array<double, 3>> stackPositions(int slices, double dz, double z0 = 0.0);
+
+// Writes one file per slice into `directory` (created if needed), file names prefixed
+// by `prefix`. Voxel value (HU) at (i, j, slice k) = 10 * k + i - 500.
+void writeSyntheticSeries(const std::string& directory, const std::string& prefix, const SyntheticSeries& series);
+
+// The value writeSyntheticSeries stores at (i, j, k).
+inline float syntheticValue(int i, int /*j*/, int k) { return static_cast<float>(10 * k + i - 500); }
+
+}  // namespace dsc::test
