@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# DSCSeg setup, build and run on a Debian 12 machine.
+#   bash Utilities/dscseg.sh demo   install missing packages, build, run the main job on a phantom
+#   bash Utilities/dscseg.sh test   install missing packages, build, run every test through CTest
+# Idempotent: packages are installed only when dpkg-query reports them missing (that
+# needs root), and the build in build/ is incremental (CMake + ccache).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${DSCSEG_BUILD_DIR:-${ROOT}/build}"
+OUT="${DSCSEG_OUT_DIR:-${ROOT}/out}"
+JOBS="$(nproc 2>/dev/null || echo 2)"
+
+PACKAGES=(
+  libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtet1.5-dev libtclap-dev
+  pybind11-dev python3-dev python3-numpy python3-meshio python3-vtk9
+  ccache cmake g++ libgtest-dev
+)
+
+log() { echo "dscseg.sh: $*"; }
+
+install_packages() {
+  local missing=() p
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    log "all Debian packages present"
+    return
+  fi
+  log "installing missing packages: ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "dscseg.sh: error: packages missing (${missing[*]}); run as root or install them" >&2
+    exit 1
+  fi
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+configure() {
+  cmake -S "${ROOT}" -B "${BUILD}" -DCMAKE_BUILD_TYPE=Release
+}
+
+demo() {
+  install_packages
+  configure
+  cmake --build "${BUILD}" -j"${JOBS}" --target DSCPhantom DSCSegmentation
+  mkdir -p "${OUT}"
+  "${BUILD}/bin/DSCPhantom" "${OUT}/phantom.nrrd" "${OUT}/phantom_labels.nrrd" --noise-variance 0.002 --blur 0.7
+  "${BUILD}/bin/DSCSegmentation" "${OUT}/phantom.nrrd" "${OUT}/phantom.vtu" --info
+}
+
+run_tests() {
+  install_packages
+  configure
+  cmake --build "${BUILD}" -j"${JOBS}"
+  ctest --test-dir "${BUILD}" --output-on-failure -j"${JOBS}"
+}
+
+case "${1:-}" in
+  demo) demo ;;
+  test) run_tests ;;
+  *)
+    echo "usage: bash Utilities/dscseg.sh demo|test" >&2
+    exit 2
+    ;;
+esac
