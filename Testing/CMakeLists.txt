@@ -5,3 +5,6 @@ include(GoogleTest)
 get_filename_component(DSCSEG_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 add_subdirectory(Unit)
+if(DSCSEG_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

@@ -1,9 +1,20 @@
-# dscmesh: the Deformable Simplicial Complex engine. Depends on Eigen only.
+# dscmesh: the Deformable Simplicial Complex engine. Depends on Eigen only: no ITK, no VTK.
 add_library(dscmesh
   src/Complex.cxx
+  src/Deform.cxx
+  src/EdgeCollapse.cxx
+  src/EdgeRemoval.cxx
+  src/EdgeSplit.cxx
+  src/Geometry.cxx
+  src/Lattice.cxx
+  src/Measures.cxx
+  src/MultiFaceRemoval.cxx
+  src/Repair.cxx
+  src/Smoothing.cxx
+  src/Validator.cxx
 )
 target_include_directories(dscmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dscmesh PUBLIC Eigen3::Eigen)
+target_link_libraries(dscmesh PUBLIC Eigen3::Eigen dsccommon)
 if(DSCSEG_PARANOID)
   target_compile_definitions(dscmesh PRIVATE DSC_PARANOID=1)
 endif()

@@ -26,3 +26,9 @@ dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx LIBS dscio dscphant
 dscseg_add_gtest(DicomSeriesTest SOURCES DicomSeriesTest.cxx SyntheticDicom.cxx LIBS dscio dscseg_itk_for_tests)
 dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests)
 add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)
+
+# The DSC engine: no ITK; the validator runs after every operation.
+dscseg_add_gtest(MeshComplexTest SOURCES MeshComplexTest.cxx LIBS dscmesh)
+dscseg_add_gtest(MeshOperationsTest SOURCES MeshOperationsTest.cxx LIBS dscmesh)
+dscseg_add_gtest(MeshDeformTest SOURCES MeshDeformTest.cxx LIBS dscmesh)
+dscseg_add_gtest(MeshMeasuresTest SOURCES MeshMeasuresTest.cxx LIBS dscmesh)

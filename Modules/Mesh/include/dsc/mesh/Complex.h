@@ -1,0 +1,202 @@
+// The labelled tetrahedral complex that tiles an axis-aligned box: the data structure of
+// the Deformable Simplicial Complex.
+//
+// Storage is a set of flat attribute arrays indexed by typed handles:
+//   vertices: position, one incident tetrahedron, box-plane mask, interface flags;
+//   tetrahedra: four vertices (positively oriented), four face neighbours (the
+//   tetrahedron across the face opposite local vertex i, or none on the box), a label.
+// Edges and faces are implicit. Local operations go through replaceTets(), which keeps
+// adjacency, vertex back-references and vertex flags current in the neighbourhood only.
+// Deleted elements are marked and recycled through free lists; compact() renumbers
+// between iterations. Handles are stable until compact().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "dsc/mesh/Geometry.h"
+#include "dsc/mesh/Handles.h"
+
+namespace dsc {
+
+struct Box {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Ones();
+  Vec3 extent() const { return hi - lo; }
+  double volume() const { return extent().prod(); }
+};
+
+// Bits of Complex::boxMask(v): the box planes a vertex lies on; bit 2*axis is the low
+// plane of that axis, bit 2*axis+1 the high one.
+inline constexpr std::uint8_t boxPlaneBit(int axis, bool high) {
+  return static_cast<std::uint8_t>(1u << (2 * axis + (high ? 1 : 0)));
+}
+// Axes a vertex may not move along, as a 3-bit mask, from its box-plane mask.
+inline constexpr std::uint8_t fixedAxes(std::uint8_t boxMask) {
+  return static_cast<std::uint8_t>(((boxMask & 0x03) ? 1 : 0) | ((boxMask & 0x0c) ? 2 : 0) |
+                                   ((boxMask & 0x30) ? 4 : 0));
+}
+
+// Local vertex indices of the face opposite local vertex i, ordered so that the face
+// normal (right-hand rule) points out of a positively oriented tetrahedron.
+inline constexpr int kFaceVertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// A new tetrahedron for replaceTets().
+struct TetSpec {
+  std::array<Index, 4> v;
+  Label label;
+};
+
+class Complex {
+ public:
+  enum VertexFlag : std::uint8_t {
+    kAlive = 1,
+    kInterface = 2,  // on a face between two labels
+    kJunction = 4,   // three or more same-label components meet, or on a junction edge
+  };
+
+  Complex() = default;
+  // An empty complex over a box; edgeLength is the target length L that scale-free
+  // thresholds refer to. Fill it with addVertex/addTet and finish with buildAdjacency().
+  Complex(const Box& box, double edgeLength);
+
+  // --- construction ---
+  Vertex addVertex(const Vec3& p);
+  Tet addTet(const std::array<Index, 4>& v, Label label);
+  // Face neighbours, vertex back-references, box masks and flags from scratch. O(n log n).
+  void buildAdjacency();
+
+  // --- sizes and iteration (indices include dead slots up to compact()) ---
+  Index vertexCapacity() const { return static_cast<Index>(pos_.size()); }
+  Index tetCapacity() const { return static_cast<Index>(tv_.size()); }
+  Index vertexCount() const { return vertexCapacity() - static_cast<Index>(freeV_.size()); }
+  Index tetCount() const { return tetCapacity() - static_cast<Index>(freeT_.size()); }
+  bool isAlive(Vertex v) const { return vflags_[v.idx()] & kAlive; }
+  bool isAlive(Tet t) const { return talive_[t.idx()] != 0; }
+
+  // --- attributes ---
+  const Box& box() const { return box_; }
+  double edgeLength() const { return edgeLength_; }
+  const Vec3& position(Vertex v) const { return pos_[v.idx()]; }
+  // Moves a vertex; its box mask stays (motion is constrained to its box planes).
+  void setPosition(Vertex v, const Vec3& p) { pos_[v.idx()] = p; }
+  // Moves a vertex anywhere in the box and recomputes its box mask (used by collapses).
+  void relocate(Vertex v, const Vec3& p) {
+    pos_[v.idx()] = p;
+    vbox_[v.idx()] = boxMaskOf(p);
+  }
+  // The vertex lies on a box face of the mesh: has a face without a neighbour.
+  bool isOnMeshBoundary(Vertex v) const;
+  std::uint8_t boxMask(Vertex v) const { return vbox_[v.idx()]; }
+  bool isBoxVertex(Vertex v) const { return vbox_[v.idx()] != 0; }
+  bool isInterface(Vertex v) const { return vflags_[v.idx()] & kInterface; }
+  bool isJunction(Vertex v) const { return vflags_[v.idx()] & kJunction; }
+  Tet incidentTet(Vertex v) const { return Tet(vtet_[v.idx()]); }
+
+  const std::array<Index, 4>& tetVertices(Tet t) const { return tv_[t.idx()]; }
+  Vertex tetVertex(Tet t, int i) const { return Vertex(tv_[t.idx()][i]); }
+  Tet neighbour(Tet t, int i) const { return Tet(tn_[t.idx()][i]); }
+  Label label(Tet t) const { return tlabel_[t.idx()]; }
+  // Relabelling changes the interface: flags of the four vertices are updated. O(stars).
+  void setLabel(Tet t, Label l);
+  // Sets every tetrahedron's label (indexed by tet index; dead slots ignored) and
+  // recomputes all vertex flags. O(n).
+  void setAllLabels(const std::vector<Label>& labels);
+  int localIndex(Tet t, Vertex v) const;  // -1 if v is not a vertex of t
+
+  // --- per-element geometry ---
+  double quality(Tet t) const;
+  double volume(Tet t) const;
+  Vec3 barycentre(Tet t) const;
+  // Face opposite local vertex i is an interface face (its neighbour has another label).
+  bool isInterfaceFace(Tet t, int i) const {
+    const Index n = tn_[t.idx()][i];
+    return n >= 0 && tlabel_[n] != tlabel_[t.idx()];
+  }
+
+  // --- adjacency queries; results go into caller-owned vectors (cleared first) ---
+  // Tetrahedra containing v. O(|star(v)|).
+  void star(Vertex v, std::vector<Tet>& out) const;
+  // Vertices joined to v by an edge. O(|star(v)|).
+  void adjacentVertices(Vertex v, std::vector<Vertex>& out) const;
+  // Both of the above in one traversal.
+  void starAndNeighbours(Vertex v, std::vector<Tet>& star, std::vector<Vertex>& nbrs) const;
+  // Tetrahedra around edge (a, b) in rotational order with the ring vertices r such that
+  // every (a, b, r[i], r[i+1]) is positive; a closed ring has tets.size() == ring.size(),
+  // an open fan (edge on the box) ring.size() == tets.size() + 1. Returns false if (a, b)
+  // is not an edge. seed, if valid, must contain a and b. O(|ring|) given a seed.
+  bool edgeRing(Vertex a, Vertex b, std::vector<Tet>& tets, std::vector<Vertex>& ring,
+                Tet seed = Tet()) const;
+  // A tetrahedron containing both vertices, or an invalid handle.
+  Tet findTetWithEdge(Vertex a, Vertex b) const;
+  // Number of interface faces around edge (a, b); >= 3 makes it a junction edge.
+  int interfaceFaceCountAroundEdge(Vertex a, Vertex b, Tet seed = Tet()) const;
+
+  // --- the one mutation primitive ---
+  // Replaces the tetrahedra `old` (a connected cavity) by `fresh`, which must fill the same
+  // region with the same inner boundary faces (faces on the box may be re-triangulated;
+  // new vertices must have been added, and moved vertices relocated, beforehand). Links faces, updates vertex back-references and
+  // the flags of every vertex of the new tetrahedra. Geometry is the caller's to check.
+  // Appends the handles of the new tetrahedra to `created` if given. O(cavity log cavity).
+  // keepFlags: the caller guarantees that no vertex's flags change, which holds when the
+  // cavity and its replacement carry one label and the vertex set is unchanged (edge and
+  // multi-face removal): the interface faces around every vertex stay the same.
+  void replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec>& fresh,
+                   std::vector<Tet>* created = nullptr, bool keepFlags = false);
+  // Removes a vertex that no tetrahedron uses any more (after a collapse).
+  void removeVertex(Vertex v);
+  // Recomputes the interface/junction flags of v from its star.
+  void updateVertexFlags(Vertex v);
+
+  // Renumbers vertices and tetrahedra densely (in index order, so deterministic). Returns
+  // the old-to-new vertex map (kNoIndex for removed vertices).
+  std::vector<Index> compact();
+
+  // Flags of v as a from-scratch computation would give them (used by the validator).
+  std::uint8_t computeVertexFlags(Vertex v) const;
+  // Box-plane mask that a position has (within a tolerance relative to L).
+  std::uint8_t boxMaskOf(const Vec3& p) const;
+
+ private:
+  Index allocTet();
+  std::uint32_t nextTetStamp() const;
+  std::uint32_t nextVertexStamp() const;
+
+  Box box_;
+  double edgeLength_ = 1.0;
+
+  std::vector<Vec3> pos_;
+  std::vector<Index> vtet_;
+  std::vector<std::uint8_t> vbox_;
+  std::vector<std::uint8_t> vflags_;
+  std::vector<Index> freeV_;
+
+  std::vector<std::array<Index, 4>> tv_;
+  std::vector<std::array<Index, 4>> tn_;
+  std::vector<Label> tlabel_;
+  std::vector<std::uint8_t> talive_;
+  std::vector<Index> freeT_;
+
+  // Scratch for traversals: an element is visited when its stamp equals the current one,
+  // so no clearing is needed between queries. Not thread-safe (one complex, one thread).
+  mutable std::vector<std::uint32_t> tstamp_;
+  mutable std::vector<std::uint32_t> vstamp_;
+  mutable std::uint32_t tstampNow_ = 0;
+  mutable std::uint32_t vstampNow_ = 0;
+
+  // Reused buffers of replaceTets(), to avoid per-operation allocation.
+  struct FaceRecord {
+    std::array<Index, 3> key;
+    Index tet;
+    int face;
+  };
+  std::vector<FaceRecord> boundaryFaces_, newFaces_;
+  std::vector<Index> newSlots_;
+  mutable std::vector<Tet> scratchTets_, scratchStar_;
+  mutable std::vector<Index> scratchStack_;
+  mutable std::vector<std::pair<Index, int>> scratchCounts_;
+};
+
+}  // namespace dsc

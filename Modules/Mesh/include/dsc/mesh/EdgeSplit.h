@@ -1,0 +1,14 @@
+// Edge split: a new vertex on edge (a, b); every tetrahedron around the edge becomes two
+// with the parent's label. Used to remove slivers and caps that no collapse can fix.
+#pragma once
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+// Splits (a, b) at a + t (b - a), 0 < t < 1, if every new tetrahedron reaches minQuality.
+// Returns the new vertex, or invalid if (a, b) is not an edge or the split is refused.
+// The new vertex lies on every box plane both ends lie on. O(|ring(a, b)|).
+Vertex splitEdge(Complex& c, Vertex a, Vertex b, double t = 0.5, double minQuality = 0.0);
+
+}  // namespace dsc

@@ -1,0 +1,42 @@
+// Measurements of a labelled complex: what the segmentation, the exports and the tests
+// report. Free functions, each O(n) or O(n log n) over the complex.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+// Volume per label, indexed by label (size = largest label + 1).
+std::vector<double> labelVolumes(const Complex& c);
+
+struct InterfacePatch {
+  Label a, b;  // a < b: the face between phases a and b (CGAL's ordered-pair convention)
+  double area;
+};
+// Interface area per label pair, sorted by (a, b); box faces are not interfaces.
+std::vector<InterfacePatch> interfaceAreas(const Complex& c);
+double totalInterfaceArea(const Complex& c);
+
+// Edges with three or more interface faces around them (triple lines).
+struct JunctionEdge {
+  Vertex a, b;
+  int interfaceFaces;
+};
+std::vector<JunctionEdge> junctionEdges(const Complex& c);
+double junctionLength(const Complex& c);
+
+// Face-connected components of each label's tetrahedra, indexed by label.
+std::vector<int> componentsPerLabel(const Complex& c);
+
+struct QualityStats {
+  double minQuality = 0.0, meanQuality = 0.0;
+  double minDihedral = 0.0, maxDihedral = 0.0, meanDihedral = 0.0;  // degrees
+  std::array<long, 18> dihedralHistogram{};  // 10-degree bins over [0, 180]
+  long tetrahedra = 0;
+};
+QualityStats qualityStats(const Complex& c);
+
+}  // namespace dsc

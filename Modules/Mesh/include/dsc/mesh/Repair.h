@@ -1,0 +1,42 @@
+// Repair of the complex after vertices moved: smoothing, topological improvement of
+// low-quality tetrahedra, and removal of degenerate ones by collapse or split. Removing
+// degenerate elements is what merges, splits and removes regions: no special cases.
+#pragma once
+
+#include <vector>
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+struct RepairParameters {
+  // No operation creates a tetrahedron below this quality (the validator's bound).
+  double minQuality = 0.02;
+  // Tetrahedra below this are improved by edge removal and multi-face removal.
+  double lowQuality = 0.3;
+  // Tetrahedra below this are removed by edge collapse (interface-preserving first, then
+  // any) or, failing that, by splitting their longest edge.
+  double degenerateQuality = 0.1;
+  // Interface edges longer than this times L are split, so the interface keeps its
+  // resolution as it stretches (0 = never).
+  double longInterfaceEdge = 2.0;
+  bool smooth = true;
+  // Only vertices of tetrahedra below this quality are smoothed (the lattice's are 0.66).
+  double smoothBelowQuality = 0.45;
+  int passes = 2;  // sweeps over the neighbourhood per call
+};
+
+struct RepairStats {
+  long smoothed = 0, edgeRemovals = 0, faceRemovals = 0, collapses = 0, splits = 0;
+  RepairStats& operator+=(const RepairStats& o);
+};
+
+// Repairs the stars of the given vertices (dead ones are skipped). Work is proportional to
+// their neighbourhoods, not to the mesh. Vertices created or surviving are appended to
+// `vertices` so that callers can follow them.
+RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p);
+
+// Repairs the whole complex. O(n) per pass.
+RepairStats repairAll(Complex& c, const RepairParameters& p);
+
+}  // namespace dsc

@@ -1,0 +1,15 @@
+// Smoothing of vertices that are not on the interface: the interface, and so the
+// segmentation, is untouched; only the shape of the tetrahedra around it improves.
+#pragma once
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+// Moves a non-interface vertex towards the centroid of its neighbours (box vertices
+// within their box planes, corners never), backing off by halves, and keeps the move
+// only if the worst quality of its star does not get worse. Returns true if it moved.
+// O(|star(v)|) per trial.
+bool smoothVertex(Complex& c, Vertex v);
+
+}  // namespace dsc

@@ -1,0 +1,148 @@
+#include "dsc/mesh/Measures.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace dsc {
+
+std::vector<double> labelVolumes(const Complex& c) {
+  std::vector<double> vol;
+  for (Index t = 0; t < c.tetCapacity(); ++t) {
+    if (!c.isAlive(Tet(t))) continue;
+    const Label l = c.label(Tet(t));
+    if (static_cast<std::size_t>(l) >= vol.size()) vol.resize(l + 1, 0.0);
+    vol[l] += c.volume(Tet(t));
+  }
+  return vol;
+}
+
+namespace {
+
+// Calls f(t, i) once for every interface face (from its lower-label side).
+template <class F>
+void forEachInterfaceFace(const Complex& c, F&& f) {
+  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    const Tet t(ti);
+    if (!c.isAlive(t)) continue;
+    for (int i = 0; i < 4; ++i)
+      if (c.isInterfaceFace(t, i) && c.label(t) < c.label(c.neighbour(t, i))) f(t, i);
+  }
+}
+
+double faceArea(const Complex& c, Tet t, int i) {
+  const auto& v = c.tetVertices(t);
+  const auto& f = kFaceVertex[i];
+  return triangleArea(c.position(Vertex(v[f[0]])), c.position(Vertex(v[f[1]])),
+                      c.position(Vertex(v[f[2]])));
+}
+
+}  // namespace
+
+std::vector<InterfacePatch> interfaceAreas(const Complex& c) {
+  std::vector<InterfacePatch> out;
+  forEachInterfaceFace(c, [&](Tet t, int i) {
+    const Label a = c.label(t), b = c.label(c.neighbour(t, i));
+    auto it = std::find_if(out.begin(), out.end(),
+                           [&](const InterfacePatch& p) { return p.a == a && p.b == b; });
+    if (it == out.end()) out.push_back({a, b, faceArea(c, t, i)});
+    else it->area += faceArea(c, t, i);
+  });
+  std::sort(out.begin(), out.end(), [](const InterfacePatch& x, const InterfacePatch& y) {
+    return x.a < y.a || (x.a == y.a && x.b < y.b);
+  });
+  return out;
+}
+
+double totalInterfaceArea(const Complex& c) {
+  double sum = 0.0;
+  for (const auto& p : interfaceAreas(c)) sum += p.area;
+  return sum;
+}
+
+std::vector<JunctionEdge> junctionEdges(const Complex& c) {
+  std::vector<std::pair<Index, Index>> edges;
+  forEachInterfaceFace(c, [&](Tet t, int i) {
+    const auto& v = c.tetVertices(t);
+    const auto& f = kFaceVertex[i];
+    for (int k = 0; k < 3; ++k) {
+      Index a = v[f[k]], b = v[f[(k + 1) % 3]];
+      if (a > b) std::swap(a, b);
+      edges.emplace_back(a, b);
+    }
+  });
+  std::sort(edges.begin(), edges.end());
+  std::vector<JunctionEdge> out;
+  for (std::size_t k = 0; k < edges.size();) {
+    std::size_t e = k + 1;
+    while (e < edges.size() && edges[e] == edges[k]) ++e;
+    if (e - k >= 3)
+      out.push_back({Vertex(edges[k].first), Vertex(edges[k].second), static_cast<int>(e - k)});
+    k = e;
+  }
+  return out;
+}
+
+double junctionLength(const Complex& c) {
+  double sum = 0.0;
+  for (const auto& e : junctionEdges(c)) sum += (c.position(e.a) - c.position(e.b)).norm();
+  return sum;
+}
+
+std::vector<int> componentsPerLabel(const Complex& c) {
+  std::vector<Index> parent(c.tetCapacity());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    const Tet t(ti);
+    if (!c.isAlive(t)) continue;
+    for (int i = 0; i < 4; ++i) {
+      const Tet n = c.neighbour(t, i);
+      if (n.isValid() && c.label(n) == c.label(t)) {
+        const Index a = find(ti), b = find(n.idx());
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<int> count;
+  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    if (!c.isAlive(Tet(ti)) || find(ti) != ti) continue;
+    const Label l = c.label(Tet(ti));
+    if (static_cast<std::size_t>(l) >= count.size()) count.resize(l + 1, 0);
+    ++count[l];
+  }
+  return count;
+}
+
+QualityStats qualityStats(const Complex& c) {
+  QualityStats s;
+  s.minQuality = 1.0;
+  s.minDihedral = 180.0;
+  double sumQ = 0.0, sumD = 0.0;
+  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    const Tet t(ti);
+    if (!c.isAlive(t)) continue;
+    const auto& v = c.tetVertices(t);
+    const double q = c.quality(t);
+    s.minQuality = std::min(s.minQuality, q);
+    sumQ += q;
+    for (double a : tetDihedralAngles(c.position(Vertex(v[0])), c.position(Vertex(v[1])),
+                                      c.position(Vertex(v[2])), c.position(Vertex(v[3])))) {
+      const double deg = a * 180.0 / kPi;
+      s.minDihedral = std::min(s.minDihedral, deg);
+      s.maxDihedral = std::max(s.maxDihedral, deg);
+      sumD += deg;
+      ++s.dihedralHistogram[std::min(17, static_cast<int>(deg / 10.0))];
+    }
+    ++s.tetrahedra;
+  }
+  if (s.tetrahedra > 0) {
+    s.meanQuality = sumQ / s.tetrahedra;
+    s.meanDihedral = sumD / (6.0 * s.tetrahedra);
+  }
+  return s;
+}
+
+}  // namespace dsc

@@ -1,0 +1,5 @@
+# Benchmark programs: they print the figures the issues ask for; never part of CTest
+# (timing does not belong in pass/fail tests). Results: Documentation/Benchmarks.md.
+add_executable(DSCDeformBenchmark DeformBenchmark.cxx)
+target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
+dscseg_warnings(DSCDeformBenchmark)

@@ -1,0 +1,125 @@
+// The complex itself: lattice construction, adjacency queries, flags, compaction.
+#include <gtest/gtest.h>
+
+#include "MeshTestUtilities.h"
+#include "dsc/mesh/Measures.h"
+
+namespace dsc::test {
+namespace {
+
+TEST(MeshComplex, LatticeTilesTheBoxAndIsValid) {
+  const Box box{Vec3(-1.0, 2.0, 0.5), Vec3(3.0, 4.5, 2.0)};
+  Complex c = buildLatticeComplex(box, 0.5, [](const Vec3&) { return Label(0); });
+  EXPECT_TRUE(isValid(c));
+  // 8 x 5 x 3 cubes of six tetrahedra each.
+  EXPECT_EQ(c.tetCount(), 8 * 5 * 3 * 6);
+  EXPECT_EQ(c.vertexCount(), 9 * 6 * 4);
+  EXPECT_NEAR(labelVolumes(c)[0], box.volume(), 1e-12 * box.volume());
+}
+
+TEST(MeshComplex, KuhnLatticeHasTheExpectedAngles) {
+  Complex c = buildLatticeComplex(unitBox(), 0.25, [](const Vec3&) { return Label(0); });
+  const QualityStats q = qualityStats(c);
+  EXPECT_NEAR(q.minDihedral, 45.0, 1e-9);
+  EXPECT_NEAR(q.maxDihedral, 90.0, 1e-9);
+  EXPECT_GT(q.minQuality, 0.65);
+}
+
+TEST(MeshComplex, BoxMasksAndInterfaceFlags) {
+  Complex c = makeComplex(0.25, [](const Vec3& p) { return p.x() < 0.5; });
+  ASSERT_TRUE(isValid(c));
+  int corners = 0, interfaceVertices = 0;
+  for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+    const Vertex v(vi);
+    if (fixedAxes(c.boxMask(v)) == 7) ++corners;
+    if (c.isInterface(v)) {
+      ++interfaceVertices;
+      EXPECT_NEAR(c.position(v).x(), 0.5, 1e-12);
+      EXPECT_FALSE(c.isJunction(v));
+    }
+  }
+  EXPECT_EQ(corners, 8);
+  EXPECT_EQ(interfaceVertices, 5 * 5);  // the plane x = 0.5
+}
+
+TEST(MeshComplex, StarRingAndAdjacencyAgreeWithTheTetrahedra) {
+  Complex c = buildLatticeComplex(unitBox(), 0.25, [](const Vec3&) { return Label(0); });
+  // An interior vertex of the Kuhn lattice has 24 tetrahedra and 14 neighbours.
+  const Vertex centre(2 + 5 * (2 + 5 * 2));
+  std::vector<Tet> star;
+  c.star(centre, star);
+  EXPECT_EQ(star.size(), 24u);
+  std::vector<Vertex> nbrs;
+  c.adjacentVertices(centre, nbrs);
+  EXPECT_EQ(nbrs.size(), 14u);
+  for (Vertex w : nbrs) {
+    std::vector<Tet> ring;
+    std::vector<Vertex> rv;
+    ASSERT_TRUE(c.edgeRing(centre, w, ring, rv));
+    EXPECT_EQ(ring.size(), rv.size()) << "interior edges have closed rings";
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      // Every ring tetrahedron is (a, b, r[i], r[i+1]) and positively oriented that way.
+      const Vertex r0 = rv[i], r1 = rv[(i + 1) % rv.size()];
+      for (Vertex x : {centre, w, r0, r1}) EXPECT_GE(c.localIndex(ring[i], x), 0);
+      EXPECT_GT(orient3d(c.position(centre), c.position(w), c.position(r0), c.position(r1)), 0.0);
+    }
+  }
+  // A box edge has an open fan.
+  std::vector<Tet> ring;
+  std::vector<Vertex> rv;
+  ASSERT_TRUE(c.edgeRing(Vertex(0), Vertex(1), ring, rv));
+  EXPECT_EQ(rv.size(), ring.size() + 1);
+  EXPECT_FALSE(c.edgeRing(Vertex(0), Vertex(24), ring, rv)) << "not an edge";
+}
+
+TEST(MeshComplex, JunctionFlagsWhereThreeLabelsMeet) {
+  Complex c = buildLatticeComplex(unitBox(), 0.25, [](const Vec3& p) {
+    if (p.x() < 0.5) return Label(0);
+    return p.y() < 0.5 ? Label(1) : Label(2);
+  });
+  ASSERT_TRUE(isValid(c));
+  int junction = 0;
+  for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+    const Vertex v(vi);
+    const bool onLine = std::abs(c.position(v).x() - 0.5) < 1e-12 &&
+                        std::abs(c.position(v).y() - 0.5) < 1e-12;
+    EXPECT_EQ(c.isJunction(v), onLine) << "vertex " << vi;
+    junction += c.isJunction(v);
+  }
+  EXPECT_EQ(junction, 5);
+  EXPECT_NEAR(junctionLength(c), 1.0, 1e-12);
+}
+
+TEST(MeshComplex, CompactRenumbersAndStaysValid) {
+  Complex c = makeComplex(0.2, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
+  // Compaction of a dense complex is the identity (compaction after collapses is
+  // tested with the operations).
+  const Index nv = c.vertexCount(), nt = c.tetCount();
+  const auto map = c.compact();
+  EXPECT_EQ(c.vertexCount(), nv);
+  EXPECT_EQ(c.tetCount(), nt);
+  for (Index i = 0; i < nv; ++i) EXPECT_EQ(map[i], i);
+  EXPECT_TRUE(isValid(c));
+}
+
+TEST(MeshComplex, ValidatorReportsBrokenState) {
+  Complex c = buildLatticeComplex(unitBox(), 0.5, [](const Vec3&) { return Label(0); });
+  ASSERT_TRUE(isValid(c));
+  // The 2x2x2 lattice has one interior vertex (index 13): pushing it towards a box edge
+  // inverts tetrahedra, which the validator must name.
+  const Vertex v(13);
+  c.setPosition(v, Vec3(0.95, 0.05, 0.5));
+  const ValidationReport r = validateComplex(c);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.summary().find("not positively oriented"), std::string::npos) << r.summary();
+}
+
+TEST(MeshComplex, SetLabelKeepsFlagsCurrent) {
+  Complex c = makeComplex(0.25, [](const Vec3& p) { return p.x() < 0.5; });
+  // Relabel through the flag-keeping setter: still valid.
+  c.setLabel(Tet(0), 1 - c.label(Tet(0)));
+  EXPECT_TRUE(isValid(c));
+}
+
+}  // namespace
+}  // namespace dsc::test
