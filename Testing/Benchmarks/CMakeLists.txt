@@ -3,3 +3,4 @@
 add_executable(DSCDeformBenchmark DeformBenchmark.cxx)
 target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
 dscseg_warnings(DSCDeformBenchmark)
+add_subdirectory(Baselines)
