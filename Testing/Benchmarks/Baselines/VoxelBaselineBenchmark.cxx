@@ -126,6 +126,9 @@ int main(int argc, char** argv) {
   if (cases.empty()) cases = allCases();
 
   try {
+    PhantomParameters sizeOnly;  // reject a bad size before the table header is printed
+    sizeOnly.size = {size, size, size};
+    validate(sizeOnly);
     std::printf("Default phantom, %d^3 voxels of 1 mm, no blur, supersampling 1, noise seed %llu.\n\n", size,
                 static_cast<unsigned long long>(kSeed));
     std::printf("| case | method | correct %% | time s | notes |\n|---|---|---:|---:|---|\n");
