@@ -37,3 +37,6 @@ dscseg_add_gtest(MeshMeasuresTest SOURCES MeshMeasuresTest.cxx LIBS dscmesh)
 if(DSCSEG_BUILD_BENCHMARKS)
   dscseg_add_gtest(VoxelBaselineTest SOURCES VoxelBaselineTest.cxx LIBS dscbaselines dscphantom)
 endif()
+
+# The segmentation model (no ITK).
+dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)

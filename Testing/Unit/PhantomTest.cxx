@@ -46,7 +46,7 @@ TEST(Shapes, SignedDistancesAreExact) {
   const dsc::Ball ball{{1, 2, 3}, 2.0};
   EXPECT_DOUBLE_EQ(dsc::signedDistance(ball, {1, 2, 3}), -2.0);
   EXPECT_DOUBLE_EQ(dsc::signedDistance(ball, {4, 2, 3}), 1.0);
-  const dsc::Box box{{0, 0, 0}, {1, 2, 3}};
+  const dsc::Cuboid box{{0, 0, 0}, {1, 2, 3}};
   EXPECT_DOUBLE_EQ(dsc::signedDistance(box, {0, 0, 0}), -1.0);
   EXPECT_DOUBLE_EQ(dsc::signedDistance(box, {2, 0, 0}), 1.0);
   EXPECT_DOUBLE_EQ(dsc::signedDistance(box, {4, 6, 0}), 5.0);  // corner region: (3,4) -> 5

@@ -31,15 +31,15 @@ Phantom makeDefaultPhantom(const PhantomParameters& p) {
                   fz * extent[2] - 0.5 * p.spacing[2]};
   };
 
-  const Box block{at(0.30, 0.50, 0.42), {0.22 * L, 0.40 * L, 0.30 * L}};
+  const Cuboid block{at(0.30, 0.50, 0.42), {0.22 * L, 0.40 * L, 0.30 * L}};
   const Ball inner{block.centre, 0.14 * L};
   const double r2 = 0.16 * L;
   Ball side{at(0.0, 0.30, 0.42), r2};
   side.centre[0] = block.centre[0] + block.halfSize[0] + 0.6 * r2;  // cuts into the +x face
   const Torus torus{at(0.74, 0.72, 0.40), {0.0, 0.0, 1.0}, 0.13 * L, 0.05 * L};
-  Box cap{at(0.0, 0.22, 0.42), {0.10 * L, 0.10 * L, 0.10 * L}};
+  Cuboid cap{at(0.0, 0.22, 0.42), {0.10 * L, 0.10 * L, 0.10 * L}};
   cap.centre[0] = side.centre[0] + 0.55 * r2 + 0.5 * cap.halfSize[0];  // overlaps ball 2
-  Box slab{block.centre, {0.24 * L, 0.30 * L, 0.02 * L}};
+  Cuboid slab{block.centre, {0.24 * L, 0.30 * L, 0.02 * L}};
   slab.centre[0] = block.centre[0] - 0.04 * L;  // sticks out of the block's -x face
   const Ball notch{torus.centre, 0.10 * L};     // cuts the torus's inner rim
 

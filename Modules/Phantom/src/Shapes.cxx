@@ -15,7 +15,7 @@ double distance(const Ball& b, const Point3& p) {
   return norm({p[0] - b.centre[0], p[1] - b.centre[1], p[2] - b.centre[2]}) - b.radius;
 }
 
-double distance(const Box& b, const Point3& p) {
+double distance(const Cuboid& b, const Point3& p) {
   Point3 q{};
   Point3 outside{};
   for (int a = 0; a < 3; ++a) {
@@ -46,7 +46,7 @@ double signedDistance(const Shape& shape, const Point3& p) {
 double shapeVolume(const Shape& shape) {
   struct Visitor {
     double operator()(const Ball& b) const { return 4.0 / 3.0 * kPi * b.radius * b.radius * b.radius; }
-    double operator()(const Box& b) const { return 8.0 * b.halfSize[0] * b.halfSize[1] * b.halfSize[2]; }
+    double operator()(const Cuboid& b) const { return 8.0 * b.halfSize[0] * b.halfSize[1] * b.halfSize[2]; }
     double operator()(const Torus& t) const {
       return 2.0 * kPi * kPi * t.majorRadius * t.minorRadius * t.minorRadius;
     }
@@ -59,7 +59,7 @@ std::string describe(const Shape& shape) {
   struct Visitor {
     std::ostringstream& os;
     void operator()(const Ball& b) const { os << "ball centre " << b.centre << " radius " << b.radius; }
-    void operator()(const Box& b) const { os << "box centre " << b.centre << " half size " << b.halfSize; }
+    void operator()(const Cuboid& b) const { os << "box centre " << b.centre << " half size " << b.halfSize; }
     void operator()(const Torus& t) const {
       os << "torus centre " << t.centre << " axis " << t.axis << " radii " << t.majorRadius << ","
          << t.minorRadius;

@@ -16,7 +16,7 @@ struct Ball {
 };
 
 // Axis-aligned (in the local frame) box; a thin box is a slab.
-struct Box {
+struct Cuboid {
   Point3 centre{0, 0, 0};
   Point3 halfSize{1, 1, 1};
 };
@@ -30,7 +30,7 @@ struct Torus {
   double minorRadius = 1.0;
 };
 
-using Shape = std::variant<Ball, Box, Torus>;
+using Shape = std::variant<Ball, Cuboid, Torus>;
 
 // Exact Euclidean signed distance to the shape's surface: negative inside, 0 on it.
 double signedDistance(const Shape& shape, const Point3& p);

@@ -1,0 +1,12 @@
+# dscsegmentation: the Mumford-Shah model on the DSC engine. No ITK, no VTK.
+add_library(dscsegmentation
+  src/DataTerm.cxx
+  src/InterfaceForces.cxx
+  src/Relabelling.cxx
+  src/Segmentation.cxx
+  src/TriangleQuadrature.cxx
+  src/VoxelLabelling.cxx
+)
+target_include_directories(dscsegmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dscsegmentation PUBLIC dscmesh dscimage)
+dscseg_warnings(dscsegmentation)

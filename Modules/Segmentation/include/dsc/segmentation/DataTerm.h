@@ -1,0 +1,59 @@
+// The external (data) energy of the piecewise-constant model: what each phase costs at a
+// point. Intensity model (paper Eq. 1): cost_k = (I - c_k)^2 with c_k the phase means.
+// Probability model (Eq. 8): cost_k = (1 - P_k)^2 from one probability map per phase.
+#pragma once
+
+#include <vector>
+
+#include "dsc/segmentation/ImageField.h"
+#include "dsc/segmentation/VoxelLabelling.h"
+
+namespace dsc {
+
+class DataTerm {
+ public:
+  // An intensity image rescaled to [0, 1], segmented into `phases` phases.
+  static DataTerm intensity(ImageField image, int phases);
+  // One map per phase, values in [0, 1], all of one grid.
+  static DataTerm probability(std::vector<ImageField> maps);
+
+  int phases() const { return phases_; }
+  bool isProbability() const { return !maps_.empty(); }
+  const ImageField& grid() const { return isProbability() ? maps_[0] : image_; }
+  const std::vector<double>& means() const { return means_; }
+  void setMeans(std::vector<double> means) { means_ = std::move(means); }
+
+  // cost_a - cost_b at an engine point: the density of the energy change when the face
+  // between a and b moves into b. One image sample (intensity) or two (probability).
+  double costDifference(int a, int b, const Vec3& p) const {
+    if (!isProbability()) {
+      const double i = image_.sample(p);
+      return (means_[b] - means_[a]) * (2.0 * i - means_[a] - means_[b]);
+    }
+    const double pa = maps_[a].sample(p), pb = maps_[b].sample(p);
+    return (pb - pa) * (2.0 - pa - pb);
+  }
+  // Every phase's cost at p, into cost[0..phases).
+  void costs(const Vec3& p, double* cost) const;
+  // The cost of label k at voxel `linear`.
+  double voxelCost(int k, std::size_t linear) const {
+    if (!isProbability()) {
+      const double d = image_.voxel(linear) - means_[k];
+      return d * d;
+    }
+    const double d = 1.0 - maps_[k].voxel(linear);
+    return d * d;
+  }
+
+  // Intensity model: the exact voxel means of each phase (Eq. 3) under the labelling; a
+  // phase without voxels keeps its mean. Returns the data energy sum_voxels cost.
+  double updateMeansAndEnergy(const VoxelLabelling& labelling);
+
+ private:
+  int phases_ = 0;
+  ImageField image_;
+  std::vector<ImageField> maps_;
+  std::vector<double> means_;
+};
+
+}  // namespace dsc

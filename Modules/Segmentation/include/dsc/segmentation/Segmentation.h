@@ -1,0 +1,81 @@
+// The segmentation: an N-phase piecewise-constant Mumford-Shah model evolved on a
+// Deformable Simplicial Complex that tiles the image box. Each iteration: voxel labels
+// and phase means from the complex, forces on the interface, one DSC deformation, and
+// every few iterations relabelling of tetrahedra.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "dsc/image/Volume.h"
+#include "dsc/mesh/Complex.h"
+#include "dsc/mesh/Deform.h"
+#include "dsc/segmentation/VoxelLabelling.h"
+
+namespace dsc {
+
+// How the intensity model labels the initial lattice (thresholds on the image smoothed
+// by one voxel, applied to each tetrahedron's mean intensity).
+enum class Initialisation {
+  Mixture,  // Gaussian mixture (EM): keeps small phases with distinct modes (default)
+  Otsu,     // multi-level Otsu: maximal between-class variance
+};
+
+struct SegmentationParameters {
+  Initialisation initialisation = Initialisation::Mixture;
+  int phases = 3;                // N, 2..255 (the probability model: the number of maps)
+  double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
+  double edgeLength = 0.0;       // initial lattice edge, mm; 0 = 3 voxel lengths
+  int maxIterations = 200;       // cap
+  int relabelInterval = 5;       // relabel tetrahedra every this many iterations (0 = never)
+  double timeStep = 1.0;         // times the edge length: displacement per unit velocity
+  double maxDisplacement = 0.5;  // times the edge length, per iteration
+  // Stop when the mean interface displacement falls below this (voxel lengths; the
+  // paper's 0.01) or the energy has not dropped by stopEnergyChange (relative) within
+  // the last stopWindow iterations.
+  double stopDisplacement = 0.01;
+  double stopEnergyChange = 1e-4;
+  int stopWindow = 10;
+  DeformParameters deform;
+};
+
+// One line of progress; the callback returns false to abort.
+struct IterationReport {
+  int iteration = 0;
+  double energyExternal = 0.0, energyInternal = 0.0;
+  double meanDisplacement = 0.0;  // voxel lengths
+  long tetrahedra = 0;
+};
+using ProgressCallback = std::function<bool(double fraction, const IterationReport&)>;
+
+struct SegmentationStats {
+  int iterations = 0;
+  bool converged = false;  // a stopping rule fired before the cap
+  bool aborted = false;
+  double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
+  long initialTetrahedra = 0;
+  long relabelled = 0;
+  double energyExternal = 0.0, energyInternal = 0.0;
+  long inconsistentRays = 0;  // voxel-labelling tie events in the final pass
+};
+
+struct SegmentationResult {
+  Complex complex;              // engine frame (spacing applied, not direction/origin)
+  VoxelLabelling voxels;        // label of every voxel centre, in the input's grid
+  std::vector<double> means;    // per phase, in label order (increasing for intensities)
+  SegmentationStats stats;
+};
+
+// Intensity model: `rescaled` holds intensities in [0, 1]; labels are ordered by
+// increasing phase mean (0 = darkest). Initialisation: multi-level Otsu on the image,
+// applied to each tetrahedron's mean intensity.
+SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
+                                    const ProgressCallback& progress = {});
+
+// Probability model (paper Eq. 8): one map per phase on one grid, values in [0, 1];
+// label k is map k. Initialisation: the arg-max phase of each tetrahedron.
+SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
+                                        const SegmentationParameters& p,
+                                        const ProgressCallback& progress = {});
+
+}  // namespace dsc

@@ -1,0 +1,288 @@
+#include "dsc/segmentation/Segmentation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "dsc/Error.h"
+#include "dsc/image/GaussianBlur.h"
+#include "dsc/image/MixtureThresholds.h"
+#include "dsc/image/OtsuThresholds.h"
+#include "dsc/mesh/Lattice.h"
+#include "dsc/segmentation/DataTerm.h"
+#include "dsc/segmentation/InterfaceForces.h"
+#include "dsc/segmentation/Relabelling.h"
+
+namespace dsc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void validateParameters(const SegmentationParameters& p, const ImageGeometry& g) {
+  if (p.phases < 2 || p.phases > 255) throw ParameterError("phases must be in 2..255");
+  if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("alpha must be in [0, 1e6)");
+  if (!(p.edgeLength >= 0.0)) throw ParameterError("edge length must be positive");
+  if (p.maxIterations < 0 || p.maxIterations > 1000000)
+    throw ParameterError("max iterations must be in 0..1000000");
+  if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
+  for (int a = 0; a < 3; ++a)
+    if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
+}
+
+// The lattice edge: the requested one, bounded so that the box holds at least one cell
+// per axis and the mesh stays below ~2e8 tetrahedra.
+double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
+  const double s0 = std::cbrt(f.voxelVolume());
+  double L = p.edgeLength > 0.0 ? p.edgeLength : 3.0 * s0;
+  const Vec3 ext = f.box().extent();
+  const double cells = ext.prod() / (L * L * L);
+  if (cells * 6.0 > 2e8) throw ParameterError("edge length too small for this image (over 2e8 tetrahedra)");
+  return L;
+}
+
+// The iteration loop shared by both models; `initialLabel` labels the lattice.
+SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
+                       const std::function<std::vector<Label>(const Complex&)>& initialLabels,
+                       const ProgressCallback& progress) {
+  SegmentationResult r;
+  const ImageField& grid = data.grid();
+  const double s0 = std::cbrt(grid.voxelVolume());
+  const double L = latticeEdge(p, grid);
+  r.complex = buildLatticeComplex(grid.box(), L, [](const Vec3&) { return Label(0); });
+  Complex& c = r.complex;
+  c.setAllLabels(initialLabels(c));
+  r.stats.initialTetrahedra = c.tetCount();
+
+  const VoxelGrid vg{grid.size(), grid.spacing()};
+  InterfaceForces forces;
+  std::vector<double> dtFactor, energyHistory;
+  std::vector<Vec3> lastMove;
+  std::vector<unsigned char> wasInterface;
+  RelabelParameters rp;
+  rp.alpha = p.alpha;
+  rp.voxelLength = s0;
+
+  auto t0 = Clock::now();
+  labelVoxels(c, vg, r.voxels);
+  double eExt = data.updateMeansAndEnergy(r.voxels);
+  r.stats.secondsLabelling += since(t0);
+
+  for (int it = 1; it <= p.maxIterations; ++it) {
+    // Forces.
+    t0 = Clock::now();
+    computeInterfaceForces(c, data, p.alpha, s0, forces);
+    const double eInt = p.alpha * forces.interfaceArea / (s0 * s0);
+    const std::size_t nv = static_cast<std::size_t>(c.vertexCapacity());
+    dtFactor.resize(nv, 1.0);
+    lastMove.resize(nv, Vec3::Zero());
+    wasInterface.resize(nv, 0);
+    Destinations dest(c);
+    double sumMove = 0.0;
+    long moving = 0;
+    for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+      const Vertex v(vi);
+      if (!c.isAlive(v) || !c.isInterface(v) || forces.area[vi] <= 0.0) {
+        wasInterface[vi] = 0;
+        continue;
+      }
+      if (!wasInterface[vi]) {  // new on the interface: a topological event
+        dtFactor[vi] = 1.0;
+        lastMove[vi] = Vec3::Zero();
+        wasInterface[vi] = 1;
+      }
+      Vec3 internal = forces.internal[vi];
+      if (!c.isJunction(v)) {  // away from junctions only the normal part smooths
+        const double nn = forces.normal[vi].norm();
+        if (nn > 0.0) {
+          const Vec3 n = forces.normal[vi] / nn;
+          internal = internal.dot(n) * n;
+        }
+      }
+      Vec3 move = -(p.timeStep * L * dtFactor[vi]) * (forces.external[vi] + internal);
+      const double len = move.norm();
+      if (len > p.maxDisplacement * L) move *= p.maxDisplacement * L / len;
+      // Adaptive step: grow while the direction holds, shrink when it reverses.
+      const double turn = move.dot(lastMove[vi]);
+      if (turn > 0.0) dtFactor[vi] = std::min(3.0, dtFactor[vi] * 1.1);
+      else if (turn < 0.0) dtFactor[vi] = std::max(0.1, dtFactor[vi] * 0.9);
+      lastMove[vi] = move;
+      sumMove += move.norm();
+      ++moving;
+      dest.set(v, c.position(v) + move);
+    }
+    r.stats.secondsForces += since(t0);
+
+    // Mesh: one DSC deformation.
+    t0 = Clock::now();
+    deform(c, dest, p.deform);
+    r.stats.secondsMesh += since(t0);
+
+    // Relabelling.
+    if (p.relabelInterval > 0 && it % p.relabelInterval == 0) {
+      t0 = Clock::now();
+      r.stats.relabelled += relabelTets(c, data, rp);
+      r.stats.secondsRelabel += since(t0);
+    }
+    if (it % 10 == 0) {
+      t0 = Clock::now();
+      const std::vector<Index> vmap = c.compact();
+      std::vector<double> f2(c.vertexCapacity(), 1.0);
+      std::vector<Vec3> m2(c.vertexCapacity(), Vec3::Zero());
+      std::vector<unsigned char> w2(c.vertexCapacity(), 0);
+      for (std::size_t old = 0; old < vmap.size() && old < dtFactor.size(); ++old)
+        if (vmap[old] != kNoIndex) {
+          f2[vmap[old]] = dtFactor[old];
+          m2[vmap[old]] = lastMove[old];
+          w2[vmap[old]] = wasInterface[old];
+        }
+      dtFactor.swap(f2);
+      lastMove.swap(m2);
+      wasInterface.swap(w2);
+      r.stats.secondsMesh += since(t0);
+    }
+
+    // Labels and means for the next iteration, and the energy.
+    t0 = Clock::now();
+    labelVoxels(c, vg, r.voxels);
+    eExt = data.updateMeansAndEnergy(r.voxels);
+    r.stats.secondsLabelling += since(t0);
+
+    r.stats.iterations = it;
+    r.stats.energyExternal = eExt;
+    r.stats.energyInternal = eInt;
+    const double meanMove = moving > 0 ? sumMove / moving / s0 : 0.0;
+    const double energy = eExt + eInt;
+    energyHistory.push_back(energy);
+    if (progress) {
+      IterationReport rep{it, eExt, eInt, meanMove, c.tetCount()};
+      if (!progress(static_cast<double>(it) / std::max(1, p.maxIterations), rep)) {
+        r.stats.aborted = true;
+        break;
+      }
+    }
+    // Stopping rules: the interface stands still, or the energy no longer drops.
+    if (meanMove < p.stopDisplacement) {
+      r.stats.converged = true;
+      break;
+    }
+    const int w = p.stopWindow;
+    if (w > 0 && static_cast<int>(energyHistory.size()) > 2 * w) {
+      const auto end = energyHistory.end();
+      const double recent = *std::min_element(end - w, end);
+      const double before = *std::min_element(energyHistory.begin(), end - w);
+      if (recent > before - p.stopEnergyChange * std::abs(before)) {
+        r.stats.converged = true;
+        break;
+      }
+    }
+  }
+  r.stats.energyExternal = eExt;
+  c.compact();
+  labelVoxels(c, vg, r.voxels);
+  r.stats.energyExternal = data.updateMeansAndEnergy(r.voxels);
+  r.stats.inconsistentRays = r.voxels.inconsistentCrossings;
+  r.means = data.means();
+  return r;
+}
+
+// Relabels everything by increasing mean (0 = darkest): tets, voxels and means.
+void orderLabelsByMean(SegmentationResult& r) {
+  const int n = static_cast<int>(r.means.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.means[a] < r.means[b]; });
+  std::vector<int> rank(n);
+  for (int k = 0; k < n; ++k) rank[order[k]] = k;
+  bool identity = true;
+  for (int k = 0; k < n; ++k) identity &= rank[k] == k;
+  if (identity) return;
+  std::vector<Label> labels(r.complex.tetCapacity(), 0);
+  for (Index t = 0; t < r.complex.tetCapacity(); ++t)
+    if (r.complex.isAlive(Tet(t))) labels[t] = rank[r.complex.label(Tet(t))];
+  r.complex.setAllLabels(labels);
+  for (auto& l : r.voxels.labels) l = static_cast<std::uint8_t>(rank[l]);
+  std::vector<double> m(n);
+  for (int k = 0; k < n; ++k) m[rank[k]] = r.means[k];
+  r.means = m;
+}
+
+void requireFinite(const FloatVolume& v, const char* what) {
+  if (v.voxels.empty()) throw InputError(std::string(what) + ": empty image");
+  for (float x : v.voxels)
+    if (!std::isfinite(x)) throw InputError(std::string(what) + ": NaN or infinite voxels");
+}
+
+}  // namespace
+
+SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
+                                    const ProgressCallback& progress) {
+  validateParameters(p, rescaled.geometry);
+  requireFinite(rescaled, "image");
+  DataTerm data = DataTerm::intensity(ImageField(rescaled), p.phases);
+  // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
+  // a Gaussian mixture by default, multi-level Otsu on request.
+  const FloatVolume smoothed = gaussianBlur(
+      rescaled, std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
+                          rescaled.geometry.spacing[2]));
+  const std::vector<double> thresholds =
+      p.initialisation == Initialisation::Otsu
+          ? otsuThresholds(smoothed, p.phases)
+          : fitMixtureThresholds(computeHistogram(smoothed, 256), p.phases).thresholds;
+  auto init = [&](const Complex& c) {
+    // Otsu on each tetrahedron's mean intensity (sampled about once per voxel).
+    std::vector<Label> labels(c.tetCapacity(), 0);
+    std::vector<Vec3> pts;
+    const ImageField f(rescaled);
+    for (Index t = 0; t < c.tetCapacity(); ++t) {
+      if (!c.isAlive(Tet(t))) continue;
+      tetSamplePoints(c, Tet(t), f.voxelVolume(), pts);
+      double mean = 0.0;
+      for (const Vec3& x : pts) mean += f.sample(x);
+      mean /= static_cast<double>(pts.size());
+      labels[t] = static_cast<Label>(
+          std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
+    }
+    return labels;
+  };
+  SegmentationResult r = run(data, p, init, progress);
+  orderLabelsByMean(r);
+  return r;
+}
+
+SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
+                                        const SegmentationParameters& p,
+                                        const ProgressCallback& progress) {
+  if (maps.size() < 2) throw ParameterError("the probability model needs at least 2 maps");
+  SegmentationParameters q = p;
+  q.phases = static_cast<int>(maps.size());
+  validateParameters(q, maps[0].geometry);
+  std::vector<ImageField> fields;
+  for (const FloatVolume& m : maps) {
+    requireFinite(m, "probability map");
+    if (!(m.geometry == maps[0].geometry))
+      throw InputError("probability maps must share one geometry");
+    fields.emplace_back(m);
+  }
+  DataTerm data = DataTerm::probability(fields);
+  auto init = [&](const Complex& c) {
+    std::vector<double> cost;
+    tetMeanCosts(c, data, cost);
+    const int n = data.phases();
+    std::vector<Label> labels(c.tetCapacity(), 0);
+    for (Index t = 0; t < c.tetCapacity(); ++t) {
+      const double* k = &cost[static_cast<std::size_t>(t) * n];
+      labels[t] = static_cast<Label>(std::min_element(k, k + n) - k);  // max probability
+    }
+    return labels;
+  };
+  SegmentationResult r = run(data, q, init, progress);
+  r.means.assign(q.phases, 0.0);  // no intensity means in this model
+  return r;
+}
+
+}  // namespace dsc

@@ -1,0 +1,152 @@
+#include "dsc/segmentation/VoxelLabelling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dsc {
+
+namespace {
+
+struct Crossing {
+  std::int32_t column;
+  double z;
+  std::uint8_t below, above;
+};
+
+double orient2d(const double* a, const double* b, const double* p) {
+  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
+// Rasterises the xy-projection of triangle (v[0..2]) onto the column centres and calls
+// f(column, barycentric) for each column it claims. Points exactly on an edge go to the
+// side chosen by the edge's direction, with the edge taken in vertex-index order, so two
+// triangles on opposite sides of a shared edge never both claim (nor both miss) a point.
+template <class F>
+void rasterise(const Complex& c, const std::array<Index, 3>& v, const VoxelGrid& g, F&& f) {
+  double p[3][2];
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& x = c.position(Vertex(v[k]));
+    p[k][0] = x[0];
+    p[k][1] = x[1];
+  }
+  const double area2 = orient2d(p[0], p[1], p[2]);
+  if (area2 == 0.0) return;  // seen edge-on: no transversal crossing
+  const double minx = std::min({p[0][0], p[1][0], p[2][0]}), maxx = std::max({p[0][0], p[1][0], p[2][0]});
+  const double miny = std::min({p[0][1], p[1][1], p[2][1]}), maxy = std::max({p[0][1], p[1][1], p[2][1]});
+  const int i0 = std::max(0, static_cast<int>(std::ceil(minx / g.spacing[0])));
+  const int i1 = std::min(g.size[0] - 1, static_cast<int>(std::floor(maxx / g.spacing[0])));
+  const int j0 = std::max(0, static_cast<int>(std::ceil(miny / g.spacing[1])));
+  const int j1 = std::min(g.size[1] - 1, static_cast<int>(std::floor(maxy / g.spacing[1])));
+  if (i0 > i1 || j0 > j1) return;
+  // Per edge k (opposite vertex k): endpoints in index order, the side of vertex k, and
+  // the side that claims points lying exactly on the edge.
+  struct Edge {
+    const double *a, *b;
+    int inside, claim;
+  } e[3];
+  for (int k = 0; k < 3; ++k) {
+    int s = (k + 1) % 3, t = (k + 2) % 3;
+    if (v[s] > v[t]) std::swap(s, t);
+    e[k].a = p[s];
+    e[k].b = p[t];
+    e[k].inside = orient2d(p[s], p[t], p[k]) > 0 ? 1 : -1;
+    const double dx = p[t][0] - p[s][0], dy = p[t][1] - p[s][1];
+    e[k].claim = (dy > 0 || (dy == 0 && dx > 0)) ? 1 : -1;
+  }
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const double q[2] = {i * g.spacing[0], j * g.spacing[1]};
+      double bary[3];
+      bool in = true;
+      for (int k = 0; k < 3 && in; ++k) {
+        const double o = orient2d(e[k].a, e[k].b, q);
+        const int side = o > 0 ? 1 : (o < 0 ? -1 : 0);
+        in = side == e[k].inside || (side == 0 && e[k].claim == e[k].inside);
+        bary[k] = std::abs(o);
+      }
+      if (!in) continue;
+      const double sum = bary[0] + bary[1] + bary[2];
+      if (sum <= 0.0) continue;
+      for (double& b : bary) b /= sum;
+      f(i + g.size[0] * j, bary);
+    }
+}
+
+}  // namespace
+
+void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out) {
+  const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  const std::size_t columns = static_cast<std::size_t>(nx) * ny;
+  static thread_local std::vector<std::int16_t> start;
+  static thread_local std::vector<Crossing> crossings, sorted;
+  static thread_local std::vector<std::int32_t> offset;
+  start.assign(columns, -1);
+  crossings.clear();
+  const double zlo = c.box().lo[2];
+  const double tol = 1e-9 * c.edgeLength();
+
+  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    const Tet t(ti);
+    if (!c.isAlive(t)) continue;
+    const auto& tv = c.tetVertices(t);
+    for (int i = 0; i < 4; ++i) {
+      const auto& f = kFaceVertex[i];
+      const std::array<Index, 3> fv{tv[f[0]], tv[f[1]], tv[f[2]]};
+      const Tet n = c.neighbour(t, i);
+      if (!n.isValid()) {
+        // A face on the bottom of the box gives the label at the start of its columns.
+        bool bottom = true;
+        for (Index x : fv) bottom &= std::abs(c.position(Vertex(x))[2] - zlo) <= tol;
+        if (!bottom) continue;
+        const auto l = static_cast<std::int16_t>(c.label(t));
+        rasterise(c, fv, g, [&](int col, const double*) { start[col] = l; });
+        continue;
+      }
+      const Label a = c.label(t), b = c.label(n);
+      if (a >= b) continue;  // each interface face once, from its lower-label side
+      const Vec3 p0 = c.position(Vertex(fv[0])), p1 = c.position(Vertex(fv[1])),
+                 p2 = c.position(Vertex(fv[2]));
+      // The outward normal of t points from a into b: upwards means a lies below.
+      const bool aBelow = triangleAreaNormal(p0, p1, p2)[2] > 0.0;
+      rasterise(c, fv, g, [&](int col, const double* bary) {
+        // bary[k] weighs the vertex opposite edge k, i.e. vertex k.
+        const double z = bary[0] * p0[2] + bary[1] * p1[2] + bary[2] * p2[2];
+        crossings.push_back({col, z,
+                             static_cast<std::uint8_t>(aBelow ? a : b),
+                             static_cast<std::uint8_t>(aBelow ? b : a)});
+      });
+    }
+  }
+
+  // Counting sort of the crossings by column, then by height within each column.
+  offset.assign(columns + 1, 0);
+  for (const Crossing& x : crossings) ++offset[x.column + 1];
+  for (std::size_t k = 0; k < columns; ++k) offset[k + 1] += offset[k];
+  sorted.resize(crossings.size());
+  {
+    static thread_local std::vector<std::int32_t> fill;
+    fill.assign(offset.begin(), offset.end() - 1);
+    for (const Crossing& x : crossings) sorted[fill[x.column]++] = x;
+  }
+
+  out.labels.resize(columns * static_cast<std::size_t>(nz));
+  out.inconsistentCrossings = 0;
+  for (std::size_t col = 0; col < columns; ++col) {
+    Crossing* b = sorted.data() + offset[col];
+    Crossing* e = sorted.data() + offset[col + 1];
+    std::sort(b, e, [](const Crossing& x, const Crossing& y) { return x.z < y.z; });
+    int label = start[col] >= 0 ? start[col] : (b != e ? b->below : 0);
+    Crossing* next = b;
+    for (int k = 0; k < nz; ++k) {
+      const double z = k * g.spacing[2];
+      while (next != e && next->z < z) {
+        if (next->below != label) ++out.inconsistentCrossings;
+        label = next->above;
+        ++next;
+      }
+      out.labels[col + columns * static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(label);
+    }
+  }
+}
+
+}  // namespace dsc

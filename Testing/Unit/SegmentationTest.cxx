@@ -1,0 +1,218 @@
+// The segmentation model: quadrature, voxel labelling, and accuracy floors on small
+// phantoms (intensity and probability models), validity and determinism of the result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dsc/Error.h"
+#include "dsc/mesh/Lattice.h"
+#include "dsc/mesh/Validator.h"
+#include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/segmentation/ImageField.h"
+#include "dsc/segmentation/Segmentation.h"
+#include "dsc/segmentation/TriangleQuadrature.h"
+#include "dsc/segmentation/VoxelLabelling.h"
+
+namespace dsc {
+namespace {
+
+double correctFraction(const std::vector<std::uint8_t>& a, const LabelVolume& truth) {
+  long ok = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) ok += a[v] == truth.voxels[v];
+  return static_cast<double>(ok) / static_cast<double>(a.size());
+}
+
+TEST(TriangleQuadrature, RulesIntegratePolynomialsExactly) {
+  // Over the reference triangle, the mean of xi1^a xi2^b is 2 a! b! / (a + b + 2)!.
+  auto exact = [](int a, int b) {
+    return 2.0 * std::tgamma(a + 1) * std::tgamma(b + 1) / std::tgamma(a + b + 3);
+  };
+  for (int degree : {1, 2, 4, 5}) {
+    const auto& rule = triangleRule(degree);
+    double wsum = 0.0;
+    for (const auto& q : rule) wsum += q.w;
+    EXPECT_NEAR(wsum, 1.0, 1e-12);
+    for (int a = 0; a <= degree; ++a)
+      for (int b = 0; a + b <= degree; ++b) {
+        double s = 0.0;
+        for (const auto& q : rule) s += q.w * std::pow(q.xi[1], a) * std::pow(q.xi[2], b);
+        EXPECT_NEAR(s, exact(a, b), 1e-9) << "degree " << degree << " monomial " << a << "," << b;
+      }
+  }
+}
+
+TEST(TriangleQuadrature, AreaChoosesMorePointsForLargerTriangles) {
+  std::vector<QuadraturePoint> q;
+  quadratureForArea(0.5, q);
+  EXPECT_EQ(q.size(), 1u);
+  q.clear();
+  quadratureForArea(100.0, q);
+  EXPECT_GT(q.size(), 7u);
+  double w = 0.0, x1 = 0.0;
+  for (const auto& p : q) {
+    w += p.w;
+    x1 += p.w * p.xi[1];
+  }
+  EXPECT_NEAR(w, 1.0, 1e-12);
+  EXPECT_NEAR(x1, 1.0 / 3.0, 1e-12);
+}
+
+TEST(ImageFieldSampling, TrilinearAndClamped) {
+  FloatVolume v;
+  v.geometry.size = {3, 3, 3};
+  v.geometry.spacing = {1.0, 2.0, 0.5};
+  v.voxels.resize(27);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) v.at(i, j, k) = static_cast<float>(i + 10 * j + 100 * k);
+  const ImageField f(v);
+  EXPECT_NEAR(f.sample(Vec3(0.5, 1.0, 0.25)), 0.5 + 5 + 50, 1e-9);  // linear: exact
+  EXPECT_NEAR(f.sample(Vec3(-5, -5, -5)), 0.0, 1e-9);              // clamped
+  EXPECT_NEAR(f.sample(Vec3(9, 9, 9)), 2 + 20 + 200, 1e-9);
+  const Box b = f.box();
+  EXPECT_DOUBLE_EQ(b.lo[1], -1.0);
+  EXPECT_DOUBLE_EQ(b.hi[2], 1.25);
+}
+
+TEST(VoxelLabelling, AgreesWithPointLocation) {
+  // A deformed three-phase complex over a 13 x 11 x 9 grid with anisotropic spacing.
+  const VoxelGrid g{{13, 11, 9}, {1.0, 1.5, 2.0}};
+  const Box box{Vec3(-0.5, -0.75, -1.0), Vec3(12.5, 15.75, 17.0)};
+  Complex c = buildLatticeComplex(box, 2.3, [](const Vec3& p) {
+    if ((p - Vec3(6, 8, 8)).norm() < 4.5) return Label(2);
+    return p.x() + 0.3 * p.z() < 7.0 ? Label(1) : Label(0);
+  });
+  // Jitter interior vertices so that nothing is lattice-aligned.
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    if (!c.isBoxVertex(Vertex(v)))
+      c.setPosition(Vertex(v), c.position(Vertex(v)) +
+                                   0.3 * Vec3(std::sin(v * 1.3), std::cos(v * 0.7), std::sin(v * 2.1)));
+  ASSERT_TRUE(validateComplex(c).ok());
+  VoxelLabelling out;
+  labelVoxels(c, g, out);
+  EXPECT_EQ(out.inconsistentCrossings, 0);
+  long mismatches = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const Vec3 x(i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]);
+        int found = -1;
+        for (Index t = 0; t < c.tetCapacity() && found < 0; ++t) {
+          const auto& tv = c.tetVertices(Tet(t));
+          const Vec3 p[4] = {c.position(Vertex(tv[0])), c.position(Vertex(tv[1])),
+                             c.position(Vertex(tv[2])), c.position(Vertex(tv[3]))};
+          const double v0 = orient3d(x, p[1], p[2], p[3]), v1 = orient3d(p[0], x, p[2], p[3]),
+                       v2 = orient3d(p[0], p[1], x, p[3]), v3 = orient3d(p[0], p[1], p[2], x);
+          if (v0 > 1e-9 && v1 > 1e-9 && v2 > 1e-9 && v3 > 1e-9) found = c.label(Tet(t));
+        }
+        if (found < 0) continue;  // on a face: either side is right
+        mismatches += out.labels[i + g.size[0] * (j + g.size[1] * k)] != found;
+      }
+  EXPECT_EQ(mismatches, 0);
+}
+
+PhantomParameters smallPhantom(int phases, double variance, int n = 48) {
+  PhantomParameters p;
+  p.size = {n, n, n};
+  p.phases = phases;
+  p.noiseVariance = variance;
+  p.seed = 11;
+  return p;
+}
+
+TEST(Segmentation, ThreePhasesUnderNoise) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05));
+  SegmentationParameters sp;
+  sp.phases = 3;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.985);
+  EXPECT_TRUE(validateComplex(r.complex).ok()) << validateComplex(r.complex).summary();
+  ASSERT_EQ(r.means.size(), 3u);
+  EXPECT_LT(r.means[0], r.means[1]);
+  EXPECT_LT(r.means[1], r.means[2]);
+  EXPECT_NEAR(r.means[1], 0.5, 0.03);
+}
+
+TEST(Segmentation, FivePhases) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(5, 0.02, 64));
+  SegmentationParameters sp;
+  sp.phases = 5;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.98);
+  EXPECT_TRUE(validateComplex(r.complex).ok());
+}
+
+TEST(Segmentation, ProbabilityMaps) {
+  // Soft maps from the ground truth, blurred across the interfaces and noisy.
+  PhantomParameters pp = smallPhantom(3, 0.0);
+  const PhantomVolumes ph = generatePhantom(pp);
+  std::vector<FloatVolume> maps(3, ph.image);
+  std::uint64_t state = 42;
+  auto uniform = [&]() {  // a small deterministic generator, portable across libraries
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (std::size_t v = 0; v < ph.image.voxels.size(); ++v) {
+    double p[3];
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) sum += p[k] = (ph.labels.voxels[v] == k ? 0.6 : 0.2) + 0.3 * uniform();
+    for (int k = 0; k < 3; ++k) maps[k].voxels[v] = static_cast<float>(p[k] / sum);
+  }
+  SegmentationParameters sp;
+  const SegmentationResult r = segmentProbabilities(maps, sp);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.985);
+  EXPECT_TRUE(validateComplex(r.complex).ok());
+}
+
+TEST(Segmentation, AnisotropicSpacingKeepsTheGrid) {
+  PhantomParameters pp = smallPhantom(3, 0.01, 40);
+  pp.spacing = {0.8, 0.8, 1.6};
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  ASSERT_EQ(r.voxels.labels.size(), ph.labels.voxels.size());
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.98);
+  const Box b = r.complex.box();
+  EXPECT_NEAR(b.hi[2] - b.lo[2], 40 * 1.6, 1e-9);
+}
+
+TEST(Segmentation, DeterministicForTheSameInput) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 32));
+  SegmentationParameters sp;
+  const SegmentationResult a = segmentIntensity(ph.image, sp);
+  const SegmentationResult b = segmentIntensity(ph.image, sp);
+  ASSERT_EQ(a.complex.tetCount(), b.complex.tetCount());
+  ASSERT_EQ(a.complex.vertexCount(), b.complex.vertexCount());
+  for (Index v = 0; v < a.complex.vertexCapacity(); ++v)
+    ASSERT_EQ(a.complex.position(Vertex(v)), b.complex.position(Vertex(v)));
+  for (Index t = 0; t < a.complex.tetCapacity(); ++t) {
+    ASSERT_EQ(a.complex.tetVertices(Tet(t)), b.complex.tetVertices(Tet(t)));
+    ASSERT_EQ(a.complex.label(Tet(t)), b.complex.label(Tet(t)));
+  }
+  EXPECT_EQ(a.voxels.labels, b.voxels.labels);
+}
+
+TEST(Segmentation, RejectsBadParametersAndInput) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.0, 16));
+  SegmentationParameters sp;
+  sp.phases = 1;
+  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
+  sp.phases = 3;
+  sp.alpha = -1.0;
+  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
+  sp.alpha = 0.1;
+  sp.edgeLength = 1e-4;
+  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
+  sp.edgeLength = 0.0;
+  FloatVolume bad = ph.image;
+  bad.voxels[5] = std::nanf("");
+  EXPECT_THROW(segmentIntensity(bad, sp), InputError);
+  // Aborting through the progress callback stops at once.
+  const SegmentationResult r =
+      segmentIntensity(ph.image, sp, [](double, const IterationReport&) { return false; });
+  EXPECT_TRUE(r.stats.aborted);
+  EXPECT_EQ(r.stats.iterations, 1);
+}
+
+}  // namespace
+}  // namespace dsc
