@@ -1,0 +1,95 @@
+// itk::DSCSegmentationImageFilter: the DSCSeg segmentation as an ITK process object.
+//
+//   reader -> rescale to [0, 1] -> DSCSegmentationImageFilter -> mesh / label image
+//
+// Input 0 is an intensity image in [0, 1] (or, with SetUseProbabilityInputs(true),
+// inputs 0..N-1 are probability maps of one grid). Output 0 is an itk::DSCMeshObject
+// (the labelled tetrahedral mesh in the input's physical space), output 1 the label
+// image (uint8, the input's geometry): every voxel centre gets the label of the
+// tetrahedron containing it. Progress events and AbortGenerateData are honoured.
+// The work is done by the ITK-free engine (dsc::segmentIntensity/segmentProbabilities);
+// this class only converts at the boundary.
+#pragma once
+
+#include <itkImage.h>
+#include <itkProcessObject.h>
+
+#include "itkDSCMeshObject.h"
+
+namespace itk {
+
+template <typename TInputImage>
+class DSCSegmentationImageFilter : public ProcessObject {
+ public:
+  ITK_DISALLOW_COPY_AND_MOVE(DSCSegmentationImageFilter);
+  static_assert(TInputImage::ImageDimension == 3, "DSCSegmentationImageFilter needs 3-D images");
+
+  using Self = DSCSegmentationImageFilter;
+  using Superclass = ProcessObject;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+  using InputImageType = TInputImage;
+  using LabelImageType = Image<unsigned char, 3>;
+  itkNewMacro(Self)
+  itkTypeMacro(DSCSegmentationImageFilter, ProcessObject);
+
+  // The intensity image (values in [0, 1]), or probability map k.
+  void SetInput(const InputImageType* image) { this->SetInput(0, image); }
+  void SetInput(unsigned k, const InputImageType* image) {
+    this->SetNthInput(k, const_cast<InputImageType*>(image));
+  }
+  const InputImageType* GetInputImage(unsigned k = 0) const {
+    return dynamic_cast<const InputImageType*>(this->ProcessObject::GetInput(k));
+  }
+
+  DSCMeshObject* GetMeshOutput() { return dynamic_cast<DSCMeshObject*>(this->GetOutput(0)); }
+  LabelImageType* GetLabelOutput() { return dynamic_cast<LabelImageType*>(this->GetOutput(1)); }
+
+  // Number of phases N (intensity model; the probability model uses one input each).
+  itkSetClampMacro(NumberOfPhases, unsigned, 2, 255);
+  itkGetConstMacro(NumberOfPhases, unsigned);
+  // Weight of the interface area in voxel units (see the README on alpha).
+  itkSetClampMacro(Alpha, double, 0.0, 1e6);
+  itkGetConstMacro(Alpha, double);
+  // Initial lattice edge in mm; 0 = three voxel lengths.
+  itkSetClampMacro(EdgeLength, double, 0.0, 1e9);
+  itkGetConstMacro(EdgeLength, double);
+  itkSetClampMacro(MaximumNumberOfIterations, unsigned, 0, 1000000);
+  itkGetConstMacro(MaximumNumberOfIterations, unsigned);
+  itkSetMacro(RelabelInterval, unsigned);
+  itkGetConstMacro(RelabelInterval, unsigned);
+  // Multi-level Otsu instead of the Gaussian mixture for the initial labels.
+  itkSetMacro(UseOtsuInitialisation, bool);
+  itkGetConstMacro(UseOtsuInitialisation, bool);
+  itkBooleanMacro(UseOtsuInitialisation);
+  // Inputs are probability maps (paper Eq. 8) rather than one intensity image.
+  itkSetMacro(UseProbabilityInputs, bool);
+  itkGetConstMacro(UseProbabilityInputs, bool);
+  itkBooleanMacro(UseProbabilityInputs);
+
+  using DataObjectPointerArraySizeType = ProcessObject::DataObjectPointerArraySizeType;
+  using Superclass::MakeOutput;
+  DataObject::Pointer MakeOutput(DataObjectPointerArraySizeType idx) override;
+
+ protected:
+  DSCSegmentationImageFilter();
+  ~DSCSegmentationImageFilter() override = default;
+  void GenerateOutputInformation() override;
+  void GenerateInputRequestedRegion() override;
+  void EnlargeOutputRequestedRegion(DataObject* output) override;
+  void GenerateData() override;
+  void PrintSelf(std::ostream& os, Indent indent) const override;
+
+ private:
+  unsigned m_NumberOfPhases = 3;
+  double m_Alpha = 0.1;
+  double m_EdgeLength = 0.0;
+  unsigned m_MaximumNumberOfIterations = 200;
+  unsigned m_RelabelInterval = 5;
+  bool m_UseOtsuInitialisation = false;
+  bool m_UseProbabilityInputs = false;
+};
+
+}  // namespace itk
+
+#include "itkDSCSegmentationImageFilter.hxx"

@@ -1,0 +1,143 @@
+#pragma once
+
+#include <itkImageAlgorithm.h>
+#include <itkImageRegionConstIterator.h>
+#include <itkMacro.h>
+
+#include <exception>
+
+#include "dsc/itk/PhysicalOutput.h"
+#include "itkDSCSegmentationImageFilter.h"
+
+namespace itk {
+
+namespace dsc_detail {
+
+template <typename TImage>
+::dsc::FloatVolume toFloatVolume(const TImage& image) {
+  ::dsc::FloatVolume v;
+  const auto region = image.GetLargestPossibleRegion();
+  for (unsigned a = 0; a < 3; ++a) {
+    v.geometry.size[a] = static_cast<int>(region.GetSize()[a]);
+    v.geometry.spacing[a] = image.GetSpacing()[a];
+    v.geometry.origin[a] = image.GetOrigin()[a];
+    for (unsigned b = 0; b < 3; ++b) v.geometry.direction[a * 3 + b] = image.GetDirection()(a, b);
+  }
+  v.voxels.reserve(v.geometry.voxelCount());
+  for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it)
+    v.voxels.push_back(static_cast<float>(it.Get()));
+  return v;
+}
+
+}  // namespace dsc_detail
+
+template <typename TInputImage>
+DSCSegmentationImageFilter<TInputImage>::DSCSegmentationImageFilter() {
+  this->SetNumberOfRequiredInputs(1);
+  this->SetNumberOfRequiredOutputs(2);
+  this->SetNthOutput(0, this->MakeOutput(0));
+  this->SetNthOutput(1, this->MakeOutput(1));
+}
+
+template <typename TInputImage>
+DataObject::Pointer DSCSegmentationImageFilter<TInputImage>::MakeOutput(
+    DataObjectPointerArraySizeType idx) {
+  if (idx == 0) return DSCMeshObject::New().GetPointer();
+  return LabelImageType::New().GetPointer();
+}
+
+template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::GenerateOutputInformation() {
+  const InputImageType* in = this->GetInputImage(0);
+  LabelImageType* out = this->GetLabelOutput();
+  if (!in || !out) return;
+  out->CopyInformation(in);
+  out->SetLargestPossibleRegion(in->GetLargestPossibleRegion());
+}
+
+template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::GenerateInputRequestedRegion() {
+  Superclass::GenerateInputRequestedRegion();
+  for (unsigned k = 0; k < this->GetNumberOfIndexedInputs(); ++k) {
+    auto* in = const_cast<InputImageType*>(this->GetInputImage(k));
+    if (in) in->SetRequestedRegionToLargestPossibleRegion();  // the model is global
+  }
+}
+
+template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::EnlargeOutputRequestedRegion(DataObject* output) {
+  Superclass::EnlargeOutputRequestedRegion(output);
+  if (auto* img = dynamic_cast<LabelImageType*>(output)) img->SetRequestedRegionToLargestPossibleRegion();
+}
+
+template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
+  ::dsc::SegmentationParameters p;
+  p.phases = static_cast<int>(m_NumberOfPhases);
+  p.alpha = m_Alpha;
+  p.edgeLength = m_EdgeLength;
+  p.maxIterations = static_cast<int>(m_MaximumNumberOfIterations);
+  p.relabelInterval = static_cast<int>(m_RelabelInterval);
+  p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
+  this->UpdateProgress(0.0f);
+  auto progress = [this](double fraction, const ::dsc::IterationReport&) {
+    this->UpdateProgress(static_cast<float>(std::min(1.0, fraction)));
+    return !this->GetAbortGenerateData();
+  };
+
+  ::dsc::SegmentationResult r;
+  ::dsc::ImageGeometry geometry;
+  try {
+    if (m_UseProbabilityInputs) {
+      std::vector<::dsc::FloatVolume> maps;
+      for (unsigned k = 0; k < this->GetNumberOfIndexedInputs(); ++k) {
+        const InputImageType* in = this->GetInputImage(k);
+        if (!in) itkExceptionMacro(<< "probability input " << k << " is missing");
+        maps.push_back(dsc_detail::toFloatVolume(*in));
+      }
+      geometry = maps[0].geometry;
+      r = ::dsc::segmentProbabilities(maps, p, progress);
+    } else {
+      const ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInputImage(0));
+      for (float x : image.voxels)
+        if (!(x >= -1e-6f && x <= 1.0f + 1e-6f))
+          itkExceptionMacro(<< "intensities must lie in [0, 1] (rescale the image first), found " << x);
+      geometry = image.geometry;
+      r = ::dsc::segmentIntensity(image, p, progress);
+    }
+  } catch (const ExceptionObject&) {
+    throw;
+  } catch (const std::exception& e) {  // the engine's typed errors become ITK exceptions
+    itkExceptionMacro(<< e.what());
+  }
+  if (r.stats.aborted) {
+    ProcessAborted abort(__FILE__, __LINE__);
+    abort.SetDescription("DSCSegmentationImageFilter: aborted");
+    throw abort;
+  }
+
+  DSCMeshObject* mesh = this->GetMeshOutput();
+  mesh->GetMesh() = ::dsc::physicalTetMesh(r.complex, geometry);
+  mesh->SetStats(r.stats);
+  mesh->SetPhaseMeans(r.means);
+
+  LabelImageType* labels = this->GetLabelOutput();
+  labels->SetBufferedRegion(labels->GetLargestPossibleRegion());
+  labels->Allocate();
+  std::copy(r.voxels.labels.begin(), r.voxels.labels.end(), labels->GetBufferPointer());
+  this->UpdateProgress(1.0f);
+}
+
+template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent indent) const {
+  Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfPhases: " << m_NumberOfPhases << "\n"
+     << indent << "Alpha: " << m_Alpha << "\n"
+     << indent << "EdgeLength: " << m_EdgeLength << "\n"
+     << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
+     << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
+     << indent << "UseOtsuInitialisation: " << m_UseOtsuInitialisation << "\n"
+     << indent << "UseProbabilityInputs: " << m_UseProbabilityInputs << "\n";
+}
+
+}  // namespace itk

@@ -1,0 +1,122 @@
+// itk::DSCSegmentationImageFilter in an ITK pipeline: outputs, geometry, progress, abort.
+#include <gtest/gtest.h>
+
+#include <itkCommand.h>
+#include <itkImage.h>
+
+#include "dsc/phantom/GeneratePhantom.h"
+#include "itkDSCSegmentationImageFilter.h"
+
+namespace {
+
+using ImageType = itk::Image<float, 3>;
+
+ImageType::Pointer toItk(const dsc::FloatVolume& v) {
+  auto img = ImageType::New();
+  ImageType::SizeType size;
+  ImageType::SpacingType spacing;
+  ImageType::PointType origin;
+  ImageType::DirectionType dir;
+  for (unsigned a = 0; a < 3; ++a) {
+    size[a] = v.geometry.size[a];
+    spacing[a] = v.geometry.spacing[a];
+    origin[a] = v.geometry.origin[a];
+    for (unsigned b = 0; b < 3; ++b) dir(a, b) = v.geometry.direction[a * 3 + b];
+  }
+  img->SetRegions(size);
+  img->SetSpacing(spacing);
+  img->SetOrigin(origin);
+  img->SetDirection(dir);
+  img->Allocate();
+  std::copy(v.voxels.begin(), v.voxels.end(), img->GetBufferPointer());
+  return img;
+}
+
+dsc::PhantomVolumes rotatedPhantom() {
+  dsc::PhantomParameters p;
+  p.size = {36, 32, 30};
+  p.spacing = {0.9, 1.1, 1.3};
+  p.origin = {-20.0, 5.0, 12.5};
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  p.direction = {c, -s, 0, s, c, 0, 0, 0, 1};
+  p.noiseVariance = 0.01;
+  return dsc::generatePhantom(p);
+}
+
+TEST(ITKFilter, SegmentsInPhysicalSpaceWithTheInputGeometry) {
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  auto filter = itk::DSCSegmentationImageFilter<ImageType>::New();
+  filter->SetInput(toItk(ph.image));
+  filter->SetNumberOfPhases(3);
+  std::vector<float> progress;
+  auto cmd = itk::CStyleCommand::New();
+  cmd->SetClientData(&progress);
+  cmd->SetCallback([](itk::Object* caller, const itk::EventObject&, void* data) {
+    static_cast<std::vector<float>*>(data)->push_back(
+        static_cast<itk::ProcessObject*>(caller)->GetProgress());
+  });
+  filter->AddObserver(itk::ProgressEvent(), cmd);
+  filter->Update();
+
+  auto* labels = filter->GetLabelOutput();
+  const auto in = toItk(ph.image);
+  EXPECT_EQ(labels->GetLargestPossibleRegion(), in->GetLargestPossibleRegion());
+  EXPECT_EQ(labels->GetSpacing(), in->GetSpacing());
+  EXPECT_EQ(labels->GetOrigin(), in->GetOrigin());
+  EXPECT_EQ(labels->GetDirection(), in->GetDirection());
+  long ok = 0;
+  for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)
+    ok += labels->GetBufferPointer()[v] == ph.labels.voxels[v];
+  EXPECT_GE(static_cast<double>(ok) / ph.labels.voxels.size(), 0.97);
+
+  // Mesh points lie in the physical image box: map them back to continuous indices.
+  const dsc::TetMesh& mesh = filter->GetMeshOutput()->GetMesh();
+  ASSERT_GT(mesh.tets.size(), 0u);
+  double minIdx = 1e9, maxIdx = -1e9;
+  for (const auto& p : mesh.points) {
+    ImageType::PointType q;
+    for (unsigned a = 0; a < 3; ++a) q[a] = p[a];
+    const auto ci = in->TransformPhysicalPointToContinuousIndex<double>(q);
+    for (unsigned a = 0; a < 3; ++a) {
+      minIdx = std::min(minIdx, ci[a]);
+      maxIdx = std::max(maxIdx, ci[a] - (in->GetLargestPossibleRegion().GetSize()[a] - 1));
+    }
+  }
+  EXPECT_NEAR(minIdx, -0.5, 1e-6);
+  EXPECT_NEAR(maxIdx, 0.5, 1e-6);
+  for (const auto& t : mesh.tets) {
+    const auto& a = mesh.points[t[0]];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) e[k][d] = mesh.points[t[k + 1]][d] - a[d];
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    ASSERT_GT(det, 0.0);
+  }
+  ASSERT_GE(progress.size(), 3u);
+  for (std::size_t k = 1; k < progress.size(); ++k) EXPECT_GE(progress[k], progress[k - 1]);
+  EXPECT_FLOAT_EQ(progress.back(), 1.0f);
+  EXPECT_EQ(filter->GetMeshOutput()->GetPhaseMeans().size(), 3u);
+}
+
+TEST(ITKFilter, AbortAndBadInputRaiseITKExceptions) {
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  auto filter = itk::DSCSegmentationImageFilter<ImageType>::New();
+  filter->SetInput(toItk(ph.image));
+  auto cmd = itk::CStyleCommand::New();
+  cmd->SetCallback([](itk::Object* caller, const itk::EventObject&, void*) {
+    auto* po = static_cast<itk::ProcessObject*>(caller);
+    if (po->GetProgress() > 0.0f) po->AbortGenerateDataOn();
+  });
+  filter->AddObserver(itk::ProgressEvent(), cmd);
+  EXPECT_THROW(filter->Update(), itk::ProcessAborted);
+
+  dsc::FloatVolume raw = ph.image;
+  for (float& x : raw.voxels) x *= 1000.0f;  // not rescaled
+  auto f2 = itk::DSCSegmentationImageFilter<ImageType>::New();
+  f2->SetInput(toItk(raw));
+  EXPECT_THROW(f2->Update(), itk::ExceptionObject);
+}
+
+}  // namespace
