@@ -1,0 +1,85 @@
+#include "ExportPhases.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "dsc/Error.h"
+#include "dsc/export/PhasePalette.h"
+
+namespace dsc::detail {
+
+double orientation(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
+                   const std::array<double, 3>& p2, const std::array<double, 3>& p3) {
+  const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const double b[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+  const double c[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+void requireExportableMesh(const TetMesh& mesh, const std::string& context) {
+  const auto fail = [&](const std::string& what) { throw ParameterError(context + ": " + what); };
+  if (mesh.tets.empty()) fail("the mesh has no tetrahedra");
+  if (mesh.labels.size() != mesh.tets.size()) {
+    fail("the mesh has " + std::to_string(mesh.labels.size()) + " labels for " + std::to_string(mesh.tets.size()) +
+         " tetrahedra");
+  }
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    for (double x : mesh.points[i]) {
+      if (!std::isfinite(x)) fail("point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  const int n = static_cast<int>(mesh.points.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto& v = mesh.tets[t];
+    for (int k = 0; k < 4; ++k) {
+      if (v[k] < 0 || v[k] >= n) fail("tetrahedron " + std::to_string(t) + " refers to a point out of range");
+      for (int m = 0; m < k; ++m) {
+        if (v[k] == v[m]) fail("tetrahedron " + std::to_string(t) + " repeats a vertex");
+      }
+    }
+    if (mesh.labels[t] < 0) fail("tetrahedron " + std::to_string(t) + " has a negative label");
+    if (!(orientation(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]) > 0.0)) {
+      fail("tetrahedron " + std::to_string(t) + " is not positively oriented");
+    }
+  }
+}
+
+std::string phaseIdentifier(const std::string& name) {
+  std::string id;
+  id.reserve(name.size());
+  for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (id.empty() || !std::isalpha(static_cast<unsigned char>(id[0]))) id = "phase_" + id;
+  return id;
+}
+
+std::vector<ExportPhase> collectPhases(const TetMesh& mesh) {
+  std::map<int, std::vector<int>> byLabel;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) byLabel[mesh.labels[t]].push_back(static_cast<int>(t));
+  std::vector<ExportPhase> phases;
+  phases.reserve(byLabel.size());
+  // Names are compared case-insensitively (Abaqus and CalculiX upper-case them); a clash
+  // is resolved by appending the label, which is unique.
+  std::set<std::string> taken;
+  const auto upper = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+  };
+  for (auto& [label, tets] : byLabel) {
+    const PhaseInfo info = phaseOf(mesh, label);
+    ExportPhase p;
+    p.label = label;
+    p.name = phaseIdentifier(info.name);
+    if (taken.count(upper(p.name))) p.name += "_" + std::to_string(label);
+    while (taken.count(upper(p.name))) p.name += "_";
+    taken.insert(upper(p.name));
+    p.rgba = info.rgba;
+    p.tets = std::move(tets);
+    phases.push_back(std::move(p));
+  }
+  return phases;
+}
+
+}  // namespace dsc::detail

@@ -1,0 +1,102 @@
+#include "StagedFile.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <locale>
+#include <system_error>
+
+#include "dsc/Error.h"
+
+namespace dsc::detail {
+namespace fs = std::filesystem;
+
+StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) throw OutputError("(empty output path): no output file given");
+  const fs::path target(path_);
+  std::error_code ec;
+  const fs::file_status status = fs::status(target, ec);
+  if (fs::is_directory(status)) throw OutputError(path_ + ": is a directory, not a file name");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    direct_ = true;
+    write_ = path_;
+    return;
+  }
+  if (!target.has_filename()) throw OutputError(path_ + ": no file name");
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw OutputError(path_ + ": directory '" + dir.string() + "' does not exist");
+  // A leading dot hides the temporary file from casual listings; pid and counter keep
+  // concurrent writers (threads, processes) apart.
+  static std::atomic<unsigned> counter{0};
+  write_ = (dir / ("." + target.filename().string() + ".dscseg-tmp-" + std::to_string(::getpid()) + "-" +
+                   std::to_string(counter++)))
+               .string();
+}
+
+StagedFile::StagedFile(StagedFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      write_(std::move(other.write_)),
+      direct_(other.direct_),
+      committed_(other.committed_) {
+  other.committed_ = true;  // the moved-from object owns no temporary file any more
+}
+
+StagedFile::~StagedFile() {
+  if (!committed_ && !direct_ && !write_.empty()) {
+    std::error_code ec;
+    fs::remove(write_, ec);
+  }
+}
+
+void StagedFile::write(const std::function<void(std::ostream&)>& produce) {
+  errno = 0;
+  std::ofstream out(write_, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    const std::string reason = errno ? std::strerror(errno) : "cannot open";
+    throw OutputError(path_ + ": cannot create the file (" + reason + ")");
+  }
+  // Numbers must not depend on the user's locale (decimal commas, digit grouping).
+  out.imbue(std::locale::classic());
+  produce(out);
+  errno = 0;
+  out.flush();
+  const int flushErrno = errno;
+  out.close();
+  if (out.fail()) {
+    const int e = flushErrno ? flushErrno : errno;
+    throw OutputError(path_ + ": write failed (" + (e ? std::strerror(e) : "I/O error") + ")");
+  }
+}
+
+void StagedFile::commit() {
+  if (direct_ || committed_) {
+    committed_ = true;
+    return;
+  }
+  std::error_code ec;
+  fs::rename(write_, path_, ec);
+  if (ec) throw OutputError(path_ + ": cannot move the written file into place (" + ec.message() + ")");
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& produce) {
+  StagedFile file(path);
+  file.write(produce);
+  file.commit();
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::function<void(std::ostream&)>>>& files) {
+  std::vector<StagedFile> staged;
+  staged.reserve(files.size());
+  for (const auto& [path, produce] : files) {
+    staged.emplace_back(path);
+    staged.back().write(produce);
+  }
+  for (StagedFile& f : staged) f.commit();
+}
+
+}  // namespace dsc::detail
