@@ -40,3 +40,23 @@ endif()
 
 # The segmentation model (no ITK).
 dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)
+
+# Mesh export (Modules/Export): every format read back by a third-party reader (meshio
+# via Debian's /usr/bin/python3, VTK's readers, HDF5), surfaces, label maps, failures.
+set(DSCSEG_EXPORT_TEST_DEFS
+  DSCSEG_EXPORT_ROUNDTRIP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/export_roundtrip.py"
+  DSCSEG_MESHCHECK_SCRIPT="${CMAKE_SOURCE_DIR}/../shared/tools/meshcheck.py")
+dscseg_add_gtest(ExportRoundTripTest SOURCES ExportRoundTripTest.cxx LIBS dscexport)
+dscseg_add_gtest(ExportVtuTest SOURCES ExportVtuTest.cxx LIBS dscexport VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+dscseg_add_gtest(ExportSurfaceTest SOURCES ExportSurfaceTest.cxx LIBS dscexport)
+dscseg_add_gtest(ExportRasterizeTest SOURCES ExportRasterizeTest.cxx LIBS dscexport)
+dscseg_add_gtest(ExportOutputErrorTest SOURCES ExportOutputErrorTest.cxx LIBS dscexport)
+foreach(t ExportRoundTripTest ExportVtuTest ExportSurfaceTest ExportRasterizeTest ExportOutputErrorTest)
+  target_compile_definitions(${t} PRIVATE ${DSCSEG_EXPORT_TEST_DEFS})
+endforeach()
+find_package(HDF5 COMPONENTS C QUIET)
+if(HDF5_FOUND)
+  target_include_directories(ExportRoundTripTest SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(ExportRoundTripTest PRIVATE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(ExportRoundTripTest PRIVATE DSCSEG_TEST_HDF5 ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
+endif()
