@@ -81,7 +81,12 @@ TEST(PhaseSurfaceTest, NonManifoldMeshIsRefused) {
     std::swap(mesh.tets.back()[0], mesh.tets.back()[1]);
   }
   mesh.labels.push_back(1);
-  EXPECT_THROW(extractPhaseSurface(mesh, 0, true), ParameterError);
+  try {
+    extractPhaseSurface(mesh, 0, true);
+    ADD_FAILURE() << "accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("shared by 3 tetrahedra"), std::string::npos) << e.what();
+  }
 }
 
 std::size_t expectedTriangles(const TetMesh& mesh) {
