@@ -28,6 +28,13 @@ void checkCount(std::size_t got, std::size_t count, const std::string& text, con
 
 }  // namespace
 
+std::vector<std::string> splitList(const std::string& text, const std::string& option) {
+  std::vector<std::string> parts = split(text);
+  for (const std::string& p : parts)
+    if (p.empty()) throw ParameterError(option + ": empty item in '" + text + "'");
+  return parts;
+}
+
 std::vector<double> parseDoubles(const std::string& text, std::size_t count, const std::string& option) {
   std::vector<double> values;
   for (const std::string& part : split(text)) {

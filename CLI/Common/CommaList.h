@@ -10,6 +10,10 @@ namespace dsc::cli {
 // Throws ParameterError("<option>: ...") otherwise.
 std::vector<double> parseDoubles(const std::string& text, std::size_t count, const std::string& option);
 
+// Non-empty comma-separated items (file names, phase names). Throws ParameterError for
+// an empty item.
+std::vector<std::string> splitList(const std::string& text, const std::string& option);
+
 // The same for integers.
 std::vector<long long> parseIntegers(const std::string& text, std::size_t count, const std::string& option);
 

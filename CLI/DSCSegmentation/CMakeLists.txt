@@ -1,12 +1,16 @@
-# dscsegcli: option parsing, input loading and the --info report, separable from main()
-# so that new options and the segmentation stage can be added piece by piece.
+# dscsegcli: option parsing, input loading, the segmentation stage and the reports,
+# separable from main() so that options and stages can be added piece by piece.
 add_library(dscsegcli STATIC
   SegmentationOptions.cxx
   InputLoading.cxx
   InfoReport.cxx
+  SegmentationRun.cxx
+  StatsReport.cxx
 )
 target_include_directories(dscsegcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dscsegcli PUBLIC dscio dscimage dsccliutil PRIVATE dscseg_tclap)
+# The ITK <-> Volume conversion lives with the IO module; one copy serves both.
+target_include_directories(dscsegcli PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
+target_link_libraries(dscsegcli PUBLIC dscio dscimage dscitk dscexport dsccliutil PRIVATE dscseg_tclap)
 dscseg_warnings(dscsegcli)
 
 add_executable(DSCSegmentation DSCSegmentation.cxx)

@@ -29,6 +29,26 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
                                            "lo,hi", cmd);
   TCLAP::ValueArg<std::string> spacing("", "spacing", "Override the voxel spacing in mm (TIFF has no z spacing)", false,
                                        "", "sx,sy,sz", cmd);
+  TCLAP::ValueArg<double> alpha("", "alpha", "Weight of the interface area, voxel units (default 0.1)", false, 0.1, "A", cmd);
+  TCLAP::ValueArg<double> edgeLength("", "edge-length", "Initial edge length in mm (default: 3 voxel lengths)", false, 0.0,
+                                     "L", cmd);
+  TCLAP::ValueArg<int> maxIterations("", "max-iterations", "Iteration cap (default 200)", false, 200, "N", cmd);
+  TCLAP::ValueArg<int> relabelInterval("", "relabel-interval", "Relabel tetrahedra every N iterations, 0 = never (default 5)",
+                                       false, 5, "N", cmd);
+  TCLAP::ValueArg<std::string> init("", "init", "Initial labels: mixture (default) or otsu", false, "mixture",
+                                    "mixture|otsu", cmd);
+  TCLAP::ValueArg<std::string> probability("", "probability",
+                                           "Probability maps, one per phase, instead of the intensity model "
+                                           "(INPUT then only gives the geometry check)",
+                                           false, "", "P1,P2,...", cmd);
+  TCLAP::ValueArg<std::string> labelmap("", "labelmap", "Write the label map (.nrrd, .nii, .nii.gz, .mha)", false, "",
+                                        "OUT.nrrd", cmd);
+  TCLAP::ValueArg<std::string> stats("", "stats", "Write statistics as JSON", false, "", "OUT.json", cmd);
+  TCLAP::ValueArg<std::string> exports("", "export", "Further mesh files, comma-separated (.vtu .vtk .msh .inp .mesh "
+                                       ".node .feb .xdmf .vtp .stl .obj)", false, "", "F1,F2,...", cmd);
+  TCLAP::ValueArg<std::string> phaseNames("", "phase-names", "Phase names in label order (darkest first)", false, "",
+                                          "N1,N2,...", cmd);
+  TCLAP::SwitchArg quiet("", "quiet", "No progress display", cmd);
   try {
     cmd.parse(argc, argv);
   } catch (const TCLAP::ExitException&) {
@@ -79,6 +99,35 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     }
     o.spacing = std::array<double, 3>{v[0], v[1], v[2]};
   }
+  o.alpha = alpha.getValue();
+  if (!(o.alpha >= 0.0 && o.alpha <= 1e3)) throw ParameterError("--alpha: must be in [0, 1000]");
+  o.edgeLength = edgeLength.getValue();
+  if (edgeLength.isSet() && !(o.edgeLength > 0.0 && o.edgeLength < 1e6))
+    throw ParameterError("--edge-length: must be a positive length in mm");
+  o.maxIterations = maxIterations.getValue();
+  if (o.maxIterations < 0 || o.maxIterations > 100000)
+    throw ParameterError("--max-iterations: must be in 0..100000");
+  o.relabelInterval = relabelInterval.getValue();
+  if (o.relabelInterval < 0 || o.relabelInterval > 100000)
+    throw ParameterError("--relabel-interval: must be in 0..100000");
+  if (init.getValue() == "otsu") o.otsuInit = true;
+  else if (init.getValue() != "mixture") throw ParameterError("--init: mixture or otsu, got " + init.getValue());
+  if (probability.isSet()) {
+    o.probability = splitList(probability.getValue(), "--probability");
+    if (o.probability.size() < 2) throw ParameterError("--probability: give at least two maps");
+    if (phases.isSet() && static_cast<std::size_t>(o.phases) != o.probability.size())
+      throw ParameterError("--probability: one map per phase (--phases " + std::to_string(o.phases) + ")");
+    o.phases = static_cast<int>(o.probability.size());
+  }
+  o.labelmap = labelmap.getValue();
+  o.stats = stats.getValue();
+  if (exports.isSet()) o.exports = splitList(exports.getValue(), "--export");
+  if (phaseNames.isSet()) {
+    o.phaseNames = splitList(phaseNames.getValue(), "--phase-names");
+    if (static_cast<int>(o.phaseNames.size()) != o.phases)
+      throw ParameterError("--phase-names: one name per phase (" + std::to_string(o.phases) + ")");
+  }
+  o.quiet = quiet.getValue();
   return parsed;
 }
 

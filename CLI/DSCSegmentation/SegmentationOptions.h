@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dsc/image/IntensityRescale.h"
 
@@ -17,6 +18,19 @@ struct SegmentationOptions {
   std::string seriesUid;                        // DICOM: series to read
   RescaleSettings rescale;                      // intensities -> [0,1]
   std::optional<std::array<double, 3>> spacing; // overrides the file's spacing (mm)
+
+  // The segmentation (defaults: see dsc::SegmentationParameters).
+  double alpha = 0.1;           // interface weight, voxel units
+  double edgeLength = 0.0;      // mm; 0 = three voxel lengths
+  int maxIterations = 200;
+  int relabelInterval = 5;
+  bool otsuInit = false;        // --init otsu (default: mixture)
+  std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
+  std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)
+  std::string stats;            // optional JSON statistics
+  std::vector<std::string> exports;      // further mesh files (any supported extension)
+  std::vector<std::string> phaseNames;   // names of the phases, in label order
+  bool quiet = false;           // no progress display
 };
 
 struct ParsedCommandLine {

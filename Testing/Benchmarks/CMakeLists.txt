@@ -4,3 +4,7 @@ add_executable(DSCDeformBenchmark DeformBenchmark.cxx)
 target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
 dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
+
+add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx)
+target_link_libraries(DSCSegmentationBenchmark PRIVATE dscsegmentation dscphantom dscbaselines)
+dscseg_warnings(DSCSegmentationBenchmark)

@@ -114,7 +114,7 @@ TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
 }
 
-TEST(CLI, InfoDescribesAPhantomAndTheSegmentationStepWritesNothingYet) {
+TEST(CLI, InfoDescribesAPhantomAndWritesNothing) {
   dsc::test::TempDir dir;
   const std::string image = dir.file("phantom.nrrd");
   const CommandResult made = runCommand(quote(kPhantom) + " --size 40,36,30 --spacing 1,1,2 --phases 4 " + quote(image) +
@@ -126,8 +126,17 @@ TEST(CLI, InfoDescribesAPhantomAndTheSegmentationStepWritesNothingYet) {
   EXPECT_NE(info.output.find("size:       40 x 36 x 30"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("spacing:    1 1 2 mm"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("otsu:"), std::string::npos) << info.output;
-  const CommandResult segment = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")));
-  EXPECT_NE(segment.exitCode, 0);
-  EXPECT_NE(segment.output.find("not implemented yet"), std::string::npos) << segment.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.vtu")));
+}
+
+TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
+  const std::string in = quote(dir.file("x.nrrd")) + " " + quote(output);
+  expectError(in + " --alpha -1", "--alpha");
+  expectError(in + " --edge-length 0", "--edge-length");
+  expectError(in + " --max-iterations -5", "--max-iterations");
+  expectError(in + " --init kmeans", "--init");
+  expectError(in + " --probability only.nrrd", "--probability");
+  expectError(in + " --phase-names a,b", "--phase-names");
+  expectError(in + " --export out.xyz", "out.xyz");
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(outDir.file("mesh.abc")), "mesh.abc");
 }

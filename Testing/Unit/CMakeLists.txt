@@ -60,3 +60,14 @@ if(HDF5_FOUND)
   target_link_libraries(ExportRoundTripTest PRIVATE ${HDF5_C_LIBRARIES})
   target_compile_definitions(ExportRoundTripTest PRIVATE DSCSEG_TEST_HDF5 ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
 endif()
+
+# The ITK filter face.
+dscseg_add_gtest(ITKFilterTest SOURCES ITKFilterTest.cxx LIBS dscitk dscphantom)
+
+# The main job end to end through the executable.
+dscseg_add_gtest(CLISegmentationTest SOURCES CLISegmentationTest.cxx LIBS dscio)
+add_dependencies(CLISegmentationTest DSCSegmentation DSCPhantom)
+
+# The quick-look preview PNG (Modules/Preview), read back with VTK's PNG reader.
+dscseg_add_gtest(PreviewTest SOURCES PreviewTest.cxx LIBS dscpreview dscphantom)
+target_link_libraries(PreviewTest PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)

@@ -6,9 +6,21 @@
 #include <itkObjectFactory.h>
 
 #include "dsc/export/TetMesh.h"
+#include "dsc/mesh/Measures.h"
 #include "dsc/segmentation/Segmentation.h"
 
 namespace itk {
+
+// Measurements of the final mesh (the engine's Measures, in mm: the direction matrix
+// is orthonormal, so volumes, areas and angles do not change on the way to LPS).
+struct DSCMeshMeasures {
+  std::vector<double> volumes;                    // per label
+  std::vector<dsc::InterfacePatch> interfaceAreas;  // per label pair
+  std::vector<int> components;                    // per label
+  double junctionLength = 0.0;
+  long interfaceTriangles = 0;
+  dsc::QualityStats quality;
+};
 
 class DSCMeshObject : public DataObject {
  public:
@@ -26,6 +38,8 @@ class DSCMeshObject : public DataObject {
   void SetStats(const dsc::SegmentationStats& s) { m_Stats = s; }
   // Phase means in label order (intensity model), empty for probability input.
   const std::vector<double>& GetPhaseMeans() const { return m_PhaseMeans; }
+  const DSCMeshMeasures& GetMeasures() const { return m_Measures; }
+  void SetMeasures(const DSCMeshMeasures& m) { m_Measures = m; }
   void SetPhaseMeans(const std::vector<double>& m) { m_PhaseMeans = m; }
 
   void Initialize() override {
@@ -33,6 +47,7 @@ class DSCMeshObject : public DataObject {
     m_Mesh = dsc::TetMesh();
     m_Stats = dsc::SegmentationStats();
     m_PhaseMeans.clear();
+    m_Measures = DSCMeshMeasures();
   }
 
  protected:
@@ -48,6 +63,7 @@ class DSCMeshObject : public DataObject {
   dsc::TetMesh m_Mesh;
   dsc::SegmentationStats m_Stats;
   std::vector<double> m_PhaseMeans;
+  DSCMeshMeasures m_Measures;
 };
 
 }  // namespace itk

@@ -120,6 +120,20 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   mesh->GetMesh() = ::dsc::physicalTetMesh(r.complex, geometry);
   mesh->SetStats(r.stats);
   mesh->SetPhaseMeans(r.means);
+  DSCMeshMeasures m;
+  m.volumes = ::dsc::labelVolumes(r.complex);
+  m.volumes.resize(std::max<std::size_t>(m.volumes.size(), m_NumberOfPhases), 0.0);
+  m.interfaceAreas = ::dsc::interfaceAreas(r.complex);
+  m.components = ::dsc::componentsPerLabel(r.complex);
+  m.components.resize(m.volumes.size(), 0);
+  m.junctionLength = ::dsc::junctionLength(r.complex);
+  m.quality = ::dsc::qualityStats(r.complex);
+  for (::dsc::Index t = 0; t < r.complex.tetCapacity(); ++t)
+    for (int i = 0; i < 4; ++i)
+      if (r.complex.isAlive(::dsc::Tet(t)) && r.complex.isInterfaceFace(::dsc::Tet(t), i) &&
+          r.complex.label(::dsc::Tet(t)) < r.complex.label(r.complex.neighbour(::dsc::Tet(t), i)))
+        ++m.interfaceTriangles;
+  mesh->SetMeasures(m);
 
   LabelImageType* labels = this->GetLabelOutput();
   labels->SetBufferedRegion(labels->GetLargestPossibleRegion());

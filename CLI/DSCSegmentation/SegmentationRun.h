@@ -1,0 +1,27 @@
+// The segmentation stage of the CLI: a thin layer over itk::DSCSegmentationImageFilter
+// with a progress display on stderr.
+#pragma once
+
+#include <vector>
+
+#include "InputLoading.h"
+#include "dsc/export/TetMesh.h"
+#include "dsc/segmentation/Segmentation.h"
+#include "itkDSCMeshObject.h"
+
+namespace dsc::cli {
+
+struct SegmentationOutput {
+  TetMesh mesh;                // physical LPS, labels ordered darkest first
+  LabelVolume labels;          // the input's geometry
+  SegmentationStats stats;
+  std::vector<double> means;   // intensity model: phase means on the rescaled [0, 1] scale
+  double seconds = 0.0;        // wall time of the segmentation
+  itk::DSCMeshMeasures measures;
+};
+
+// Runs the model chosen by the options (intensity, or the probability maps they name,
+// which must share the input's grid and lie in [0, 1]).
+SegmentationOutput runSegmentation(const SegmentationOptions& options, const LoadedInput& input);
+
+}  // namespace dsc::cli

@@ -1,0 +1,101 @@
+#include "StatsReport.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "dsc/Error.h"
+
+namespace dsc::cli {
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') q += '\\';
+    if (static_cast<unsigned char>(ch) >= 0x20) q += ch;
+  }
+  return q + "\"";
+}
+
+std::string num(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(10) << x;
+  return os.str();
+}
+
+std::string phaseName(const SegmentationOptions& o, int k) {
+  return k < static_cast<int>(o.phaseNames.size()) ? o.phaseNames[k] : "phase_" + std::to_string(k);
+}
+
+}  // namespace
+
+void writeStatsJson(const std::string& path, const SegmentationOptions& o, const SegmentationOutput& out) {
+  const itk::DSCMeshMeasures& m = out.measures;
+  std::ostringstream js;
+  double total = 0.0;
+  for (double v : m.volumes) total += v;
+  js << "{\n  \"input\": " << quoted(o.input) << ",\n";
+  js << "  \"model\": " << quoted(o.probability.empty() ? "intensity" : "probability") << ",\n";
+  js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
+     << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
+     << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
+     << "},\n";
+  js << "  \"phases\": [\n";
+  for (int k = 0; k < o.phases; ++k) {
+    double area = 0.0;
+    for (const auto& p : m.interfaceAreas)
+      if (p.a == k || p.b == k) area += p.area;
+    const double vol = k < static_cast<int>(m.volumes.size()) ? m.volumes[k] : 0.0;
+    js << "    {\"label\": " << k << ", \"name\": " << quoted(phaseName(o, k))
+       << ", \"mean\": " << (k < static_cast<int>(out.means.size()) && o.probability.empty() ? num(out.means[k]) : "null")
+       << ", \"volume_mm3\": " << num(vol) << ", \"volume_fraction\": " << num(total > 0 ? vol / total : 0.0)
+       << ", \"interface_area_mm2\": " << num(area)
+       << ", \"components\": " << (k < static_cast<int>(m.components.size()) ? m.components[k] : 0) << "}"
+       << (k + 1 < o.phases ? "," : "") << "\n";
+  }
+  js << "  ],\n  \"interfaces\": [\n";
+  for (std::size_t i = 0; i < m.interfaceAreas.size(); ++i)
+    js << "    {\"phases\": [" << m.interfaceAreas[i].a << ", " << m.interfaceAreas[i].b
+       << "], \"area_mm2\": " << num(m.interfaceAreas[i].area) << "}"
+       << (i + 1 < m.interfaceAreas.size() ? "," : "") << "\n";
+  const SegmentationStats& s = out.stats;
+  js << "  ],\n  \"junction_length_mm\": " << num(m.junctionLength) << ",\n";
+  js << "  \"iterations\": " << s.iterations << ",\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n";
+  js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
+     << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
+     << ", \"labelling\": " << num(s.secondsLabelling) << "},\n";
+  js << "  \"tetrahedra\": {\"initial\": " << s.initialTetrahedra << ", \"final\": " << out.mesh.tets.size()
+     << "},\n  \"points\": " << out.mesh.points.size() << ",\n";
+  js << "  \"interface_triangles\": " << m.interfaceTriangles << ",\n";
+  js << "  \"quality\": {\"min\": " << num(m.quality.minQuality) << ", \"mean\": " << num(m.quality.meanQuality)
+     << "},\n";
+  js << "  \"dihedral_degrees\": {\"min\": " << num(m.quality.minDihedral) << ", \"max\": " << num(m.quality.maxDihedral)
+     << ", \"mean\": " << num(m.quality.meanDihedral) << ", \"histogram_10deg\": [";
+  for (std::size_t b = 0; b < m.quality.dihedralHistogram.size(); ++b)
+    js << (b ? ", " : "") << m.quality.dihedralHistogram[b];
+  js << "]},\n";
+  js << "  \"energy\": {\"external\": " << num(s.energyExternal) << ", \"internal\": " << num(s.energyInternal)
+     << "}\n}\n";
+
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << js.str();
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw OutputError(path + ": cannot write the statistics");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw OutputError(path + ": cannot write the statistics");
+  }
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,130 @@
+// Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
+// pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
+// + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
+// Usage: DSCSegmentationBenchmark [accuracy|scaling|all] [size=100]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
+#include "dsc/baselines/GaussianOtsuLabels.h"
+#include "dsc/baselines/LabelAgreement.h"
+#include "dsc/baselines/OtsuLabels.h"
+#include "dsc/baselines/PottsIcm.h"
+#include "dsc/mesh/Measures.h"
+#include "dsc/mesh/Validator.h"
+#include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/segmentation/Segmentation.h"
+
+using namespace dsc;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long peakRssKb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+  return -1;
+}
+
+double percent(const std::vector<std::uint8_t>& labels, const LabelVolume& truth) {
+  long ok = 0;
+  for (std::size_t v = 0; v < labels.size(); ++v) ok += labels[v] == truth.voxels[v];
+  return 100.0 * ok / static_cast<double>(labels.size());
+}
+
+template <class F>
+double timed(F&& f) {
+  const auto t0 = Clock::now();
+  f();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void accuracy(int size) {
+  struct Case {
+    int phases;
+    double variance;
+  };
+  const Case cases[] = {{3, 0.003}, {3, 0.01}, {3, 0.05}, {3, 0.1}, {5, 0.02}, {5, 0.05}, {5, 0.1}};
+  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | DSCSeg s (forces/mesh/relabel/labelling) | iterations | tets initial/final | dihedral min-max |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|---:|---|---|\n");
+  for (const Case& k : cases) {
+    PhantomParameters pp;
+    pp.size = {size, size, size};
+    pp.phases = k.phases;
+    pp.noiseVariance = k.variance;
+    pp.seed = 1;
+    const PhantomVolumes ph = generatePhantom(pp);
+    SegmentationParameters sp;
+    sp.phases = k.phases;
+    SegmentationResult r;
+    const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
+    const double dsc = percent(r.voxels.labels, ph.labels);
+    const double otsu = 100.0 * baselines::correctVoxelFraction(baselines::otsuLabels(ph.image, k.phases), ph.labels);
+    const double gauss =
+        100.0 * baselines::correctVoxelFraction(baselines::gaussianOtsuLabels(ph.image, k.phases), ph.labels);
+    const double curv = 100.0 * baselines::correctVoxelFraction(
+                                    baselines::curvatureDiffusionOtsuLabels(ph.image, k.phases), ph.labels);
+    double potts = 0.0, bestBeta = 0.0;
+    for (double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
+      const double q =
+          100.0 * baselines::correctVoxelFraction(baselines::pottsIcmLabels(ph.image, k.phases, beta).labels, ph.labels);
+      if (q > potts) {
+        potts = q;
+        bestBeta = beta;
+      }
+    }
+    const QualityStats q = qualityStats(r.complex);
+    std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s |\n",
+                k.phases, k.variance, dsc, otsu, gauss, curv, potts, bestBeta, s, r.stats.secondsForces,
+                r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling, r.stats.iterations,
+                r.stats.initialTetrahedra, r.complex.tetCount(), q.minDihedral, q.maxDihedral,
+                validateComplex(r.complex).ok() ? "" : " INVALID");
+    std::fflush(stdout);
+  }
+}
+
+void scaling() {
+  std::printf("| size | seconds | iterations | tets initial/final | interface area mm^2 | peak RSS MB | correct %% |\n");
+  std::printf("|---|---:|---:|---|---:|---:|---:|\n");
+  for (int n : {64, 128, 256}) {
+    PhantomParameters pp;
+    pp.size = {n, n, n};
+    pp.phases = 3;
+    pp.noiseVariance = 0.01;
+    pp.seed = 1;
+    const PhantomVolumes ph = generatePhantom(pp);
+    SegmentationParameters sp;
+    SegmentationResult r;
+    const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
+    std::printf("| %d^3 | %.2f | %d | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, r.stats.iterations,
+                r.stats.initialTetrahedra, r.complex.tetCount(), totalInterfaceArea(r.complex),
+                peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "all";
+  const int size = argc > 2 ? std::atoi(argv[2]) : 100;
+  if (size < 16 || size > 512) {
+    std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 16..512\n");
+    return 2;
+  }
+  if (what == "accuracy" || what == "all") accuracy(size);
+  if (what == "scaling" || what == "all") scaling();
+  if (what != "accuracy" && what != "scaling" && what != "all") {
+    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|all] [size]\n");
+    return 2;
+  }
+  return 0;
+}

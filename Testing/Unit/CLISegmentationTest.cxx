@@ -1,0 +1,74 @@
+// The main job end to end through the executable: a rotated anisotropic phantom in, the
+// Slicer mesh, further exports, the label map (in the input's exact geometry) with its
+// colour table, and the statistics out.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "TestSupport.h"
+#include "dsc/io/ImageReader.h"
+
+namespace {
+
+using dsc::test::runCommand;
+
+const std::string kSegmentation = dsc::test::binDir() + "/DSCSegmentation";
+const std::string kPhantom = dsc::test::binDir() + "/DSCPhantom";
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd"), truth = dir.file("truth.nrrd");
+  const auto made = runCommand(quote(kPhantom) + " --size 40,36,32 --spacing 0.8,0.9,1.2 --origin 10,-5,3 " +
+                               "--direction 0,1,0,-1,0,0,0,0,1 --noise-variance 0.01 " + quote(image) + " " +
+                               quote(truth));
+  ASSERT_EQ(made.exitCode, 0) << made.output;
+  const std::string mesh = dir.file("out.vtu"), labels = dir.file("labels.nrrd"), stats = dir.file("stats.json");
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) + " --labelmap " +
+                              quote(labels) + " --stats " + quote(stats) + " --export " +
+                              quote(dir.file("out.msh") + "," + dir.file("out.inp")) +
+                              " --phase-names air,tissue,bone --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (const char* f : {"out.vtu", "out.msh", "out.inp", "labels.nrrd", "labels.ctbl", "stats.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+
+  const dsc::LoadedImage in = dsc::readImage(image), lab = dsc::readImage(labels), gt = dsc::readImage(truth);
+  EXPECT_EQ(lab.volume.geometry.size, in.volume.geometry.size);
+  EXPECT_EQ(lab.volume.geometry.spacing, in.volume.geometry.spacing);
+  EXPECT_EQ(lab.volume.geometry.origin, in.volume.geometry.origin);
+  EXPECT_EQ(lab.volume.geometry.direction, in.volume.geometry.direction);
+  long ok = 0;
+  for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) ok += lab.volume.voxels[v] == gt.volume.voxels[v];
+  EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.97);
+
+  std::ifstream js(stats);
+  std::stringstream text;
+  text << js.rdbuf();
+  for (const char* key : {"\"iterations\"", "\"volume_mm3\"", "\"interface_area_mm2\"", "\"dihedral_degrees\"",
+                          "\"energy\"", "\"tissue\"", "\"seconds\""})
+    EXPECT_NE(text.str().find(key), std::string::npos) << key;
+
+  // The independent checker, where the shared tools are present (a rotated mesh does not
+  // tile an axis-aligned box in LPS, so it checks orientation and conformity here).
+  const std::string checker = dsc::test::dataDir() + "/../tools/meshcheck.py";
+  if (std::filesystem::exists(checker) && std::filesystem::exists("/usr/bin/python3")) {
+    const auto check = runCommand("/usr/bin/python3 " + quote(checker) + " " + quote(mesh));
+    EXPECT_EQ(check.output.find("not positively oriented"), std::string::npos) << check.output;
+    EXPECT_EQ(check.output.find("more than two"), std::string::npos) << check.output;
+  }
+}
+
+TEST(CLISegmentation, UnwritableOutputFailsBeforeAnyWork) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16,16,16 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                              " --labelmap /nonexistent/dir/l.nrrd");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("/nonexistent/dir/l.nrrd"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.vtu")));
+}
+
+}  // namespace
