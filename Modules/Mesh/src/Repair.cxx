@@ -102,7 +102,7 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
     }
     std::sort(work.begin(), work.end());
 
-    if (p.smooth) {
+    if (p.smooth && pass == 0) {  // later passes only clean up after the operations
       // Each non-interface vertex of the neighbourhood once, in index order.
       smoothList.clear();
       for (Tet t : work) {
