@@ -71,3 +71,4 @@ add_dependencies(CLISegmentationTest DSCSegmentation DSCPhantom)
 # The quick-look preview PNG (Modules/Preview), read back with VTK's PNG reader.
 dscseg_add_gtest(PreviewTest SOURCES PreviewTest.cxx LIBS dscpreview dscphantom)
 target_link_libraries(PreviewTest PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+dscseg_add_gtest(MeshCoarseningTest SOURCES MeshCoarseningTest.cxx LIBS dscmesh)

@@ -128,6 +128,15 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       r.stats.relabelled += relabelTets(c, data, rp);
       r.stats.secondsRelabel += since(t0);
     }
+    if (p.coarseningInterval > 0 && it % p.coarseningInterval == 0) {
+      t0 = Clock::now();
+      CoarseningParameters cp = p.coarsening;
+      cp.maxMeanCurvature = p.coarsening.maxMeanCurvature / s0;
+      const CoarseningStats cs = coarsen(c, cp);
+      r.stats.internalCollapses += cs.internalCollapses;
+      r.stats.interfaceCollapses += cs.interfaceCollapses;
+      r.stats.secondsMesh += since(t0);
+    }
     if (it % 10 == 0) {
       t0 = Clock::now();
       const std::vector<Index> vmap = c.compact();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsc/image/Volume.h"
+#include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Deform.h"
 #include "dsc/segmentation/VoxelLabelling.h"
@@ -37,6 +38,10 @@ struct SegmentationParameters {
   double stopEnergyChange = 1e-4;
   int stopWindow = 10;
   DeformParameters deform;
+  // Adaptivity (paper section 4): coarsen every this many iterations (0 = never). The
+  // curvature bound is in voxel units here (the paper's 0.03 per voxel) and converted.
+  int coarseningInterval = 3;
+  CoarseningParameters coarsening;
 };
 
 // One line of progress; the callback returns false to abort.
@@ -55,6 +60,7 @@ struct SegmentationStats {
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
   long initialTetrahedra = 0;
   long relabelled = 0;
+  long internalCollapses = 0, interfaceCollapses = 0;  // by the coarsening
   double energyExternal = 0.0, energyInternal = 0.0;
   long inconsistentRays = 0;  // voxel-labelling tie events in the final pass
 };

@@ -1,0 +1,33 @@
+// Adaptive coarsening (paper section 4): edge collapses where they cost nothing the
+// user cares about. Inside a phase, the shortest edge at each vertex is collapsed when
+// every new tetrahedron keeps volume-length quality above a data-independent bound; on
+// the interface, only where it is flat (small mean curvature) and every new interface
+// triangle keeps its angles. Junction lines and box edges stay.
+#pragma once
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+struct CoarseningParameters {
+  double minQuality = 0.3;          // every new tetrahedron above this (the paper's 0.3)
+  bool interface = true;            // also collapse on flat parts of the interface
+  // Interface vertices with |mean curvature| below this (1 / length, engine units) may
+  // go; the paper's 0.03 per voxel is 0.03 / voxelLength here.
+  double maxMeanCurvature = 0.03;
+  double minInterfaceAngle = 10.0;  // degrees, every new interface triangle
+  int candidates = 3;               // shortest edges tried per vertex
+};
+
+struct CoarseningStats {
+  long internalCollapses = 0, interfaceCollapses = 0;
+};
+
+// |mean curvature| at an interface vertex from the area gradient of its interface
+// triangles: |grad area| / (2 * lumped area). 0 for vertices off the interface.
+double interfaceMeanCurvature(const Complex& c, Vertex v);
+
+// One sweep over the vertices in index order. O(n) star visits.
+CoarseningStats coarsen(Complex& c, const CoarseningParameters& p = {});
+
+}  // namespace dsc

@@ -1,0 +1,94 @@
+// Coarsening: fewer tetrahedra, the validator after every sweep, phases kept, flat
+// interfaces coarsened and curved ones left, junctions untouched.
+#include <gtest/gtest.h>
+
+#include "MeshTestUtilities.h"
+#include "dsc/mesh/Coarsening.h"
+#include "dsc/mesh/Measures.h"
+
+namespace dsc::test {
+namespace {
+
+TEST(MeshCoarsening, InternalCollapsesKeepEveryPhaseExactly) {
+  Complex c = buildLatticeComplex(unitBox(), 1.0 / 12, [](const Vec3& p) {
+    if (p.x() < 0.5) return Label(0);
+    return p.y() < 0.5 ? Label(1) : Label(2);
+  });
+  const auto before = labelVolumes(c);
+  const Index tets = c.tetCount();
+  CoarseningParameters p;
+  p.interface = false;
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    const CoarseningStats s = coarsen(c, p);
+    ASSERT_TRUE(isValid(c)) << "sweep " << sweep;
+    if (sweep == 0) {
+      EXPECT_GT(s.internalCollapses, 0);
+    }
+    EXPECT_EQ(s.interfaceCollapses, 0);
+  }
+  EXPECT_LT(c.tetCount(), tets * 6 / 10);
+  const auto after = labelVolumes(c);
+  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_NEAR(after[k], before[k], 1e-12);
+  EXPECT_NEAR(junctionLength(c), 1.0, 1e-12) << "the junction line is kept";
+  EXPECT_GT(qualityStats(c).minQuality, 0.3 - 1e-9);
+}
+
+TEST(MeshCoarsening, FlatInterfacesCoarsenCurvedOnesStay) {
+  // A plane (flat) and a small ball (curvature 1/0.12 >> bound).
+  Complex c = buildLatticeComplex(unitBox(), 1.0 / 16, [](const Vec3& p) {
+    if ((p - Vec3(0.5, 0.5, 0.3)).norm() < 0.12) return Label(2);
+    return p.z() > 0.625 ? Label(1) : Label(0);  // a lattice plane: flat
+  });
+  const auto areas0 = interfaceAreas(c);
+  const double plane0 = areas0[0].area;  // 0|1: the plane z = 0.625
+  long planeVertices0 = 0;
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    planeVertices0 += c.isAlive(Vertex(v)) && c.isInterface(Vertex(v)) && c.position(Vertex(v)).z() > 0.5;
+  CoarseningParameters p;
+  p.maxMeanCurvature = 0.5;  // per unit length: the plane passes, the ball (about 8) not
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    coarsen(c, p);
+    ASSERT_TRUE(isValid(c));
+  }
+  long planeVertices = 0;
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    planeVertices += c.isAlive(Vertex(v)) && c.isInterface(Vertex(v)) && c.position(Vertex(v)).z() > 0.5;
+  EXPECT_LT(planeVertices, planeVertices0) << "the flat interface lost vertices";
+  const auto areas = interfaceAreas(c);
+  EXPECT_NEAR(areas[0].area, plane0, 1e-9) << "a plane stays a plane";
+  for (Index v = 0; v < c.vertexCapacity(); ++v) {
+    if (c.isAlive(Vertex(v)) && c.isInterface(Vertex(v)) && c.position(Vertex(v)).z() > 0.5) {
+      EXPECT_NEAR(c.position(Vertex(v)).z(), 0.625, 1e-9);
+    }
+  }
+  EXPECT_EQ(componentsPerLabel(c)[2], 1);
+  EXPECT_NEAR(labelVolumes(c)[2], labelVolumes(buildLatticeComplex(unitBox(), 1.0 / 16, [](const Vec3& q) {
+                                  return (q - Vec3(0.5, 0.5, 0.3)).norm() < 0.12 ? Label(2) : Label(0);
+                                }))[2], 1e-9)
+      << "the curved ball was not touched";
+}
+
+TEST(MeshCoarsening, MeanCurvatureOfASphere) {
+  // Vertices pushed onto a sphere of radius 0.3: |H| close to 1 / 0.3.
+  const Vec3 centre(0.5, 0.5, 0.5);
+  Complex c = makeComplex(1.0 / 24, [&](const Vec3& p) { return (p - centre).norm() < 0.3; });
+  for (int k = 0; k < 3; ++k) {
+    Destinations d(c);
+    for (Index v = 0; v < c.vertexCapacity(); ++v)
+      if (c.isAlive(Vertex(v)) && c.isInterface(Vertex(v)))
+        d.set(Vertex(v), centre + 0.3 * (c.position(Vertex(v)) - centre).normalized());
+    deform(c, d);
+  }
+  double sum = 0.0;
+  long n = 0;
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    if (c.isAlive(Vertex(v)) && c.isInterface(Vertex(v))) {
+      sum += interfaceMeanCurvature(c, Vertex(v));
+      ++n;
+    }
+  EXPECT_NEAR(sum / n, 1.0 / 0.3, 0.1 / 0.3);
+  EXPECT_EQ(interfaceMeanCurvature(c, Vertex(0)), 0.0);  // a box corner, off the interface
+}
+
+}  // namespace
+}  // namespace dsc::test
