@@ -10,13 +10,21 @@ constexpr int kMaxRing = 12;
 
 // The dynamic programme over sub-polygons r[i..j] (Klincsek): best[i][j] is the best
 // worst quality of the tetrahedra built on a triangulation of r[i..j], split[i][j] the
-// apex k of the triangle on the chord (i, j).
+// apex k of the triangle on the chord (i, j). The ring is stored rotated and closed
+// (r[m] = r[0]); a ring of two labels is split by the chord (0, cut) into one polygon
+// per label, so each label keeps its region and the (flat) interface its plane.
 struct RemovalPlan {
   int m = 0;
-  double best[kMaxRing][kMaxRing];
-  int split[kMaxRing][kMaxRing];
+  int cut = 0;  // 0: one label, polygon 0..m-1; else polygons 0..cut and cut..m
+  double best[kMaxRing + 1][kMaxRing + 1];
+  int split[kMaxRing + 1][kMaxRing + 1];
   double worstOld = 1.0;
-  Label label = 0;
+  Label label = 0, otherLabel = 0;
+  std::vector<Vertex> r;  // rotated ring, m + 1 entries
+  double quality() const {
+    if (cut == 0) return best[0][m - 1];
+    return std::min(best[0][cut], best[cut][m]);
+  }
 };
 
 bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p,
@@ -26,17 +34,38 @@ bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalPara
   const int m = static_cast<int>(ring.size());
   if (rv.size() != ring.size() || m < 3 || m > std::min(p.maxRing, kMaxRing)) return false;
   plan.m = m;
-  plan.label = c.label(ring[0]);
   plan.worstOld = 1.0;
-  for (Tet t : ring) {
-    if (c.label(t) != plan.label) return false;
-    plan.worstOld = std::min(plan.worstOld, c.quality(t));
+  // Ring tet k is (a, b, r_k, r_k+1); a label change at r_k lies between tets k-1 and k.
+  int changes = 0, first = 0, second = 0;
+  for (int k = 0; k < m; ++k) {
+    plan.worstOld = std::min(plan.worstOld, c.quality(ring[k]));
+    if (c.label(ring[(k + m - 1) % m]) != c.label(ring[k])) {
+      (changes == 0 ? first : second) = k;
+      ++changes;
+    }
   }
+  if (changes != 0 && changes != 2) return false;
+  if (changes == 2) {
+    if (!(p.flatInterfaceCosine > 0.0)) return false;
+    // The two interface faces (a, b, r_first) and (a, b, r_second) must be coplanar.
+    const Vec3 n1 = triangleAreaNormal(c.position(a), c.position(b), c.position(rv[first]));
+    const Vec3 n2 = triangleAreaNormal(c.position(a), c.position(b), c.position(rv[second]));
+    const double d = n1.norm() * n2.norm();
+    if (!(d > 0.0) || std::abs(n1.dot(n2)) < p.flatInterfaceCosine * d) return false;
+  }
+  plan.r.resize(m + 1);
+  for (int k = 0; k <= m; ++k) plan.r[k] = rv[(first + k) % m];
+  plan.cut = changes == 2 ? (second - first + m) % m : 0;
+  plan.label = c.label(ring[first]);
+  plan.otherLabel = changes == 2 ? c.label(ring[second]) : plan.label;
+  if (changes == 2 && (plan.cut < 2 || m - plan.cut < 2)) return false;  // a side would vanish
+
   const Vec3& pa = c.position(a);
   const Vec3& pb = c.position(b);
-  auto pos = [&](int i) -> const Vec3& { return c.position(rv[i]); };
-  for (int len = 2; len < m; ++len)
-    for (int i = 0; i + len < m; ++i) {
+  auto pos = [&](int i) -> const Vec3& { return c.position(plan.r[i]); };
+  const int last = changes == 2 ? m : m - 1;
+  for (int len = 2; len <= last; ++len)
+    for (int i = 0; i + len <= last; ++i) {
       const int j = i + len;
       plan.best[i][j] = -2.0;
       plan.split[i][j] = -1;
@@ -54,14 +83,15 @@ bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalPara
   return true;
 }
 
-void emitTriangulation(const RemovalPlan& plan, int i, int j, Vertex a, Vertex b,
-                       const std::vector<Vertex>& rv, std::vector<TetSpec>& out) {
+void emitTriangulation(const RemovalPlan& plan, int i, int j, Label label, Vertex a, Vertex b,
+                       std::vector<TetSpec>& out) {
   if (j - i < 2) return;
   const int k = plan.split[i][j];
-  out.push_back({{a.idx(), rv[i].idx(), rv[k].idx(), rv[j].idx()}, plan.label});
-  out.push_back({{b.idx(), rv[i].idx(), rv[j].idx(), rv[k].idx()}, plan.label});
-  emitTriangulation(plan, i, k, a, b, rv, out);
-  emitTriangulation(plan, k, j, a, b, rv, out);
+  const auto& r = plan.r;
+  out.push_back({{a.idx(), r[i].idx(), r[k].idx(), r[j].idx()}, label});
+  out.push_back({{b.idx(), r[i].idx(), r[j].idx(), r[k].idx()}, label});
+  emitTriangulation(plan, i, k, label, a, b, out);
+  emitTriangulation(plan, k, j, label, a, b, out);
 }
 
 struct RemovalScratch {
@@ -82,16 +112,23 @@ double edgeRemovalQuality(const Complex& c, Vertex a, Vertex b, const EdgeRemova
                           Tet seed) {
   RemovalScratch& s = scratch();
   if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan)) return -1.0;
-  return s.plan.best[0][s.plan.m - 1];
+  return s.plan.quality();
 }
 
 bool removeEdge(Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p, Tet seed) {
   RemovalScratch& s = scratch();
   if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan)) return false;
-  if (!(s.plan.best[0][s.plan.m - 1] > s.plan.worstOld + p.minImprovement)) return false;
+  const double q = s.plan.quality();
+  if (!(q > s.plan.worstOld + p.minImprovement) || !(q > 0.0)) return false;  // never invert
   s.fresh.clear();
-  emitTriangulation(s.plan, 0, s.plan.m - 1, a, b, s.rv, s.fresh);
-  c.replaceTets(s.ring, s.fresh, nullptr, /*keepFlags=*/true);  // one label, same vertices
+  if (s.plan.cut == 0) {
+    emitTriangulation(s.plan, 0, s.plan.m - 1, s.plan.label, a, b, s.fresh);
+  } else {
+    emitTriangulation(s.plan, 0, s.plan.cut, s.plan.label, a, b, s.fresh);
+    emitTriangulation(s.plan, s.plan.cut, s.plan.m, s.plan.otherLabel, a, b, s.fresh);
+  }
+  // One label and the same vertices keep every flag; across an interface, recompute.
+  c.replaceTets(s.ring, s.fresh, nullptr, /*keepFlags=*/s.plan.cut == 0);
   return true;
 }
 

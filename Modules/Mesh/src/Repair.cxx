@@ -60,7 +60,8 @@ Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairS
   CollapseParameters unsafe = safe;
   unsafe.minQuality = p.minQuality;
   unsafe.preserveInterface = false;
-  for (const CollapseParameters* cp : {&safe, &unsafe})
+  for (const CollapseParameters* cp : {&safe, &unsafe}) {
+    if (cp == &unsafe && p.keepInterface) break;
     for (int e : order) {
       const Vertex kept = collapseEdgeBest(c, Vertex(v[kEdges[e][0]]), Vertex(v[kEdges[e][1]]), *cp);
       if (kept.isValid()) {
@@ -68,6 +69,7 @@ Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairS
         return kept;
       }
     }
+  }
   const int longest = order[5];
   const Vertex nv = splitEdge(c, Vertex(v[kEdges[longest][0]]), Vertex(v[kEdges[longest][1]]),
                               0.5, p.minQuality);
@@ -128,7 +130,7 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
         changed = true;
       }
     }
-    if (p.longInterfaceEdge > 0.0) {
+    if (p.longInterfaceEdge > 0.0 && !p.keepInterface) {
       const double limit2 = p.longInterfaceEdge * p.longInterfaceEdge * c.edgeLength() * c.edgeLength();
       for (Tet t : work) {
         if (!c.isAlive(t)) continue;
@@ -150,6 +152,36 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
       }
     }
     if (!changed) break;
+  }
+  return s;
+}
+
+RepairStats improveQuality(Complex& c, int passes) {
+  RepairParameters p;
+  p.keepInterface = true;
+  p.passes = passes;
+  p.smoothBelowQuality = 1.0;  // every vertex off the interface
+  p.lowQuality = 0.4;
+  RepairStats s = repairAll(c, p);
+  // The worst elements left sit on the interface: slide their interface vertices
+  // within the tangent plane, then repair once more.
+  std::vector<Vertex> touched;
+  std::vector<Tet> star;
+  for (int round = 0; round < passes; ++round) {
+    touched.clear();
+    for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+      const Vertex v(vi);
+      if (!c.isAlive(v) || !c.isInterface(v)) continue;
+      c.star(v, star);
+      double worst = 1.0;
+      for (Tet t : star) worst = std::min(worst, c.quality(t));
+      if (worst < p.lowQuality && smoothInterfaceVertexTangentially(c, v)) {
+        ++s.smoothed;
+        touched.push_back(v);
+      }
+    }
+    if (touched.empty()) break;
+    s += repairAround(c, touched, p);
   }
   return s;
 }

@@ -191,6 +191,11 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     }
   }
   r.stats.energyExternal = eExt;
+  if (p.finalQualityPass) {
+    t0 = Clock::now();
+    improveQuality(c);
+    r.stats.secondsMesh += since(t0);
+  }
   c.compact();
   labelVoxels(c, vg, r.voxels);
   r.stats.energyExternal = data.updateMeansAndEnergy(r.voxels);

@@ -24,6 +24,9 @@ struct RepairParameters {
   // Only vertices of tetrahedra below this quality are smoothed (the lattice's are 0.66).
   double smoothBelowQuality = 0.45;
   int passes = 2;  // sweeps over the neighbourhood per call
+  // Never change the interface: only interface-preserving collapses, no long-edge splits
+  // (the final quality pass).
+  bool keepInterface = false;
 };
 
 struct RepairStats {
@@ -38,5 +41,9 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
 
 // Repairs the whole complex. O(n) per pass.
 RepairStats repairAll(Complex& c, const RepairParameters& p);
+
+// The final quality pass: smoothing, flips, edge removal and interface-preserving
+// collapses over the whole complex, labels and interfaces untouched. O(n) per pass.
+RepairStats improveQuality(Complex& c, int passes = 3);
 
 }  // namespace dsc

@@ -12,4 +12,10 @@ namespace dsc {
 // O(|star(v)|) per trial.
 bool smoothVertex(Complex& c, Vertex v);
 
+// Moves an interface vertex (not a junction, not on the box) within the tangent plane
+// of its interface towards the centroid of its interface neighbours, by at most
+// maxStep * L, keeping the move only if the worst quality of its star improves. The
+// interface moves off its old surface only by the curvature times the step squared.
+bool smoothInterfaceVertexTangentially(Complex& c, Vertex v, double maxStep = 0.2);
+
 }  // namespace dsc

@@ -42,6 +42,7 @@ struct SegmentationParameters {
   // curvature bound is in voxel units here (the paper's 0.03 per voxel) and converted.
   int coarseningInterval = 3;
   CoarseningParameters coarsening;
+  bool finalQualityPass = true;  // improve the worst elements at the end, interfaces kept
 };
 
 // One line of progress; the callback returns false to abort.

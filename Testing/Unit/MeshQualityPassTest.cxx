@@ -1,0 +1,101 @@
+// The final quality pass and the interface-aware edge removal it relies on: labels,
+// volumes and the voxel labelling stay, the worst elements improve, the complex stays
+// valid.
+#include <gtest/gtest.h>
+
+#include "MeshTestUtilities.h"
+#include "dsc/mesh/EdgeRemoval.h"
+#include "dsc/mesh/Measures.h"
+#include "dsc/mesh/Repair.h"
+#include "dsc/segmentation/VoxelLabelling.h"
+
+namespace dsc::test {
+namespace {
+
+TEST(MeshQualityPass, EdgeRemovalAcrossAFlatInterfaceKeepsBothRegions) {
+  Complex c = buildLatticeComplex(unitBox(), 0.25, [](const Vec3& p) {
+    return p.x() < 0.5 ? Label(1) : Label(0);  // the lattice plane x = 0.5
+  });
+  const auto volumes = labelVolumes(c);
+  long removed = 0;
+  for (Index a = 0; a < c.vertexCapacity(); ++a) {
+    if (!c.isAlive(Vertex(a)) || !c.isInterface(Vertex(a))) continue;
+    std::vector<Vertex> nbrs;
+    c.adjacentVertices(Vertex(a), nbrs);
+    for (Vertex b : nbrs) {
+      if (!c.isInterface(b) || c.interfaceFaceCountAroundEdge(Vertex(a), b) != 2) continue;
+      EdgeRemovalParameters p;
+      p.minImprovement = -1.0;  // the mechanics: any valid result
+      if (removeEdge(c, Vertex(a), b, p)) {
+        ++removed;
+        ASSERT_TRUE(isValid(c));
+        break;
+      }
+    }
+  }
+  EXPECT_GT(removed, 0);
+  const auto after = labelVolumes(c);
+  EXPECT_NEAR(after[0], volumes[0], 1e-12);
+  EXPECT_NEAR(after[1], volumes[1], 1e-12);
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    if (c.isAlive(Vertex(v)) && c.isInterface(Vertex(v))) {
+      EXPECT_NEAR(c.position(Vertex(v)).x(), 0.5, 1e-12);
+    }
+  // A bent interface is refused.
+  EdgeRemovalParameters strict;
+  strict.flatInterfaceCosine = 0.0;
+  for (Index a = 0; a < c.vertexCapacity(); ++a) {
+    if (!c.isAlive(Vertex(a)) || !c.isInterface(Vertex(a))) continue;
+    std::vector<Vertex> nbrs;
+    c.adjacentVertices(Vertex(a), nbrs);
+    for (Vertex b : nbrs)
+      if (c.isInterface(b)) {
+        EXPECT_LT(edgeRemovalQuality(c, Vertex(a), b, strict), 0.0);
+      }
+  }
+}
+
+TEST(MeshQualityPass, ImprovesTheWorstElementsAndKeepsTheSegmentation) {
+  // A ball grown and jiggled by deform leaves poor tetrahedra around its interface.
+  const Vec3 centre(0.5, 0.5, 0.5);
+  Complex c = makeComplex(1.0 / 16, [&](const Vec3& p) { return (p - centre).norm() < 0.25; });
+  for (int k = 0; k < 6; ++k) {
+    Destinations d(c);
+    const double r = 0.25 + 0.02 * k;
+    for (Index v = 0; v < c.vertexCapacity(); ++v)
+      if (c.isAlive(Vertex(v)) && c.isInterface(Vertex(v))) {
+        const Vec3 off = c.position(Vertex(v)) - centre;
+        d.set(Vertex(v), centre + (r + 0.01 * std::sin(37.0 * off.x())) * off.normalized());
+      }
+    deform(c, d);
+  }
+  ASSERT_TRUE(isValid(c));
+  const VoxelGrid grid{{40, 40, 40}, {1.0 / 40, 1.0 / 40, 1.0 / 40}};
+  // The grid's box is [-s/2, (n - 1/2) s]: shift the complex's frame by s/2 for labelling.
+  auto voxelLabels = [&](const Complex& m) {
+    Complex shifted = m;
+    for (Index v = 0; v < shifted.vertexCapacity(); ++v)
+      if (shifted.isAlive(Vertex(v)))
+        shifted.setPosition(Vertex(v), shifted.position(Vertex(v)) - Vec3::Constant(0.5 / 40));
+    VoxelLabelling out;
+    labelVoxels(shifted, grid, out);
+    return out.labels;
+  };
+  const auto before = voxelLabels(c);
+  const auto volumes = labelVolumes(c);
+  const QualityStats q0 = qualityStats(c);
+  improveQuality(c);
+  ASSERT_TRUE(isValid(c));
+  const QualityStats q1 = qualityStats(c);
+  EXPECT_GE(q1.minQuality, q0.minQuality);
+  EXPECT_GE(q1.minDihedral, q0.minDihedral - 1e-9);
+  const auto after = voxelLabels(c);
+  long differ = 0;
+  for (std::size_t k = 0; k < before.size(); ++k) differ += before[k] != after[k];
+  EXPECT_LT(static_cast<double>(differ) / before.size(), 0.001);
+  const auto v1 = labelVolumes(c);
+  for (std::size_t k = 0; k < volumes.size(); ++k) EXPECT_NEAR(v1[k], volumes[k], 0.005 * volumes[k]);
+}
+
+}  // namespace
+}  // namespace dsc::test
