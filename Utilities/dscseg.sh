@@ -49,7 +49,9 @@ demo() {
   cmake --build "${BUILD}" -j"${JOBS}" --target DSCPhantom DSCSegmentation
   mkdir -p "${OUT}"
   "${BUILD}/bin/DSCPhantom" "${OUT}/phantom.nrrd" "${OUT}/phantom_labels.nrrd" --noise-variance 0.002 --blur 0.7
-  "${BUILD}/bin/DSCSegmentation" "${OUT}/phantom.nrrd" "${OUT}/phantom.vtu" --info
+  "${BUILD}/bin/DSCSegmentation" "${OUT}/phantom.nrrd" "${OUT}/phantom.vtu" \
+    --labelmap "${OUT}/phantom_segmentation.nrrd" --stats "${OUT}/phantom_stats.json"
+  log "wrote ${OUT}/phantom.vtu (open in 3D Slicer or ParaView), ${OUT}/phantom_segmentation.nrrd, ${OUT}/phantom_stats.json"
 }
 
 run_tests() {
