@@ -35,7 +35,8 @@ double interfaceMeanCurvature(const Complex& c, Vertex v) {
   return area > 0.0 ? grad.norm() / (2.0 * area) : 0.0;
 }
 
-CoarseningStats coarsen(Complex& c, const CoarseningParameters& p) {
+CoarseningStats coarsen(Complex& c, const CoarseningParameters& p, CoarseningMemory* memory) {
+  if (memory) memory->refusedAt.resize(c.vertexCapacity(), 0);
   CoarseningStats s;
   CollapseParameters cp;
   cp.minQuality = p.minQuality;
@@ -47,6 +48,8 @@ CoarseningStats coarsen(Complex& c, const CoarseningParameters& p) {
   for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
     const Vertex v(vi);
     if (!c.isAlive(v) || fixedAxes(c.boxMask(v)) == 7) continue;  // corners stay
+    if (memory && memory->refusedAt[vi] != 0 && c.neighbourhoodVersion(v) < memory->refusedAt[vi])
+      continue;  // refused before, and nothing around it changed since
     const bool onInterface = c.isInterface(v);
     if (onInterface) {
       if (!p.interface || c.isJunction(v)) continue;
@@ -62,6 +65,7 @@ CoarseningStats coarsen(Complex& c, const CoarseningParameters& p) {
         candidates.emplace_back((c.position(w) - c.position(v)).squaredNorm(), w);
     std::sort(candidates.begin(), candidates.end());
     if (static_cast<int>(candidates.size()) > p.candidates) candidates.resize(p.candidates);
+    bool collapsed = false;
     for (const auto& cand : candidates) {
       const Vertex w = cand.second;
       bool done;
@@ -74,9 +78,12 @@ CoarseningStats coarsen(Complex& c, const CoarseningParameters& p) {
       }
       if (done) {
         ++(onInterface ? s.interfaceCollapses : s.internalCollapses);
+        collapsed = true;
         break;
       }
     }
+    if (memory && !collapsed && vi < static_cast<Index>(memory->refusedAt.size()))
+      memory->refusedAt[vi] = c.currentVersion() + 1;
   }
   return s;
 }

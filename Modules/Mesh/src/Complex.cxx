@@ -39,6 +39,7 @@ Vertex Complex::addVertex(const Vec3& p) {
   vbox_.push_back(boxMaskOf(p));
   vflags_.push_back(kAlive);
   vstamp_.push_back(0);
+  vversion_.push_back(++version_);
   return Vertex(static_cast<Index>(pos_.size() - 1));
 }
 
@@ -126,7 +127,18 @@ int Complex::localIndex(Tet t, Vertex v) const {
 void Complex::setLabel(Tet t, Label l) {
   if (tlabel_[t.idx()] == l) return;
   tlabel_[t.idx()] = l;
-  for (Index v : tv_[t.idx()]) updateVertexFlags(Vertex(v));
+  for (Index v : tv_[t.idx()]) {
+    updateVertexFlags(Vertex(v));
+    vversion_[v] = ++version_;
+  }
+}
+
+std::uint64_t Complex::neighbourhoodVersion(Vertex v) const {
+  star(v, scratchTets_);
+  std::uint64_t latest = vversion_[v.idx()];
+  for (Tet t : scratchTets_)
+    for (Index w : tv_[t.idx()]) latest = std::max(latest, vversion_[w]);
+  return latest;
 }
 
 void Complex::setAllLabels(const std::vector<Label>& labels) {
@@ -134,7 +146,10 @@ void Complex::setAllLabels(const std::vector<Label>& labels) {
   for (Index t = 0; t < tetCapacity(); ++t)
     if (talive_[t]) tlabel_[t] = labels[t];
   for (Index v = 0; v < vertexCapacity(); ++v)
-    if (vflags_[v] & kAlive) updateVertexFlags(Vertex(v));
+    if (vflags_[v] & kAlive) {
+      updateVertexFlags(Vertex(v));
+      vversion_[v] = ++version_;
+    }
 }
 
 double Complex::quality(Tet t) const {
@@ -445,8 +460,12 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
   }
 
   // 4. Back-references and flags of every vertex whose star changed.
+  ++version_;
   for (Index t : newSlots_)
-    for (Index v : tv_[t]) vtet_[v] = t;
+    for (Index v : tv_[t]) {
+      vtet_[v] = t;
+      vversion_[v] = version_;
+    }
   if (!keepFlags) {
     const std::uint32_t vs = nextVertexStamp();
     for (Index t : newSlots_)
@@ -480,6 +499,7 @@ std::vector<Index> Complex::compact() {
     vtet_[w] = tmap[vtet_[v]];
     vbox_[w] = vbox_[v];
     vflags_[w] = vflags_[v];
+    vversion_[w] = vversion_[v];
   }
   for (Index t = 0; t < tetCapacity(); ++t) {
     const Index u = tmap[t];
@@ -495,6 +515,7 @@ std::vector<Index> Complex::compact() {
   vtet_.resize(nv);
   vbox_.resize(nv);
   vflags_.resize(nv);
+  vversion_.resize(nv);
   vstamp_.assign(nv, 0);
   tv_.resize(nt);
   tn_.resize(nt);

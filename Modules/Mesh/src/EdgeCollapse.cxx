@@ -238,9 +238,10 @@ double collapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3& at,
   return q;
 }
 
-bool collapseEdge(Complex& c, Vertex u, Vertex v, const Vec3& at, const CollapseParameters& p) {
-  if (collapseQuality(c, u, v, at, p) < 0.0) return false;
-  LinkScratch& s = scratch();
+namespace {
+
+// Performs a collapse already accepted, with the stars of u and v in s.su and s.sv.
+void commitCollapse(Complex& c, Vertex u, Vertex v, const Vec3& at, LinkScratch& s) {
   static thread_local std::vector<Tet> old;
   static thread_local std::vector<TetSpec> fresh;
   old = s.su;
@@ -258,6 +259,13 @@ bool collapseEdge(Complex& c, Vertex u, Vertex v, const Vec3& at, const Collapse
   c.relocate(v, at);
   c.replaceTets(old, fresh);
   c.removeVertex(u);
+}
+
+}  // namespace
+
+bool collapseEdge(Complex& c, Vertex u, Vertex v, const Vec3& at, const CollapseParameters& p) {
+  if (collapseQuality(c, u, v, at, p) < 0.0) return false;  // fills the stars
+  commitCollapse(c, u, v, at, scratch());
   return true;
 }
 
@@ -272,10 +280,13 @@ Vertex collapseEdgeBest(Complex& c, Vertex a, Vertex b, const CollapseParameters
   LinkScratch& s = scratch();
   double best = -1.0;
   int pick = -1;
+  // The stars once; the option that keeps a swaps the roles of the two.
+  static thread_local std::vector<Tet> starA, starB;
+  c.star(a, starA);
+  c.star(b, starB);
   for (int i = 0; i < 3; ++i) {
-    // The stars of u and v: swap roles for the option that keeps a.
-    c.star(options[i].u, s.su);
-    c.star(options[i].v, s.sv);
+    s.su = options[i].u == a ? starA : starB;
+    s.sv = options[i].u == a ? starB : starA;
     const double q = geometricCollapseQuality(c, options[i].u, options[i].v, options[i].at, p, s);
     if (q > best) {
       best = q;
@@ -284,9 +295,12 @@ Vertex collapseEdgeBest(Complex& c, Vertex a, Vertex b, const CollapseParameters
   }
   if (pick < 0) return Vertex();
   // The link condition is symmetric in a and b: one test serves every option.
-  if (!isCollapseLinkConditionOk(c, a, b)) return Vertex();
   const Option& o = options[pick];
-  return collapseEdge(c, o.u, o.v, o.at, p) ? o.v : Vertex();
+  s.su = o.u == a ? starA : starB;
+  s.sv = o.u == a ? starB : starA;
+  if (!linkConditionOnStars(c, o.u, o.v, s)) return Vertex();
+  commitCollapse(c, o.u, o.v, o.at, s);
+  return o.v;
 }
 
 }  // namespace dsc

@@ -63,6 +63,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   std::vector<double> dtFactor, energyHistory;
   std::vector<Vec3> lastMove;
   std::vector<unsigned char> wasInterface;
+  CoarseningMemory coarseningMemory;
   RelabelParameters rp;
   rp.alpha = p.alpha;
   rp.voxelLength = s0;
@@ -132,7 +133,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       t0 = Clock::now();
       CoarseningParameters cp = p.coarsening;
       cp.maxMeanCurvature = p.coarsening.maxMeanCurvature / s0;
-      const CoarseningStats cs = coarsen(c, cp);
+      const CoarseningStats cs = coarsen(c, cp, &coarseningMemory);
       r.stats.internalCollapses += cs.internalCollapses;
       r.stats.interfaceCollapses += cs.interfaceCollapses;
       r.stats.secondsMesh += since(t0);
@@ -143,12 +144,15 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       std::vector<double> f2(c.vertexCapacity(), 1.0);
       std::vector<Vec3> m2(c.vertexCapacity(), Vec3::Zero());
       std::vector<unsigned char> w2(c.vertexCapacity(), 0);
+      std::vector<std::uint64_t> r2(c.vertexCapacity(), 0);
       for (std::size_t old = 0; old < vmap.size() && old < dtFactor.size(); ++old)
         if (vmap[old] != kNoIndex) {
           f2[vmap[old]] = dtFactor[old];
           m2[vmap[old]] = lastMove[old];
           w2[vmap[old]] = wasInterface[old];
+          if (old < coarseningMemory.refusedAt.size()) r2[vmap[old]] = coarseningMemory.refusedAt[old];
         }
+      coarseningMemory.refusedAt.swap(r2);
       dtFactor.swap(f2);
       lastMove.swap(m2);
       wasInterface.swap(w2);

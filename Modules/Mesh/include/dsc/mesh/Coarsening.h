@@ -5,6 +5,9 @@
 // triangle keeps its angles. Junction lines and box edges stay.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "dsc/mesh/Complex.h"
 
 namespace dsc {
@@ -27,7 +30,16 @@ struct CoarseningStats {
 // triangles: |grad area| / (2 * lumped area). 0 for vertices off the interface.
 double interfaceMeanCurvature(const Complex& c, Vertex v);
 
-// One sweep over the vertices in index order. O(n) star visits.
-CoarseningStats coarsen(Complex& c, const CoarseningParameters& p = {});
+// Remembers, per vertex index, the complex's version when a collapse at the vertex was
+// last refused, so that a later sweep skips vertices whose neighbourhood has not
+// changed since. Indices follow the complex: remap or clear it after compact().
+struct CoarseningMemory {
+  std::vector<std::uint64_t> refusedAt;
+};
+
+// One sweep over the vertices in index order. O(n) star visits; with a memory, vertices
+// refused before and untouched since cost one star visit.
+CoarseningStats coarsen(Complex& c, const CoarseningParameters& p = {},
+                        CoarseningMemory* memory = nullptr);
 
 }  // namespace dsc

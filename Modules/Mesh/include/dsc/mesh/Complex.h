@@ -81,12 +81,23 @@ class Complex {
   double edgeLength() const { return edgeLength_; }
   const Vec3& position(Vertex v) const { return pos_[v.idx()]; }
   // Moves a vertex; its box mask stays (motion is constrained to its box planes).
-  void setPosition(Vertex v, const Vec3& p) { pos_[v.idx()] = p; }
+  void setPosition(Vertex v, const Vec3& p) {
+    pos_[v.idx()] = p;
+    vversion_[v.idx()] = ++version_;
+  }
   // Moves a vertex anywhere in the box and recomputes its box mask (used by collapses).
   void relocate(Vertex v, const Vec3& p) {
     pos_[v.idx()] = p;
+    vversion_[v.idx()] = ++version_;
     vbox_[v.idx()] = boxMaskOf(p);
   }
+  // A counter that grows whenever v moves, its star changes or a tetrahedron of it is
+  // relabelled: a consumer that remembers it knows whether v's neighbourhood changed.
+  std::uint64_t version(Vertex v) const { return vversion_[v.idx()]; }
+  // The largest version over v and the vertices of its star. O(|star(v)|).
+  std::uint64_t neighbourhoodVersion(Vertex v) const;
+  std::uint64_t currentVersion() const { return version_; }
+
   // The vertex lies on a box face of the mesh: has a face without a neighbour.
   bool isOnMeshBoundary(Vertex v) const;
   std::uint8_t boxMask(Vertex v) const { return vbox_[v.idx()]; }
@@ -171,6 +182,8 @@ class Complex {
   std::vector<Index> vtet_;
   std::vector<std::uint8_t> vbox_;
   std::vector<std::uint8_t> vflags_;
+  std::vector<std::uint64_t> vversion_;
+  std::uint64_t version_ = 0;
   std::vector<Index> freeV_;
 
   std::vector<std::array<Index, 4>> tv_;
