@@ -1,3 +1,5 @@
+find_package(Threads REQUIRED)
+
 # dscsegcli: option parsing, input loading, the segmentation stage and the reports,
 # separable from main() so that options and stages can be added piece by piece.
 add_library(dscsegcli STATIC
@@ -6,13 +8,21 @@ add_library(dscsegcli STATIC
   InfoReport.cxx
   SegmentationRun.cxx
   StatsReport.cxx
+  ParameterTable.cxx
+  RunControl.cxx
 )
 target_include_directories(dscsegcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The ITK <-> Volume conversion lives with the IO module; one copy serves both.
 target_include_directories(dscsegcli PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
-target_link_libraries(dscsegcli PUBLIC dscio dscimage dscitk dscexport dsccliutil PRIVATE dscseg_tclap)
+target_link_libraries(dscsegcli PUBLIC dscio dscimage dscitk dscexport dscpreview dsccliutil PRIVATE dscseg_tclap
+  Threads::Threads)
+# The module description points at the walkthrough as installed.
+include(GNUInstallDirs)
+set_source_files_properties(ParameterTable.cxx PROPERTIES COMPILE_DEFINITIONS
+  "DSCSEG_DOCUMENTATION_URL=\"file://${CMAKE_INSTALL_FULL_DOCDIR}/Slicer.md\"")
 dscseg_warnings(dscsegcli)
 
 add_executable(DSCSegmentation DSCSegmentation.cxx)
 target_link_libraries(DSCSegmentation PRIVATE dscsegcli)
 dscseg_warnings(DSCSegmentation)
+

@@ -1,13 +1,21 @@
 // DSCSegmentation INPUT OUTPUT.vtu [options]: the project's main program.
 // Stages: parse options -> check every output path -> load the input -> (--info:
 // report) -> segmentation (itk::DSCSegmentationImageFilter) -> write mesh, exports,
-// label map, statistics. Every file is written to a temporary name and renamed.
+// label map, statistics, preview, and for 3D Slicer the return parameters. Every file is
+// written to a temporary name and renamed. `--xml` prints the Slicer module description;
+// SIGTERM/SIGINT cancel (RunControl.h).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "ErrorReporting.h"
 #include "InfoReport.h"
 #include "InputLoading.h"
 #include "SegmentationOptions.h"
+#include "RunControl.h"
 #include "SegmentationRun.h"
 #include "StatsReport.h"
 #include "dsc/Error.h"
@@ -17,8 +25,13 @@
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/io/ImageWriter.h"
 #include "dsc/io/OutputPath.h"
+#include "dsc/preview/Preview.h"
 
 namespace {
+
+bool hasSuffix(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
 
 // The colour table beside a label map: OUT.nrrd -> OUT.ctbl (3D Slicer reads it).
 std::string colourTablePath(const std::string& labelmap) {
@@ -33,11 +46,74 @@ std::string colourTablePath(const std::string& labelmap) {
   return stem + ".ctbl";
 }
 
+// The "name = value" lines 3D Slicer reads back after the run (vectors comma-joined),
+// written atomically. Names: ParameterTable.cxx, returnParameterTable().
+void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput& input,
+                           const dsc::cli::SegmentationOptions& options, const dsc::cli::SegmentationOutput& out) {
+  auto joined = [](const std::vector<double>& v) {
+    std::ostringstream os;
+    os << std::setprecision(10);
+    for (std::size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
+    return os.str();
+  };
+  std::vector<double> means(static_cast<std::size_t>(options.phases), 0.0);
+  if (options.probability.empty())
+    for (std::size_t k = 0; k < means.size() && k < out.means.size(); ++k)
+      means[k] = input.window.low + out.means[k] * (input.window.high - input.window.low);
+  std::vector<double> volumes = out.measures.volumes;
+  volumes.resize(static_cast<std::size_t>(options.phases), 0.0);
+  std::ostringstream text;
+  text << std::setprecision(10);
+  text << "phaseMeans = " << joined(means) << "\n";
+  text << "phaseVolumes = " << joined(volumes) << "\n";
+  text << "iterations = " << out.stats.iterations << "\n";
+  text << "finalEnergy = " << out.stats.energyExternal + out.stats.energyInternal << "\n";
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text.str();
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw dsc::OutputError(path + ": cannot write the return parameters");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw dsc::OutputError(path + ": cannot write the return parameters");
+  }
+}
+
+// The outputs of one run: each is written atomically; a cancel between two of them
+// removes those already written, so a cancelled run leaves nothing.
+class RunOutputs {
+ public:
+  template <typename Write>
+  void write(const std::string& path, Write&& writeFile) {
+    dsc::cli::throwIfCancelled();
+    writeFile();
+    written_.push_back(path);
+    try {
+      dsc::cli::throwIfCancelled();
+    } catch (...) {
+      removeAll();
+      throw;
+    }
+  }
+  void removeAll() {
+    for (const std::string& p : written_) std::remove(p.c_str());
+    written_.clear();
+  }
+
+ private:
+  std::vector<std::string> written_;
+};
+
 int run(int argc, char** argv) {
   using namespace dsc::cli;
   const ParsedCommandLine parsed = parseSegmentationOptions(argc, argv);
   if (parsed.exitNow) return 0;
-  const SegmentationOptions& options = parsed.options;
+  SegmentationOptions options = parsed.options;
   // Every output is checked before any work, so a bad path fails at once.
   if (!options.info) {
     if (!dsc::isSupportedMeshExtension(options.output))
@@ -47,37 +123,93 @@ int run(int argc, char** argv) {
       if (!dsc::isSupportedMeshExtension(e)) throw dsc::ParameterError(e + ": unsupported mesh format");
     if (!options.labelmap.empty() && !dsc::isSupportedVolumeExtension(options.labelmap))
       throw dsc::ParameterError(options.labelmap + ": unsupported label map format (use .nrrd, .nii, .nii.gz, .mha)");
+    if (!options.preview.empty() && !hasSuffix(options.preview, ".png"))
+      throw dsc::ParameterError(options.preview + ": the preview is a PNG (use .png)");
   }
   dsc::requireWritableOutput(options.output);
   for (const std::string& e : options.exports) dsc::requireWritableOutput(e);
   if (!options.labelmap.empty()) dsc::requireWritableOutput(options.labelmap);
   if (!options.stats.empty()) dsc::requireWritableOutput(options.stats);
+  if (!options.preview.empty()) dsc::requireWritableOutput(options.preview);
+  if (!options.returnParameterFile.empty()) dsc::requireWritableOutput(options.returnParameterFile);
 
+  installCancellation();
+  ProgressReporter progress(options.slicerProgress ? ProgressReporter::Mode::Slicer
+                            : options.quiet         ? ProgressReporter::Mode::Quiet
+                                                    : ProgressReporter::Mode::Human);
+  if (!options.info) progress.start("Segmenting " + options.input + " into " + std::to_string(options.phases) +
+                                    " phases");
+  progress.stage(0.0, 0.05, false);
   const LoadedInput input = loadInput(options);
   if (options.info) {
     const std::vector<double> thresholds = dsc::otsuThresholds(input.rescaled, options.phases, 256);
     printInfo(std::cout, input, options, thresholds);
     return 0;
   }
-
-  SegmentationOutput out = runSegmentation(options, input);
-  out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
-  dsc::writeMesh(out.mesh, options.output);
-  for (const std::string& e : options.exports) dsc::writeMesh(out.mesh, e);
-  if (!options.labelmap.empty()) {
-    dsc::writeVolume(out.labels, options.labelmap);
-    dsc::writeColourTable(out.mesh.phases, colourTablePath(options.labelmap));
+  throwIfCancelled();
+  if (options.edgeVoxels > 0.0) {
+    const auto& s = input.rescaled.geometry.spacing;
+    options.edgeLength = options.edgeVoxels * std::cbrt(s[0] * s[1] * s[2]);
   }
-  if (!options.stats.empty()) writeStatsJson(options.stats, options, out);
+
+  progress.stage(0.05, 0.9, true);
+  SegmentationOutput out = runSegmentation(options, input, &progress);
+  out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
+
+  // Outputs, only now that the segmentation has finished.
+  progress.stage(0.9, 1.0, false);
+  const OutputWriting writing;
+  RunOutputs outputs;
+  const std::size_t total = 1 + options.exports.size() + (options.labelmap.empty() ? 0 : 2) +
+                            (options.stats.empty() ? 0 : 1) + (options.preview.empty() ? 0 : 1) +
+                            (options.returnParameterFile.empty() ? 0 : 1);
+  std::size_t done = 0;
+  auto step = [&] { progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total)); };
+  outputs.write(options.output, [&] { dsc::writeMesh(out.mesh, options.output); });
+  step();
+  for (const std::string& e : options.exports) {
+    outputs.write(e, [&] { dsc::writeMesh(out.mesh, e); });
+    step();
+  }
+  if (!options.labelmap.empty()) {
+    outputs.write(options.labelmap, [&] { dsc::writeVolume(out.labels, options.labelmap); });
+    step();
+    const std::string table = colourTablePath(options.labelmap);
+    outputs.write(table, [&] { dsc::writeColourTable(out.mesh.phases, table); });
+    step();
+  }
+  if (!options.stats.empty()) {
+    outputs.write(options.stats, [&] { writeStatsJson(options.stats, options, out); });
+    step();
+  }
+  if (!options.preview.empty()) {
+    outputs.write(options.preview,
+                  [&] { dsc::writePreviewPng(input.rescaled, out.labels, out.mesh.phases, options.preview); });
+    step();
+  }
+  if (!options.returnParameterFile.empty()) {
+    outputs.write(options.returnParameterFile,
+                  [&] { writeReturnParameters(options.returnParameterFile, input, options, out); });
+    step();
+  }
+  progress.end();
   if (!options.quiet)
-    std::cerr << "DSCSegmentation: " << out.mesh.tets.size() << " tetrahedra ("
-              << out.stats.initialTetrahedra << " initially), " << out.stats.iterations << " iterations, "
-              << out.seconds << " s; wrote " << options.output << "\n";
+    (options.slicerProgress ? std::cout : std::cerr)
+        << "DSCSegmentation: " << out.mesh.tets.size() << " tetrahedra (" << out.stats.initialTetrahedra
+        << " initially), " << out.stats.iterations << " iterations, " << out.seconds << " s; wrote "
+        << options.output << std::endl;
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return dsc::cli::runGuarded("DSCSegmentation", [&] { return run(argc, argv); });
+  return dsc::cli::runGuarded("DSCSegmentation", [&] {
+    try {
+      return run(argc, argv);
+    } catch (const dsc::cli::Cancelled& c) {  // exit status as if the signal had ended it
+      dsc::cli::reportError("DSCSegmentation", c.what());
+      return 128 + c.signalNumber;
+    }
+  });
 }

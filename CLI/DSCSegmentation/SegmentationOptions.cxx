@@ -2,55 +2,95 @@
 
 #include <tclap/CmdLine.h>
 
+#include <iostream>
+#include <map>
+#include <memory>
+
 #include "CommaList.h"
+#include "ParameterTable.h"
 #include "dsc/Error.h"
 
 namespace dsc::cli {
 
+namespace {
+
+// The TCLAP arguments built from the parameter table, looked up by table name.
+class TableArguments {
+ public:
+  explicit TableArguments(TCLAP::CmdLine& cmd) {
+    for (const ParameterSpec& p : parameterTable()) {
+      std::string help = p.description;
+      if (!p.defaultValue.empty() && p.kind != ParamKind::Boolean) help += " (default " + p.defaultValue + ")";
+      std::unique_ptr<TCLAP::Arg> arg;
+      if (p.index >= 0) {
+        arg = std::make_unique<TCLAP::UnlabeledValueArg<std::string>>(p.valueHint, help, p.required, "", p.valueHint);
+      } else if (p.kind == ParamKind::Integer) {
+        arg = std::make_unique<TCLAP::ValueArg<int>>("", p.flag, help, false, std::stoi(p.defaultValue), p.valueHint);
+      } else if (p.kind == ParamKind::Double) {
+        arg = std::make_unique<TCLAP::ValueArg<double>>("", p.flag, help, false, std::stod(p.defaultValue),
+                                                        p.valueHint);
+      } else if (p.kind == ParamKind::Boolean) {
+        arg = std::make_unique<TCLAP::SwitchArg>("", p.flag, help, false);
+      } else {
+        arg = std::make_unique<TCLAP::ValueArg<std::string>>("", p.flag, help, false, p.defaultValue, p.valueHint);
+      }
+      byName_[p.name] = arg.get();
+      args_.push_back(std::move(arg));
+    }
+    // TCLAP lists the arguments in reverse order of addition; positionals must come in
+    // index order (they are first in the table).
+    for (auto it = args_.rbegin(); it != args_.rend(); ++it)
+      if (!dynamic_cast<TCLAP::UnlabeledValueArg<std::string>*>(it->get())) cmd.add(it->get());
+    for (auto& a : args_)
+      if (dynamic_cast<TCLAP::UnlabeledValueArg<std::string>*>(a.get())) cmd.add(a.get());
+  }
+
+  bool isSet(const std::string& name) const { return arg(name).isSet(); }
+  int integer(const std::string& name) const { return as<TCLAP::ValueArg<int>>(name).getValue(); }
+  double number(const std::string& name) const { return as<TCLAP::ValueArg<double>>(name).getValue(); }
+  bool flag(const std::string& name) const { return as<TCLAP::SwitchArg>(name).getValue(); }
+  std::string text(const std::string& name) const {
+    if (const auto* u = dynamic_cast<const TCLAP::UnlabeledValueArg<std::string>*>(&arg(name))) return u->getValue();
+    return as<TCLAP::ValueArg<std::string>>(name).getValue();
+  }
+
+ private:
+  TCLAP::Arg& arg(const std::string& name) const {
+    const auto it = byName_.find(name);
+    if (it == byName_.end()) throw InternalError("parameter table has no '" + name + "'");
+    return *it->second;
+  }
+  template <typename T>
+  T& as(const std::string& name) const {
+    auto* a = dynamic_cast<T*>(&arg(name));
+    if (!a) throw InternalError("parameter '" + name + "' has another type in the table");
+    return *a;
+  }
+
+  std::vector<std::unique_ptr<TCLAP::Arg>> args_;
+  std::map<std::string, TCLAP::Arg*> byName_;
+};
+
+}  // namespace
+
 ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   ParsedCommandLine parsed;
   SegmentationOptions& o = parsed.options;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--xml") {  // 3D Slicer asks for the module description
+      std::cout << moduleDescriptionXml() << std::flush;
+      parsed.exitNow = true;
+      return parsed;
+    }
+  }
+  std::vector<std::string> args = normaliseLongFlags(argc, argv);
   TCLAP::CmdLine cmd("Multi-phase segmentation of a CT/MRI volume into a labelled tetrahedral mesh "
-                     "(Deformable Simplicial Complex, Mumford-Shah).",
-                     ' ', "0.1.0");
+                     "(Deformable Simplicial Complex, Mumford-Shah). Also a 3D Slicer CLI module (--xml).",
+                     ' ', kDSCSegmentationVersion);
   cmd.setExceptionHandling(false);
-  TCLAP::UnlabeledValueArg<std::string> input("input", "Input volume: NRRD, NIfTI, MetaImage, TIFF, or a DICOM directory",
-                                              true, "", "INPUT", cmd);
-  TCLAP::UnlabeledValueArg<std::string> output("output", "Output mesh (.vtu)", true, "", "OUTPUT.vtu", cmd);
-  TCLAP::SwitchArg info("", "info", "Describe the input and its Otsu thresholds, write nothing", cmd);
-  TCLAP::ValueArg<int> phases("", "phases", "Number of phases N, 2..255 (default 3)", false, 3, "N", cmd);
-  TCLAP::ValueArg<std::string> seriesUid("", "series-uid", "DICOM: SeriesInstanceUID of the series to read", false, "",
-                                         "UID", cmd);
-  TCLAP::ValueArg<std::string> rescale("", "rescale", "Intensity rescaling to [0,1]: minmax (default), percentile, window",
-                                       false, "minmax", "minmax|percentile|window", cmd);
-  TCLAP::ValueArg<std::string> window("", "window", "Fixed window mapped to [0,1] (input units, e.g. HU)", false, "",
-                                      "lo,hi", cmd);
-  TCLAP::ValueArg<std::string> percentiles("", "percentiles", "Percentiles mapped to [0,1] (default 0.5,99.5)", false, "",
-                                           "lo,hi", cmd);
-  TCLAP::ValueArg<std::string> spacing("", "spacing", "Override the voxel spacing in mm (TIFF has no z spacing)", false,
-                                       "", "sx,sy,sz", cmd);
-  TCLAP::ValueArg<double> alpha("", "alpha", "Weight of the interface area, voxel units (default 0.1)", false, 0.1, "A", cmd);
-  TCLAP::ValueArg<double> edgeLength("", "edge-length", "Initial edge length in mm (default: 3 voxel lengths)", false, 0.0,
-                                     "L", cmd);
-  TCLAP::ValueArg<int> maxIterations("", "max-iterations", "Iteration cap (default 200)", false, 200, "N", cmd);
-  TCLAP::ValueArg<int> relabelInterval("", "relabel-interval", "Relabel tetrahedra every N iterations, 0 = never (default 5)",
-                                       false, 5, "N", cmd);
-  TCLAP::ValueArg<std::string> init("", "init", "Initial labels: mixture (default) or otsu", false, "mixture",
-                                    "mixture|otsu", cmd);
-  TCLAP::ValueArg<std::string> probability("", "probability",
-                                           "Probability maps, one per phase, instead of the intensity model "
-                                           "(INPUT then only gives the geometry check)",
-                                           false, "", "P1,P2,...", cmd);
-  TCLAP::ValueArg<std::string> labelmap("", "labelmap", "Write the label map (.nrrd, .nii, .nii.gz, .mha)", false, "",
-                                        "OUT.nrrd", cmd);
-  TCLAP::ValueArg<std::string> stats("", "stats", "Write statistics as JSON", false, "", "OUT.json", cmd);
-  TCLAP::ValueArg<std::string> exports("", "export", "Further mesh files, comma-separated (.vtu .vtk .msh .inp .mesh "
-                                       ".node .feb .xdmf .vtp .stl .obj)", false, "", "F1,F2,...", cmd);
-  TCLAP::ValueArg<std::string> phaseNames("", "phase-names", "Phase names in label order (darkest first)", false, "",
-                                          "N1,N2,...", cmd);
-  TCLAP::SwitchArg quiet("", "quiet", "No progress display", cmd);
+  TableArguments a(cmd);
   try {
-    cmd.parse(argc, argv);
+    cmd.parse(args);
   } catch (const TCLAP::ExitException&) {
     parsed.exitNow = true;
     return parsed;
@@ -58,76 +98,92 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     throw ParameterError(e.argId().empty() || e.argId() == " " ? e.error() : e.error() + " (" + e.argId() + ")");
   }
 
-  o.input = input.getValue();
-  o.output = output.getValue();
-  o.info = info.getValue();
-  o.phases = phases.getValue();
+  o.input = a.text("inputVolume");
+  o.output = a.text("outputMesh");
+  o.info = a.flag("info");
+  o.phases = a.integer("phases");
   if (o.phases < 2 || o.phases > 255) {
     throw ParameterError("--phases: N must be 2..255, got " + std::to_string(o.phases));
   }
-  o.seriesUid = seriesUid.getValue();
-  o.rescale.method = parseRescaleMethod(rescale.getValue());
-  if (window.isSet()) {
-    if (rescale.isSet() && o.rescale.method != RescaleMethod::Window) {
+  o.seriesUid = a.text("seriesUid");
+  o.rescale.method = parseRescaleMethod(a.text("rescale"));
+  if (a.isSet("window")) {
+    if (a.isSet("rescale") && o.rescale.method != RescaleMethod::Window) {
       throw ParameterError("--window needs --rescale window");
     }
     o.rescale.method = RescaleMethod::Window;
-    const auto v = parseDoubles(window.getValue(), 2, "--window");
+    const auto v = parseDoubles(a.text("window"), 2, "--window");
     o.rescale.windowLow = v[0];
     o.rescale.windowHigh = v[1];
     if (!(v[0] < v[1])) throw ParameterError("--window: lo must be below hi");
   } else if (o.rescale.method == RescaleMethod::Window) {
     throw ParameterError("--rescale window needs --window lo,hi");
   }
-  if (percentiles.isSet()) {
-    if (rescale.isSet() && o.rescale.method != RescaleMethod::Percentile) {
+  if (a.isSet("percentiles")) {
+    if (a.isSet("rescale") && o.rescale.method != RescaleMethod::Percentile) {
       throw ParameterError("--percentiles needs --rescale percentile");
     }
-    if (window.isSet()) throw ParameterError("--percentiles and --window exclude each other");
+    if (a.isSet("window")) throw ParameterError("--percentiles and --window exclude each other");
     o.rescale.method = RescaleMethod::Percentile;
-    const auto v = parseDoubles(percentiles.getValue(), 2, "--percentiles");
+    const auto v = parseDoubles(a.text("percentiles"), 2, "--percentiles");
     if (!(v[0] >= 0.0 && v[0] < v[1] && v[1] <= 100.0)) {
       throw ParameterError("--percentiles: need 0 <= lo < hi <= 100");
     }
     o.rescale.lowPercentile = v[0];
     o.rescale.highPercentile = v[1];
   }
-  if (spacing.isSet()) {
-    const auto v = parseDoubles(spacing.getValue(), 3, "--spacing");
+  if (a.isSet("spacing")) {
+    const auto v = parseDoubles(a.text("spacing"), 3, "--spacing");
     for (const double s : v) {
       if (!(s > 0.0)) throw ParameterError("--spacing: every spacing must be > 0");
     }
     o.spacing = std::array<double, 3>{v[0], v[1], v[2]};
   }
-  o.alpha = alpha.getValue();
+  o.alpha = a.number("alpha");
   if (!(o.alpha >= 0.0 && o.alpha <= 1e3)) throw ParameterError("--alpha: must be in [0, 1000]");
-  o.edgeLength = edgeLength.getValue();
-  if (edgeLength.isSet() && !(o.edgeLength > 0.0 && o.edgeLength < 1e6))
+  o.edgeLength = a.number("edgeLength");
+  if (a.isSet("edgeLength") && !(o.edgeLength > 0.0 && o.edgeLength < 1e6))
     throw ParameterError("--edge-length: must be a positive length in mm");
-  o.maxIterations = maxIterations.getValue();
+  if (a.isSet("edgeVoxels")) {
+    if (a.isSet("edgeLength")) throw ParameterError("--edge-length and --edge-voxels exclude each other");
+    o.edgeVoxels = a.number("edgeVoxels");
+    if (!(o.edgeVoxels >= 0.5 && o.edgeVoxels <= 100.0))
+      throw ParameterError("--edge-voxels: must be in [0.5, 100] voxel lengths");
+  }
+  o.maxIterations = a.integer("maxIterations");
   if (o.maxIterations < 0 || o.maxIterations > 100000)
     throw ParameterError("--max-iterations: must be in 0..100000");
-  o.relabelInterval = relabelInterval.getValue();
+  o.relabelInterval = a.integer("relabelInterval");
   if (o.relabelInterval < 0 || o.relabelInterval > 100000)
     throw ParameterError("--relabel-interval: must be in 0..100000");
-  if (init.getValue() == "otsu") o.otsuInit = true;
-  else if (init.getValue() != "mixture") throw ParameterError("--init: mixture or otsu, got " + init.getValue());
-  if (probability.isSet()) {
-    o.probability = splitList(probability.getValue(), "--probability");
+  if (a.text("init") == "otsu") o.otsuInit = true;
+  else if (a.text("init") != "mixture") throw ParameterError("--init: mixture or otsu, got " + a.text("init"));
+  std::vector<std::string> slots;  // --probability-1..4 (the Slicer form)
+  for (int k = 1; k <= 4; ++k)
+    if (a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty())
+      slots.push_back(a.text("probabilityMap" + std::to_string(k)));
+  if (a.isSet("probability") && !slots.empty())
+    throw ParameterError("--probability and --probability-1..4 exclude each other");
+  if (a.isSet("probability") || !slots.empty()) {
+    o.probability = slots.empty() ? splitList(a.text("probability"), "--probability") : slots;
     if (o.probability.size() < 2) throw ParameterError("--probability: give at least two maps");
-    if (phases.isSet() && static_cast<std::size_t>(o.phases) != o.probability.size())
-      throw ParameterError("--probability: one map per phase (--phases " + std::to_string(o.phases) + ")");
+    if (a.isSet("phases") && static_cast<std::size_t>(o.phases) != o.probability.size())
+      throw ParameterError("--probability: one map per phase (--phases " + std::to_string(o.phases) + ", " +
+                           std::to_string(o.probability.size()) + " maps)");
     o.phases = static_cast<int>(o.probability.size());
   }
-  o.labelmap = labelmap.getValue();
-  o.stats = stats.getValue();
-  if (exports.isSet()) o.exports = splitList(exports.getValue(), "--export");
-  if (phaseNames.isSet()) {
-    o.phaseNames = splitList(phaseNames.getValue(), "--phase-names");
+  o.labelmap = a.text("outputLabelMap");
+  o.stats = a.text("statsFile");
+  if (a.isSet("exportFiles")) o.exports = splitList(a.text("exportFiles"), "--export");
+  if (a.isSet("phaseNames")) {
+    o.phaseNames = splitList(a.text("phaseNames"), "--phase-names");
     if (static_cast<int>(o.phaseNames.size()) != o.phases)
       throw ParameterError("--phase-names: one name per phase (" + std::to_string(o.phases) + ")");
   }
-  o.quiet = quiet.getValue();
+  o.preview = a.text("previewFile");
+  o.quiet = a.flag("quiet");
+  o.returnParameterFile = a.text("returnParameterFile");
+  o.slicerProgress = a.flag("slicerProgress") || a.isSet("returnParameterFile");
   return parsed;
 }
 

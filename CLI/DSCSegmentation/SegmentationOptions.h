@@ -1,4 +1,5 @@
-// The DSCSegmentation command line: INPUT OUTPUT.vtu [options].
+// The DSCSegmentation command line: INPUT OUTPUT.vtu [options]. The options are
+// described once, in ParameterTable.h; 3D Slicer's command line is the same one.
 #pragma once
 
 #include <array>
@@ -22,24 +23,31 @@ struct SegmentationOptions {
   // The segmentation (defaults: see dsc::SegmentationParameters).
   double alpha = 0.1;           // interface weight, voxel units
   double edgeLength = 0.0;      // mm; 0 = three voxel lengths
+  double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
   int maxIterations = 200;
   int relabelInterval = 5;
   bool otsuInit = false;        // --init otsu (default: mixture)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
+                                         // (--probability list or --probability-1..4)
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)
   std::string stats;            // optional JSON statistics
   std::vector<std::string> exports;      // further mesh files (any supported extension)
   std::vector<std::string> phaseNames;   // names of the phases, in label order
+  std::string preview;          // optional quick-look PNG
   bool quiet = false;           // no progress display
+  std::string returnParameterFile;  // 3D Slicer's "name = value" results file
+  bool slicerProgress = false;  // progress as Slicer's XML tags on stdout (also with a return file)
 };
 
 struct ParsedCommandLine {
   SegmentationOptions options;
-  bool exitNow = false;  // --help or --version was printed
+  bool exitNow = false;  // --help, --version or --xml was printed
 };
 
-// Parses and validates argv. Throws ParameterError with a one-line message for an
-// unknown option, a missing argument or an invalid value.
+// Parses and validates argv. "--xml" anywhere prints the Slicer module description to
+// stdout and sets exitNow; "--a_b" is read as "--a-b" (see ParameterTable.h). Throws
+// ParameterError with a one-line message for an unknown option, a missing argument or
+// an invalid value.
 ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv);
 
 }  // namespace dsc::cli

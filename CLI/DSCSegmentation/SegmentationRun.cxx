@@ -7,6 +7,7 @@
 #include "dsc/Error.h"
 #include "dsc/io/ImageReader.h"
 #include "itkDSCSegmentationImageFilter.h"
+#include "RunControl.h"
 #include <itkCommand.h>
 
 namespace dsc::cli {
@@ -15,35 +16,34 @@ namespace {
 
 using FloatImage = itk::Image<float, 3>;
 
-// A one-line progress bar on stderr, redrawn in place; silent when stderr is not a
-// terminal except for a line every 10 %.
-class ProgressDisplay : public itk::Command {
+// Forwards the filter's progress to the reporter and asks the filter to abort once a
+// cancel signal has arrived (the engine checks after every iteration).
+class ProgressObserver : public itk::Command {
  public:
-  ITK_DISALLOW_COPY_AND_MOVE(ProgressDisplay);
-  using Pointer = itk::SmartPointer<ProgressDisplay>;
-  itkNewMacro(ProgressDisplay)
-  void Execute(itk::Object* caller, const itk::EventObject& e) override {
-    Execute(static_cast<const itk::Object*>(caller), e);
+  ITK_DISALLOW_COPY_AND_MOVE(ProgressObserver);
+  using Pointer = itk::SmartPointer<ProgressObserver>;
+  itkNewMacro(ProgressObserver)
+  void SetReporter(ProgressReporter* reporter) { reporter_ = reporter; }
+  void Execute(itk::Object* caller, const itk::EventObject&) override {
+    auto* po = static_cast<itk::ProcessObject*>(caller);
+    if (cancelSignal() != 0) po->AbortGenerateDataOn();
+    if (reporter_) reporter_->stageProgress(po->GetProgress());
   }
   void Execute(const itk::Object* caller, const itk::EventObject&) override {
-    const auto* po = static_cast<const itk::ProcessObject*>(caller);
-    const int percent = static_cast<int>(100.0f * po->GetProgress());
-    if (percent / 10 == last_ / 10 && percent != 100) return;
-    last_ = percent;
-    std::fprintf(stderr, "DSCSegmentation: %3d %%\n", percent);
-    std::fflush(stderr);
+    if (reporter_) reporter_->stageProgress(static_cast<const itk::ProcessObject*>(caller)->GetProgress());
   }
 
  protected:
-  ProgressDisplay() = default;
+  ProgressObserver() = default;
 
  private:
-  int last_ = -10;
+  ProgressReporter* reporter_ = nullptr;
 };
 
 }  // namespace
 
-SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInput& input) {
+SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInput& input,
+                                   ProgressReporter* progress) {
   using Filter = itk::DSCSegmentationImageFilter<FloatImage>;
   auto filter = Filter::New();
   filter->SetNumberOfPhases(static_cast<unsigned>(o.phases));
@@ -66,10 +66,17 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
       filter->SetInput(static_cast<unsigned>(k), detail::toItk(map.volume));
     }
   }
-  if (!o.quiet) filter->AddObserver(itk::ProgressEvent(), ProgressDisplay::New());
+  auto observer = ProgressObserver::New();
+  observer->SetReporter(progress);
+  filter->AddObserver(itk::ProgressEvent(), observer);
+  throwIfCancelled();
 
   const auto t0 = std::chrono::steady_clock::now();
-  filter->Update();
+  try {
+    filter->Update();
+  } catch (const itk::ProcessAborted&) {
+    throw Cancelled(cancelSignal());
+  }
   SegmentationOutput out;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.mesh = filter->GetMeshOutput()->GetMesh();

@@ -1,10 +1,11 @@
 // The segmentation stage of the CLI: a thin layer over itk::DSCSegmentationImageFilter
-// with a progress display on stderr.
+// reporting progress and honouring cancellation (RunControl.h).
 #pragma once
 
 #include <vector>
 
 #include "InputLoading.h"
+#include "RunControl.h"
 #include "dsc/export/TetMesh.h"
 #include "dsc/segmentation/Segmentation.h"
 #include "itkDSCMeshObject.h"
@@ -21,7 +22,10 @@ struct SegmentationOutput {
 };
 
 // Runs the model chosen by the options (intensity, or the probability maps they name,
-// which must share the input's grid and lie in [0, 1]).
-SegmentationOutput runSegmentation(const SegmentationOptions& options, const LoadedInput& input);
+// which must share the input's grid and lie in [0, 1]). Reports the filter's progress
+// as the current stage of `progress` (may be null). Throws Cancelled when a cancel signal
+// stopped the filter.
+SegmentationOutput runSegmentation(const SegmentationOptions& options, const LoadedInput& input,
+                                   ProgressReporter* progress);
 
 }  // namespace dsc::cli

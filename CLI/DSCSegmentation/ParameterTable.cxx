@@ -1,0 +1,320 @@
+#include "ParameterTable.h"
+
+#include <sstream>
+
+// The walkthrough as installed (CMake defines it from the install prefix).
+#ifndef DSCSEG_DOCUMENTATION_URL
+#define DSCSEG_DOCUMENTATION_URL "Documentation/Slicer.md"
+#endif
+
+namespace dsc::cli {
+
+namespace {
+
+ParameterSpec flagged(const char* group, ParamKind kind, const char* name, const char* flag, const char* label,
+                      const char* description, const char* defaultValue, const char* hint) {
+  ParameterSpec p;
+  p.group = group;
+  p.kind = kind;
+  p.name = name;
+  p.flag = flag;
+  p.label = label;
+  p.description = description;
+  p.defaultValue = defaultValue;
+  p.valueHint = hint;
+  return p;
+}
+
+ParameterSpec constrained(ParameterSpec p, const char* minimum, const char* maximum, const char* step) {
+  p.hasConstraints = true;
+  p.minimum = minimum;
+  p.maximum = maximum;
+  p.step = step;
+  return p;
+}
+
+ParameterSpec fileParam(const char* group, ParamKind kind, const char* name, const char* flag, const char* label,
+                        const char* description, const char* channel, const char* type, const char* extensions,
+                        const char* hint) {
+  ParameterSpec p = flagged(group, kind, name, flag, label, description, "", hint);
+  p.channel = channel;
+  p.type = type;
+  p.fileExtensions = extensions;
+  return p;
+}
+
+std::vector<ParameterSpec> buildTable() {
+  using K = ParamKind;
+  std::vector<ParameterSpec> t;
+
+  // Input/output. The two positionals are Slicer's index parameters.
+  ParameterSpec input = fileParam("io", K::Image, "inputVolume", "", "Input volume",
+                                  "CT or MRI volume: NRRD, NIfTI, MetaImage, TIFF, or a DICOM directory", "input",
+                                  "scalar", "", "INPUT");
+  input.index = 0;
+  input.required = true;
+  t.push_back(input);
+  ParameterSpec output = fileParam("io", K::Geometry, "outputMesh", "", "Output mesh",
+                                   "Labelled tetrahedral mesh (.vtu; cell array 'labels', phases darkest first; "
+                                   "other mesh extensions choose other formats)",
+                                   "output", "model", ".vtu", "OUTPUT.vtu");
+  output.index = 1;
+  output.required = true;
+  t.push_back(output);
+  ParameterSpec labelmap = fileParam("io", K::Image, "outputLabelMap", "labelmap", "Output label map",
+                                     "Label map in the input's geometry (uint8, label = phase, 0 = darkest), with a "
+                                     "colour table <stem>.ctbl beside it (.nrrd, .nii, .nii.gz, .mha)",
+                                     "output", "label", "", "OUT.nrrd");
+  labelmap.reference = "inputVolume";
+  t.push_back(labelmap);
+  for (int k = 1; k <= 4; ++k) {
+    const std::string n = std::to_string(k);
+    ParameterSpec p;
+    p.group = "io";
+    p.kind = K::Image;
+    p.name = "probabilityMap" + n;
+    p.flag = "probability-" + n;
+    p.label = "Probability map " + n;
+    p.description = "Probability (0..1) of phase " + n +
+                    " on the input's grid; two or more maps replace the intensity model (phases = number of maps)";
+    p.valueHint = "P" + n;
+    p.channel = "input";
+    p.type = "scalar";
+    t.push_back(p);
+  }
+
+  // The segmentation.
+  t.push_back(constrained(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
+                                  "Number of phases N (2..255 on the command line)", "3", "N"),
+                          "2", "20", "1"));
+  t.push_back(constrained(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",
+                                  "Weight of the interface area in voxel units (0..1000 on the command line): "
+                                  "larger values give smoother, simpler interfaces",
+                                  "0.1", "A"),
+                          "0", "10", "0.01"));
+  t.push_back(constrained(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
+                                  "Initial edge length in voxel lengths (cube root of the voxel volume; 0.5..100 on "
+                                  "the command line)",
+                                  "3", "F"),
+                          "1", "20", "0.5"));
+  t.push_back(constrained(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
+                                  "Iteration cap (0..100000 on the command line)", "200", "N"),
+                          "0", "5000", "10"));
+
+  // Intensity rescaling (advanced).
+  ParameterSpec rescale = flagged("intensity", K::StringEnumeration, "rescale", "rescale", "Rescaling",
+                                  "Intensities mapped to [0,1]: minmax, percentile (see Percentiles) or window (see "
+                                  "Window)",
+                                  "minmax", "minmax|percentile|window");
+  rescale.elements = {"minmax", "percentile", "window"};
+  t.push_back(rescale);
+  t.push_back(flagged("intensity", K::DoubleVector, "window", "window", "Window",
+                      "Fixed window lo,hi in input units (e.g. HU) mapped to [0,1]; with Rescaling = window", "",
+                      "lo,hi"));
+  t.push_back(flagged("intensity", K::DoubleVector, "percentiles", "percentiles", "Percentiles",
+                      "Percentiles lo,hi mapped to [0,1] (default 0.5,99.5); with Rescaling = percentile", "",
+                      "lo,hi"));
+
+  // Advanced.
+  t.push_back(constrained(flagged("advanced", K::Integer, "relabelInterval", "relabel-interval", "Relabel interval",
+                                  "Relabel tetrahedra every N iterations, 0 = never", "5", "N"),
+                          "0", "100", "1"));
+  ParameterSpec init = flagged("advanced", K::StringEnumeration, "init", "init", "Initialisation",
+                               "Initial labels from thresholds: mixture (Gaussian mixture) or otsu (multi-level Otsu)",
+                               "mixture", "mixture|otsu");
+  init.elements = {"mixture", "otsu"};
+  t.push_back(init);
+  t.push_back(flagged("advanced", K::StringVector, "exportFiles", "export", "Further mesh files",
+                      "Comma-separated paths of further mesh files, format by extension: .vtu .vtk .msh (Gmsh) "
+                      ".inp (Abaqus) .mesh (Medit) .node (TetGen) .feb (FEBio) .xdmf (dolfinx) .vtp .stl .obj "
+                      "(surfaces)",
+                      "", "F1,F2,..."));
+  t.push_back(fileParam("advanced", K::File, "statsFile", "stats", "Statistics file",
+                        "Write statistics (volumes, areas, quality, energy, timings) as JSON", "output", "", ".json",
+                        "OUT.json"));
+  t.push_back(flagged("advanced", K::StringVector, "phaseNames", "phase-names", "Phase names",
+                      "Phase names in label order (darkest first), comma-separated", "", "N1,N2,..."));
+  t.push_back(fileParam("advanced", K::File, "previewFile", "preview", "Preview image",
+                        "Write a quick-look PNG: axial, coronal and sagittal mid-slices with the phase boundaries",
+                        "output", "", ".png", "OUT.png"));
+
+  // Command line only.
+  t.push_back(flagged("", K::Boolean, "info", "info", "", "Describe the input and its Otsu thresholds, write nothing",
+                      "false", ""));
+  t.push_back(flagged("", K::String, "seriesUid", "series-uid", "", "DICOM: SeriesInstanceUID of the series to read",
+                      "", "UID"));
+  t.push_back(flagged("", K::DoubleVector, "spacing", "spacing",
+                      "", "Override the voxel spacing in mm (TIFF has no z spacing)", "", "sx,sy,sz"));
+  t.push_back(flagged("", K::Double, "edgeLength", "edge-length", "",
+                      "Initial edge length in mm instead of --edge-voxels (default: 3 voxel lengths)", "0", "L"));
+  t.push_back(flagged("", K::StringVector, "probability", "probability", "",
+                      "Probability maps, one per phase, instead of the intensity model (INPUT then only gives the "
+                      "geometry check)",
+                      "", "P1,P2,..."));
+  t.push_back(flagged("", K::Boolean, "quiet", "quiet", "", "No progress display", "false", ""));
+  t.push_back(flagged("", K::Boolean, "slicerProgress", "slicer-progress", "",
+                      "Progress as 3D Slicer's <filter-progress> tags on stdout (implied by --returnparameterfile)",
+                      "false", ""));
+  t.push_back(flagged("", K::String, "returnParameterFile", "returnparameterfile", "",
+                      "3D Slicer: write the return parameters (phase means, volumes, iterations, energy) to this "
+                      "file as 'name = value' lines",
+                      "", "FILE"));
+  t.push_back(flagged("", K::Boolean, "xml", "xml", "", "Print the 3D Slicer module description (XML) and exit",
+                      "false", ""));
+  return t;
+}
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+const char* tagOf(ParamKind kind) {
+  switch (kind) {
+    case ParamKind::Integer: return "integer";
+    case ParamKind::Double: return "double";
+    case ParamKind::Boolean: return "boolean";
+    case ParamKind::String: return "string";
+    case ParamKind::StringVector: return "string-vector";
+    case ParamKind::DoubleVector: return "double-vector";
+    case ParamKind::StringEnumeration: return "string-enumeration";
+    case ParamKind::Image: return "image";
+    case ParamKind::Geometry: return "geometry";
+    case ParamKind::File: return "file";
+  }
+  return "string";
+}
+
+void element(std::ostringstream& os, const char* tag, const std::string& text, const char* indent = "      ") {
+  os << indent << '<' << tag << '>' << escaped(text) << "</" << tag << ">\n";
+}
+
+}  // namespace
+
+const std::vector<ParameterGroup>& parameterGroups() {
+  static const std::vector<ParameterGroup> groups = {
+      {"io", "Input/output", "The volume to segment, the mesh and the optional label map and probability maps",
+       false},
+      {"segmentation", "Segmentation", "The Mumford-Shah model on the Deformable Simplicial Complex", false},
+      {"intensity", "Intensity rescaling", "How input intensities are mapped to [0,1] before the segmentation", true},
+      {"advanced", "Advanced", "Relabelling, initialisation and further outputs", true},
+  };
+  return groups;
+}
+
+const std::vector<ParameterSpec>& parameterTable() {
+  static const std::vector<ParameterSpec> table = buildTable();
+  return table;
+}
+
+const std::vector<ReturnParameterSpec>& returnParameterTable() {
+  static const std::vector<ReturnParameterSpec> table = {
+      {ParamKind::DoubleVector, "phaseMeans", "Phase means",
+       "Mean intensity of each phase in input units (e.g. HU; of the intensities clamped to the rescaling window), "
+       "darkest first; 0 for probability maps"},
+      {ParamKind::DoubleVector, "phaseVolumes", "Phase volumes (mm^3)", "Volume of each phase in the mesh, in mm^3"},
+      {ParamKind::Integer, "iterations", "Iterations", "Iterations run"},
+      {ParamKind::Double, "finalEnergy", "Final energy", "Mumford-Shah energy at the end (data term + alpha * area)"},
+  };
+  return table;
+}
+
+const ParameterSpec* findParameter(const std::string& flag) {
+  for (const ParameterSpec& p : parameterTable())
+    if (!p.flag.empty() && p.flag == flag) return &p;
+  return nullptr;
+}
+
+std::string slicerLongFlag(const std::string& flag) {
+  std::string f = flag;
+  for (char& c : f)
+    if (c == '-') c = '_';
+  return f;
+}
+
+std::vector<std::string> normaliseLongFlags(int argc, const char* const* argv) {
+  std::vector<std::string> out(argv, argv + argc);
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    std::string& a = out[i];
+    if (a.size() < 3 || a.compare(0, 2, "--") != 0) continue;
+    const std::size_t eq = a.find('=');
+    std::string flag = a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+    if (flag.find('_') == std::string::npos) continue;
+    for (char& c : flag)
+      if (c == '_') c = '-';
+    if (findParameter(flag)) a = "--" + flag + (eq == std::string::npos ? "" : a.substr(eq));
+  }
+  return out;
+}
+
+std::string moduleDescriptionXml() {
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<executable>\n";
+  element(os, "category", "Segmentation", "  ");
+  element(os, "title", "DSC Segmentation", "  ");
+  element(os, "description",
+          "Multi-phase segmentation of a CT or MRI volume into a labelled tetrahedral mesh: a piecewise-constant "
+          "Mumford-Shah model evolved on a Deformable Simplicial Complex. Outputs a volume mesh (cell array "
+          "'labels', phases ordered darkest first), optionally a label map for the Segment Editor, statistics, "
+          "FEM exports and a preview image.",
+          "  ");
+  element(os, "version", kDSCSegmentationVersion, "  ");
+  element(os, "documentation-url", DSCSEG_DOCUMENTATION_URL, "  ");
+  element(os, "license", "Apache-2.0", "  ");
+  element(os, "contributor", "DSCSeg maintainers", "  ");
+  for (const ParameterGroup& g : parameterGroups()) {
+    os << "  <parameters" << (g.advanced ? " advanced=\"true\"" : "") << ">\n";
+    element(os, "label", g.label, "    ");
+    element(os, "description", g.description, "    ");
+    for (const ParameterSpec& p : parameterTable()) {
+      if (p.group != g.key) continue;
+      os << "    <" << tagOf(p.kind);
+      if (!p.type.empty()) os << " type=\"" << escaped(p.type) << "\"";
+      if (!p.reference.empty()) os << " reference=\"" << escaped(p.reference) << "\"";
+      if (!p.fileExtensions.empty()) os << " fileExtensions=\"" << escaped(p.fileExtensions) << "\"";
+      os << ">\n";
+      element(os, "name", p.name);
+      if (p.index >= 0) element(os, "index", std::to_string(p.index));
+      else element(os, "longflag", slicerLongFlag(p.flag));
+      element(os, "label", p.label);
+      element(os, "description", p.description);
+      if (!p.channel.empty()) element(os, "channel", p.channel);
+      if (!p.defaultValue.empty()) element(os, "default", p.defaultValue);
+      for (const std::string& e : p.elements) element(os, "element", e);
+      if (p.hasConstraints) {
+        os << "      <constraints>\n";
+        element(os, "minimum", p.minimum, "        ");
+        element(os, "maximum", p.maximum, "        ");
+        element(os, "step", p.step, "        ");
+        os << "      </constraints>\n";
+      }
+      os << "    </" << tagOf(p.kind) << ">\n";
+    }
+    os << "  </parameters>\n";
+  }
+  os << "  <parameters>\n";
+  element(os, "label", "Results", "    ");
+  element(os, "description", "What the segmentation found (filled in when it has run)", "    ");
+  for (const ReturnParameterSpec& r : returnParameterTable()) {
+    os << "    <" << tagOf(r.kind) << ">\n";
+    element(os, "name", r.name);
+    element(os, "label", r.label);
+    element(os, "description", r.description);
+    element(os, "channel", "output");
+    if (r.kind != ParamKind::DoubleVector) element(os, "default", "0");
+    os << "    </" << tagOf(r.kind) << ">\n";
+  }
+  os << "  </parameters>\n</executable>\n";
+  return os.str();
+}
+
+}  // namespace dsc::cli

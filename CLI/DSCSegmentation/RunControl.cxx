@@ -1,0 +1,130 @@
+#include "RunControl.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+namespace dsc::cli {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+std::atomic<int> g_writing{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void onCancelSignal(int signalNumber) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signalNumber);
+}
+
+const char* signalName(int s) { return s == SIGTERM ? "SIGTERM" : s == SIGINT ? "SIGINT" : "a signal"; }
+
+std::string cancelMessage(int s) {
+  return std::string("cancelled (") + signalName(s) + "); no output written";
+}
+
+void watchdog(std::chrono::milliseconds grace) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point seen{};
+  bool armed = false;
+  while (true) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    const int s = g_signal.load();
+    if (s == 0) continue;
+    if (!armed) {
+      seen = Clock::now();
+      armed = true;
+    }
+    if (g_writing.load() == 0 && Clock::now() - seen >= grace) {
+      const std::string line = "DSCSegmentation: error: " + cancelMessage(s) + "\n";
+      std::fflush(stdout);
+      [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, line.data(), line.size());
+      ::_exit(128 + s);
+    }
+  }
+}
+
+}  // namespace
+
+Cancelled::Cancelled(int s) : std::runtime_error(cancelMessage(s)), signalNumber(s) {}
+
+void installCancellation(std::chrono::milliseconds grace) {
+  struct sigaction sa {};
+  sa.sa_handler = onCancelSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+  std::thread(watchdog, grace).detach();
+}
+
+int cancelSignal() { return g_signal.load(); }
+
+void throwIfCancelled() {
+  if (const int s = g_signal.load()) throw Cancelled(s);
+}
+
+OutputWriting::OutputWriting() { ++g_writing; }
+OutputWriting::~OutputWriting() { --g_writing; }
+
+ProgressReporter::ProgressReporter(Mode mode) : mode_(mode), t0_(std::chrono::steady_clock::now()) {}
+
+void ProgressReporter::start(const std::string& comment) {
+  t0_ = std::chrono::steady_clock::now();
+  if (mode_ != Mode::Slicer) return;
+  std::string c;  // Slicer cuts the comment at the first '<'
+  for (const char ch : comment) c += (ch == '<' || ch == '>' || ch == '&') ? ' ' : ch;
+  std::printf("<filter-start>\n<filter-name>%s</filter-name>\n<filter-comment>%s</filter-comment>\n</filter-start>\n",
+              name_.c_str(), c.c_str());
+  std::fflush(stdout);
+  emit(0.0, 0.0);
+}
+
+void ProgressReporter::stage(double begin, double end, bool showHuman) {
+  begin_ = std::max(begin, std::max(lastOverall_, 0.0));
+  end_ = std::max(end, begin_);
+  stageLast_ = 0.0;
+  showHuman_ = showHuman;
+  lastPercent_ = -10;
+  emit(begin_, 0.0);
+}
+
+void ProgressReporter::stageProgress(double fraction) {
+  fraction = std::clamp(fraction, 0.0, 1.0);
+  if (fraction < stageLast_) return;
+  stageLast_ = fraction;
+  if (mode_ == Mode::Human && showHuman_) {
+    const int percent = static_cast<int>(100.0 * fraction);
+    if (percent / 10 != lastPercent_ / 10 || (percent == 100 && lastPercent_ != 100)) {
+      lastPercent_ = percent;
+      std::fprintf(stderr, "DSCSegmentation: %3d %%\n", percent);
+      std::fflush(stderr);
+    }
+  }
+  emit(begin_ + (end_ - begin_) * fraction, fraction);
+}
+
+void ProgressReporter::emit(double overall, double stageFraction) {
+  if (mode_ != Mode::Slicer) return;
+  overall = std::clamp(overall, 0.0, 1.0);
+  if (overall < lastOverall_ + 0.005 && !(overall == 1.0 && lastOverall_ < 1.0) && lastOverall_ >= 0.0) return;
+  lastOverall_ = overall;
+  std::printf("<filter-progress>%.4f</filter-progress>\n<filter-stage-progress>%.4f</filter-stage-progress>\n",
+              overall, stageFraction);
+  std::fflush(stdout);
+}
+
+void ProgressReporter::end() {
+  if (mode_ != Mode::Slicer) return;
+  emit(1.0, 1.0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  std::printf("<filter-end>\n<filter-name>%s</filter-name>\n<filter-time>%.3f</filter-time>\n</filter-end>\n",
+              name_.c_str(), seconds);
+  std::fflush(stdout);
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,71 @@
+// What the running program tells its caller and how the caller stops it: progress (a
+// human display on stderr, or 3D Slicer's <filter-...> tags on stdout) and cancellation
+// by SIGTERM/SIGINT (what Slicer's Cancel sends).
+#pragma once
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace dsc::cli {
+
+// Thrown where a cancelled run stops (no output of the run is left behind).
+struct Cancelled : std::runtime_error {
+  explicit Cancelled(int signalNumber);
+  int signalNumber;
+};
+
+// Installs handlers for SIGTERM and SIGINT that only set a flag, and a watchdog thread:
+// if the run has not stopped `grace` after the signal and no output is being written
+// (see OutputWriting), the watchdog prints the one-line error itself and ends the
+// process with status 128 + signal (nothing has been written then, so nothing is left).
+void installCancellation(std::chrono::milliseconds grace = std::chrono::milliseconds(800));
+
+// The signal that asked to cancel, 0 while none has.
+int cancelSignal();
+
+// Throws Cancelled after a signal.
+void throwIfCancelled();
+
+// While one lives, outputs are being written: the watchdog waits (writes are atomic and
+// short; the writing code checks throwIfCancelled between files).
+class OutputWriting {
+ public:
+  OutputWriting();
+  ~OutputWriting();
+  OutputWriting(const OutputWriting&) = delete;
+  OutputWriting& operator=(const OutputWriting&) = delete;
+};
+
+// Progress of a run in stages, each a part [begin, end] of the whole.
+//  - Slicer: <filter-start>, then <filter-progress> (whole run, 0..1, monotone) and
+//    <filter-stage-progress> (current stage) on stdout, flushed, then <filter-end> with
+//    the wall time in seconds.
+//  - human: a line "DSCSegmentation: NN %" on stderr every 10 % of the stages that ask
+//    for it; nothing when quiet.
+class ProgressReporter {
+ public:
+  enum class Mode { Slicer, Human, Quiet };
+  explicit ProgressReporter(Mode mode);
+
+  Mode mode() const { return mode_; }
+  void start(const std::string& comment);
+  // Starts a stage covering [begin, end] of the run; `showHuman`: the human display
+  // shows the stage's percentage.
+  void stage(double begin, double end, bool showHuman);
+  // Progress within the current stage, 0..1 (values below the last one are ignored).
+  void stageProgress(double fraction);
+  void end();
+
+ private:
+  void emit(double overall, double stageFraction);
+
+  Mode mode_;
+  std::string name_ = "DSCSegmentation";
+  std::chrono::steady_clock::time_point t0_;
+  double begin_ = 0.0, end_ = 0.0, stageLast_ = 0.0, lastOverall_ = -1.0;
+  bool showHuman_ = false;
+  int lastPercent_ = -10;
+};
+
+}  // namespace dsc::cli
