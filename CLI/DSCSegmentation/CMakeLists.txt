@@ -26,3 +26,8 @@ add_executable(DSCSegmentation DSCSegmentation.cxx)
 target_link_libraries(DSCSegmentation PRIVATE dscsegcli)
 dscseg_warnings(DSCSegmentation)
 
+# Install layout for 3D Slicer: add <prefix>/lib/DSCSeg/cli-modules to Slicer's
+# "Additional module paths" (Documentation/Slicer.md). Slicer runs every executable
+# there with --xml; on Linux the name must have no '.'.
+install(TARGETS DSCSegmentation RUNTIME DESTINATION lib/DSCSeg/cli-modules)
+install(FILES ${PROJECT_SOURCE_DIR}/Documentation/Slicer.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
