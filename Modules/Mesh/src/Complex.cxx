@@ -368,7 +368,7 @@ Index Complex::allocTet() {
 }
 
 void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec>& fresh,
-                          std::vector<Tet>* created, bool keepFlags) {
+                          std::vector<Tet>* created, FlagUpdate flags) {
   // 1. The cavity's boundary faces and who lies across them.
   const std::uint32_t s = nextTetStamp();
   for (Tet t : old) tstamp_[t.idx()] = s;
@@ -466,13 +466,13 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
       vtet_[v] = t;
       vversion_[v] = version_;
     }
-  if (!keepFlags) {
+  if (flags != FlagUpdate::None) {
     const std::uint32_t vs = nextVertexStamp();
     for (Index t : newSlots_)
       for (Index v : tv_[t])
         if (vstamp_[v] != vs) {
           vstamp_[v] = vs;
-          updateVertexFlags(Vertex(v));
+          if (flags == FlagUpdate::All || (vflags_[v] & kInterface)) updateVertexFlags(Vertex(v));
         }
   }
   if (created)

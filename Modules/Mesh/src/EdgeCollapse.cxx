@@ -257,7 +257,10 @@ void commitCollapse(Complex& c, Vertex u, Vertex v, const Vec3& at, LinkScratch&
     fresh.push_back(ts);
   }
   c.relocate(v, at);
-  c.replaceTets(old, fresh);
+  // Off the interface a vertex's star can only lose labels, so it stays off; v may gain
+  // u's interface, so it is updated in any case.
+  c.replaceTets(old, fresh, nullptr, Complex::FlagUpdate::InterfaceOnly);
+  c.updateVertexFlags(v);
   c.removeVertex(u);
 }
 

@@ -128,7 +128,8 @@ bool removeEdge(Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p, 
     emitTriangulation(s.plan, s.plan.cut, s.plan.m, s.plan.otherLabel, a, b, s.fresh);
   }
   // One label and the same vertices keep every flag; across an interface, recompute.
-  c.replaceTets(s.ring, s.fresh, nullptr, /*keepFlags=*/s.plan.cut == 0);
+  c.replaceTets(s.ring, s.fresh, nullptr,
+                s.plan.cut == 0 ? Complex::FlagUpdate::None : Complex::FlagUpdate::All);
   return true;
 }
 

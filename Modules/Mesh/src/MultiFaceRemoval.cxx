@@ -122,7 +122,7 @@ bool removeMultiFace(Complex& c, Tet t, int face, const MultiFaceRemovalParamete
   const std::size_t m = ring.size();
   for (std::size_t i = 0; i < m; ++i)
     fresh.push_back({{p.idx(), q.idx(), ring[i], ring[(i + 1) % m]}, label});
-  c.replaceTets(old, fresh, nullptr, /*keepFlags=*/true);  // one label, same vertices
+  c.replaceTets(old, fresh, nullptr, Complex::FlagUpdate::None);  // one label, same vertices
   return true;
 }
 

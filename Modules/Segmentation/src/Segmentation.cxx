@@ -136,6 +136,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       const CoarseningStats cs = coarsen(c, cp, &coarseningMemory);
       r.stats.internalCollapses += cs.internalCollapses;
       r.stats.interfaceCollapses += cs.interfaceCollapses;
+      r.stats.secondsCoarsening += since(t0);
       r.stats.secondsMesh += since(t0);
     }
     if (it % 10 == 0) {
@@ -198,6 +199,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   if (p.finalQualityPass) {
     t0 = Clock::now();
     improveQuality(c);
+    r.stats.secondsQualityPass = since(t0);
     r.stats.secondsMesh += since(t0);
   }
   c.compact();

@@ -151,11 +151,16 @@ class Complex {
   // new vertices must have been added, and moved vertices relocated, beforehand). Links faces, updates vertex back-references and
   // the flags of every vertex of the new tetrahedra. Geometry is the caller's to check.
   // Appends the handles of the new tetrahedra to `created` if given. O(cavity log cavity).
-  // keepFlags: the caller guarantees that no vertex's flags change, which holds when the
-  // cavity and its replacement carry one label and the vertex set is unchanged (edge and
-  // multi-face removal): the interface faces around every vertex stay the same.
+  // Which vertex flags to recompute, as the caller can guarantee:
+  //   All: every vertex of the new tetrahedra;
+  //   InterfaceOnly: those already on the interface (a collapse: the labels around a
+  //     vertex off the interface can only disappear, so it stays off; the caller updates
+  //     the surviving vertex itself);
+  //   None: no flag changes (one label and the same vertices: edge and multi-face
+  //     removal keep the interface faces around every vertex).
+  enum class FlagUpdate { All, InterfaceOnly, None };
   void replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec>& fresh,
-                   std::vector<Tet>* created = nullptr, bool keepFlags = false);
+                   std::vector<Tet>* created = nullptr, FlagUpdate flags = FlagUpdate::All);
   // Removes a vertex that no tetrahedron uses any more (after a collapse).
   void removeVertex(Vertex v);
   // Recomputes the interface/junction flags of v from its star.

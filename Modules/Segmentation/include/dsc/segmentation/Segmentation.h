@@ -58,7 +58,9 @@ struct SegmentationStats {
   int iterations = 0;
   bool converged = false;  // a stopping rule fired before the cap
   bool aborted = false;
+  // secondsMesh includes the coarsening and the quality pass, also given apart.
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
+  double secondsCoarsening = 0, secondsQualityPass = 0;
   long initialTetrahedra = 0;
   long relabelled = 0;
   long internalCollapses = 0, interfaceCollapses = 0;  // by the coarsening
