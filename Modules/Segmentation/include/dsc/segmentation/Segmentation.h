@@ -40,7 +40,7 @@ struct SegmentationParameters {
   DeformParameters deform;
   // Adaptivity (paper section 4): coarsen every this many iterations (0 = never). The
   // curvature bound is in voxel units here (the paper's 0.03 per voxel) and converted.
-  int coarseningInterval = 3;
+  int coarseningInterval = 5;
   CoarseningParameters coarsening;
   bool finalQualityPass = true;  // improve the worst elements at the end, interfaces kept
 };
