@@ -50,8 +50,10 @@ demo() {
   mkdir -p "${OUT}"
   "${BUILD}/bin/DSCPhantom" "${OUT}/phantom.nrrd" "${OUT}/phantom_labels.nrrd" --noise-variance 0.002 --blur 0.7
   "${BUILD}/bin/DSCSegmentation" "${OUT}/phantom.nrrd" "${OUT}/phantom.vtu" \
-    --labelmap "${OUT}/phantom_segmentation.nrrd" --stats "${OUT}/phantom_stats.json"
-  log "wrote ${OUT}/phantom.vtu (open in 3D Slicer or ParaView), ${OUT}/phantom_segmentation.nrrd, ${OUT}/phantom_stats.json"
+    --labelmap "${OUT}/phantom_segmentation.nrrd" --stats "${OUT}/phantom_stats.json" \
+    --preview "${OUT}/phantom_preview.png"
+  log "wrote ${OUT}/phantom.vtu (open in 3D Slicer or ParaView), ${OUT}/phantom_preview.png (a picture to check it)," \
+    "${OUT}/phantom_segmentation.nrrd and ${OUT}/phantom_stats.json"
 }
 
 run_tests() {

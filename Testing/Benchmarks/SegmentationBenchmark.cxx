@@ -1,7 +1,7 @@
 // Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
-// Usage: DSCSegmentationBenchmark [accuracy|scaling|all] [size=100]
+// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|all] [size=100]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -111,6 +111,30 @@ void scaling() {
   }
 }
 
+// Issue 5: the same phantom with and without coarsening.
+void adaptivity(int size) {
+  std::printf("| run | correct %% | tets initial/final | final/initial | dihedral min-max | mean | seconds |\n");
+  std::printf("|---|---:|---|---:|---|---:|---:|\n");
+  PhantomParameters pp;
+  pp.size = {size, size, size};
+  pp.noiseVariance = 0.01;
+  pp.seed = 1;
+  const PhantomVolumes ph = generatePhantom(pp);
+  for (int interval : {0, 5}) {
+    SegmentationParameters sp;
+    sp.coarseningInterval = interval;
+    SegmentationResult r;
+    const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
+    const QualityStats q = qualityStats(r.complex);
+    std::printf("| %s | %.2f | %ld/%d | %.1f %% | %.1f-%.1f | %.1f | %.2f |\n",
+                interval ? "coarsening every 5 iterations (default)" : "no coarsening",
+                percent(r.voxels.labels, ph.labels), r.stats.initialTetrahedra, r.complex.tetCount(),
+                100.0 * r.complex.tetCount() / r.stats.initialTetrahedra, q.minDihedral, q.maxDihedral,
+                q.meanDihedral, s);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -122,8 +146,9 @@ int main(int argc, char** argv) {
   }
   if (what == "accuracy" || what == "all") accuracy(size);
   if (what == "scaling" || what == "all") scaling();
-  if (what != "accuracy" && what != "scaling" && what != "all") {
-    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|all] [size]\n");
+  if (what == "adaptivity" || what == "all") adaptivity(size);
+  if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "all") {
+    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|all] [size]\n");
     return 2;
   }
   return 0;
