@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "BenchmarkSupport.h"
 #include "dsc/mesh/Deform.h"
 #include "dsc/mesh/Lattice.h"
 #include "dsc/mesh/Measures.h"
@@ -16,14 +17,6 @@ using namespace dsc;
 
 namespace {
 
-// Peak resident memory of this process in kB (Linux), or -1.
-long peakRssKb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
-  return -1;
-}
 
 // Area-weighted interface normal at v, oriented from lower to higher label.
 Vec3 vertexNormal(const Complex& c, Vertex v, std::vector<Tet>& star) {
@@ -48,7 +41,7 @@ int main(int argc, char** argv) {
   const int calls = argc > 1 ? std::atoi(argv[1]) : 5;
   const double L = argc > 2 ? std::atof(argv[2]) : 3.0;
   const double size = argc > 3 ? std::atof(argv[3]) : 100.0;
-  const long rss0 = peakRssKb();
+  const long rss0 = bench::peakRssKb();
   const Box box{Vec3::Zero(), Vec3::Constant(size)};
   // Three phases: two balls and a box touching one of them (junction lines exist).
   const Vec3 a = Vec3::Constant(0.35 * size), b = Vec3(0.68, 0.6, 0.5) * size;
@@ -84,7 +77,7 @@ int main(int argc, char** argv) {
         s.repair.edgeRemovals, s.repair.faceRemovals, s.repair.smoothed, q.minQuality,
         q.meanQuality, q.minDihedral, q.maxDihedral, r.ok() ? "yes" : "NO");
   }
-  const long rss = peakRssKb();
+  const long rss = bench::peakRssKb();
   std::printf("peak memory: %.0f bytes per tetrahedron (%ld kB over a %ld kB baseline)\n",
               1024.0 * (rss - rss0) / c.tetCount(), rss - rss0, rss0);
   return 0;

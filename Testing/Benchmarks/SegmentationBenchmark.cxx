@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "BenchmarkSupport.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
 #include "dsc/baselines/LabelAgreement.h"
@@ -26,13 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-long peakRssKb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
-  return -1;
-}
 
 double percent(const std::vector<std::uint8_t>& labels, const LabelVolume& truth) {
   long ok = 0;
@@ -106,7 +100,7 @@ void scaling() {
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
     std::printf("| %d^3 | %.2f | %d | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, r.stats.iterations,
                 r.stats.initialTetrahedra, r.complex.tetCount(), totalInterfaceArea(r.complex),
-                peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
+                bench::peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
     std::fflush(stdout);
   }
 }

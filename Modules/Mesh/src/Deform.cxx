@@ -1,5 +1,7 @@
 #include "dsc/mesh/Deform.h"
 
+#include "dsc/mesh/StarQuality.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -33,22 +35,6 @@ double maxStepInStar(const Complex& c, Vertex v, const Vec3& dir) {
   c.star(v, star);
   return maxStepAmong(c, star, v, dir);
 }
-
-namespace {
-
-double worstStarQualityAt(const Complex& c, const std::vector<Tet>& star, Vertex v,
-                          const Vec3& at) {
-  double worst = 1.0;
-  for (Tet t : star) {
-    const auto& tv = c.tetVertices(t);
-    Vec3 q[4];
-    for (int k = 0; k < 4; ++k) q[k] = tv[k] == v.idx() ? at : c.position(Vertex(tv[k]));
-    worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
-  }
-  return worst;
-}
-
-}  // namespace
 
 DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
   DeformStats s;

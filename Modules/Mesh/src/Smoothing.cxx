@@ -1,21 +1,26 @@
 #include "dsc/mesh/Smoothing.h"
 
+#include "dsc/mesh/StarQuality.h"
+
 #include <algorithm>
 
 namespace dsc {
 
 namespace {
 
-double worstStarQuality(const Complex& c, const std::vector<Tet>& star, Vertex v,
-                        const Vec3& at) {
-  double worst = 1.0;
-  for (Tet t : star) {
-    const auto& tv = c.tetVertices(t);
-    Vec3 q[4];
-    for (int k = 0; k < 4; ++k) q[k] = tv[k] == v.idx() ? at : c.position(Vertex(tv[k]));
-    worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
+// Moves v by the largest of step, step/2, step/4, step/8 that raises the worst quality
+// of its star above its current worst. Returns true if it moved.
+bool moveIfBetter(Complex& c, const std::vector<Tet>& star, Vertex v, const Vec3& step) {
+  const Vec3 p0 = c.position(v);
+  const double before = worstStarQualityAt(c, star, v, p0);
+  for (double f = 1.0; f > 0.1; f *= 0.5) {
+    const Vec3 at = p0 + f * step;
+    if (worstStarQualityAt(c, star, v, at) > before) {
+      c.setPosition(v, at);
+      return true;
+    }
   }
-  return worst;
+  return false;
 }
 
 }  // namespace
@@ -36,15 +41,7 @@ bool smoothVertex(Complex& c, Vertex v) {
   for (int a = 0; a < 3; ++a)
     if (fixed & (1 << a)) step[a] = 0.0;
   if (step.squaredNorm() < 1e-24 * c.edgeLength() * c.edgeLength()) return false;
-  const double before = worstStarQuality(c, star, v, p0);
-  for (double f = 1.0; f > 0.1; f *= 0.5) {
-    const Vec3 at = p0 + f * step;
-    if (worstStarQuality(c, star, v, at) > before) {
-      c.setPosition(v, at);
-      return true;
-    }
-  }
-  return false;
+  return moveIfBetter(c, star, v, step);
 }
 
 bool smoothInterfaceVertexTangentially(Complex& c, Vertex v, double maxStep) {
@@ -93,15 +90,7 @@ bool smoothInterfaceVertexTangentially(Complex& c, Vertex v, double maxStep) {
   const double len = step.norm();
   if (len < 1e-12 * c.edgeLength()) return false;
   if (len > cap) step *= cap / len;
-  const double before = worstStarQuality(c, star, v, p0);
-  for (double f = 1.0; f > 0.1; f *= 0.5) {
-    const Vec3 at = p0 + f * step;
-    if (worstStarQuality(c, star, v, at) > before) {
-      c.setPosition(v, at);
-      return true;
-    }
-  }
-  return false;
+  return moveIfBetter(c, star, v, step);
 }
 
 }  // namespace dsc
