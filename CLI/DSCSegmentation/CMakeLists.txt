@@ -8,6 +8,7 @@ add_library(dscsegcli STATIC
   InfoReport.cxx
   SegmentationRun.cxx
   StatsReport.cxx
+  MeasurementsReport.cxx
   ParameterTable.cxx
   RunControl.cxx
 )

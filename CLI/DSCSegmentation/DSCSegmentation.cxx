@@ -1,7 +1,7 @@
 // DSCSegmentation INPUT OUTPUT.vtu [options]: the project's main program.
 // Stages: parse options -> check every output path -> load the input -> (--info:
 // report) -> segmentation (itk::DSCSegmentationImageFilter) -> write mesh, exports,
-// label map, statistics, preview, and for 3D Slicer the return parameters. Every file is
+// label map, statistics, measurements, preview, and for 3D Slicer the return parameters. Every file is
 // written to a temporary name and renamed. `--xml` prints the Slicer module description;
 // SIGTERM/SIGINT cancel (RunControl.h).
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "ErrorReporting.h"
 #include "InfoReport.h"
 #include "InputLoading.h"
+#include "MeasurementsReport.h"
 #include "SegmentationOptions.h"
 #include "RunControl.h"
 #include "SegmentationRun.h"
@@ -130,6 +131,7 @@ int run(int argc, char** argv) {
   for (const std::string& e : options.exports) dsc::requireWritableOutput(e);
   if (!options.labelmap.empty()) dsc::requireWritableOutput(options.labelmap);
   if (!options.stats.empty()) dsc::requireWritableOutput(options.stats);
+  if (!options.measurements.empty()) dsc::requireWritableOutput(options.measurements);
   if (!options.preview.empty()) dsc::requireWritableOutput(options.preview);
   if (!options.returnParameterFile.empty()) dsc::requireWritableOutput(options.returnParameterFile);
 
@@ -161,7 +163,8 @@ int run(int argc, char** argv) {
   const OutputWriting writing;
   RunOutputs outputs;
   const std::size_t total = 1 + options.exports.size() + (options.labelmap.empty() ? 0 : 2) +
-                            (options.stats.empty() ? 0 : 1) + (options.preview.empty() ? 0 : 1) +
+                            (options.stats.empty() ? 0 : 1) + (options.measurements.empty() ? 0 : 1) +
+                            (options.preview.empty() ? 0 : 1) +
                             (options.returnParameterFile.empty() ? 0 : 1);
   std::size_t done = 0;
   auto step = [&] { progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total)); };
@@ -180,6 +183,10 @@ int run(int argc, char** argv) {
   }
   if (!options.stats.empty()) {
     outputs.write(options.stats, [&] { writeStatsJson(options.stats, options, out); });
+    step();
+  }
+  if (!options.measurements.empty()) {
+    outputs.write(options.measurements, [&] { writeMeasurementsCsv(options.measurements, options, out.measures); });
     step();
   }
   if (!options.preview.empty()) {

@@ -132,6 +132,10 @@ std::vector<ParameterSpec> buildTable() {
   t.push_back(fileParam("advanced", K::File, "statsFile", "stats", "Statistics file",
                         "Write statistics (volumes, areas, quality, energy, timings) as JSON", "output", "", ".json",
                         "OUT.json"));
+  t.push_back(fileParam("advanced", K::File, "measurementsFile", "measurements", "Measurements table",
+                        "Write the materials measurements (phase volumes and fractions, interface areas, specific "
+                        "surface areas, junction lengths, components) as CSV: quantity,phases,value,unit",
+                        "output", "", ".csv", "OUT.csv"));
   t.push_back(flagged("advanced", K::StringVector, "phaseNames", "phase-names", "Phase names",
                       "Phase names in label order (darkest first), comma-separated", "", "N1,N2,..."));
   t.push_back(fileParam("advanced", K::File, "previewFile", "preview", "Preview image",

@@ -174,6 +174,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   }
   o.labelmap = a.text("outputLabelMap");
   o.stats = a.text("statsFile");
+  o.measurements = a.text("measurementsFile");
   if (a.isSet("exportFiles")) o.exports = splitList(a.text("exportFiles"), "--export");
   if (a.isSet("phaseNames")) {
     o.phaseNames = splitList(a.text("phaseNames"), "--phase-names");

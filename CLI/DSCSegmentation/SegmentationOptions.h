@@ -31,6 +31,7 @@ struct SegmentationOptions {
                                          // (--probability list or --probability-1..4)
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)
   std::string stats;            // optional JSON statistics
+  std::string measurements;     // optional CSV of the materials measurements
   std::vector<std::string> exports;      // further mesh files (any supported extension)
   std::vector<std::string> phaseNames;   // names of the phases, in label order
   std::string preview;          // optional quick-look PNG

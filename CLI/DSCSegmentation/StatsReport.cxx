@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "MeasurementsReport.h"
 #include "dsc/Error.h"
 
 namespace dsc::cli {
@@ -36,26 +37,24 @@ std::string phaseName(const SegmentationOptions& o, int k) {
 
 void writeStatsJson(const std::string& path, const SegmentationOptions& o, const SegmentationOutput& out) {
   const itk::DSCMeshMeasures& m = out.measures;
+  const PhaseMeasurements pm = phaseMeasurements(o.phases, m);
   std::ostringstream js;
-  double total = 0.0;
-  for (double v : m.volumes) total += v;
   js << "{\n  \"input\": " << quoted(o.input) << ",\n";
   js << "  \"model\": " << quoted(o.probability.empty() ? "intensity" : "probability") << ",\n";
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
      << "},\n";
+  js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {
-    double area = 0.0;
-    for (const auto& p : m.interfaceAreas)
-      if (p.a == k || p.b == k) area += p.area;
-    const double vol = k < static_cast<int>(m.volumes.size()) ? m.volumes[k] : 0.0;
     js << "    {\"label\": " << k << ", \"name\": " << quoted(phaseName(o, k))
        << ", \"mean\": " << (k < static_cast<int>(out.means.size()) && o.probability.empty() ? num(out.means[k]) : "null")
-       << ", \"volume_mm3\": " << num(vol) << ", \"volume_fraction\": " << num(total > 0 ? vol / total : 0.0)
-       << ", \"interface_area_mm2\": " << num(area)
-       << ", \"components\": " << (k < static_cast<int>(m.components.size()) ? m.components[k] : 0) << "}"
+       << ", \"volume_mm3\": " << num(pm.volume[k]) << ", \"volume_fraction\": " << num(pm.volumeFraction[k])
+       << ", \"interface_area_mm2\": " << num(pm.interfaceArea[k])
+       << ", \"specific_surface_area_per_phase_volume_per_mm\": " << num(pm.specificSurfacePerPhaseVolume[k])
+       << ", \"specific_surface_area_per_total_volume_per_mm\": " << num(pm.specificSurfacePerTotalVolume[k])
+       << ", \"components\": " << pm.components[k] << "}"
        << (k + 1 < o.phases ? "," : "") << "\n";
   }
   js << "  ],\n  \"interfaces\": [\n";
@@ -65,6 +64,16 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
        << (i + 1 < m.interfaceAreas.size() ? "," : "") << "\n";
   const SegmentationStats& s = out.stats;
   js << "  ],\n  \"junction_length_mm\": " << num(m.junctionLength) << ",\n";
+  js << "  \"junctions\": [\n";
+  for (std::size_t i = 0; i < m.junctionLines.size(); ++i) {
+    js << "    {\"phases\": [";
+    for (std::size_t j = 0; j < m.junctionLines[i].labels.size(); ++j)
+      js << (j ? ", " : "") << m.junctionLines[i].labels[j];
+    js << "], \"key\": " << quoted(joinedLabels(m.junctionLines[i].labels))
+       << ", \"length_mm\": " << num(m.junctionLines[i].length) << "}"
+       << (i + 1 < m.junctionLines.size() ? "," : "") << "\n";
+  }
+  js << "  ],\n";
   js << "  \"iterations\": " << s.iterations << ",\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n";
   js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)

@@ -18,6 +18,7 @@ struct DSCMeshMeasures {
   std::vector<dsc::InterfacePatch> interfaceAreas;  // per label pair
   std::vector<int> components;                    // per label
   double junctionLength = 0.0;
+  std::vector<dsc::JunctionLine> junctionLines;   // per set of phases meeting (sums to junctionLength)
   long interfaceTriangles = 0;
   dsc::QualityStats quality;
 };

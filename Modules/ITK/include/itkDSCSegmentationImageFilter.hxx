@@ -127,6 +127,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   m.components = ::dsc::componentsPerLabel(r.complex);
   m.components.resize(m.volumes.size(), 0);
   m.junctionLength = ::dsc::junctionLength(r.complex);
+  m.junctionLines = ::dsc::junctionLengthsByLabels(r.complex);
   m.quality = ::dsc::qualityStats(r.complex);
   for (::dsc::Index t = 0; t < r.complex.tetCapacity(); ++t)
     for (int i = 0; i < 4; ++i)

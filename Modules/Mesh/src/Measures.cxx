@@ -88,6 +88,27 @@ double junctionLength(const Complex& c) {
   return sum;
 }
 
+std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c) {
+  std::vector<JunctionLine> out;
+  std::vector<Tet> tets;
+  std::vector<Vertex> ring;
+  std::vector<Label> labels;
+  for (const JunctionEdge& e : junctionEdges(c)) {
+    if (!c.edgeRing(e.a, e.b, tets, ring)) continue;  // cannot happen for a live edge
+    labels.clear();
+    for (Tet t : tets) labels.push_back(c.label(t));
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    const double len = (c.position(e.a) - c.position(e.b)).norm();
+    auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) { return j.labels == labels; });
+    if (it == out.end()) out.push_back({labels, len});
+    else it->length += len;
+  }
+  std::sort(out.begin(), out.end(),
+            [](const JunctionLine& x, const JunctionLine& y) { return x.labels < y.labels; });
+  return out;
+}
+
 std::vector<int> componentsPerLabel(const Complex& c) {
   std::vector<Index> parent(c.tetCapacity());
   std::iota(parent.begin(), parent.end(), 0);

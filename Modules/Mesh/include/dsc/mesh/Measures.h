@@ -28,6 +28,17 @@ struct JunctionEdge {
 std::vector<JunctionEdge> junctionEdges(const Complex& c);
 double junctionLength(const Complex& c);
 
+// Junction (triple line) length per set of phases meeting there: for every junction edge
+// of junctionEdges(), the distinct labels of the tetrahedra around it, sorted ascending
+// (e.g. {0, 1, 2}: the triple-phase boundary of a fuel-cell electrode). An edge where
+// components of only two labels meet (0|1|0|1 around it) has a two-label set. Sorted by
+// label set (lexicographic); the lengths sum to junctionLength(c). O(n log n).
+struct JunctionLine {
+  std::vector<Label> labels;  // sorted, distinct, size >= 2
+  double length;
+};
+std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c);
+
 // Face-connected components of each label's tetrahedra, indexed by label.
 std::vector<int> componentsPerLabel(const Complex& c);
 
