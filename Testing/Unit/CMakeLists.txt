@@ -79,3 +79,8 @@ dscseg_add_gtest(MeshQualityPassTest SOURCES MeshQualityPassTest.cxx LIBS dscmes
 dscseg_add_gtest(SlicerCLITest SOURCES SlicerCLITest.cxx LIBS dsccommon)
 add_dependencies(SlicerCLITest DSCSegmentation DSCPhantom)
 dscseg_add_gtest(RealDataSegmentationTest SOURCES RealDataSegmentationTest.cxx LIBS dscsegmentation dscio)
+
+# The optional TetGen (AGPL-3.0) component.
+if(DSCSEG_USE_TETGEN)
+  dscseg_add_gtest(FemRemeshTest SOURCES FemRemeshTest.cxx LIBS dscfem)
+endif()

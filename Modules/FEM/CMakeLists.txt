@@ -1,0 +1,10 @@
+# dscfem: the optional FEM-grade re-meshing (TetGen 1.5, AGPL-3.0). Built only when
+# DSCSEG_USE_TETGEN is ON; this is the one place in the tree that includes tetgen.h
+# (privately: the public headers expose only dsc types).
+add_library(dscfem
+  src/FemRemesh.cxx
+  src/TetMeshQuality.cxx
+)
+target_include_directories(dscfem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dscfem PUBLIC dscexport dsccommon PRIVATE dscseg_tetgen)
+dscseg_warnings(dscfem)

@@ -1,0 +1,53 @@
+// FEM-grade re-meshing of a segmented TetMesh with TetGen 1.5 (AGPL-3.0; this header
+// exists only in builds with DSCSEG_USE_TETGEN=ON, in the library dscfem).
+//
+// The interfaces between phases and the outer boundary of the segmentation are kept
+// exactly: they form a piecewise linear complex (PLC) whose triangles TetGen may not
+// split (switch "Y"), and TetGen re-tetrahedralises the interior of every phase region
+// to a quality bound. Each face-connected component of a label becomes one TetGen
+// region whose attribute is the label, so the labels survive the re-meshing.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "dsc/export/TetMesh.h"
+
+namespace dsc {
+
+// TetGen could not mesh the PLC (self-intersecting or non-manifold input, out of
+// memory, ...). The message names TetGen's exit code and what it means.
+struct FemRemeshError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct FemRemeshParameters {
+  // Quality bounds of TetGen's "-q<ratio>/<angle>". TetGen refines until every
+  // tetrahedron has circumradius / shortest edge <= maxRadiusEdgeRatio (> 1.0; TetGen's
+  // refinement terminates for ratios >= about 1.1) and then improves the mesh towards a
+  // minimum dihedral angle of minDihedralDegrees. The dihedral bound is a target of
+  // TetGen's optimisation, not a guarantee: tetrahedra whose four vertices all lie on the
+  // preserved interfaces cannot always be repaired (see Documentation/Benchmarks.md).
+  double maxRadiusEdgeRatio = 1.5;
+  double minDihedralDegrees = 10.0;  // degrees, in (0, 70)
+  // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
+  double maxVolume = 0.0;
+};
+
+// Re-meshes `mesh` (positively oriented tetrahedra, labels >= 0, see TetMesh.h).
+// The PLC: facets = every face between two different labels and every face used by
+// one tetrahedron only (the mesh boundary); points = their vertices (interior vertices
+// of the input are not kept). Output: the same phases (copied), points in LPS mm,
+// tetrahedra positively oriented, labels from the region attributes; every input
+// interface and boundary triangle is present, with the same labels on both sides.
+// Cost: that of TetGen, about O(n log n) in the output size. Throws ParameterError for
+// bad parameters or a malformed mesh (index out of range, a degenerate or negatively
+// oriented tetrahedron, a face shared by more than two tetrahedra), FemRemeshError if
+// TetGen fails.
+TetMesh remeshForFem(const TetMesh& mesh, const FemRemeshParameters& parameters = {});
+
+// TetGen's command-line switches that remeshForFem passes for these parameters,
+// e.g. "pq1.5/10AYQ" (for the report and the documentation).
+std::string femRemeshSwitches(const FemRemeshParameters& parameters);
+
+}  // namespace dsc
