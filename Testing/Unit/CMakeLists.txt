@@ -32,6 +32,7 @@ dscseg_add_gtest(MeshComplexTest SOURCES MeshComplexTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshOperationsTest SOURCES MeshOperationsTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshDeformTest SOURCES MeshDeformTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshMeasuresTest SOURCES MeshMeasuresTest.cxx LIBS dscmesh)
+dscseg_add_gtest(MeshMeasuresAnalyticTest SOURCES MeshMeasuresAnalyticTest.cxx LIBS dscmesh)
 
 # Voxel baselines of the accuracy benchmark (dscbaselines lives with the benchmarks).
 if(DSCSEG_BUILD_BENCHMARKS)
