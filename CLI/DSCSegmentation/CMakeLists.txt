@@ -11,6 +11,7 @@ add_library(dscsegcli STATIC
   MeasurementsReport.cxx
   ParameterTable.cxx
   RunControl.cxx
+  FemStage.cxx
 )
 target_include_directories(dscsegcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The ITK <-> Volume conversion lives with the IO module; one copy serves both.
@@ -22,6 +23,11 @@ include(GNUInstallDirs)
 set_source_files_properties(ParameterTable.cxx PROPERTIES COMPILE_DEFINITIONS
   "DSCSEG_DOCUMENTATION_URL=\"file://${CMAKE_INSTALL_FULL_DOCDIR}/Slicer.md\"")
 dscseg_warnings(dscsegcli)
+# --fem-quality: the optional TetGen (AGPL-3.0) component.
+if(DSCSEG_USE_TETGEN)
+  target_link_libraries(dscsegcli PUBLIC dscfem)
+  set_property(SOURCE FemStage.cxx SegmentationOptions.cxx APPEND PROPERTY COMPILE_DEFINITIONS DSCSEG_HAVE_TETGEN)
+endif()
 
 add_executable(DSCSegmentation DSCSegmentation.cxx)
 target_link_libraries(DSCSegmentation PRIVATE dscsegcli)

@@ -154,9 +154,14 @@ int run(int argc, char** argv) {
     options.edgeLength = options.edgeVoxels * std::cbrt(s[0] * s[1] * s[2]);
   }
 
-  progress.stage(0.05, 0.9, true);
+  progress.stage(0.05, options.femQuality ? 0.8 : 0.9, true);
   SegmentationOutput out = runSegmentation(options, input, &progress);
   out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
+  if (options.femQuality) {  // the mesh outputs use the FEM mesh; the label map stays
+    progress.stage(0.8, 0.9, false);
+    out.fem = runFemPass(options, out.mesh);
+    throwIfCancelled();
+  }
 
   // Outputs, only now that the segmentation has finished.
   progress.stage(0.9, 1.0, false);
@@ -203,8 +208,12 @@ int run(int argc, char** argv) {
   if (!options.quiet)
     (options.slicerProgress ? std::cout : std::cerr)
         << "DSCSegmentation: " << out.mesh.tets.size() << " tetrahedra (" << out.stats.initialTetrahedra
-        << " initially), " << out.stats.iterations << " iterations, " << out.seconds << " s; wrote "
-        << options.output << std::endl;
+        << " initially), " << out.stats.iterations << " iterations, " << out.seconds << " s"
+        << (out.fem.applied ? "; FEM pass: " + std::to_string(out.fem.tetrahedraBefore) + " -> " +
+                                  std::to_string(out.fem.tetrahedraAfter) + " tetrahedra, min dihedral " +
+                                  std::to_string(out.fem.minDihedralAfter) + " deg"
+                            : std::string())
+        << "; wrote " << options.output << std::endl;
   return 0;
 }
 

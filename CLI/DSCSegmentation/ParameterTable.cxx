@@ -138,6 +138,18 @@ std::vector<ParameterSpec> buildTable() {
                         "output", "", ".csv", "OUT.csv"));
   t.push_back(flagged("advanced", K::StringVector, "phaseNames", "phase-names", "Phase names",
                       "Phase names in label order (darkest first), comma-separated", "", "N1,N2,..."));
+  t.push_back(flagged("advanced", K::Boolean, "femQuality", "fem-quality", "FEM-grade mesh (TetGen)",
+                      "Re-mesh every phase with TetGen to a quality bound, keeping the interface triangles exactly; "
+                      "the mesh outputs then hold the FEM mesh (needs a build with the TetGen component)",
+                      "false", ""));
+  t.push_back(constrained(flagged("advanced", K::Double, "femMinDihedral", "fem-min-dihedral",
+                                  "FEM minimum dihedral angle", "With the FEM-grade mesh: dihedral angle target in "
+                                  "degrees (TetGen -q, 0..70)", "10", "DEG"),
+                          "1", "30", "1"));
+  t.push_back(constrained(flagged("advanced", K::Double, "femRadiusEdge", "fem-radius-edge",
+                                  "FEM radius-edge ratio", "With the FEM-grade mesh: circumradius / shortest edge "
+                                  "bound (TetGen -q, 1..100)", "1.5", "R"),
+                          "1.1", "4", "0.1"));
   t.push_back(fileParam("advanced", K::File, "previewFile", "preview", "Preview image",
                         "Write a quick-look PNG: axial, coronal and sagittal mid-slices with the phase boundaries",
                         "output", "", ".png", "OUT.png"));

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "CommaList.h"
+#include "FemStage.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
 
@@ -182,6 +183,14 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
       throw ParameterError("--phase-names: one name per phase (" + std::to_string(o.phases) + ")");
   }
   o.preview = a.text("previewFile");
+  o.femQuality = a.flag("femQuality");
+  o.femMinDihedral = a.number("femMinDihedral");
+  o.femRadiusEdge = a.number("femRadiusEdge");
+  if (!(o.femMinDihedral > 0.0 && o.femMinDihedral < 70.0))
+    throw ParameterError("--fem-min-dihedral: must be in (0, 70) degrees");
+  if (!(o.femRadiusEdge >= 1.0 && o.femRadiusEdge <= 100.0))
+    throw ParameterError("--fem-radius-edge: must be in [1, 100]");
+  if (o.femQuality && !femQualityAvailable()) throw ParameterError(kFemUnavailableMessage);
   o.quiet = a.flag("quiet");
   o.returnParameterFile = a.text("returnParameterFile");
   o.slicerProgress = a.flag("slicerProgress") || a.isSet("returnParameterFile");

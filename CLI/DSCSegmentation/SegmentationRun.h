@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "FemStage.h"
 #include "InputLoading.h"
 #include "RunControl.h"
 #include "dsc/export/TetMesh.h"
@@ -18,7 +19,8 @@ struct SegmentationOutput {
   SegmentationStats stats;
   std::vector<double> means;   // intensity model: phase means on the rescaled [0, 1] scale
   double seconds = 0.0;        // wall time of the segmentation
-  itk::DSCMeshMeasures measures;
+  itk::DSCMeshMeasures measures;  // of the segmentation's mesh
+  FemPassReport fem;           // --fem-quality: what the FEM pass did (mesh then holds its result)
 };
 
 // Runs the model chosen by the options (intensity, or the probability maps they name,

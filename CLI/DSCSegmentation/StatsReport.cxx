@@ -81,6 +81,14 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"tetrahedra\": {\"initial\": " << s.initialTetrahedra << ", \"final\": " << out.mesh.tets.size()
      << "},\n  \"points\": " << out.mesh.points.size() << ",\n";
   js << "  \"interface_triangles\": " << m.interfaceTriangles << ",\n";
+  // --fem-quality: "tetrahedra.final" and "points" are the FEM mesh's; the measures here
+  // and below are the segmentation mesh's (the FEM pass keeps its interfaces exactly).
+  if (out.fem.applied)
+    js << "  \"fem_quality\": {\"tetgen_switches\": " << quoted(out.fem.tetgenSwitches)
+       << ", \"tetrahedra_before\": " << out.fem.tetrahedraBefore << ", \"tetrahedra_after\": " << out.fem.tetrahedraAfter
+       << ", \"dihedral_degrees_before\": [" << num(out.fem.minDihedralBefore) << ", " << num(out.fem.maxDihedralBefore)
+       << "], \"dihedral_degrees_after\": [" << num(out.fem.minDihedralAfter) << ", " << num(out.fem.maxDihedralAfter)
+       << "], \"seconds\": " << num(out.fem.seconds) << "},\n";
   js << "  \"quality\": {\"min\": " << num(m.quality.minQuality) << ", \"mean\": " << num(m.quality.meanQuality)
      << "},\n";
   js << "  \"dihedral_degrees\": {\"min\": " << num(m.quality.minDihedral) << ", \"max\": " << num(m.quality.maxDihedral)
