@@ -85,3 +85,7 @@ dscseg_add_gtest(RealDataSegmentationTest SOURCES RealDataSegmentationTest.cxx L
 if(DSCSEG_USE_TETGEN)
   dscseg_add_gtest(FemRemeshTest SOURCES FemRemeshTest.cxx LIBS dscfem)
 endif()
+
+# Exported interface vertices on the analytic phantom's surfaces, in world coordinates.
+dscseg_add_gtest(CLISurfaceAccuracyTest SOURCES CLISurfaceAccuracyTest.cxx LIBS dscphantom)
+add_dependencies(CLISurfaceAccuracyTest DSCSegmentation DSCPhantom)
