@@ -1,9 +1,10 @@
 // The main job end to end through the executable: a rotated anisotropic phantom in, the
 // Slicer mesh, further exports, the label map (in the input's exact geometry) with its
-// colour table, and the statistics out.
+// colour table, the statistics and the measurements table out.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "TestSupport.h"
@@ -26,12 +27,13 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
                                quote(truth));
   ASSERT_EQ(made.exitCode, 0) << made.output;
   const std::string mesh = dir.file("out.vtu"), labels = dir.file("labels.nrrd"), stats = dir.file("stats.json");
+  const std::string measurements = dir.file("measurements.csv");
   const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) + " --labelmap " +
-                              quote(labels) + " --stats " + quote(stats) + " --export " +
+                              quote(labels) + " --stats " + quote(stats) + " --measurements " + quote(measurements) + " --export " +
                               quote(dir.file("out.msh") + "," + dir.file("out.inp")) +
                               " --phase-names air,tissue,bone --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  for (const char* f : {"out.vtu", "out.msh", "out.inp", "labels.nrrd", "labels.ctbl", "stats.json"})
+  for (const char* f : {"out.vtu", "out.msh", "out.inp", "labels.nrrd", "labels.ctbl", "stats.json", "measurements.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
 
   const dsc::LoadedImage in = dsc::readImage(image), lab = dsc::readImage(labels), gt = dsc::readImage(truth);
@@ -47,8 +49,39 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
   std::stringstream text;
   text << js.rdbuf();
   for (const char* key : {"\"iterations\"", "\"volume_mm3\"", "\"interface_area_mm2\"", "\"dihedral_degrees\"",
-                          "\"energy\"", "\"tissue\"", "\"seconds\""})
+                          "\"energy\"", "\"tissue\"", "\"seconds\"", "\"total_volume_mm3\"",
+                          "\"specific_surface_area_per_phase_volume_per_mm\"",
+                          "\"specific_surface_area_per_total_volume_per_mm\"", "\"junctions\"",
+                          "\"key\": \"0-1-2\""})
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
+
+  // The measurements table: every quantity, fractions summing to one, the phantom's
+  // triple line (air, tissue and bone meet), and the same junction length as the JSON.
+  std::ifstream csv(measurements);
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, "quantity,phases,names,value,unit");
+  std::map<std::string, double> value;  // "quantity phases" -> value
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 5u) << line;
+    value[f[0] + " " + f[1]] = std::stod(f[3]);
+  }
+  for (const char* key : {"total_volume ", "volume 0", "volume_fraction 2", "interface_area 0-1", "interface_area 1-2",
+                          "specific_surface_area_per_phase_volume 1", "specific_surface_area_per_total_volume 1",
+                          "components 2", "junction_length 0-1-2", "total_junction_length "})
+    EXPECT_EQ(value.count(key), 1u) << key;
+  EXPECT_NEAR(value["volume_fraction 0"] + value["volume_fraction 1"] + value["volume_fraction 2"], 1.0, 1e-6);
+  EXPECT_GT(value["junction_length 0-1-2"], 0.0);
+  EXPECT_NEAR(value["specific_surface_area_per_phase_volume 1"] * value["volume 1"],
+              value["specific_surface_area_per_total_volume 1"] * value["total_volume "], 1e-6 * value["volume 1"]);
+  const std::string junctionKey = "\"junction_length_mm\": ";
+  const std::size_t at = text.str().find(junctionKey);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(text.str().substr(at + junctionKey.size())), value["total_junction_length "],
+              1e-6 * value["total_junction_length "]);
 
   // The independent checker, where the shared tools are present (a rotated mesh does not
   // tile an axis-aligned box in LPS, so it checks orientation and conformity here).
@@ -58,6 +91,17 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
     EXPECT_EQ(check.output.find("not positively oriented"), std::string::npos) << check.output;
     EXPECT_EQ(check.output.find("more than two"), std::string::npos) << check.output;
   }
+}
+
+TEST(CLISegmentation, UnwritableMeasurementsFailBeforeAnyWork) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16,16,16 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                              " --measurements /nonexistent/dir/m.csv");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("/nonexistent/dir/m.csv"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.vtu")));
 }
 
 TEST(CLISegmentation, UnwritableOutputFailsBeforeAnyWork) {
