@@ -8,3 +8,10 @@ add_subdirectory(Baselines)
 add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx)
 target_link_libraries(DSCSegmentationBenchmark PRIVATE dscsegmentation dscphantom dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
+
+# Issue 5: the FEM-grade pass (only with the optional TetGen component).
+if(DSCSEG_USE_TETGEN)
+  add_executable(DSCFemBenchmark FemBenchmark.cxx)
+  target_link_libraries(DSCFemBenchmark PRIVATE dscfem dscitk dscsegmentation dscphantom)
+  dscseg_warnings(DSCFemBenchmark)
+endif()
