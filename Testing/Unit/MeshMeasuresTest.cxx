@@ -32,12 +32,44 @@ TEST(MeshMeasures, TripleLineLength) {
     return p.y() < 0.5 ? Label(1) : Label(2);
   });
   EXPECT_NEAR(junctionLength(c), 1.0, 1e-12);
+  const auto lines = junctionLengthsByLabels(c);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].labels, (std::vector<Label>{0, 1, 2}));
+  EXPECT_NEAR(lines[0].length, 1.0, 1e-12);
   const auto areas = interfaceAreas(c);
   ASSERT_EQ(areas.size(), 3u);
   EXPECT_NEAR(areas[0].area, 0.5, 1e-12);  // 0|1
   EXPECT_NEAR(areas[1].area, 0.5, 1e-12);  // 0|2
   EXPECT_NEAR(areas[2].area, 0.5, 1e-12);  // 1|2
   EXPECT_EQ(componentsPerLabel(c), (std::vector<int>{1, 1, 1}));
+}
+
+TEST(MeshMeasures, JunctionLinesAreKeyedByThePhasesMeeting) {
+  // Four quadrant columns around x = y = 0.5: 0 and 2 diagonal to each other, 1 and 3
+  // diagonal; the column x, y < 0.5 is cut at z = 0.5 into phases 0 (below) and 4 (above).
+  // Below z = 0.5 phases {0,1,2,3} meet on the axis, above {1,2,3,4}; the 0|4 plane
+  // meets the 1 and 3 columns in two half-edges of length 0.5 each ({0,1,4}, {0,3,4}).
+  Complex c = buildLatticeComplex(unitBox(), 0.125, [](const Vec3& p) {
+    const bool lx = p.x() < 0.5, ly = p.y() < 0.5;
+    if (lx && ly) return p.z() < 0.5 ? Label(0) : Label(4);
+    if (!lx && ly) return Label(1);
+    if (!lx && !ly) return Label(2);
+    return Label(3);
+  });
+  const auto lines = junctionLengthsByLabels(c);
+  double sum = 0.0;
+  for (const auto& j : lines) sum += j.length;
+  EXPECT_NEAR(sum, junctionLength(c), 1e-12);
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_LT(lines[i - 1].labels, lines[i].labels);
+  auto lengthOf = [&](const std::vector<Label>& key) {
+    for (const auto& j : lines)
+      if (j.labels == key) return j.length;
+    return 0.0;
+  };
+  EXPECT_NEAR(lengthOf({0, 1, 2, 3}), 0.5, 1e-12);
+  EXPECT_NEAR(lengthOf({1, 2, 3, 4}), 0.5, 1e-12);
+  EXPECT_NEAR(lengthOf({0, 1, 4}), 0.5, 1e-12);
+  EXPECT_NEAR(lengthOf({0, 3, 4}), 0.5, 1e-12);
 }
 
 TEST(MeshMeasures, ComponentsCountSeparateRegions) {
