@@ -89,3 +89,10 @@ endif()
 # Exported interface vertices on the analytic phantom's surfaces, in world coordinates.
 dscseg_add_gtest(CLISurfaceAccuracyTest SOURCES CLISurfaceAccuracyTest.cxx LIBS dscphantom)
 add_dependencies(CLISurfaceAccuracyTest DSCSegmentation DSCPhantom)
+
+# --fem-quality end to end (refused in builds without TetGen).
+dscseg_add_gtest(CLIFemQualityTest SOURCES CLIFemQualityTest.cxx LIBS dsccommon)
+add_dependencies(CLIFemQualityTest DSCSegmentation DSCPhantom)
+if(DSCSEG_USE_TETGEN)
+  target_compile_definitions(CLIFemQualityTest PRIVATE DSCSEG_HAVE_TETGEN)
+endif()
