@@ -14,12 +14,14 @@ using dsc::test::binDir;
 using dsc::test::runCommand;
 using dsc::test::TempDir;
 
+#ifdef DSCSEG_HAVE_TETGEN
 std::string slurp(const std::string& path) {
   std::ifstream f(path);
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
 }
+#endif
 
 TEST(CLIFemQuality, RemeshesOrRefuses) {
   TempDir dir;
