@@ -1,6 +1,7 @@
 # dscsegmentation: the Mumford-Shah model on the DSC engine. No ITK, no VTK.
 add_library(dscsegmentation
   src/DataTerm.cxx
+  src/InitialComplex.cxx
   src/InterfaceForces.cxx
   src/Relabelling.cxx
   src/Segmentation.cxx

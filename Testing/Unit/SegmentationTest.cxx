@@ -9,6 +9,7 @@
 #include "dsc/mesh/Validator.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/ImageField.h"
+#include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/Segmentation.h"
 #include "dsc/segmentation/TriangleQuadrature.h"
 #include "dsc/segmentation/VoxelLabelling.h"
@@ -109,6 +110,37 @@ TEST(VoxelLabelling, AgreesWithPointLocation) {
         mismatches += out.labels[i + g.size[0] * (j + g.size[1] * k)] != found;
       }
   EXPECT_EQ(mismatches, 0);
+}
+
+TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
+  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
+  const Vec3 centre(20, 24, 26);
+  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  InitialMeshParameters ip;
+  ip.edgeLength = 3.0;
+  ip.coarseLevels = 2;
+  InitialMeshStats st;
+  const Complex c = buildInitialComplex(box, ip, classAt, &st);
+  EXPECT_TRUE(validateComplex(c).ok()) << validateComplex(c).summary();
+  EXPECT_GT(st.splits, 0);
+  const Complex uniform = buildLatticeComplex(box, 3.0, [](const Vec3&) { return Label(0); });
+  EXPECT_LT(c.tetCount(), uniform.tetCount() / 2) << "coarse away from the sphere";
+  EXPECT_EQ(c.edgeLength(), 3.0);
+  // Every tetrahedron the sphere passes through has its edges refined to about L.
+  for (Index t = 0; t < c.tetCapacity(); ++t) {
+    const auto& tv = c.tetVertices(Tet(t));
+    double dmin = 1e9, dmax = -1e9, longest = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      const double d = (c.position(Vertex(tv[i])) - centre).norm() - 11.0;
+      dmin = std::min(dmin, d);
+      dmax = std::max(dmax, d);
+      for (int j = 0; j < i; ++j)
+        longest = std::max(longest, (c.position(Vertex(tv[i])) - c.position(Vertex(tv[j]))).norm());
+    }
+    if (dmin < -1.0 && dmax > 1.0) {
+      EXPECT_LE(longest, 1.8 * 3.0 + 1e-9) << "tet " << t;
+    }
+  }
 }
 
 PhantomParameters smallPhantom(int phases, double variance, int n = 48) {

@@ -33,6 +33,11 @@ Complex::Complex(const Box& box, double edgeLength) : box_(box), edgeLength_(edg
   if (!((box.hi - box.lo).minCoeff() > 0.0)) throw ParameterError("Complex: empty box");
 }
 
+void Complex::setEdgeLength(double L) {
+  if (!(L > 0.0)) throw ParameterError("Complex: edge length must be positive");
+  edgeLength_ = L;
+}
+
 Vertex Complex::addVertex(const Vec3& p) {
   pos_.push_back(p);
   vtet_.push_back(kNoIndex);

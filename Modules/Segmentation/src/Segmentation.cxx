@@ -9,7 +9,7 @@
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
-#include "dsc/mesh/Lattice.h"
+#include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/DataTerm.h"
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/Relabelling.h"
@@ -47,13 +47,18 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 
 // The iteration loop shared by both models; `initialLabel` labels the lattice.
 SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
+                       const std::function<int(const Vec3&)>& classAt,
                        const std::function<std::vector<Label>(const Complex&)>& initialLabels,
                        const ProgressCallback& progress) {
   SegmentationResult r;
   const ImageField& grid = data.grid();
   const double s0 = std::cbrt(grid.voxelVolume());
   const double L = latticeEdge(p, grid);
-  r.complex = buildLatticeComplex(grid.box(), L, [](const Vec3&) { return Label(0); });
+  InitialMeshParameters ip;
+  ip.edgeLength = L;
+  ip.coarseLevels = p.initialCoarseLevels;
+  ip.voxelVolume = grid.voxelVolume();
+  r.complex = buildInitialComplex(grid.box(), ip, classAt);
   Complex& c = r.complex;
   c.setAllLabels(initialLabels(c));
   r.stats.initialTetrahedra = c.tetCount();
@@ -269,7 +274,13 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
     }
     return labels;
   };
-  SegmentationResult r = run(data, p, init, progress);
+  // Where the smoothed image holds more than one class, the initial mesh is fine.
+  const ImageField smoothField(smoothed);
+  auto classAt = [&](const Vec3& x) {
+    return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), smoothField.sample(x)) -
+                            thresholds.begin());
+  };
+  SegmentationResult r = run(data, p, classAt, init, progress);
   orderLabelsByMean(r);
   return r;
 }
@@ -300,7 +311,19 @@ SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
     }
     return labels;
   };
-  SegmentationResult r = run(data, q, init, progress);
+  auto classAt = [&](const Vec3& x) {  // the most probable phase
+    int best = 0;
+    double top = -1.0;
+    for (int k = 0; k < data.phases(); ++k) {
+      const double v = fields[k].sample(x);
+      if (v > top) {
+        top = v;
+        best = k;
+      }
+    }
+    return best;
+  };
+  SegmentationResult r = run(data, q, classAt, init, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   return r;
 }

@@ -79,6 +79,8 @@ class Complex {
   // --- attributes ---
   const Box& box() const { return box_; }
   double edgeLength() const { return edgeLength_; }
+  // The target length L that scale-free thresholds refer to (> 0).
+  void setEdgeLength(double L);
   const Vec3& position(Vertex v) const { return pos_[v.idx()]; }
   // Moves a vertex; its box mask stays (motion is constrained to its box planes).
   void setPosition(Vertex v, const Vec3& p) {

@@ -26,7 +26,10 @@ struct SegmentationParameters {
   Initialisation initialisation = Initialisation::Mixture;
   int phases = 3;                // N, 2..255 (the probability model: the number of maps)
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
-  double edgeLength = 0.0;       // initial lattice edge, mm; 0 = 3 voxel lengths
+  double edgeLength = 0.0;       // initial edge near interfaces, mm; 0 = 3 voxel lengths
+  // The initial lattice is 2^initialCoarseLevels times coarser where the first
+  // classification is uniform, refined by bisection near its interfaces (0: uniform).
+  int initialCoarseLevels = 1;
   int maxIterations = 200;       // cap
   int relabelInterval = 5;       // relabel tetrahedra every this many iterations (0 = never)
   double timeStep = 1.0;         // times the edge length: displacement per unit velocity

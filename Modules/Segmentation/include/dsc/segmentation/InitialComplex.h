@@ -1,0 +1,32 @@
+// The initial complex of the segmentation. A Kuhn lattice of edge 2^k L is refined by
+// bisecting the longest edge of every tetrahedron that holds more than one class of a
+// first classification of the image (splitting an edge splits every tetrahedron around
+// it, so the complex stays conforming), until those tetrahedra have edges of about L.
+// Uniform regions stay coarse: the mesh grows with the interface, not with the volume.
+#pragma once
+
+#include <functional>
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+struct InitialMeshParameters {
+  double edgeLength = 1.0;       // L: the edge near interfaces (engine units)
+  int coarseLevels = 1;          // lattice edge 2^coarseLevels L away from interfaces; 0 = uniform
+  double minorityFraction = 0.05;  // a tetrahedron is mixed when its second class holds
+                                   // at least this fraction of its samples (and one sample)
+  double voxelVolume = 1.0;      // samples are taken about one per voxel
+};
+
+struct InitialMeshStats {
+  long latticeTetrahedra = 0, splits = 0, rounds = 0;
+};
+
+// classAt: the class (e.g. the Otsu class of the smoothed image) at an engine point.
+// Every tetrahedron gets label 0; the caller labels them. O(voxels + final tets).
+Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
+                            const std::function<int(const Vec3&)>& classAt,
+                            InitialMeshStats* stats = nullptr);
+
+}  // namespace dsc

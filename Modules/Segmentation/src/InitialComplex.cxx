@@ -1,0 +1,97 @@
+#include "dsc/segmentation/InitialComplex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "dsc/mesh/EdgeSplit.h"
+#include "dsc/mesh/Lattice.h"
+#include "dsc/segmentation/Relabelling.h"
+
+namespace dsc {
+
+namespace {
+
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+// The longest edge of t and its squared length.
+std::pair<std::pair<Index, Index>, double> longestEdge(const Complex& c, Tet t) {
+  const auto& v = c.tetVertices(t);
+  std::pair<Index, Index> best{v[0], v[1]};
+  double len = -1.0;
+  for (const auto& e : kEdges) {
+    const double l = (c.position(Vertex(v[e[0]])) - c.position(Vertex(v[e[1]]))).squaredNorm();
+    if (l > len) {
+      len = l;
+      best = {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])};
+    }
+  }
+  return {best, len};
+}
+
+bool isMixed(const Complex& c, Tet t, const InitialMeshParameters& p,
+             const std::function<int(const Vec3&)>& classAt, std::vector<Vec3>& pts,
+             std::vector<int>& counts) {
+  tetSamplePoints(c, t, p.voxelVolume, pts);
+  if (pts.size() < 2) return false;
+  counts.clear();
+  for (const Vec3& x : pts) {
+    const int k = classAt(x);
+    if (k >= static_cast<int>(counts.size())) counts.resize(k + 1, 0);
+    ++counts[k];
+  }
+  std::sort(counts.begin(), counts.end(), std::greater<int>());
+  const double need = std::max(1.0, p.minorityFraction * static_cast<double>(pts.size()));
+  return counts.size() > 1 && counts[1] >= need;
+}
+
+}  // namespace
+
+Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
+                            const std::function<int(const Vec3&)>& classAt,
+                            InitialMeshStats* stats) {
+  // Not coarser than a quarter of the box's shortest side.
+  double coarse = p.edgeLength * std::pow(2.0, std::max(0, p.coarseLevels));
+  coarse = std::max(p.edgeLength, std::min(coarse, 0.25 * box.extent().minCoeff()));
+  Complex c = buildLatticeComplex(box, coarse, [](const Vec3&) { return Label(0); });
+  c.setEdgeLength(p.edgeLength);  // repair thresholds refer to the fine edge
+  InitialMeshStats s;
+  s.latticeTetrahedra = c.tetCount();
+
+  // Edges up to 1.8 L are fine: the Kuhn lattice of edge L has diagonals of sqrt(3) L.
+  const double limit2 = 3.24 * p.edgeLength * p.edgeLength;
+  std::vector<Tet> candidates, next, star;
+  for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
+  std::vector<std::pair<Index, Index>> edges;
+  std::vector<Vec3> pts;
+  std::vector<int> counts;
+  while (!candidates.empty() && s.rounds < 4 * (p.coarseLevels + 2)) {
+    ++s.rounds;
+    edges.clear();
+    for (Tet t : candidates) {
+      if (!c.isAlive(t)) continue;
+      const auto e = longestEdge(c, t);
+      if (e.second <= limit2 || !isMixed(c, t, p, classAt, pts, counts)) continue;
+      edges.push_back(e.first);
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    next.clear();
+    for (const auto& e : edges) {
+      const Vertex a(e.first), b(e.second);
+      if (!c.isAlive(a) || !c.isAlive(b)) continue;
+      const Vertex m = splitEdge(c, a, b, 0.5, 0.0);  // bisection keeps the lattice's shapes
+      if (!m.isValid()) continue;  // no longer an edge: split through a neighbour already
+      ++s.splits;
+      c.star(m, star);
+      next.insert(next.end(), star.begin(), star.end());
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    candidates.swap(next);
+  }
+  if (stats) *stats = s;
+  return c;
+}
+
+}  // namespace dsc
