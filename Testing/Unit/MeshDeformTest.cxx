@@ -159,7 +159,7 @@ TEST(MeshDeform, FuzzRandomDestinationsKeepTheComplexValid) {
   });
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_int_distribution<int> coin(0, 3);
+  std::uniform_int_distribution<int> coin(0, 7);  // an eighth of the interface per call
   long topologyOps = 0;
   for (int call = 0; call < 2000; ++call) {
     Destinations d(c);
