@@ -74,7 +74,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   rp.voxelLength = s0;
 
   auto t0 = Clock::now();
-  labelVoxels(c, vg, r.voxels);
+  labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
   double eExt = data.updateMeansAndEnergy(r.voxels);
   r.stats.secondsLabelling += since(t0);
 
@@ -167,7 +167,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
 
     // Labels and means for the next iteration, and the energy.
     t0 = Clock::now();
-    labelVoxels(c, vg, r.voxels);
+    labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
     eExt = data.updateMeansAndEnergy(r.voxels);
     r.stats.secondsLabelling += since(t0);
 

@@ -74,7 +74,7 @@ void rasterise(const Complex& c, const std::array<Index, 3>& v, const VoxelGrid&
 
 }  // namespace
 
-void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out) {
+void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool fillVoxels) {
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const std::size_t columns = static_cast<std::size_t>(nx) * ny;
   static thread_local std::vector<std::int16_t> start;
@@ -129,24 +129,31 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out) {
     for (const Crossing& x : crossings) sorted[fill[x.column]++] = x;
   }
 
-  out.labels.resize(columns * static_cast<std::size_t>(nz));
+  if (fillVoxels) out.labels.resize(columns * static_cast<std::size_t>(nz));
+  out.runs.clear();
   out.inconsistentCrossings = 0;
+  const double invDz = 1.0 / g.spacing[2];
   for (std::size_t col = 0; col < columns; ++col) {
     Crossing* b = sorted.data() + offset[col];
     Crossing* e = sorted.data() + offset[col + 1];
     std::sort(b, e, [](const Crossing& x, const Crossing& y) { return x.z < y.z; });
     int label = start[col] >= 0 ? start[col] : (b != e ? b->below : 0);
-    Crossing* next = b;
-    for (int k = 0; k < nz; ++k) {
-      const double z = k * g.spacing[2];
-      while (next != e && next->z < z) {
-        if (next->below != label) ++out.inconsistentCrossings;
-        label = next->above;
-        ++next;
-      }
-      out.labels[col + columns * static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(label);
+    int k0 = 0;
+    for (Crossing* x = b; x != e && k0 < nz; ++x) {
+      // Voxel centres k dz <= x->z keep the current label (a crossing exactly at a
+      // centre takes effect after it, as the per-voxel walk did).
+      const int k1 = std::clamp(static_cast<int>(std::floor(x->z * invDz)) + 1, k0, nz);
+      if (x->below != label) ++out.inconsistentCrossings;
+      if (k1 > k0) out.runs.push_back({static_cast<std::int32_t>(col), k0, k1, static_cast<std::uint8_t>(label)});
+      k0 = k1;
+      label = x->above;
     }
+    if (k0 < nz) out.runs.push_back({static_cast<std::int32_t>(col), k0, nz, static_cast<std::uint8_t>(label)});
   }
+  if (fillVoxels)
+    for (const VoxelRun& r : out.runs)
+      for (int k = r.k0; k < r.k1; ++k)
+        out.labels[r.column + columns * static_cast<std::size_t>(k)] = r.label;
 }
 
 }  // namespace dsc

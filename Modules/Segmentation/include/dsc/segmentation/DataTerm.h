@@ -46,7 +46,9 @@ class DataTerm {
   }
 
   // Intensity model: the exact voxel means of each phase (Eq. 3) under the labelling; a
-  // phase without voxels keeps its mean. Returns the data energy sum_voxels cost.
+  // phase without voxels keeps its mean. Returns the data energy sum_voxels cost. The
+  // intensity model works on the runs with per-column prefix sums (the paper's "sum
+  // table": O(runs)); the probability model needs the voxel labels filled.
   double updateMeansAndEnergy(const VoxelLabelling& labelling);
 
  private:
@@ -54,6 +56,9 @@ class DataTerm {
   ImageField image_;
   std::vector<ImageField> maps_;
   std::vector<double> means_;
+  // Per column (i + nx j), prefix sums of I and I^2 along k: entry col * (nz + 1) + k is
+  // the sum over k' < k. Double: exact enough for any column length.
+  std::vector<double> prefix1_, prefix2_;
 };
 
 }  // namespace dsc
