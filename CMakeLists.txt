@@ -78,3 +78,6 @@ if(DSCSEG_BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(Testing)
 endif()
+
+# After the tests are enabled: the bindings register a CTest test of their own.
+add_subdirectory(Wrapping)

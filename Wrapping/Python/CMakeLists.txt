@@ -1,0 +1,11 @@
+pybind11_add_module(dscseg NO_EXTRAS DSCSegModule.cxx)  # no LTO: keeps the build quiet and quick
+target_link_libraries(dscseg PRIVATE dscsegmentation dscitk)
+set_target_properties(dscseg PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+dscseg_warnings(dscseg)
+
+if(DSCSEG_BUILD_TESTING)
+  add_test(NAME PythonWrapping
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_dscseg.py)
+  set_tests_properties(PythonWrapping PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 300)
+endif()

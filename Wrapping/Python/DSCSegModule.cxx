@@ -1,0 +1,84 @@
+// dscseg: the segmentation for Python. A numpy volume in (indexed [k, j, i], as
+// SimpleITK's GetArrayFromImage and nibabel's transposed arrays give it), the labelled
+// mesh in physical LPS coordinates and the label map out.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <array>
+
+#include "dsc/Error.h"
+#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/Segmentation.h"
+
+namespace py = pybind11;
+
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+py::dict segment(const FloatArray& image, int phases, double alpha, double edgeLength,
+                 int maxIterations, std::array<double, 3> spacing, std::array<double, 3> origin,
+                 std::array<double, 9> direction, bool rescale) {
+  if (image.ndim() != 3) throw py::value_error("image must be a 3-D array indexed [k, j, i]");
+  dsc::FloatVolume v;
+  v.geometry.size = {static_cast<int>(image.shape(2)), static_cast<int>(image.shape(1)),
+                     static_cast<int>(image.shape(0))};
+  v.geometry.spacing = spacing;
+  v.geometry.origin = origin;
+  v.geometry.direction = direction;
+  v.voxels.assign(image.data(), image.data() + image.size());
+  if (v.voxels.empty()) throw py::value_error("image is empty");
+  if (rescale) {  // min-max onto [0, 1], as the CLI does by default
+    const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
+    const float a = *lo, range = *hi - *lo;
+    for (float& x : v.voxels) x = range > 0.0f ? (x - a) / range : 0.0f;
+  }
+  dsc::SegmentationParameters p;
+  p.phases = phases;
+  p.alpha = alpha;
+  p.edgeLength = edgeLength;
+  p.maxIterations = maxIterations;
+  dsc::SegmentationResult r;
+  {
+    py::gil_scoped_release release;  // long-running and free of Python objects
+    r = dsc::segmentIntensity(v, p);
+  }
+  const dsc::TetMesh m = dsc::physicalTetMesh(r.complex, v.geometry);
+  py::array_t<double> points({static_cast<py::ssize_t>(m.points.size()), py::ssize_t(3)});
+  py::array_t<int> tets({static_cast<py::ssize_t>(m.tets.size()), py::ssize_t(4)});
+  py::array_t<int> labels(static_cast<py::ssize_t>(m.labels.size()));
+  std::copy(&m.points[0][0], &m.points[0][0] + 3 * m.points.size(), points.mutable_data());
+  std::copy(&m.tets[0][0], &m.tets[0][0] + 4 * m.tets.size(), tets.mutable_data());
+  std::copy(m.labels.begin(), m.labels.end(), labels.mutable_data());
+  py::array_t<std::uint8_t> labelmap({image.shape(0), image.shape(1), image.shape(2)});
+  std::copy(r.voxels.labels.begin(), r.voxels.labels.end(), labelmap.mutable_data());
+  py::dict out;
+  out["points"] = points;
+  out["tetrahedra"] = tets;
+  out["labels"] = labels;
+  out["labelmap"] = labelmap;
+  out["means"] = r.means;
+  out["iterations"] = r.stats.iterations;
+  out["converged"] = r.stats.converged;
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(dscseg, m) {
+  m.doc() = "DSCSeg: multi-phase segmentation of a volume into a labelled tetrahedral mesh";
+  m.def("segment", &segment, py::arg("image"), py::arg("phases") = 3, py::arg("alpha") = 0.1,
+        py::arg("edge_length") = 0.0, py::arg("max_iterations") = 200,
+        py::arg("spacing") = std::array<double, 3>{1, 1, 1},
+        py::arg("origin") = std::array<double, 3>{0, 0, 0},
+        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
+        py::arg("rescale") = true,
+        "Segments image (numpy, indexed [k, j, i]) into `phases` phases. Returns a dict:\n"
+        "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
+        "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
+        "converged. edge_length 0 = three voxel lengths. Raises ValueError on bad input.");
+  py::register_exception<dsc::ParameterError>(m, "ParameterError", PyExc_ValueError);
+  py::register_exception<dsc::InputError>(m, "InputError", PyExc_ValueError);
+}

@@ -1,0 +1,48 @@
+"""The Python binding end to end on a small generated volume (run by CTest)."""
+import sys
+
+import numpy as np
+
+import dscseg
+
+
+def main():
+    n = 32
+    k, j, i = np.mgrid[0:n, 0:n, 0:n]
+    truth = np.zeros((n, n, n), np.uint8)
+    truth[((i - 14) ** 2 + (j - 16) ** 2 + (k - 15) ** 2) < 8 ** 2] = 2
+    truth[(i > 20) & (j > 6) & (j < 26) & (k > 4) & (k < 28) & (truth == 0)] = 1
+    rng = np.random.default_rng(3)
+    image = truth.astype(np.float32) / 2 + rng.normal(0, 0.1, truth.shape).astype(np.float32)
+    spacing = (0.9, 1.0, 1.2)
+    out = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0))
+    correct = float(np.mean(out["labelmap"] == truth))
+    assert out["labelmap"].shape == image.shape, out["labelmap"].shape
+    assert correct > 0.97, f"correct voxels {correct:.4f}"
+    p, t = out["points"], out["tetrahedra"]
+    e = p[t[:, 1:]] - p[t[:, [0]]]
+    det = np.einsum("ij,ij->i", e[:, 0], np.cross(e[:, 1], e[:, 2]))
+    assert np.all(det > 0), "every tetrahedron positively oriented"
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    box = np.array([n * s for s in spacing])
+    assert np.allclose(hi - lo, box), (lo, hi)
+    assert np.allclose(lo, np.array([5.0, -2.0, 1.0]) - 0.5 * np.array(spacing))
+    assert abs(det.sum() / 6 - box.prod()) < 1e-6 * box.prod(), "the mesh tiles the box"
+    assert len(out["labels"]) == len(t) and set(np.unique(out["labels"])) == {0, 1, 2}
+    assert out["means"][0] < out["means"][1] < out["means"][2]
+    try:
+        dscseg.segment(np.zeros((4, 4), np.float32))
+        raise AssertionError("a 2-D array must be refused")
+    except ValueError:
+        pass
+    try:
+        dscseg.segment(image, phases=1)
+        raise AssertionError("one phase must be refused")
+    except ValueError:
+        pass
+    print(f"python binding: {len(t)} tetrahedra, {correct * 100:.2f} % correct voxels")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
