@@ -5,23 +5,11 @@
 #include <iostream>
 
 #include "dsc/Error.h"
+#include "dsc/OneLine.h"
 
 namespace dsc::cli {
 
-std::string oneLine(const std::string& text) {
-  std::string out;
-  bool blank = false;
-  for (const char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      blank = !out.empty();
-      continue;
-    }
-    if (blank) out += ' ';
-    blank = false;
-    out += c;
-  }
-  return out;
-}
+std::string oneLine(const std::string& text) { return dsc::oneLine(text); }
 
 void reportError(const std::string& program, const std::string& message) {
   std::cout.flush();

@@ -4,22 +4,11 @@
 
 #include <itkMacro.h>
 
+#include "dsc/OneLine.h"
+
 namespace dsc::detail {
 
-std::string oneLine(const std::string& text) {
-  std::string out;
-  bool blank = false;
-  for (const char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      blank = !out.empty();
-      continue;
-    }
-    if (blank) out += ' ';
-    blank = false;
-    out += c;
-  }
-  return out;
-}
+std::string oneLine(const std::string& text) { return dsc::oneLine(text); }
 
 std::string describe(const itk::ExceptionObject& e) {
   std::string text = oneLine(e.GetDescription());
