@@ -15,3 +15,10 @@ if(DSCSEG_USE_TETGEN)
   target_link_libraries(DSCFemBenchmark PRIVATE dscfem dscitk dscsegmentation dscphantom)
   dscseg_warnings(DSCFemBenchmark)
 endif()
+
+# Issue 7, item 3: sub-voxel interface accuracy against voxel surfaces (discrete marching cubes).
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersGeneral)
+add_executable(DSCSurfaceDistanceBenchmark SurfaceDistanceBenchmark.cxx)
+target_link_libraries(DSCSurfaceDistanceBenchmark PRIVATE dscitk dscsegmentation dscphantom dscbaselines
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
+dscseg_warnings(DSCSurfaceDistanceBenchmark)
