@@ -14,8 +14,6 @@ add_library(dscsegcli STATIC
   FemStage.cxx
 )
 target_include_directories(dscsegcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The ITK <-> Volume conversion lives with the IO module; one copy serves both.
-target_include_directories(dscsegcli PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
 target_link_libraries(dscsegcli PUBLIC dscio dscimage dscitk dscexport dscpreview dsccliutil PRIVATE dscseg_tclap
   Threads::Threads)
 # The module description points at the walkthrough as installed.

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "ItkVolumeConversion.h"  // Modules/IO/src: the one copy of the conversion
+#include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
 #include "dsc/io/ImageReader.h"
 #include "itkDSCSegmentationImageFilter.h"

@@ -63,7 +63,7 @@ if(HDF5_FOUND)
 endif()
 
 # The ITK filter face.
-dscseg_add_gtest(ITKFilterTest SOURCES ITKFilterTest.cxx LIBS dscitk dscphantom)
+dscseg_add_gtest(ITKFilterTest SOURCES ITKFilterTest.cxx LIBS dscitk dscio dscphantom)
 
 # The main job end to end through the executable.
 dscseg_add_gtest(CLISegmentationTest SOURCES CLISegmentationTest.cxx LIBS dscio)

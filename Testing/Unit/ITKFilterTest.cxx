@@ -4,6 +4,7 @@
 #include <itkCommand.h>
 #include <itkImage.h>
 
+#include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "itkDSCSegmentationImageFilter.h"
 
@@ -11,26 +12,7 @@ namespace {
 
 using ImageType = itk::Image<float, 3>;
 
-ImageType::Pointer toItk(const dsc::FloatVolume& v) {
-  auto img = ImageType::New();
-  ImageType::SizeType size;
-  ImageType::SpacingType spacing;
-  ImageType::PointType origin;
-  ImageType::DirectionType dir;
-  for (unsigned a = 0; a < 3; ++a) {
-    size[a] = v.geometry.size[a];
-    spacing[a] = v.geometry.spacing[a];
-    origin[a] = v.geometry.origin[a];
-    for (unsigned b = 0; b < 3; ++b) dir(a, b) = v.geometry.direction[a * 3 + b];
-  }
-  img->SetRegions(size);
-  img->SetSpacing(spacing);
-  img->SetOrigin(origin);
-  img->SetDirection(dir);
-  img->Allocate();
-  std::copy(v.voxels.begin(), v.voxels.end(), img->GetBufferPointer());
-  return img;
-}
+ImageType::Pointer toItk(const dsc::FloatVolume& v) { return dsc::detail::toItk(v); }
 
 dsc::PhantomVolumes rotatedPhantom() {
   dsc::PhantomParameters p;

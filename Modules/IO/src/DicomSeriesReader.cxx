@@ -9,7 +9,7 @@
 #include <itkImageSeriesReader.h>
 
 #include "ItkErrorMessage.h"
-#include "ItkVolumeConversion.h"
+#include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
 
 namespace dsc::detail {

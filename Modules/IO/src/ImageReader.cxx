@@ -11,7 +11,7 @@
 #include "DicomSeriesReader.h"
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
-#include "ItkVolumeConversion.h"
+#include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
 #include "dsc/image/VolumeStatistics.h"
 

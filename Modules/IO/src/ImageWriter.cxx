@@ -10,7 +10,7 @@
 
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
-#include "ItkVolumeConversion.h"
+#include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
 #include "dsc/io/OutputPath.h"
 

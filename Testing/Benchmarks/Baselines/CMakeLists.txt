@@ -18,7 +18,7 @@ add_library(dscbaselines
 )
 target_include_directories(dscbaselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(dscbaselines SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
-target_link_libraries(dscbaselines PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES})
+target_link_libraries(dscbaselines PUBLIC dscimage dsccommon PRIVATE dscio ${ITK_LIBRARIES})
 dscseg_warnings(dscbaselines)
 
 # Accuracy and time of every baseline on the default phantom. Results:

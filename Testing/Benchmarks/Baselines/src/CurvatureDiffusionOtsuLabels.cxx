@@ -11,6 +11,7 @@
 #include "dsc/Error.h"
 #include "dsc/baselines/OtsuLabels.h"
 #include "dsc/image/VolumeStatistics.h"
+#include "dsc/io/ItkVolumeConversion.h"
 
 namespace dsc::baselines {
 namespace {
@@ -19,27 +20,7 @@ using ItkImage = itk::Image<float, 3>;
 
 // FloatVolume -> itk::Image with the same geometry; both store x fastest, so the voxels
 // copy straight across.
-ItkImage::Pointer toItk(const FloatVolume& volume) {
-  const ImageGeometry& g = volume.geometry;
-  ItkImage::RegionType region;
-  ItkImage::SpacingType spacing;
-  ItkImage::PointType origin;
-  ItkImage::DirectionType direction;
-  for (unsigned a = 0; a < 3; ++a) {
-    region.SetSize(a, static_cast<itk::SizeValueType>(g.size[a]));
-    spacing[a] = g.spacing[a];
-    origin[a] = g.origin[a];
-    for (unsigned b = 0; b < 3; ++b) direction(a, b) = g.direction[3 * a + b];
-  }
-  auto image = ItkImage::New();
-  image->SetRegions(region);
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirection(direction);
-  image->Allocate();
-  std::copy(volume.voxels.begin(), volume.voxels.end(), image->GetBufferPointer());
-  return image;
-}
+ItkImage::Pointer toItk(const FloatVolume& volume) { return ::dsc::detail::toItk(volume); }
 
 }  // namespace
 

@@ -1,4 +1,6 @@
-// Internal: copies between dsc::Volume and itk::Image, geometry included.
+// Copies between dsc::Volume and itk::Image, geometry included: the one conversion for
+// ITK-facing code (IO, the CLI's filter stage, ITK tests and benchmarks). It includes
+// ITK headers: keep it out of ITK-free code.
 #pragma once
 
 #include <algorithm>
