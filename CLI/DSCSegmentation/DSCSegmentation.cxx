@@ -6,7 +6,6 @@
 // SIGTERM/SIGINT cancel (RunControl.h).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -20,6 +19,7 @@
 #include "SegmentationRun.h"
 #include "StatsReport.h"
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 #include "dsc/export/ColourTable.h"
 #include "dsc/export/MeshExport.h"
 #include "dsc/export/PhasePalette.h"
@@ -69,20 +69,7 @@ void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput&
   text << "phaseVolumes = " << joined(volumes) << "\n";
   text << "iterations = " << out.stats.iterations << "\n";
   text << "finalEnergy = " << out.stats.energyExternal + out.stats.energyInternal << "\n";
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text.str();
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw dsc::OutputError(path + ": cannot write the return parameters");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw dsc::OutputError(path + ": cannot write the return parameters");
-  }
+  dsc::writeFileAtomically(path, [&](std::ostream& file) { file << text.str(); });
 }
 
 // The outputs of one run: each is written atomically; a cancel between two of them

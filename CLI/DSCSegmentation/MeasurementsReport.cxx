@@ -1,12 +1,11 @@
 #include "MeasurementsReport.h"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc::cli {
 
@@ -94,20 +93,8 @@ void writeMeasurementsCsv(const std::string& path, const SegmentationOptions& o,
   for (const auto& j : m.junctionLines) t.row("junction_length", j.labels, j.length, "mm");
   t.row("total_junction_length", {}, m.junctionLength, "mm");
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << t.str();
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw OutputError(path + ": cannot write the measurements");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw OutputError(path + ": cannot write the measurements");
-  }
+  const std::string text = t.str();
+  writeFileAtomically(path, [&](std::ostream& file) { file << text; });
 }
 
 }  // namespace dsc::cli

@@ -1,13 +1,12 @@
 #include "StatsReport.h"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "MeasurementsReport.h"
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc::cli {
 
@@ -99,20 +98,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"energy\": {\"external\": " << num(s.energyExternal) << ", \"internal\": " << num(s.energyInternal)
      << "}\n}\n";
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << js.str();
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw OutputError(path + ": cannot write the statistics");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw OutputError(path + ": cannot write the statistics");
-  }
+  const std::string text = js.str();
+  writeFileAtomically(path, [&](std::ostream& file) { file << text; });
 }
 
 }  // namespace dsc::cli

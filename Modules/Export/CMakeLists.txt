@@ -2,7 +2,6 @@
 # FEBio, dolfinx, TetGen, ParaView), phase surfaces, and rasterising it to a label map.
 # VTK and HDF5 stay inside the sources: the public headers expose only dsc types.
 add_library(dscexport
-  src/StagedFile.cxx
   src/ExportPhases.cxx
   src/PhasePalette.cxx
   src/MeshExport.cxx

@@ -4,7 +4,7 @@
 #include <cctype>
 
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 
 namespace dsc::detail {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc {
 namespace {
@@ -15,7 +15,7 @@ int toByte(double c) {
 }  // namespace
 
 void writeColourTable(const std::vector<PhaseInfo>& phases, const std::string& path) {
-  detail::writeFileAtomically(path, [&](std::ostream& out) {
+  writeFileAtomically(path, [&](std::ostream& out) {
     out << "# 3D Slicer colour table written by DSCSeg\n"
         << "# " << phases.size() << " phases; columns: label name R G B A (0-255)\n";
     for (std::size_t k = 0; k < phases.size(); ++k) {

@@ -2,7 +2,7 @@
 // phase gets a neo-Hookean placeholder (E = 1, v = 0.3) the analyst replaces; names are
 // identifiers and need no XML escaping.
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 
 namespace dsc::detail {

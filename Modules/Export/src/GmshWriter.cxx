@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 #include "dsc/Error.h"
 

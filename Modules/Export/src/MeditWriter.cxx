@@ -1,7 +1,7 @@
 // Medit ASCII .mesh (read by MMG, FreeFem, meshio): tetrahedron ref = label, vertex
 // ref 0, 1-based indices; MeshVersionFormatted 2 declares double-precision coordinates.
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 
 namespace dsc::detail {

@@ -14,7 +14,7 @@
 #include <filesystem>
 
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 #include "dsc/Error.h"
 #include "dsc/export/PhaseSurface.h"

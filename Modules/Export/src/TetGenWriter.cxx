@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 
 namespace dsc::detail {

@@ -16,7 +16,7 @@
 
 #include <cmath>
 
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 #include "dsc/Error.h"
 #include "dsc/export/PhasePalette.h"

@@ -12,7 +12,7 @@
 #endif
 
 #include "NumberText.h"
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 #include "Writers.h"
 #include "dsc/Error.h"
 

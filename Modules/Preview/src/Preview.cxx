@@ -1,6 +1,5 @@
 #include "dsc/preview/Preview.h"
 
-#include <unistd.h>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -9,15 +8,13 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 #include "dsc/export/PhasePalette.h"
 
 namespace dsc {
@@ -169,42 +166,17 @@ std::vector<unsigned char> encodePng(const std::vector<unsigned char>& rgb, int 
   return std::vector<unsigned char>(bytes, bytes + result->GetNumberOfValues());
 }
 
-// Writes `bytes` to a hidden temporary file next to `path`, then renames it into place.
+// Writes `bytes` atomically (dsc::StagedFile). A preview goes to a regular file only:
+// an existing device or pipe is refused rather than written directly.
 void writeAtomically(const std::vector<unsigned char>& bytes, const std::string& path) {
   if (path.empty()) throw OutputError("(empty output path): no output file given");
-  const fs::path target(path);
   std::error_code ec;
-  const fs::file_status status = fs::status(target, ec);
-  if (fs::is_directory(status)) throw OutputError(path + ": is a directory, not a file name");
-  if (fs::exists(status) && !fs::is_regular_file(status)) throw OutputError(path + ": exists and is not a regular file");
-  if (!target.has_filename()) throw OutputError(path + ": no file name");
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec)) throw OutputError(path + ": directory '" + dir.string() + "' does not exist");
-
-  static std::atomic<unsigned> counter{0};
-  const fs::path temp = dir / ("." + target.filename().string() + ".dscseg-tmp-" + std::to_string(::getpid()) + "-" +
-                               std::to_string(counter++));
-  auto fail = [&](const std::string& problem) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw OutputError(path + ": " + problem);
-  };
-  {
-    errno = 0;
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::string("cannot create the file (") + (errno ? std::strerror(errno) : "cannot open") + ")");
+  const fs::file_status status = fs::status(fs::path(path), ec);
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status))
+    throw OutputError(path + ": exists and is not a regular file");
+  writeFileAtomically(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    errno = 0;
-    out.flush();
-    const int flushErrno = errno;
-    out.close();
-    if (out.fail()) {
-      const int e = flushErrno ? flushErrno : errno;
-      fail(std::string("write failed (") + (e ? std::strerror(e) : "I/O error") + ")");
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec) fail("cannot rename the temporary file into place (" + ec.message() + ")");
+  });
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace dsc::detail {
+namespace dsc {
 
 class StagedFile {
  public:
@@ -47,4 +47,4 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 // all are written first, then all renamed, so an error while writing leaves none.
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::function<void(std::ostream&)>>>& files);
 
-}  // namespace dsc::detail
+}  // namespace dsc

@@ -1,4 +1,4 @@
-#include "StagedFile.h"
+#include "dsc/StagedFile.h"
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 
 #include "dsc/Error.h"
 
-namespace dsc::detail {
+namespace dsc {
 namespace fs = std::filesystem;
 
 StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
@@ -99,4 +99,4 @@ void writeFilesAtomically(const std::vector<std::pair<std::string, std::function
   for (StagedFile& f : staged) f.commit();
 }
 
-}  // namespace dsc::detail
+}  // namespace dsc
