@@ -192,14 +192,6 @@ void Complex::star(Vertex v, std::vector<Tet>& out) const {
   }
 }
 
-bool Complex::isOnMeshBoundary(Vertex v) const {
-  star(v, scratchTets_);
-  for (Tet t : scratchTets_)
-    for (int i = 0; i < 4; ++i)
-      if (tv_[t.idx()][i] != v.idx() && tn_[t.idx()][i] == kNoIndex) return true;
-  return false;
-}
-
 void Complex::adjacentVertices(Vertex v, std::vector<Vertex>& out) const {
   starAndNeighbours(v, scratchTets_, out);
 }

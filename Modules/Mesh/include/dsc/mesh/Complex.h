@@ -100,8 +100,6 @@ class Complex {
   std::uint64_t neighbourhoodVersion(Vertex v) const;
   std::uint64_t currentVersion() const { return version_; }
 
-  // The vertex lies on a box face of the mesh: has a face without a neighbour.
-  bool isOnMeshBoundary(Vertex v) const;
   std::uint8_t boxMask(Vertex v) const { return vbox_[v.idx()]; }
   bool isBoxVertex(Vertex v) const { return vbox_[v.idx()] != 0; }
   bool isInterface(Vertex v) const { return vflags_[v.idx()] & kInterface; }
