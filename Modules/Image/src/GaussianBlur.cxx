@@ -21,27 +21,45 @@ std::vector<double> kernel(double sigmaVoxels) {
   return w;
 }
 
+// One axis, a row of x at a time: the taps are accumulated over whole rows (contiguous,
+// vectorisable), in the same order per voxel as a voxel-by-voxel loop would.
 void blurAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& size, int axis,
               const std::vector<double>& w) {
   const int radius = static_cast<int>(w.size() / 2);
-  const std::size_t stride = axis == 0 ? 1 : (axis == 1 ? static_cast<std::size_t>(size[0])
-                                                        : static_cast<std::size_t>(size[0]) * size[1]);
-  const int n = size[axis];
+  const std::size_t nx = static_cast<std::size_t>(size[0]);
+  const std::size_t plane = nx * static_cast<std::size_t>(size[1]);
+  std::vector<double> acc(nx);
+  std::vector<float> padded(axis == 0 ? nx + 2 * static_cast<std::size_t>(radius) : 0);
   for (int k = 0; k < size[2]; ++k) {
     for (int j = 0; j < size[1]; ++j) {
-      for (int i = 0; i < size[0]; ++i) {
-        const int pos = axis == 0 ? i : (axis == 1 ? j : k);
-        const std::size_t idx = static_cast<std::size_t>(i) +
-                                static_cast<std::size_t>(size[0]) *
-                                    (static_cast<std::size_t>(j) + static_cast<std::size_t>(size[1]) * k);
-        const std::size_t base = idx - static_cast<std::size_t>(pos) * stride;
-        double acc = 0.0;
-        for (int t = -radius; t <= radius; ++t) {
-          const int q = std::clamp(pos + t, 0, n - 1);
-          acc += w[static_cast<std::size_t>(t + radius)] * in[base + static_cast<std::size_t>(q) * stride];
+      const std::size_t row = static_cast<std::size_t>(k) * plane + static_cast<std::size_t>(j) * nx;
+      float* dst = out.data() + row;
+      if (axis == 0) {  // along the row: pad it by clamping, then convolve
+        const float* src = in.data() + row;
+        for (int t = 0; t < radius; ++t) {
+          padded[static_cast<std::size_t>(t)] = src[0];
+          padded[nx + static_cast<std::size_t>(radius + t)] = src[nx - 1];
         }
-        out[idx] = static_cast<float>(acc);
+        std::copy(src, src + nx, padded.begin() + radius);
+        for (std::size_t i = 0; i < nx; ++i) {
+          double a = 0.0;
+          for (int t = 0; t <= 2 * radius; ++t) a += w[static_cast<std::size_t>(t)] * padded[i + static_cast<std::size_t>(t)];
+          dst[i] = static_cast<float>(a);
+        }
+        continue;
       }
+      const int pos = axis == 1 ? j : k;
+      const int n = size[axis];
+      const std::size_t stride = axis == 1 ? nx : plane;
+      const std::size_t base = row - static_cast<std::size_t>(pos) * stride;
+      std::fill(acc.begin(), acc.end(), 0.0);
+      for (int t = -radius; t <= radius; ++t) {
+        const int q = std::clamp(pos + t, 0, n - 1);
+        const double wt = w[static_cast<std::size_t>(t + radius)];
+        const float* src = in.data() + base + static_cast<std::size_t>(q) * stride;
+        for (std::size_t i = 0; i < nx; ++i) acc[i] += wt * src[i];
+      }
+      for (std::size_t i = 0; i < nx; ++i) dst[i] = static_cast<float>(acc[i]);
     }
   }
 }

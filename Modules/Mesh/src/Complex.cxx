@@ -53,6 +53,7 @@ Tet Complex::addTet(const std::array<Index, 4>& v, Label label) {
   tn_.push_back({kNoIndex, kNoIndex, kNoIndex, kNoIndex});
   tlabel_.push_back(label);
   talive_.push_back(1);
+  tfailed_.push_back(0);
   tstamp_.push_back(0);
   return Tet(static_cast<Index>(tv_.size() - 1));
 }
@@ -136,6 +137,14 @@ void Complex::setLabel(Tet t, Label l) {
     updateVertexFlags(Vertex(v));
     vversion_[v] = ++version_;
   }
+}
+
+bool Complex::failedImprovementStands(Tet t) const {
+  const std::uint64_t at = tfailed_[t.idx()];
+  if (at == 0) return false;
+  for (Index x : tv_[t.idx()])
+    if (neighbourhoodVersion(Vertex(x)) >= at) return false;
+  return true;
 }
 
 std::uint64_t Complex::neighbourhoodVersion(Vertex v) const {
@@ -358,6 +367,7 @@ Index Complex::allocTet() {
   if (!freeT_.empty()) {
     const Index t = freeT_.back();
     freeT_.pop_back();
+    tfailed_[t] = 0;
     return t;
   }
   addTet({kNoIndex, kNoIndex, kNoIndex, kNoIndex}, 0);
@@ -482,45 +492,102 @@ void Complex::removeVertex(Vertex v) {
   freeV_.push_back(v.idx());
 }
 
-std::vector<Index> Complex::compact() {
+namespace {
+
+// Interleaves the low 10 bits of x, y and z (x in the lowest position).
+std::uint32_t interleave3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  auto spread = [](std::uint32_t a) {
+    a &= 0x3ffu;
+    a = (a | (a << 16)) & 0x030000ffu;
+    a = (a | (a << 8)) & 0x0300f00fu;
+    a = (a | (a << 4)) & 0x030c30c3u;
+    a = (a | (a << 2)) & 0x09249249u;
+    return a;
+  };
+  return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+std::uint32_t mortonCode(const Box& box, const Vec3& p) {
+  std::uint32_t q[3];
+  for (int a = 0; a < 3; ++a) {
+    const double ext = box.hi[a] - box.lo[a];
+    const double f = ext > 0.0 ? (p[a] - box.lo[a]) / ext : 0.0;
+    q[a] = static_cast<std::uint32_t>(std::clamp(f, 0.0, 1.0) * 1023.0);
+  }
+  return interleave3(q[0], q[1], q[2]);
+}
+
+// New index of every alive element: in index order, or sorted by key (ties by index).
+void assignOrder(std::vector<Index>& map, const std::vector<std::pair<std::uint32_t, Index>>& keyed) {
+  Index next = 0;
+  for (const auto& k : keyed) map[k.second] = next++;
+}
+
+}  // namespace
+
+std::vector<Index> Complex::compact(Order order) {
   std::vector<Index> vmap(pos_.size(), kNoIndex), tmap(tv_.size(), kNoIndex);
-  Index nv = 0, nt = 0;
+  std::vector<std::pair<std::uint32_t, Index>> keyed;
+  keyed.reserve(std::max(pos_.size(), tv_.size()));
+  const bool spatial = order == Order::Spatial;
   for (Index v = 0; v < vertexCapacity(); ++v)
-    if (vflags_[v] & kAlive) vmap[v] = nv++;
-  for (Index t = 0; t < tetCapacity(); ++t)
-    if (talive_[t]) tmap[t] = nt++;
+    if (vflags_[v] & kAlive) keyed.emplace_back(spatial ? mortonCode(box_, pos_[v]) : 0u, v);
+  if (spatial) std::sort(keyed.begin(), keyed.end());
+  assignOrder(vmap, keyed);
+  const Index nv = static_cast<Index>(keyed.size());
+  keyed.clear();
+  for (Index t = 0; t < tetCapacity(); ++t) {
+    if (!talive_[t]) continue;
+    std::uint32_t code = 0;
+    if (spatial) {
+      const auto& v = tv_[t];
+      code = mortonCode(box_, 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]));
+    }
+    keyed.emplace_back(code, t);
+  }
+  if (spatial) std::sort(keyed.begin(), keyed.end());
+  assignOrder(tmap, keyed);
+  const Index nt = static_cast<Index>(keyed.size());
+
+  // Scatter into fresh arrays (a permutation cannot be applied in place in one sweep).
+  std::vector<Vec3> pos(nv);
+  std::vector<Index> vtet(nv);
+  std::vector<std::uint8_t> vbox(nv), vflags(nv);
+  std::vector<std::uint64_t> vversion(nv);
   for (Index v = 0; v < vertexCapacity(); ++v) {
     const Index w = vmap[v];
     if (w == kNoIndex) continue;
-    pos_[w] = pos_[v];
-    vtet_[w] = tmap[vtet_[v]];
-    vbox_[w] = vbox_[v];
-    vflags_[w] = vflags_[v];
-    vversion_[w] = vversion_[v];
+    pos[w] = pos_[v];
+    vtet[w] = tmap[vtet_[v]];
+    vbox[w] = vbox_[v];
+    vflags[w] = vflags_[v];
+    vversion[w] = vversion_[v];
   }
+  std::vector<std::array<Index, 4>> tv(nt), tn(nt);
+  std::vector<Label> tlabel(nt);
   for (Index t = 0; t < tetCapacity(); ++t) {
     const Index u = tmap[t];
     if (u == kNoIndex) continue;
     for (int i = 0; i < 4; ++i) {
-      tv_[u][i] = vmap[tv_[t][i]];
-      tn_[u][i] = tn_[t][i] >= 0 ? tmap[tn_[t][i]] : kNoIndex;
+      tv[u][i] = vmap[tv_[t][i]];
+      tn[u][i] = tn_[t][i] >= 0 ? tmap[tn_[t][i]] : kNoIndex;
     }
-    tlabel_[u] = tlabel_[t];
-    talive_[u] = 1;
+    tlabel[u] = tlabel_[t];
   }
-  pos_.resize(nv);
-  vtet_.resize(nv);
-  vbox_.resize(nv);
-  vflags_.resize(nv);
-  vversion_.resize(nv);
+  pos_.swap(pos);
+  vtet_.swap(vtet);
+  vbox_.swap(vbox);
+  vflags_.swap(vflags);
+  vversion_.swap(vversion);
   vstamp_.assign(nv, 0);
-  tv_.resize(nt);
-  tn_.resize(nt);
-  tlabel_.resize(nt);
-  talive_.resize(nt);
+  tv_.swap(tv);
+  tn_.swap(tn);
+  tlabel_.swap(tlabel);
+  talive_.assign(nt, 1);
   tstamp_.assign(nt, 0);
   freeV_.clear();
   freeT_.clear();
+  tfailed_.assign(nt, 0);
   tstampNow_ = vstampNow_ = 0;
   return vmap;
 }

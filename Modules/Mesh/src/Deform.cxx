@@ -28,6 +28,17 @@ double maxStepAmong(const Complex& c, const std::vector<Tet>& star, Vertex v, co
   return std::max(tmax, 0.0);
 }
 
+// Whether an interface edge at v is longer than sqrt(limit2) (limit2 = 0: never).
+bool hasLongInterfaceEdge(const Complex& c, const std::vector<Tet>& star, Vertex v, double limit2) {
+  if (limit2 <= 0.0 || !c.isInterface(v)) return false;
+  const Vec3& p = c.position(v);
+  for (Tet t : star)
+    for (Index w : c.tetVertices(t))
+      if (w != v.idx() && c.isInterface(Vertex(w)) && (c.position(Vertex(w)) - p).squaredNorm() > limit2)
+        return true;
+  return false;
+}
+
 }  // namespace
 
 double maxStepInStar(const Complex& c, Vertex v, const Vec3& dir) {
@@ -44,6 +55,10 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
   const Box& box = c.box();
   static thread_local std::vector<Vertex> moved, blocked;
   static thread_local std::vector<Tet> star;
+  const RepairParameters& rp = p.repair;
+  const double goodQuality =
+      std::max({rp.lowQuality, rp.degenerateQuality, rp.smooth ? rp.smoothBelowQuality : 0.0});
+  const double longEdge2 = rp.keepInterface ? 0.0 : rp.longInterfaceEdge * rp.longInterfaceEdge * L * L;
 
   for (int step = 0; step < p.maxSubsteps; ++step) {
     moved.clear();
@@ -80,9 +95,12 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
       // Never below the quality floor: back off by halves.
       for (int tries = 0; tries < 6; ++tries, move *= 0.5) {
         const Vec3 at = pos + dir * (move / l);
-        if (worstStarQualityAt(c, star, v, at) > p.repair.minQuality) {
+        const double worst = worstStarQualityAt(c, star, v, at);
+        if (worst > p.repair.minQuality) {
           c.setPosition(v, at);
-          moved.push_back(v);
+          // A star that stays good needs no repair: of the tetrahedra the move changed,
+          // none is below a repair threshold and no interface edge became too long.
+          if (worst < goodQuality || hasLongInterfaceEdge(c, star, v, longEdge2)) moved.push_back(v);
           ++s.moves;
           break;
         }

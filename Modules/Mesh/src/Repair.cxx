@@ -24,7 +24,7 @@ namespace {
 constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 // Flips and edge removal around a low-quality tetrahedron. True if it changed.
-bool improveTet(Complex& c, Tet t, RepairStats& s) {
+bool tryImproveTet(Complex& c, Tet t, RepairStats& s) {
   const std::array<Index, 4> v = c.tetVertices(t);
   for (const auto& e : kEdges)
     if (removeEdge(c, Vertex(v[e[0]]), Vertex(v[e[1]]), EdgeRemovalParameters(), t)) {
@@ -37,6 +37,18 @@ bool improveTet(Complex& c, Tet t, RepairStats& s) {
       return true;
     }
   return false;
+}
+
+// tryImproveTet, unless it failed on t before and nothing changed around since: most
+// low-quality tetrahedra near a moving interface cannot be improved, and retrying them
+// at every sub-step was most of the repair time (edge and multi-face removal look only
+// into the stars of t's vertices).
+
+bool improveTet(Complex& c, Tet t, RepairStats& s) {
+  if (c.failedImprovementStands(t)) return false;
+  const bool changed = tryImproveTet(c, t, s);
+  if (!changed) c.markFailedImprovement(t);
+  return changed;
 }
 
 // Removes a degenerate tetrahedron: collapse its shortest possible edge (keeping the

@@ -99,6 +99,11 @@ class Complex {
   // The largest version over v and the vertices of its star. O(|star(v)|).
   std::uint64_t neighbourhoodVersion(Vertex v) const;
   std::uint64_t currentVersion() const { return version_; }
+  // A failed improvement of t, remembered until its surroundings change: true if t was
+  // marked and no vertex of its vertices' stars changed since (O(4 stars)). New
+  // tetrahedra and compact() clear the mark.
+  void markFailedImprovement(Tet t) { tfailed_[t.idx()] = version_ + 1; }
+  bool failedImprovementStands(Tet t) const;
 
   std::uint8_t boxMask(Vertex v) const { return vbox_[v.idx()]; }
   bool isBoxVertex(Vertex v) const { return vbox_[v.idx()] != 0; }
@@ -119,6 +124,16 @@ class Complex {
 
   // --- per-element geometry ---
   double quality(Tet t) const;
+  // The axis-aligned bounding box of t.
+  Box bounds(Tet t) const {
+    const auto& v = tv_[t.idx()];
+    Box b{pos_[v[0]], pos_[v[0]]};
+    for (int i = 1; i < 4; ++i) {
+      b.lo = b.lo.cwiseMin(pos_[v[i]]);
+      b.hi = b.hi.cwiseMax(pos_[v[i]]);
+    }
+    return b;
+  }
   double volume(Tet t) const;
   Vec3 barycentre(Tet t) const;
   // Face opposite local vertex i is an interface face (its neighbour has another label).
@@ -166,9 +181,12 @@ class Complex {
   // Recomputes the interface/junction flags of v from its star.
   void updateVertexFlags(Vertex v);
 
-  // Renumbers vertices and tetrahedra densely (in index order, so deterministic). Returns
-  // the old-to-new vertex map (kNoIndex for removed vertices).
-  std::vector<Index> compact();
+  // Renumbers vertices and tetrahedra densely. Index: in index order. Spatial: along a
+  // Morton (Z-order) curve of the positions, so that the stars walked by the mesh
+  // operations sit close in memory (on big meshes their cost is cache misses). Both
+  // deterministic. Returns the old-to-new vertex map (kNoIndex for removed vertices).
+  enum class Order { Index, Spatial };
+  std::vector<Index> compact(Order order = Order::Index);
 
   // Flags of v as a from-scratch computation would give them (used by the validator).
   std::uint8_t computeVertexFlags(Vertex v) const;
@@ -195,6 +213,7 @@ class Complex {
   std::vector<std::array<Index, 4>> tn_;
   std::vector<Label> tlabel_;
   std::vector<std::uint8_t> talive_;
+  std::vector<std::uint64_t> tfailed_;  // markFailedImprovement's version, 0 = none
   std::vector<Index> freeT_;
 
   // Scratch for traversals: an element is visited when its stamp equals the current one,
