@@ -6,6 +6,7 @@ add_library(dscsegmentation
   src/Relabelling.cxx
   src/Segmentation.cxx
   src/TriangleQuadrature.cxx
+  src/VoxelClasses.cxx
   src/VoxelLabelling.cxx
 )
 target_include_directories(dscsegmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

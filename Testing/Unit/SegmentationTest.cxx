@@ -120,7 +120,7 @@ TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
   ip.edgeLength = 3.0;
   ip.coarseLevels = 2;
   InitialMeshStats st;
-  const Complex c = buildInitialComplex(box, ip, classAt, &st);
+  const Complex c = buildInitialComplex(box, ip, classAt, {}, &st);
   EXPECT_TRUE(validateComplex(c).ok()) << validateComplex(c).summary();
   EXPECT_GT(st.splits, 0);
   const Complex uniform = buildLatticeComplex(box, 3.0, [](const Vec3&) { return Label(0); });

@@ -30,8 +30,13 @@ std::pair<std::pair<Index, Index>, double> longestEdge(const Complex& c, Tet t) 
 }
 
 bool isMixed(const Complex& c, Tet t, const InitialMeshParameters& p,
-             const std::function<int(const Vec3&)>& classAt, std::vector<Vec3>& pts,
+             const std::function<int(const Vec3&)>& classAt,
+             const std::function<int(const Vec3&, const Vec3&)>& uniformIn, std::vector<Vec3>& pts,
              std::vector<int>& counts) {
+  if (uniformIn) {
+    const Box b = c.bounds(t);
+    if (uniformIn(b.lo, b.hi) >= 0) return false;
+  }
   tetSamplePoints(c, t, p.voxelVolume, pts);
   if (pts.size() < 2) return false;
   counts.clear();
@@ -49,6 +54,7 @@ bool isMixed(const Complex& c, Tet t, const InitialMeshParameters& p,
 
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
                             const std::function<int(const Vec3&)>& classAt,
+                            const std::function<int(const Vec3&, const Vec3&)>& uniformIn,
                             InitialMeshStats* stats) {
   // Not coarser than a quarter of the box's shortest side.
   double coarse = p.edgeLength * std::pow(2.0, std::max(0, p.coarseLevels));
@@ -71,7 +77,7 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
     for (Tet t : candidates) {
       if (!c.isAlive(t)) continue;
       const auto e = longestEdge(c, t);
-      if (e.second <= limit2 || !isMixed(c, t, p, classAt, pts, counts)) continue;
+      if (e.second <= limit2 || !isMixed(c, t, p, classAt, uniformIn, pts, counts)) continue;
       edges.push_back(e.first);
     }
     std::sort(edges.begin(), edges.end());

@@ -13,6 +13,7 @@
 #include "dsc/segmentation/DataTerm.h"
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/Relabelling.h"
+#include "dsc/segmentation/VoxelClasses.h"
 
 namespace dsc {
 
@@ -47,7 +48,7 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 
 // The iteration loop shared by both models; `initialLabel` labels the lattice.
 SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
-                       const std::function<int(const Vec3&)>& classAt,
+                       const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
                        const std::function<std::vector<Label>(const Complex&)>& initialLabels,
                        const ProgressCallback& progress) {
   SegmentationResult r;
@@ -58,9 +59,11 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   ip.edgeLength = L;
   ip.coarseLevels = p.initialCoarseLevels;
   ip.voxelVolume = grid.voxelVolume();
-  r.complex = buildInitialComplex(grid.box(), ip, classAt);
+  r.complex = buildInitialComplex(grid.box(), ip, classAt,
+                                  [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); });
   Complex& c = r.complex;
   c.setAllLabels(initialLabels(c));
+  c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   r.stats.initialTetrahedra = c.tetCount();
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
@@ -146,7 +149,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     }
     if (it % 10 == 0) {
       t0 = Clock::now();
-      const std::vector<Index> vmap = c.compact();
+      const std::vector<Index> vmap = c.compact(Complex::Order::Spatial);
       std::vector<double> f2(c.vertexCapacity(), 1.0);
       std::vector<Vec3> m2(c.vertexCapacity(), Vec3::Zero());
       std::vector<unsigned char> w2(c.vertexCapacity(), 0);
@@ -207,7 +210,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     r.stats.secondsQualityPass = since(t0);
     r.stats.secondsMesh += since(t0);
   }
-  c.compact();
+  c.compact(Complex::Order::Spatial);
   labelVoxels(c, vg, r.voxels);
   r.stats.energyExternal = data.updateMeansAndEnergy(r.voxels);
   r.stats.inconsistentRays = r.voxels.inconsistentCrossings;
@@ -258,13 +261,27 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
       p.initialisation == Initialisation::Otsu
           ? otsuThresholds(smoothed, p.phases)
           : fitMixtureThresholds(computeHistogram(smoothed, 256), p.phases).thresholds;
+  auto classOf = [&](double value) {
+    return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
+  };
+  std::vector<std::uint8_t> voxelClass(smoothed.voxels.size());
+  for (std::size_t i = 0; i < voxelClass.size(); ++i)
+    voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed.voxels[i]));
+  const VoxelClasses classes(smoothed.geometry.size, smoothed.geometry.spacing, std::move(voxelClass));
   auto init = [&](const Complex& c) {
-    // Otsu on each tetrahedron's mean intensity (sampled about once per voxel).
+    // The thresholds on each tetrahedron's mean intensity (sampled about once per
+    // voxel), or the class of its uniform surroundings in the smoothed image.
     std::vector<Label> labels(c.tetCapacity(), 0);
     std::vector<Vec3> pts;
     const ImageField f(rescaled);
     for (Index t = 0; t < c.tetCapacity(); ++t) {
       if (!c.isAlive(Tet(t))) continue;
+      const Box b = c.bounds(Tet(t));
+      const int uniform = classes.uniformIn(b.lo, b.hi);
+      if (uniform >= 0) {
+        labels[t] = static_cast<Label>(uniform);
+        continue;
+      }
       tetSamplePoints(c, Tet(t), f.voxelVolume(), pts);
       double mean = 0.0;
       for (const Vec3& x : pts) mean += f.sample(x);
@@ -276,11 +293,8 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
   };
   // Where the smoothed image holds more than one class, the initial mesh is fine.
   const ImageField smoothField(smoothed);
-  auto classAt = [&](const Vec3& x) {
-    return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), smoothField.sample(x)) -
-                            thresholds.begin());
-  };
-  SegmentationResult r = run(data, p, classAt, init, progress);
+  auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
+  SegmentationResult r = run(data, p, classAt, classes, init, progress);
   orderLabelsByMean(r);
   return r;
 }
@@ -323,7 +337,17 @@ SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
     }
     return best;
   };
-  SegmentationResult r = run(data, q, classAt, init, progress);
+  std::vector<std::uint8_t> voxelClass(maps[0].voxels.size());
+  for (std::size_t i = 0; i < voxelClass.size(); ++i) {
+    float top = -1.0f;
+    for (int k = 0; k < q.phases; ++k)
+      if (maps[k].voxels[i] > top) {
+        top = maps[k].voxels[i];
+        voxelClass[i] = static_cast<std::uint8_t>(k);
+      }
+  }
+  const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
+  SegmentationResult r = run(data, q, classAt, classes, init, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   return r;
 }

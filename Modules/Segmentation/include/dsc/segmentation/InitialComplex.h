@@ -24,9 +24,13 @@ struct InitialMeshStats {
 };
 
 // classAt: the class (e.g. the Otsu class of the smoothed image) at an engine point.
-// Every tetrahedron gets label 0; the caller labels them. O(voxels + final tets).
+// uniformIn (optional): the class of every point of a box when it is known to hold one
+// class only, else -1; a tetrahedron whose bounding box is uniform is not sampled.
+// Every tetrahedron gets label 0; the caller labels them. O(voxels near interfaces +
+// final tets) with uniformIn, O(voxels + final tets) without.
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
                             const std::function<int(const Vec3&)>& classAt,
+                            const std::function<int(const Vec3&, const Vec3&)>& uniformIn = {},
                             InitialMeshStats* stats = nullptr);
 
 }  // namespace dsc
