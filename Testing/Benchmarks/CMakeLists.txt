@@ -22,3 +22,17 @@ add_executable(DSCSurfaceDistanceBenchmark SurfaceDistanceBenchmark.cxx)
 target_link_libraries(DSCSurfaceDistanceBenchmark PRIVATE dscitk dscsegmentation dscphantom dscbaselines
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
 dscseg_warnings(DSCSurfaceDistanceBenchmark)
+
+# Issue 5: CGAL Mesh_3 on the ground-truth label map against DSCSeg (tetrahedra against
+# interface accuracy). CGAL is a benchmark-only, optional dependency (Debian: libcgal-dev,
+# header-only); without it this program is skipped.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(DSCCgalMeshBenchmark CgalMeshBenchmark.cxx)
+  target_link_libraries(DSCCgalMeshBenchmark PRIVATE dscitk dscexport dscsegmentation dscphantom CGAL::CGAL)
+  # CGAL sits in /usr/include, a system directory: its own warnings stay out of ours.
+  dscseg_warnings(DSCCgalMeshBenchmark)
+  message(STATUS "Benchmarks: DSCCgalMeshBenchmark with CGAL ${CGAL_VERSION}")
+else()
+  message(STATUS "Benchmarks: CGAL not found, DSCCgalMeshBenchmark skipped (Debian: apt-get install libcgal-dev)")
+endif()
