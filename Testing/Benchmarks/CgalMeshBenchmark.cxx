@@ -3,8 +3,9 @@
 // the same phantom, by the same measures: tetrahedra, points, dihedral range, time, and
 // interface accuracy (correct voxels; distance of interface vertices to the analytic
 // surfaces). Needs CGAL (Debian: libcgal-dev); built only when CMake finds it.
-// Usage: DSCCgalMeshBenchmark [size=100] [levels=4]
-// levels: how many of the Mesh_3 settings (coarse to fine) to run, 1..4.
+// Usage: DSCCgalMeshBenchmark [size=100] [levels=5]
+// levels: how many of the five Mesh_3 settings (coarse to fine) to run; three more runs
+// follow (no cell-size bound at two settings, and Lloyd + ODT at one).
 //
 // Mesh_3 input: the ground-truth labels as an in-memory CGAL::Image_3 (spacing and origin
 // of the phantom), padded by one voxel of value 0 on every side so that the meshed box
@@ -73,7 +74,7 @@ using Criteria = CGAL::Mesh_criteria_3<Tr>;
 // usual values; Delaunay refinement terminates for angles up to 30).
 struct Setting {
   const char* name;
-  double facetSize, facetDistance, cellSize;  // mm
+  double facetSize, facetDistance, cellSize;  // mm; cellSize 0 = no bound
   bool lloydOdt;
 };
 
@@ -306,9 +307,9 @@ void print(const Row& r) {
 
 int main(int argc, char** argv) {
   const int size = argc > 1 ? std::atoi(argv[1]) : 100;
-  const int levels = argc > 2 ? std::atoi(argv[2]) : 4;
-  if (size < 16 || size > 512 || levels < 1 || levels > 4) {
-    std::fprintf(stderr, "usage: DSCCgalMeshBenchmark [size 16..512] [levels 1..4]\n");
+  const int levels = argc > 2 ? std::atoi(argv[2]) : 5;
+  if (size < 16 || size > 512 || levels < 1 || levels > 5) {
+    std::fprintf(stderr, "usage: DSCCgalMeshBenchmark [size 16..512] [levels 1..5]\n");
     return 2;
   }
   PhantomParameters pp;
@@ -351,10 +352,15 @@ int main(int argc, char** argv) {
   const Setting settings[] = {
       {"size 8, distance 1, cell 10", 8.0, 1.0, 10.0, false},
       {"size 5, distance 0.5, cell 8", 5.0, 0.5, 8.0, false},
+      {"size 4, distance 0.4, cell 7", 4.0, 0.4, 7.0, false},
       {"size 3, distance 0.3, cell 6", 3.0, 0.3, 6.0, false},
       {"size 2, distance 0.2, cell 4", 2.0, 0.2, 4.0, false},
   };
   std::vector<Setting> runs(settings, settings + levels);
+  // Without a cell-size bound the inside is graded by the radius-edge bound alone, as
+  // DSCSeg's coarsening grades it.
+  runs.push_back({"size 5, distance 0.5, no cell size", 5.0, 0.5, 0.0, false});
+  runs.push_back({"size 4, distance 0.4, no cell size", 4.0, 0.4, 0.0, false});
   runs.push_back({"size 5, distance 0.5, cell 8, + Lloyd + ODT", 5.0, 0.5, 8.0, true});
   for (bool meshBackground : {false, true})
     for (const Setting& s : runs) {
