@@ -2,6 +2,8 @@
 // report, the tests and the benchmark.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "dsc/export/TetMesh.h"
@@ -17,5 +19,9 @@ struct TetMeshQuality {
 
 // O(#tets). An empty mesh gives zeros.
 TetMeshQuality tetMeshQuality(const TetMesh& mesh);
+
+// The six dihedral angles of tetrahedron t (degrees), at edges 01, 02, 03, 12, 13, 23;
+// 0 at an edge whose two faces are degenerate. O(1).
+std::array<double, 6> tetDihedralDegrees(const TetMesh& mesh, std::size_t t);
 
 }  // namespace dsc
