@@ -2,6 +2,7 @@
 # DSCSEG_USE_TETGEN is ON; this is the one place in the tree that includes tetgen.h
 # (privately: the public headers expose only dsc types).
 add_library(dscfem
+  src/BoundaryGrading.cxx
   src/FemRemesh.cxx
   src/TetMeshQuality.cxx
 )

@@ -83,7 +83,8 @@ dscseg_add_gtest(RealDataSegmentationTest SOURCES RealDataSegmentationTest.cxx L
 
 # The optional TetGen (AGPL-3.0) component.
 if(DSCSEG_USE_TETGEN)
-  dscseg_add_gtest(FemRemeshTest SOURCES FemRemeshTest.cxx LIBS dscfem)
+  dscseg_add_gtest(FemRemeshTest SOURCES FemRemeshTest.cxx LIBS dscfem dscmesh dscsegmentation dscphantom)
+  dscseg_add_gtest(BoundaryGradingTest SOURCES BoundaryGradingTest.cxx LIBS dscfem dscmesh)
 endif()
 
 # Exported interface vertices on the analytic phantom's surfaces, in world coordinates.
