@@ -14,7 +14,7 @@ struct SegmentationOptions;
 // What the pass did, for the statistics and the summary line.
 struct FemPassReport {
   bool applied = false;
-  std::string tetgenSwitches;            // e.g. "pq1.5/10AYzQ"
+  std::string tetgenSwitches;            // e.g. "pq1.5/10o/150AYzQ"
   long tetrahedraBefore = 0, tetrahedraAfter = 0;
   double minDihedralBefore = 0.0, maxDihedralBefore = 0.0;  // degrees
   double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;    // degrees

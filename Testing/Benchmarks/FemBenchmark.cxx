@@ -1,10 +1,13 @@
 // Figures of issue 5, item "FEM-grade pass": the 100^3 three-phase phantom (noise
 // variance 0.01, default segmentation parameters) segmented, then re-meshed by
 // dsc::remeshForFem (TetGen, Modules/FEM); tetrahedra and dihedral range before and after,
-// the pass's time, and a check that the interface triangles survived.
-// Usage: DSCFemBenchmark [size=100] [min-dihedral=10] [radius-edge=1.5]
+// the pass's time, a check that the interface triangles survived, and the tetrahedra
+// still below the dihedral target by where they sit.
+// Usage: DSCFemBenchmark [size=100] [min-dihedral=10] [radius-edge=1.5] [max-dihedral=150]
+//        [grade=1]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -51,6 +54,8 @@ int main(int argc, char** argv) {
   FemRemeshParameters fp;
   if (argc > 2) fp.minDihedralDegrees = std::atof(argv[2]);
   if (argc > 3) fp.maxRadiusEdgeRatio = std::atof(argv[3]);
+  if (argc > 4) fp.maxDihedralDegrees = std::atof(argv[4]);
+  if (argc > 5) fp.gradeBoundary = std::atoi(argv[5]) != 0;
 
   PhantomParameters pp;
   pp.size = {size, size, size};
@@ -66,53 +71,89 @@ int main(int argc, char** argv) {
   const TetMesh seg = physicalTetMesh(r.complex, ph.image.geometry);
 
   t0 = Clock::now();
-  const TetMesh fem = remeshForFem(seg, fp);
+  FemRemeshReport report;
+  const TetMesh fem = remeshForFem(seg, fp, &report);
   const double femSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
   const TetMeshQuality a = tetMeshQuality(seg), b = tetMeshQuality(fem);
   const auto facesIn = labelledFaces(seg), facesOut = labelledFaces(fem);
-  long kept = 0;
+  // Interface triangles (between two labels) must all survive; box triangles may have
+  // been split by the grading, so the box is checked by its area.
+  long interfaces = 0, kept = 0;
+  double boxAreaIn = 0.0, boxAreaOut = 0.0;
+  const auto area = [](const Key& k) {
+    const std::array<double, 3> u{k[1][0] - k[0][0], k[1][1] - k[0][1], k[1][2] - k[0][2]};
+    const std::array<double, 3> v{k[2][0] - k[0][0], k[2][1] - k[0][1], k[2][2] - k[0][2]};
+    const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
+    return 0.5 * std::sqrt(x * x + y * y + z * z);
+  };
   for (const auto& [k, l] : facesIn) {
+    if (l.first < 0) {
+      boxAreaIn += area(k);
+      continue;
+    }
+    ++interfaces;
     const auto it = facesOut.find(k);
     kept += it != facesOut.end() && it->second == l;
+  }
+  long interfacesOut = 0;
+  for (const auto& [k, l] : facesOut) {
+    if (l.first < 0) boxAreaOut += area(k);
+    else ++interfacesOut;
   }
   double maxVolumeChange = 0.0;
   for (std::size_t k = 0; k < a.labelVolumes.size(); ++k) {
     const double after = k < b.labelVolumes.size() ? b.labelVolumes[k] : 0.0;
     maxVolumeChange = std::max(maxVolumeChange, std::abs(after - a.labelVolumes[k]) / a.labelVolumes[k]);
   }
-  std::printf("phantom %d^3, 3 phases, noise variance 0.01; segmentation %.2f s; TetGen switches %s\n", size,
-              segSeconds, femRemeshSwitches(fp).c_str());
+  std::printf("phantom %d^3, 3 phases, noise variance 0.01; segmentation %.2f s; TetGen switches %s; "
+              "boundary edges split %ld\n",
+              size, segSeconds, femRemeshSwitches(fp).c_str(), report.boundarySplits);
   std::printf("| mesh | tetrahedra | points | dihedral min | dihedral max | time s |\n|---|---:|---:|---:|---:|---:|\n");
   std::printf("| DSC segmentation | %ld | %zu | %.2f | %.2f | %.2f |\n", a.tetrahedra, seg.points.size(),
               a.minDihedralDegrees, a.maxDihedralDegrees, segSeconds);
   std::printf("| after --fem-quality | %ld | %zu | %.2f | %.2f | %.2f |\n", b.tetrahedra, fem.points.size(),
               b.minDihedralDegrees, b.maxDihedralDegrees, femSeconds);
-  std::printf("interface+boundary triangles kept with their labels: %ld of %zu (output has %zu); "
+  std::printf("interface triangles kept with their labels: %ld of %ld (output has %ld); box area %.6f -> %.6f mm^2; "
               "largest phase volume change %.2e; min signed volume %.3e\n",
-              kept, facesIn.size(), facesOut.size(), maxVolumeChange, b.minSignedVolume);
-  // How many output tets are below the dihedral target, and how many of those have all
-  // four vertices on the preserved triangles (which TetGen may not split with -Y).
-  std::set<std::array<double, 3>> surface;
-  for (const auto& [k, l] : facesIn)
-    for (const auto& p : k) surface.insert(p);
-  long below = 0, belowAllOnSurface = 0;
+              kept, interfaces, interfacesOut, boxAreaIn, boxAreaOut, maxVolumeChange, b.minSignedVolume);
+  // The output tetrahedra below the dihedral target, by where they sit: all four
+  // vertices on the preserved triangles (TetGen may not split those with -Y; "two
+  // faces": two of its faces are preserved triangles, a flat tetrahedron laid on a
+  // nearly flat pair of interface triangles), a vertex on the box, or elsewhere.
+  std::set<std::array<double, 3>> surface, box;
+  std::set<Key> preserved;
+  for (const auto& [k, l] : facesOut) {
+    preserved.insert(k);
+    for (const auto& p : k) (l.first < 0 ? box : surface).insert(p);
+  }
+  long below = 0, allOnSurface = 0, twoFaces = 0, touchesBox = 0;
   for (std::size_t t = 0; t < fem.tets.size(); ++t) {
-    TetMesh one;
-    int onSurface = 0;
+    const auto angles = tetDihedralDegrees(fem, t);
+    if (*std::min_element(angles.begin(), angles.end()) >= fp.minDihedralDegrees) continue;
+    ++below;
+    int onSurface = 0, onBox = 0, faces = 0;
     for (const int v : fem.tets[t]) {
-      one.points.push_back(fem.points[static_cast<std::size_t>(v)]);
-      onSurface += surface.count(fem.points[static_cast<std::size_t>(v)]) > 0;
+      const auto& p = fem.points[static_cast<std::size_t>(v)];
+      onSurface += surface.count(p) > 0 || box.count(p) > 0;
+      onBox += box.count(p) > 0;
     }
-    one.tets.push_back({0, 1, 2, 3});
-    one.labels.push_back(0);
-    if (tetMeshQuality(one).minDihedralDegrees < fp.minDihedralDegrees) {
-      ++below;
-      belowAllOnSurface += onSurface == 4;
+    for (int skip = 0; skip < 4; ++skip) {
+      Key k{};
+      std::size_t n = 0;
+      for (int j = 0; j < 4; ++j)
+        if (j != skip) k[n++] = fem.points[static_cast<std::size_t>(fem.tets[t][static_cast<std::size_t>(j)])];
+      std::sort(k.begin(), k.end());
+      faces += preserved.count(k) > 0;
     }
+    if (onSurface == 4) {
+      ++allOnSurface;
+      twoFaces += faces >= 2;
+    }
+    touchesBox += onBox > 0;
   }
   std::printf("tetrahedra below %.1f degrees after the pass: %ld (%ld with all four vertices on the preserved "
-              "triangles)\n",
-              fp.minDihedralDegrees, below, belowAllOnSurface);
+              "triangles, %ld of them with two faces on them; %ld with a vertex on the box)\n",
+              fp.minDihedralDegrees, below, allOnSurface, twoFaces, touchesBox);
   return 0;
 }

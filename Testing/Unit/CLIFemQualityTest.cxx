@@ -34,7 +34,7 @@ TEST(CLIFemQuality, RemeshesOrRefuses) {
 #ifdef DSCSEG_HAVE_TETGEN
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string js = slurp(stats);
-  EXPECT_NE(js.find("\"fem_quality\": {\"tetgen_switches\": \"pq1.5/10AYzQ\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"fem_quality\": {\"tetgen_switches\": \"pq1.5/10o/150AYzQ\""), std::string::npos) << js;
   EXPECT_TRUE(std::ifstream(mesh).good());
   EXPECT_TRUE(std::ifstream(dir.file("out.msh")).good());
   // Bad bounds are refused at parse time.

@@ -1,7 +1,7 @@
 // remeshForFem (Modules/FEM, TetGen): a Kuhn-lattice box [0,1]^3 in three phases (a
-// slab, a ball, the rest) is re-meshed; the interfaces and the box must survive exactly,
-// with the same labels on each side, the phase volumes must be kept and the quality
-// bound reached.
+// slab, a ball, the rest) and a small segmented phantom are re-meshed; the interfaces
+// and the (graded) box must survive exactly, with the same labels on each side, the
+// phase volumes must be kept and the quality bound reached.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,9 +10,12 @@
 #include <map>
 #include <vector>
 
+#include "FemTestMeshes.h"
 #include "dsc/Error.h"
 #include "dsc/fem/FemRemesh.h"
 #include "dsc/fem/TetMeshQuality.h"
+#include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/segmentation/Segmentation.h"
 
 namespace {
 
@@ -64,28 +67,8 @@ TetMesh threePhaseBox(int n) {
   return m;
 }
 
-using TriangleKey = std::array<Point, 3>;  // sorted vertex coordinates
-// Interface and boundary triangles with the labels on their two sides (-1: outside),
-// smaller label first.
-std::map<TriangleKey, std::pair<int, int>> labelledFaces(const TetMesh& m) {
-  std::map<TriangleKey, std::vector<int>> uses;
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      TriangleKey k{};
-      std::size_t n = 0;
-      for (int j = 0; j < 4; ++j)
-        if (j != skip) k[n++] = m.points[static_cast<std::size_t>(m.tets[t][static_cast<std::size_t>(j)])];
-      std::sort(k.begin(), k.end());
-      uses[k].push_back(m.labels[t]);
-    }
-  std::map<TriangleKey, std::pair<int, int>> out;
-  for (const auto& [k, labels] : uses) {
-    EXPECT_LE(labels.size(), 2u);
-    if (labels.size() == 1) out[k] = {-1, labels[0]};
-    else if (labels[0] != labels[1]) out[k] = {std::min(labels[0], labels[1]), std::max(labels[0], labels[1])};
-  }
-  return out;
-}
+using dsc::test::interfaceFaces;
+using dsc::test::labelledFaces;
 
 TEST(FemRemesh, KeepsInterfacesVolumesAndReachesTheQualityBound) {
   const TetMesh input = threePhaseBox(12);
@@ -113,9 +96,13 @@ TEST(FemRemesh, KeepsInterfacesVolumesAndReachesTheQualityBound) {
   }
   EXPECT_NEAR(total, 1.0, 1e-9);
 
-  // Every input interface and boundary triangle is in the output, exactly, with the same
-  // labels on both sides; and the output has no others.
-  const auto in = labelledFaces(input);
+  // Every interface triangle of the input and every boundary triangle of the graded
+  // input (what TetGen was given) is in the output, exactly, with the same labels on
+  // both sides; and the output has no others.
+  TetMesh graded = input;
+  dsc::gradeBoundaryToInterfaces(graded, p.boundaryGrading);
+  EXPECT_EQ(interfaceFaces(graded), interfaceFaces(input));
+  const auto in = labelledFaces(graded);
   const auto outFaces = labelledFaces(output);
   long missing = 0, relabelled = 0;
   for (const auto& [k, labels] : in) {
@@ -158,10 +145,10 @@ TEST(FemRemesh, PhasesAreCopiedAndSwitchesDocumented) {
   const TetMesh output = dsc::remeshForFem(input, {});
   ASSERT_EQ(output.phases.size(), 3u);
   EXPECT_EQ(output.phases[2].name, "bone");
-  EXPECT_EQ(dsc::femRemeshSwitches({}), "pq1.5/10AYzQ");
+  EXPECT_EQ(dsc::femRemeshSwitches({}), "pq1.5/10o/150AYzQ");
   dsc::FemRemeshParameters p;
   p.maxVolume = 0.25;
-  EXPECT_EQ(dsc::femRemeshSwitches(p), "pq1.5/10a0.25AYzQ");
+  EXPECT_EQ(dsc::femRemeshSwitches(p), "pq1.5/10o/150a0.25AYzQ");
 }
 
 TEST(FemRemesh, RejectsBadParametersAndMeshes) {
@@ -172,6 +159,12 @@ TEST(FemRemesh, RejectsBadParametersAndMeshes) {
   p = {};
   p.maxRadiusEdgeRatio = 0.5;
   EXPECT_THROW(dsc::remeshForFem(good, p), dsc::ParameterError);
+  p = {};
+  p.maxDihedralDegrees = 180;
+  EXPECT_THROW(dsc::remeshForFem(good, p), dsc::ParameterError);
+  p = {};
+  p.boundaryGrading.gradation = -1;
+  EXPECT_THROW(dsc::remeshForFem(good, p), dsc::ParameterError);
   TetMesh flipped = good;
   std::swap(flipped.tets[0][2], flipped.tets[0][3]);
   EXPECT_THROW(dsc::remeshForFem(flipped, {}), dsc::ParameterError);
@@ -179,6 +172,55 @@ TEST(FemRemesh, RejectsBadParametersAndMeshes) {
   unlabelled.labels.pop_back();
   EXPECT_THROW(dsc::remeshForFem(unlabelled, {}), dsc::ParameterError);
   EXPECT_THROW(dsc::remeshForFem(TetMesh{}, {}), dsc::ParameterError);
+}
+
+// The benchmark's phantom (Testing/Benchmarks/FemBenchmark.cxx) at 40^3: segmented with
+// the defaults, then the FEM pass with the defaults of --fem-quality. Of the sizes tried
+// (24 to 100, Documentation/Benchmarks.md) this is one where the pass meets the 10 degree
+// bound; without the boundary grading and the optimisation bound it gives 5.2 degrees
+// with 53 tetrahedra below 10. A change that loses either, or the segmentation's
+// interface quality, shows here.
+TEST(FemRemesh, SegmentedPhantomKeepsItsInterfacesAndReachesTenDegrees) {
+  dsc::PhantomParameters pp;
+  pp.size = {40, 40, 40};
+  pp.phases = 3;
+  pp.noiseVariance = 0.01;
+  pp.seed = 1;
+  const dsc::PhantomVolumes ph = dsc::generatePhantom(pp);
+  dsc::SegmentationParameters sp;
+  sp.phases = 3;
+  const dsc::SegmentationResult r = dsc::segmentIntensity(ph.image, sp);
+  const TetMesh seg = dsc::test::tetMeshOf(r.complex);
+
+  // What TetGen is given: the graded mesh, a valid tiling of the same box with the same
+  // interface triangles and labels.
+  const dsc::FemRemeshParameters p;
+  TetMesh graded = seg;
+  const dsc::BoundaryGradingStats g = dsc::gradeBoundaryToInterfaces(graded, p.boundaryGrading);
+  EXPECT_GT(g.splits, 0);
+  EXPECT_TRUE(dsc::test::tilesBoxValidly(graded, r.complex.box(), r.complex.edgeLength()));
+  ASSERT_EQ(graded.labels.size(), graded.tets.size());
+  EXPECT_EQ(interfaceFaces(graded), interfaceFaces(seg));
+
+  dsc::FemRemeshReport report;
+  const TetMesh fem = dsc::remeshForFem(seg, p, &report);
+  EXPECT_EQ(report.boundarySplits, g.splits);
+  // The triangle set given to TetGen comes out unchanged, with its labels, and alone.
+  const auto given = labelledFaces(graded);
+  EXPECT_EQ(report.facets, static_cast<long>(given.size()));
+  EXPECT_EQ(labelledFaces(fem), given);
+
+  const dsc::TetMeshQuality before = dsc::tetMeshQuality(seg), after = dsc::tetMeshQuality(fem);
+  ASSERT_EQ(after.labelVolumes.size(), before.labelVolumes.size());
+  for (std::size_t k = 0; k < before.labelVolumes.size(); ++k) {
+    EXPECT_NEAR(after.labelVolumes[k], before.labelVolumes[k], 0.005 * before.labelVolumes[k]) << "phase " << k;
+    EXPECT_NEAR(after.labelVolumes[k], before.labelVolumes[k], 1e-9 * before.labelVolumes[k]) << "phase " << k;
+  }
+  EXPECT_GT(after.minSignedVolume, 0.0);
+  EXPECT_GE(after.minDihedralDegrees, p.minDihedralDegrees);
+  std::printf("segmented 40^3: %ld -> %ld tetrahedra (%ld box edges split), dihedral %.2f -> %.2f-%.2f degrees\n",
+              before.tetrahedra, after.tetrahedra, g.splits, before.minDihedralDegrees, after.minDihedralDegrees,
+              after.maxDihedralDegrees);
 }
 
 }  // namespace

@@ -89,21 +89,31 @@ std::string femRemeshSwitches(const FemRemeshParameters& p) {
     throw ParameterError("remeshForFem: the radius-edge ratio bound must be in [1, 100]");
   if (!(p.minDihedralDegrees > 0.0 && p.minDihedralDegrees < 70.0))
     throw ParameterError("remeshForFem: the minimum dihedral angle must be in (0, 70) degrees");
+  if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
+    throw ParameterError("remeshForFem: the optimisation's dihedral angle bound must be in (90, 180) degrees");
   if (!(p.maxVolume >= 0.0 && std::isfinite(p.maxVolume)))
     throw ParameterError("remeshForFem: the maximum volume must be >= 0 (0 = none)");
   std::ostringstream s;
   s << std::setprecision(10);
   // p: PLC; q: quality; A: region attributes; Y: no Steiner points on the facets (the
-  // interfaces stay exactly as segmented); z: numbering from 0; Q: quiet.
-  s << "pq" << p.maxRadiusEdgeRatio << '/' << p.minDihedralDegrees;
+  // interfaces stay exactly as segmented); z: numbering from 0; Q: quiet; o/: the
+  // dihedral angle above which the optimisation acts.
+  s << "pq" << p.maxRadiusEdgeRatio << '/' << p.minDihedralDegrees << "o/" << p.maxDihedralDegrees;
   if (p.maxVolume > 0.0) s << 'a' << p.maxVolume;
   s << "AYzQ";
   return s.str();
 }
 
-TetMesh remeshForFem(const TetMesh& mesh, const FemRemeshParameters& parameters) {
+TetMesh remeshForFem(const TetMesh& input, const FemRemeshParameters& parameters, FemRemeshReport* report) {
   const std::string switches = femRemeshSwitches(parameters);
-  checkInput(mesh);
+  checkInput(input);
+  TetMesh graded;
+  if (parameters.gradeBoundary) {
+    graded = input;
+    const BoundaryGradingStats g = gradeBoundaryToInterfaces(graded, parameters.boundaryGrading);
+    if (report) report->boundarySplits = g.splits;
+  }
+  const TetMesh& mesh = parameters.gradeBoundary ? graded : input;
 
   // Every face with the tetrahedra that use it.
   std::vector<FaceUse> faces;
@@ -137,6 +147,8 @@ TetMesh remeshForFem(const TetMesh& mesh, const FemRemeshParameters& parameters)
     }
     i = j;
   }
+
+  if (report) report->facets = static_cast<long>(facets.size());
 
   // The PLC's points: the facets' vertices, numbered densely.
   std::vector<int> plcIndex(mesh.points.size(), -1);

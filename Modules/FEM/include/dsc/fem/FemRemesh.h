@@ -5,13 +5,16 @@
 // exactly: they form a piecewise linear complex (PLC) whose triangles TetGen may not
 // split (switch "Y"), and TetGen re-tetrahedralises the interior of every phase region
 // to a quality bound. Each face-connected component of a label becomes one TetGen
-// region whose attribute is the label, so the labels survive the re-meshing.
+// region whose attribute is the label, so the labels survive the re-meshing. Before
+// that, the long boundary (box) triangles are split to the size of the interfaces near
+// them (BoundaryGrading.h), which moves no point and changes no interface triangle.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
 #include "dsc/export/TetMesh.h"
+#include "dsc/fem/BoundaryGrading.h"
 
 namespace dsc {
 
@@ -30,24 +33,42 @@ struct FemRemeshParameters {
   // preserved interfaces cannot always be repaired (see Documentation/Benchmarks.md).
   double maxRadiusEdgeRatio = 1.5;
   double minDihedralDegrees = 10.0;  // degrees, in (0, 70)
+  // TetGen's optimisation (flips, smoothing) works on the tetrahedra with a dihedral
+  // angle above this ("-o/<angle>", degrees in (90, 180); TetGen's own default is 165).
+  // Most tetrahedra below minDihedralDegrees have their largest angle between 150 and
+  // 165 degrees, so 150 lets the optimisation reach them.
+  double maxDihedralDegrees = 150.0;
+  // Split the long boundary triangles before TetGen (see BoundaryGrading.h).
+  bool gradeBoundary = true;
+  BoundaryGradingParameters boundaryGrading;
   // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
   double maxVolume = 0.0;
 };
 
+// What remeshForFem did besides calling TetGen.
+struct FemRemeshReport {
+  long boundarySplits = 0;  // boundary edges split by the grading
+  long facets = 0;          // interface and boundary triangles given to TetGen
+};
+
 // Re-meshes `mesh` (positively oriented tetrahedra, labels >= 0, see TetMesh.h).
-// The PLC: facets = every face between two different labels and every face used by
-// one tetrahedron only (the mesh boundary); points = their vertices (interior vertices
-// of the input are not kept). Output: the same phases (copied), points in LPS mm,
-// tetrahedra positively oriented, labels from the region attributes; every input
-// interface and boundary triangle is present, with the same labels on both sides.
+// First, if parameters.gradeBoundary, a copy of the mesh is graded
+// (gradeBoundaryToInterfaces). The PLC: facets = every face between two different
+// labels and every face used by one tetrahedron only (the mesh boundary, as graded);
+// points = their vertices (interior vertices of the input are not kept). Output: the
+// same phases (copied), points in LPS mm, tetrahedra positively oriented, labels from
+// the region attributes; every interface triangle of the input and every boundary
+// triangle of the graded mesh is present, with the same labels on both sides, and
+// there are no others; the box and the phase volumes are those of the input.
 // Cost: that of TetGen, about O(n log n) in the output size. Throws ParameterError for
 // bad parameters or a malformed mesh (index out of range, a degenerate or negatively
 // oriented tetrahedron, a face shared by more than two tetrahedra), FemRemeshError if
 // TetGen fails.
-TetMesh remeshForFem(const TetMesh& mesh, const FemRemeshParameters& parameters = {});
+TetMesh remeshForFem(const TetMesh& mesh, const FemRemeshParameters& parameters = {},
+                     FemRemeshReport* report = nullptr);
 
 // TetGen's command-line switches that remeshForFem passes for these parameters,
-// e.g. "pq1.5/10AYQ" (for the report and the documentation).
+// e.g. "pq1.5/10o/150AYzQ" (for the report and the documentation).
 std::string femRemeshSwitches(const FemRemeshParameters& parameters);
 
 }  // namespace dsc
