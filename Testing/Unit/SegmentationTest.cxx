@@ -12,6 +12,7 @@
 #include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/Segmentation.h"
 #include "dsc/segmentation/TriangleQuadrature.h"
+#include "dsc/segmentation/VoxelClasses.h"
 #include "dsc/segmentation/VoxelLabelling.h"
 
 namespace dsc {
@@ -110,6 +111,53 @@ TEST(VoxelLabelling, AgreesWithPointLocation) {
         mismatches += out.labels[i + g.size[0] * (j + g.size[1] * k)] != found;
       }
   EXPECT_EQ(mismatches, 0);
+}
+
+TEST(VoxelClasses, AUniformBoxHoldsOnlyThatClassAtEverySample) {
+  // An anisotropic image with a smooth ramp and a ball, thresholded at two levels.
+  FloatVolume v;
+  v.geometry.size = {23, 17, 29};
+  v.geometry.spacing = {0.7, 1.3, 1.0};
+  const double th[2] = {0.35, 0.7};
+  std::vector<std::uint8_t> cls;
+  for (int k = 0; k < 29; ++k)
+    for (int j = 0; j < 17; ++j)
+      for (int i = 0; i < 23; ++i) {
+        const Vec3 p(i * 0.7, j * 1.3, k * 1.0);
+        const float x = static_cast<float>(0.02 * p.x() + ((p - Vec3(8, 11, 14)).norm() < 6.0 ? 0.6 : 0.0));
+        v.voxels.push_back(x);
+        cls.push_back(static_cast<std::uint8_t>((x >= th[0]) + (x >= th[1])));
+      }
+  const VoxelClasses classes(v.geometry.size, v.geometry.spacing, cls);
+  const ImageField f(v);
+  auto classAt = [&](const Vec3& p) { const double x = f.sample(p); return (x >= th[0]) + (x >= th[1]); };
+  std::uint32_t seed = 7;
+  auto uniform01 = [&] { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / 16777216.0; };
+  int uniformBoxes = 0, mixedBoxes = 0;
+  const Box box = f.box();
+  for (int trial = 0; trial < 400; ++trial) {
+    Vec3 a, b;
+    for (int d = 0; d < 3; ++d) {
+      a[d] = box.lo[d] + uniform01() * (box.hi[d] - box.lo[d]);
+      b[d] = std::min(box.hi[d], a[d] + uniform01() * 6.0);
+    }
+    const int k = classes.uniformIn(a, b);
+    if (k < 0) {
+      ++mixedBoxes;
+      continue;
+    }
+    ++uniformBoxes;
+    for (int s = 0; s < 50; ++s) {
+      const Vec3 p(a.x() + uniform01() * (b.x() - a.x()), a.y() + uniform01() * (b.y() - a.y()),
+                   a.z() + uniform01() * (b.z() - a.z()));
+      ASSERT_EQ(classAt(p), k) << "a sample in a box reported uniform has another class";
+    }
+  }
+  EXPECT_GT(uniformBoxes, 50);
+  EXPECT_GT(mixedBoxes, 50);
+  // A box across the ball's surface is mixed; one inside the ball is class 2 or 1.
+  EXPECT_EQ(classes.uniformIn(Vec3(1, 10, 13), Vec3(9, 12, 15)), -1);
+  EXPECT_EQ(classes.uniformIn(Vec3(0, 0, 27), Vec3(2, 2, 28)), 0);
 }
 
 TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
