@@ -58,6 +58,18 @@ TEST(TriangleQuadrature, AreaChoosesMorePointsForLargerTriangles) {
   EXPECT_NEAR(x1, 1.0 / 3.0, 1e-12);
 }
 
+TEST(TriangleQuadrature, AtLeastTheSampleDensityAtEveryArea) {
+  std::vector<QuadraturePoint> q;
+  for (double area : {0.3, 0.5, 0.9, 1.5, 2.5, 3.0, 4.5, 9.0, 15.0, 20.0, 47.0, 100.0, 1000.0}) {
+    q.clear();
+    quadratureForArea(area, q);
+    EXPECT_GE(static_cast<double>(q.size()), kQuadraturePointsPerVoxelArea * area) << "area " << area;
+    double w = 0.0;
+    for (const auto& p : q) w += p.w;
+    EXPECT_NEAR(w, 1.0, 1e-12) << "area " << area;
+  }
+}
+
 TEST(ImageFieldSampling, TrilinearAndClamped) {
   FloatVolume v;
   v.geometry.size = {3, 3, 3};

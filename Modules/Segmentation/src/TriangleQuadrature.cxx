@@ -1,5 +1,6 @@
 #include "dsc/segmentation/TriangleQuadrature.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dsc {
@@ -45,21 +46,23 @@ const std::vector<QuadraturePoint>& triangleRule(int degree) {
 }
 
 void quadratureForArea(double area, std::vector<QuadraturePoint>& out) {
-  if (area <= 1.0) {
+  // The integrand (the image, trilinear between voxel centres, times the hat functions)
+  // varies on the voxel scale, so the rule is chosen by sample density, not by degree.
+  const double wanted = kQuadraturePointsPerVoxelArea * area;
+  if (wanted <= 1.0) {
     out.push_back(triangleRule(1)[0]);
     return;
   }
-  if (area <= 4.0) {
+  if (wanted <= 3.0) {
     for (const auto& q : triangleRule(2)) out.push_back(q);
     return;
   }
-  if (area <= 9.0) {
+  if (wanted <= 6.0) {
     for (const auto& q : triangleRule(4)) out.push_back(q);
     return;
   }
-  // Split into n^2 congruent sub-triangles (n a power of two) of area <= 20.
-  int n = 1;
-  while (area / (n * n) > 20.0 && n < 64) n *= 2;
+  // Split into n^2 congruent sub-triangles with the 7-point rule each.
+  const int n = std::min(64, static_cast<int>(std::ceil(std::sqrt(wanted / 7.0))));
   const auto& rule = triangleRule(5);
   const double w = 1.0 / (n * n);
   // Sub-triangle corners on the barycentric grid with step 1/n: upward (i, j), (i+1, j),

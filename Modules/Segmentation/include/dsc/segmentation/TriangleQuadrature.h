@@ -1,6 +1,6 @@
 // Gaussian quadrature on triangles (Dunavant's symmetric rules), chosen by area: the
-// external force integrates the image over each interface triangle with about one
-// sample per voxel area or better.
+// external force integrates the image over each interface triangle with at least
+// kQuadraturePointsPerVoxelArea samples per voxel area.
 #pragma once
 
 #include <vector>
@@ -18,9 +18,15 @@ struct QuadraturePoint {
 // next available, 5 at most).
 const std::vector<QuadraturePoint>& triangleRule(int degree);
 
-// The points to integrate over a triangle of `area` (in voxel areas): one point up to
-// 1 voxel, 3 up to 4, 6 up to 9, 7 up to 20 voxels; larger triangles are split into
-// 4^k congruent sub-triangles with the 7-point rule each. Weights sum to 1. Appends to out.
+// Samples per voxel area. The image varies on the voxel scale (noise, partial-volume
+// edges), so a rule sparser than the voxels aliases it: fewer samples than voxels under a
+// triangle leave most voxels out of its force, and the vertex positions scatter more.
+inline constexpr double kQuadraturePointsPerVoxelArea = 2.0;
+
+// The points to integrate over a triangle of `area` (in voxel areas), at least
+// kQuadraturePointsPerVoxelArea per voxel area: one point up to 0.5 voxel, 3 up to 1.5,
+// 6 up to 3; larger triangles are split into n^2 congruent sub-triangles (n up to 64)
+// with the 7-point rule each. Weights sum to 1. Appends to out.
 void quadratureForArea(double area, std::vector<QuadraturePoint>& out);
 
 }  // namespace dsc
