@@ -2,10 +2,12 @@
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
 // Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|all] [size=100]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -86,8 +88,11 @@ void accuracy(int size) {
 }
 
 void scaling() {
-  std::printf("| size | seconds | iterations | tets initial/final | interface area mm^2 | peak RSS MB | correct %% |\n");
-  std::printf("|---|---:|---:|---|---:|---:|---:|\n");
+  // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
+  // other processes. "setup" is everything outside the iterations (smoothing, thresholds,
+  // initial mesh and labels, final pass), "per iteration" the rest divided by the count.
+  std::printf("| size | seconds | CPU s | iterations | setup s | coarsening s | per iteration ms | tets initial/final | interface area mm^2 | peak RSS MB | correct %% |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n");
   for (int n : {64, 128, 256}) {
     PhantomParameters pp;
     pp.size = {n, n, n};
@@ -97,10 +102,15 @@ void scaling() {
     const PhantomVolumes ph = generatePhantom(pp);
     SegmentationParameters sp;
     SegmentationResult r;
+    const std::clock_t c0 = std::clock();
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
-    std::printf("| %d^3 | %.2f | %d | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, r.stats.iterations,
-                r.stats.initialTetrahedra, r.complex.tetCount(), totalInterfaceArea(r.complex),
-                bench::peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    const SegmentationStats& st = r.stats;
+    const double inLoop = st.secondsForces + st.secondsMesh - st.secondsQualityPass + st.secondsRelabel + st.secondsLabelling;
+    const double perIteration = (inLoop - st.secondsCoarsening) / std::max(1, st.iterations);
+    std::printf("| %d^3 | %.2f | %.2f | %d | %.2f | %.2f | %.0f | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, cpu, st.iterations,
+                s - inLoop, st.secondsCoarsening, 1000.0 * perIteration, st.initialTetrahedra, r.complex.tetCount(),
+                totalInterfaceArea(r.complex), bench::peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
     std::fflush(stdout);
   }
 }

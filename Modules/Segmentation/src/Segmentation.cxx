@@ -76,6 +76,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   rp.alpha = p.alpha;
   rp.voxelLength = s0;
 
+  int calm = 0;  // iterations in a row below stopDisplacement
   auto t0 = Clock::now();
   labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
   double eExt = data.updateMeansAndEnergy(r.voxels);
@@ -188,7 +189,8 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       }
     }
     // Stopping rules: the interface stands still, or the energy no longer drops.
-    if (meanMove < p.stopDisplacement) {
+    calm = meanMove < p.stopDisplacement ? calm + 1 : 0;
+    if (calm >= std::max(1, p.stopCalmIterations)) {
       r.stats.converged = true;
       break;
     }

@@ -34,11 +34,14 @@ struct SegmentationParameters {
   int relabelInterval = 5;       // relabel tetrahedra every this many iterations (0 = never)
   double timeStep = 1.0;         // times the edge length: displacement per unit velocity
   double maxDisplacement = 0.5;  // times the edge length, per iteration
-  // Stop when the mean interface displacement falls below this (voxel lengths; the
-  // paper's 0.01) or the energy has not dropped by stopEnergyChange (relative) within
-  // the last stopWindow iterations.
+  // Stop when the mean interface displacement stays below stopDisplacement (voxel
+  // lengths; the paper's 0.01) for stopCalmIterations iterations in a row, or when the
+  // energy has not dropped by stopEnergyChange (relative) within the last stopWindow
+  // iterations. On noisy images the energy keeps creeping down by ~0.01 % per
+  // iteration as the interface jitters; 0.1 % per 10 iterations ends that plateau.
   double stopDisplacement = 0.01;
-  double stopEnergyChange = 1e-4;
+  int stopCalmIterations = 3;
+  double stopEnergyChange = 1e-3;
   int stopWindow = 10;
   DeformParameters deform;
   // Adaptivity (paper section 4): coarsen every this many iterations (0 = never). The
