@@ -239,16 +239,33 @@ BoundaryGradingStats gradeBoundaryToInterfaces(TetMesh& mesh, const BoundaryGrad
   for (const auto& [a, b] : boundaryEdges) consider(a, b);
 
   Grader grader(mesh);
+  const long splitCap = 64L * static_cast<long>(boundaryEdges.size()) + 1000;
   while (!queue.empty()) {
     const auto [ratio, a, b] = queue.top();
     queue.pop();
     const EdgeStar e = grader.edgeStar(a, b);
     if (e.tets.empty() || e.apexes.empty() || e.interface) continue;  // gone, inner, or kept
+    // Only the longest edge of each of its boundary triangles is split (longest-edge
+    // bisection): splitting a shorter one next to an interface edge, which is never
+    // split, would add points converging on one spot forever.
+    const double len = distance(mesh.points[static_cast<std::size_t>(a)], mesh.points[static_cast<std::size_t>(b)]);
+    bool longest = true;
+    for (const int x : e.apexes) {
+      const Point& px = mesh.points[static_cast<std::size_t>(x)];
+      longest &= distance(px, mesh.points[static_cast<std::size_t>(a)]) <= len &&
+                 distance(px, mesh.points[static_cast<std::size_t>(b)]) <= len;
+    }
+    if (!longest) continue;
     const int m = grader.split(a, b, e);
     ++stats.splits;
     consider(a, m);
     consider(m, b);
-    for (const int x : e.apexes) consider(m, x);
+    for (const int x : e.apexes) {
+      consider(m, x);
+      consider(a, x);  // may now be the longest of its new triangle
+      consider(b, x);
+    }
+    if (stats.splits > splitCap) break;  // a safety net: longest-edge bisection terminates
   }
   return stats;
 }

@@ -27,7 +27,10 @@ struct BoundaryGradingStats {
 };
 
 // Splits boundary edges of `mesh` (faces used by one tetrahedron) at their midpoints,
-// longest relative to the target first, until none is longer than the target. Never
+// longest relative to the target first, until none is longer than the target; an edge
+// is split only while it is the longest of its boundary triangles (longest-edge
+// bisection, which terminates), so a triangle whose longest edge lies on an interface
+// keeps its other edges. Never
 // splits an edge of an interface face (a face between two labels), so every interface
 // triangle is kept with its labels; every tetrahedron around a split edge becomes two
 // positively oriented halves with its label. A mesh without interfaces is left alone.
