@@ -4,6 +4,7 @@
 add_library(dscfem
   src/BoundaryGrading.cxx
   src/FemRemesh.cxx
+  src/SliverRemoval.cxx
   src/TetMeshQuality.cxx
 )
 target_include_directories(dscfem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

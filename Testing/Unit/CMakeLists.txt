@@ -85,6 +85,7 @@ dscseg_add_gtest(RealDataSegmentationTest SOURCES RealDataSegmentationTest.cxx L
 if(DSCSEG_USE_TETGEN)
   dscseg_add_gtest(FemRemeshTest SOURCES FemRemeshTest.cxx LIBS dscfem dscmesh dscsegmentation dscphantom)
   dscseg_add_gtest(BoundaryGradingTest SOURCES BoundaryGradingTest.cxx LIBS dscfem dscmesh)
+  dscseg_add_gtest(SliverRemovalTest SOURCES SliverRemovalTest.cxx LIBS dscfem dscmesh)
 endif()
 
 # Exported interface vertices on the analytic phantom's surfaces, in world coordinates.

@@ -248,6 +248,12 @@ TetMesh remeshForFem(const TetMesh& input, const FemRemeshParameters& parameters
                            std::to_string(a) + ")");
     result.labels[t] = label;
   }
+  if (parameters.removeSlivers) {
+    SliverRemovalParameters sp = parameters.sliverRemoval;
+    sp.minDihedralDegrees = parameters.minDihedralDegrees;
+    const SliverRemovalStats s = removeSlivers(result, sp);
+    if (report) report->slivers = s;
+  }
   return result;
 }
 

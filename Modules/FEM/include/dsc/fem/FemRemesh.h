@@ -15,6 +15,7 @@
 
 #include "dsc/export/TetMesh.h"
 #include "dsc/fem/BoundaryGrading.h"
+#include "dsc/fem/SliverRemoval.h"
 
 namespace dsc {
 
@@ -41,6 +42,10 @@ struct FemRemeshParameters {
   // Split the long boundary triangles before TetGen (see BoundaryGrading.h).
   bool gradeBoundary = true;
   BoundaryGradingParameters boundaryGrading;
+  // Remove the slivers TetGen leaves (SliverRemoval.h) with minDihedralDegrees as the
+  // bound (sliverRemoval.minDihedralDegrees is overridden by it).
+  bool removeSlivers = true;
+  SliverRemovalParameters sliverRemoval;
   // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
   double maxVolume = 0.0;
 };
@@ -49,6 +54,7 @@ struct FemRemeshParameters {
 struct FemRemeshReport {
   long boundarySplits = 0;  // boundary edges split by the grading
   long facets = 0;          // interface and boundary triangles given to TetGen
+  SliverRemovalStats slivers;  // the post-pass on TetGen's output (zeros if not run)
 };
 
 // Re-meshes `mesh` (positively oriented tetrahedra, labels >= 0, see TetMesh.h).

@@ -1,0 +1,609 @@
+#include "dsc/fem/SliverRemoval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "dsc/Error.h"
+
+namespace dsc {
+
+namespace {
+
+using Point = std::array<double, 3>;
+using Tetra = std::array<int, 4>;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+// Local vertices of the face opposite local vertex i, ordered so that the right-hand
+// normal points out of a positively oriented tetrahedron.
+constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Point cross(const Point& a, const Point& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double orient(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return dot(sub(b, a), cross(sub(c, a), sub(d, a)));
+}
+
+// Smallest and largest dihedral angle (radians) of a positively oriented tetrahedron:
+// the angle at the edge shared by faces i and j is pi minus the angle of their outward
+// normals.
+void dihedralRange(const std::array<Point, 4>& p, double& lo, double& hi) {
+  std::array<Point, 4> n;
+  std::array<double, 4> len{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Point& a = p[static_cast<std::size_t>(kFace[i][0])];
+    n[i] = cross(sub(p[static_cast<std::size_t>(kFace[i][1])], a), sub(p[static_cast<std::size_t>(kFace[i][2])], a));
+    len[i] = std::sqrt(dot(n[i], n[i]));
+  }
+  lo = kPi;
+  hi = 0.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const double c = len[i] > 0.0 && len[j] > 0.0 ? dot(n[i], n[j]) / (len[i] * len[j]) : 1.0;
+      const double angle = kPi - std::acos(std::clamp(c, -1.0, 1.0));
+      lo = std::min(lo, angle);
+      hi = std::max(hi, angle);
+    }
+}
+
+struct FaceKey {
+  int a, b, c;  // sorted
+  bool operator==(const FaceKey& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+FaceKey faceKey(int x, int y, int z) {
+  if (x > y) std::swap(x, y);
+  if (y > z) std::swap(y, z);
+  if (x > y) std::swap(x, y);
+  return {x, y, z};
+}
+struct FaceHash {
+  std::size_t operator()(const FaceKey& k) const {
+    std::uint64_t h = static_cast<std::uint32_t>(k.a);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+using FaceSet = std::unordered_set<FaceKey, FaceHash>;
+
+FaceKey faceOf(const Tetra& t, int i) {
+  return faceKey(t[static_cast<std::size_t>(kFace[i][0])], t[static_cast<std::size_t>(kFace[i][1])],
+                 t[static_cast<std::size_t>(kFace[i][2])]);
+}
+
+// Faces used by one tetrahedron or by two of different labels.
+FaceSet constrainedFaces(const TetMesh& m) {
+  struct Use {
+    FaceKey key;
+    int tet;
+  };
+  std::vector<Use> uses;
+  uses.reserve(m.tets.size() * 4);
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) uses.push_back({faceOf(m.tets[t], i), static_cast<int>(t)});
+  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
+    return std::tie(x.key.a, x.key.b, x.key.c) < std::tie(y.key.a, y.key.b, y.key.c);
+  });
+  FaceSet out;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i > 2) throw ParameterError("removeSlivers: a face is shared by " + std::to_string(j - i) + " tetrahedra");
+    if (j - i == 1 || m.labels[static_cast<std::size_t>(uses[i].tet)] != m.labels[static_cast<std::size_t>(uses[i + 1].tet)])
+      out.insert(uses[i].key);
+    i = j;
+  }
+  return out;
+}
+
+// Forced in the sense of SliverRemovalStats: an angle below the bound at an edge whose
+// two faces in t are both constrained.
+bool isForced(const TetMesh& m, const FaceSet& constrained, std::size_t t, double minAngle) {
+  std::array<Point, 4> p;
+  for (std::size_t k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.tets[t][k])];
+  std::array<Point, 4> n;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Point& a = p[static_cast<std::size_t>(kFace[i][0])];
+    n[i] = cross(sub(p[static_cast<std::size_t>(kFace[i][1])], a), sub(p[static_cast<std::size_t>(kFace[i][2])], a));
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double l = std::sqrt(dot(n[static_cast<std::size_t>(i)], n[static_cast<std::size_t>(i)]) *
+                                 dot(n[static_cast<std::size_t>(j)], n[static_cast<std::size_t>(j)]));
+      const double c = l > 0.0 ? dot(n[static_cast<std::size_t>(i)], n[static_cast<std::size_t>(j)]) / l : 1.0;
+      const double angle = kPi - std::acos(std::clamp(c, -1.0, 1.0));
+      if (angle < minAngle && constrained.count(faceOf(m.tets[t], i)) && constrained.count(faceOf(m.tets[t], j)))
+        return true;
+    }
+  return false;
+}
+
+class SliverRemover {
+ public:
+  SliverRemover(TetMesh& m, const SliverRemovalParameters& p)
+      : m_(m), p_(p), constrained_(constrainedFaces(m)), alive_(m.tets.size(), 1), stars_(m.points.size()),
+        pinned_(m.points.size(), 0) {
+    minAngle_ = p.minDihedralDegrees * kDegree;
+    maxAngle_ = p.maxDihedralDegrees * kDegree;
+    for (std::size_t t = 0; t < m_.tets.size(); ++t)
+      for (const int v : m_.tets[t]) stars_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
+    for (const FaceKey& k : constrained_)
+      for (const int v : {k.a, k.b, k.c}) pinned_[static_cast<std::size_t>(v)] = 1;
+  }
+
+  const FaceSet& constrained() const { return constrained_; }
+
+  SliverRemovalStats run() {
+    SliverRemovalStats s;
+    s.badBefore = static_cast<long>(badTets(1.0).size());
+    for (int pass = 0; pass < p_.maxPasses; ++pass) {
+      const std::vector<int> bad = badTets(p_.targetMargin);
+      if (bad.empty()) break;
+      ++s.passes;
+      bool changed = false;
+      for (const int t : bad)
+        if (alive_[static_cast<std::size_t>(t)] && quality(t) < p_.targetMargin) changed |= improve(t, s);
+      if (!changed) break;
+    }
+    compact();
+    s.badAfter = static_cast<long>(badTets(1.0).size());
+    return s;
+  }
+
+ private:
+  static constexpr double kEps = 1e-4;  // smallest accepted gain in quality
+
+  // --- geometry ---
+  double qualityOf(const std::array<Point, 4>& p) const {
+    if (!(orient(p[0], p[1], p[2], p[3]) > 0.0)) return -1.0;
+    double lo = 0.0, hi = 0.0;
+    dihedralRange(p, lo, hi);
+    return std::min(lo / minAngle_, (kPi - hi) / (kPi - maxAngle_));
+  }
+  double qualityOf(const Tetra& t) const {
+    return qualityOf({pt(t[0]), pt(t[1]), pt(t[2]), pt(t[3])});
+  }
+  double quality(int t) const { return qualityOf(m_.tets[static_cast<std::size_t>(t)]); }
+  const Point& pt(int v) const { return m_.points[static_cast<std::size_t>(v)]; }
+
+  // Live tetrahedra of quality below `bound`, worst first.
+  std::vector<int> badTets(double bound) const {
+    std::vector<std::pair<double, int>> bad;
+    for (std::size_t t = 0; t < m_.tets.size(); ++t)
+      if (alive_[t]) {
+        const double q = quality(static_cast<int>(t));
+        if (q < bound) bad.push_back({q, static_cast<int>(t)});
+      }
+    std::sort(bad.begin(), bad.end());
+    std::vector<int> out;
+    for (const auto& b : bad) out.push_back(b.second);
+    return out;
+  }
+
+  // --- topology ---
+  bool has(int t, int v) const {
+    const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
+    return q[0] == v || q[1] == v || q[2] == v || q[3] == v;
+  }
+  int label(int t) const { return m_.labels[static_cast<std::size_t>(t)]; }
+  // The tetrahedron across face i of t, or -1.
+  int neighbour(int t, int i) const {
+    const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
+    const int a = q[static_cast<std::size_t>(kFace[i][0])], b = q[static_cast<std::size_t>(kFace[i][1])],
+              c = q[static_cast<std::size_t>(kFace[i][2])];
+    for (const int u : stars_[static_cast<std::size_t>(a)])
+      if (u != t && has(u, b) && has(u, c)) return u;
+    return -1;
+  }
+  bool freeFace(int t, int i) const { return !constrained_.count(faceOf(m_.tets[static_cast<std::size_t>(t)], i)); }
+
+  void removeTet(int t) {
+    alive_[static_cast<std::size_t>(t)] = 0;
+    for (const int v : m_.tets[static_cast<std::size_t>(t)]) {
+      auto& s = stars_[static_cast<std::size_t>(v)];
+      s.erase(std::find(s.begin(), s.end(), t));
+    }
+  }
+  void addTet(const Tetra& q, int l) {
+    const int t = static_cast<int>(m_.tets.size());
+    m_.tets.push_back(q);
+    m_.labels.push_back(l);
+    alive_.push_back(1);
+    for (const int v : q) stars_[static_cast<std::size_t>(v)].push_back(t);
+  }
+  int addPoint(const Point& x) {
+    m_.points.push_back(x);
+    stars_.emplace_back();
+    pinned_.push_back(0);
+    return static_cast<int>(m_.points.size()) - 1;
+  }
+
+  // --- candidates: each evaluates to the new worst quality and can be applied ---
+  struct Candidate {
+    enum Kind { None, EdgeRemoval, FaceFlip, Cone } kind = None;
+    double worst = -std::numeric_limits<double>::infinity();
+    std::vector<int> old;              // tetrahedra replaced
+    std::vector<Tetra> fresh;          // new tetrahedra; -1 stands for the cone's apex
+    Point apex{};
+    int movedVertex = -1;              // Cone over a free vertex's star: that vertex moves
+  };
+
+  void consider(Candidate&& c, Candidate& best) const {
+    if (c.worst > best.worst) best = std::move(c);
+  }
+
+  double worstOf(const std::vector<int>& tets) const {
+    double w = std::numeric_limits<double>::infinity();
+    for (const int t : tets) w = std::min(w, quality(t));
+    return w;
+  }
+
+  // Edge (a, b) of t: its ring, if it lies inside one phase; the best triangulation.
+  Candidate edgeRemoval(int t, int a, int b) const {
+    Candidate c;
+    std::vector<int> ring;
+    std::unordered_map<int, int> next;
+    for (const int u : stars_[static_cast<std::size_t>(a)]) {
+      if (!has(u, b)) continue;
+      if (label(u) != label(t)) return c;
+      c.old.push_back(u);
+      int x = -1, y = -1;
+      for (const int v : m_.tets[static_cast<std::size_t>(u)])
+        if (v != a && v != b) (x < 0 ? x : y) = v;
+      if (orient(pt(a), pt(b), pt(x), pt(y)) < 0.0) std::swap(x, y);
+      next[x] = y;
+    }
+    const std::size_t m = c.old.size();
+    if (m < 3 || static_cast<int>(m) > p_.maxRing || next.size() != m) return c;
+    ring.push_back(next.begin()->first);
+    while (ring.size() <= m) {
+      const auto it = next.find(ring.back());
+      if (it == next.end()) return c;  // an open fan: the edge is on the boundary
+      if (it->second == ring.front()) break;
+      ring.push_back(it->second);
+    }
+    if (ring.size() != m) return c;
+    for (std::size_t i = 0; i < m; ++i)  // every face around the edge free (one label: yes)
+      if (constrained_.count(faceKey(a, b, ring[i]))) return c;
+    // Klincsek's programme: best[i][j], the best worst quality of the polygon ring[i..j].
+    const auto tri = [&](std::size_t i, std::size_t k, std::size_t j) {
+      const int x = ring[i], y = ring[k], z = ring[j];
+      return std::min(qualityOf({pt(x), pt(y), pt(z), pt(b)}), qualityOf({pt(y), pt(x), pt(z), pt(a)}));
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::vector<double>> best(m, std::vector<double>(m, inf));
+    std::vector<std::vector<std::size_t>> arg(m, std::vector<std::size_t>(m, 0));
+    for (std::size_t len = 2; len < m; ++len)
+      for (std::size_t i = 0; i + len < m; ++i) {
+        const std::size_t j = i + len;
+        best[i][j] = -inf;
+        for (std::size_t k = i + 1; k < j; ++k) {
+          const double w = std::min({best[i][k], best[k][j], tri(i, k, j)});
+          if (w > best[i][j]) {
+            best[i][j] = w;
+            arg[i][j] = k;
+          }
+        }
+      }
+    if (!(best[0][m - 1] > 0.0)) return c;
+    c.kind = Candidate::EdgeRemoval;
+    c.worst = best[0][m - 1];
+    std::vector<std::pair<std::size_t, std::size_t>> todo{{0, m - 1}};
+    while (!todo.empty()) {
+      const auto [i, j] = todo.back();
+      todo.pop_back();
+      if (j < i + 2) continue;
+      const std::size_t k = arg[i][j];
+      c.fresh.push_back({ring[i], ring[k], ring[j], b});
+      c.fresh.push_back({ring[k], ring[i], ring[j], a});
+      todo.push_back({i, k});
+      todo.push_back({k, j});
+    }
+    return c;
+  }
+
+  // The 2-3 flip of face i of t.
+  Candidate faceFlip(int t, int i) const {
+    Candidate c;
+    if (!freeFace(t, i)) return c;
+    const int u = neighbour(t, i);
+    if (u < 0 || label(u) != label(t)) return c;
+    const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
+    const int a = q[static_cast<std::size_t>(i)];
+    int b = -1;
+    for (const int v : m_.tets[static_cast<std::size_t>(u)])
+      if (!has(t, v)) b = v;
+    // The face as seen from a, outward: counter-clockwise about the direction a -> b.
+    const int x = q[static_cast<std::size_t>(kFace[i][0])], y = q[static_cast<std::size_t>(kFace[i][1])],
+              z = q[static_cast<std::size_t>(kFace[i][2])];
+    c.kind = Candidate::FaceFlip;
+    c.old = {t, u};
+    c.fresh = {{a, b, x, y}, {a, b, y, z}, {a, b, z, x}};
+    c.worst = std::numeric_limits<double>::infinity();
+    for (const Tetra& f : c.fresh) c.worst = std::min(c.worst, qualityOf(f));
+    return c;
+  }
+
+  // Re-coning of the cavity `tets` (one label) from one point, placed by a pattern
+  // search. movedVertex >= 0: the cavity is that free vertex's star.
+  Candidate cone(std::vector<int> tets, int movedVertex, const std::vector<Point>& starts) const {
+    Candidate c;
+    std::sort(tets.begin(), tets.end());
+    tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
+    std::unordered_map<FaceKey, std::pair<int, int>, FaceHash> count;  // key -> (uses, tet*4+i)
+    for (const int t : tets)
+      for (int i = 0; i < 4; ++i) {
+        auto& e = count[faceOf(m_.tets[static_cast<std::size_t>(t)], i)];
+        ++e.first;
+        e.second = 4 * t + i;
+      }
+    std::vector<Tetra> shell;  // boundary faces as tetrahedra with slot -1 for the apex
+    std::unordered_set<int> kept;
+    double size = 0.0;
+    for (const auto& [k, e] : count) {
+      if (e.first == 2) {
+        if (constrained_.count(k)) return c;
+        continue;
+      }
+      Tetra q = m_.tets[static_cast<std::size_t>(e.second / 4)];
+      q[static_cast<std::size_t>(e.second % 4)] = -1;
+      shell.push_back(q);
+      for (const int v : {k.a, k.b, k.c}) kept.insert(v);
+      size += std::sqrt(dot(sub(pt(k.a), pt(k.b)), sub(pt(k.a), pt(k.b))));
+    }
+    // Vertices inside the cavity disappear: only free ones may.
+    for (const int t : tets)
+      for (const int v : m_.tets[static_cast<std::size_t>(t)])
+        if (!kept.count(v) && pinned_[static_cast<std::size_t>(v)]) return c;
+    size /= static_cast<double>(shell.size());
+
+    const auto eval = [&](const Point& x, double floor) {
+      double w = std::numeric_limits<double>::infinity();
+      for (const Tetra& q : shell) {
+        std::array<Point, 4> p;
+        for (std::size_t k = 0; k < 4; ++k) p[k] = q[k] < 0 ? x : pt(q[k]);
+        w = std::min(w, qualityOf(p));
+        if (w <= floor) return w;  // cannot beat the best so far
+      }
+      return w;
+    };
+    static const std::vector<Point> dirs = [] {
+      std::vector<Point> d;
+      for (int i = -1; i <= 1; ++i)
+        for (int j = -1; j <= 1; ++j)
+          for (int k = -1; k <= 1; ++k)
+            if (i || j || k) {
+              const double l = std::sqrt(double(i * i + j * j + k * k));
+              d.push_back({i / l, j / l, k / l});
+            }
+      return d;
+    }();
+    double bestValue = -std::numeric_limits<double>::infinity();
+    Point bestPoint{};
+    for (const Point& s : starts) {
+      Point x = s;
+      double value = eval(x, -std::numeric_limits<double>::infinity());
+      double step = 0.25 * size;
+      for (int iter = 0; iter < 400 && step > 1e-4 * size; ++iter) {
+        Point next = x;
+        double nextValue = value;
+        for (const Point& d : dirs) {
+          const Point y{x[0] + step * d[0], x[1] + step * d[1], x[2] + step * d[2]};
+          const double v = eval(y, nextValue);
+          if (v > nextValue) {
+            nextValue = v;
+            next = y;
+          }
+        }
+        if (nextValue > value) {
+          x = next;
+          value = nextValue;
+        } else {
+          step *= 0.5;
+        }
+      }
+      if (value > bestValue) {
+        bestValue = value;
+        bestPoint = x;
+      }
+    }
+    if (!(bestValue > 0.0)) return c;
+    c.kind = Candidate::Cone;
+    c.worst = bestValue;
+    c.old = std::move(tets);
+    c.fresh = std::move(shell);
+    c.apex = bestPoint;
+    c.movedVertex = movedVertex;
+    return c;
+  }
+
+  // Tetrahedra reachable from t through free faces that contain all of `through`
+  // (vertices; empty: any free face), at most `limit` of them.
+  std::vector<int> grow(int t, const std::vector<int>& through, std::size_t limit, int rings) const {
+    std::vector<int> out{t};
+    std::unordered_set<int> seen{t};
+    std::size_t begin = 0;
+    for (int r = 0; r < rings; ++r) {
+      const std::size_t end = out.size();
+      for (std::size_t k = begin; k < end; ++k)
+        for (int i = 0; i < 4; ++i) {
+          const int u0 = out[k];
+          if (!freeFace(u0, i)) continue;
+          bool ok = true;
+          for (const int v : through) ok = ok && m_.tets[static_cast<std::size_t>(u0)][static_cast<std::size_t>(i)] != v;
+          if (!ok) continue;
+          const int u = neighbour(u0, i);
+          if (u >= 0 && seen.insert(u).second && out.size() < limit) out.push_back(u);
+        }
+      begin = end;
+    }
+    return out;
+  }
+
+  Point centroid(const std::vector<int>& tets) const {
+    Point c{0, 0, 0};
+    double n = 0;
+    for (const int t : tets)
+      for (const int v : m_.tets[static_cast<std::size_t>(t)]) {
+        for (std::size_t d = 0; d < 3; ++d) c[d] += pt(v)[d];
+        ++n;
+      }
+    for (auto& x : c) x /= n;
+    return c;
+  }
+
+  bool improve(int t, SliverRemovalStats& s) {
+    const Tetra q = m_.tets[static_cast<std::size_t>(t)];
+    Candidate best;
+    // Edge removals and face flips.
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) consider(edgeRemoval(t, q[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(j)]), best);
+    for (int i = 0; i < 4; ++i) consider(faceFlip(t, i), best);
+    // Moving a free vertex.
+    for (const int v : q)
+      if (!pinned_[static_cast<std::size_t>(v)]) {
+        const auto& st = stars_[static_cast<std::size_t>(v)];
+        consider(cone(st, v, {pt(v), centroid(st)}), best);
+      }
+    if (p_.insertSteinerPoints) {
+      const Point mid = centroid({t});
+      // The tetrahedra around each vertex of t on its side, and around each edge.
+      for (const int v : q) {
+        const auto cav = grow(t, {v}, 64, 12);
+        consider(cone(cav, -1, {centroid(cav), mid}), best);
+      }
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const auto cav = grow(t, {q[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(j)]}, 32, 12);
+          consider(cone(cav, -1, {centroid(cav), mid}), best);
+        }
+      for (const int rings : {1, 2}) {
+        const auto cav = grow(t, {}, 64, rings);
+        consider(cone(cav, -1, {centroid(cav), mid}), best);
+      }
+    }
+    if (best.kind == Candidate::None || !(best.worst > worstOf(best.old) + kEps)) return false;
+    apply(best, s);
+    return true;
+  }
+
+  void apply(const Candidate& c, SliverRemovalStats& s) {
+    const int l = label(c.old.front());
+    for (const int t : c.old) removeTet(t);
+    int apex = -1;
+    if (c.kind == Candidate::Cone) {
+      if (c.movedVertex >= 0) {
+        apex = c.movedVertex;
+        m_.points[static_cast<std::size_t>(apex)] = c.apex;
+        ++s.smoothed;
+      } else {
+        apex = addPoint(c.apex);
+        ++s.steinerPoints;
+      }
+    } else if (c.kind == Candidate::EdgeRemoval) {
+      ++s.edgeRemovals;
+    } else {
+      ++s.faceFlips;
+    }
+    for (Tetra q : c.fresh) {
+      for (int& v : q)
+        if (v < 0) v = apex;
+      addTet(q, l);
+    }
+  }
+
+  // Drops dead tetrahedra and unused points.
+  void compact() {
+    std::vector<int> index(m_.points.size(), -1);
+    TetMesh out;
+    out.phases = m_.phases;
+    for (std::size_t t = 0; t < m_.tets.size(); ++t) {
+      if (!alive_[t]) continue;
+      Tetra q = m_.tets[t];
+      for (int& v : q) {
+        int& i = index[static_cast<std::size_t>(v)];
+        if (i < 0) {
+          i = static_cast<int>(out.points.size());
+          out.points.push_back(m_.points[static_cast<std::size_t>(v)]);
+        }
+        v = i;
+      }
+      out.tets.push_back(q);
+      out.labels.push_back(m_.labels[t]);
+    }
+    m_ = std::move(out);
+    alive_.assign(m_.tets.size(), 1);
+    stars_.assign(m_.points.size(), {});
+    for (std::size_t t = 0; t < m_.tets.size(); ++t)
+      for (const int v : m_.tets[t]) stars_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
+    pinned_.assign(m_.points.size(), 0);
+    constrained_ = constrainedFaces(m_);
+  }
+
+  TetMesh& m_;
+  SliverRemovalParameters p_;
+  FaceSet constrained_;
+  std::vector<char> alive_;
+  std::vector<std::vector<int>> stars_;
+  std::vector<char> pinned_;
+  double minAngle_ = 0.0, maxAngle_ = 0.0;
+};
+
+double minDihedralDegrees(const TetMesh& m, const FaceSet* constrained, double minAngle, bool skipForced) {
+  double lo = 180.0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    if (skipForced && isForced(m, *constrained, t, minAngle)) continue;
+    std::array<Point, 4> p;
+    for (std::size_t k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.tets[t][k])];
+    double a = 0.0, b = 0.0;
+    dihedralRange(p, a, b);
+    lo = std::min(lo, a / kDegree);
+  }
+  return lo;
+}
+
+}  // namespace
+
+SliverRemovalStats removeSlivers(TetMesh& mesh, const SliverRemovalParameters& p) {
+  if (!(p.minDihedralDegrees > 0.0 && p.minDihedralDegrees < 70.0))
+    throw ParameterError("removeSlivers: the minimum dihedral angle must be in (0, 70) degrees");
+  if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
+    throw ParameterError("removeSlivers: the maximum dihedral angle must be in (90, 180) degrees");
+  if (p.maxPasses < 0 || p.maxRing < 3 || !(p.targetMargin >= 1.0 && p.targetMargin <= 2.0))
+    throw ParameterError("removeSlivers: maxPasses >= 0, maxRing >= 3 and targetMargin in [1, 2] needed");
+  if (mesh.labels.size() != mesh.tets.size()) throw ParameterError("removeSlivers: one label per tetrahedron needed");
+  const double minAngle = p.minDihedralDegrees * kDegree;
+  SliverRemovalStats s;
+  s.minDihedralBefore = minDihedralDegrees(mesh, nullptr, minAngle, false);
+  SliverRemover remover(mesh, p);
+  const SliverRemovalStats r = remover.run();
+  s.badBefore = r.badBefore;
+  s.badAfter = r.badAfter;
+  s.edgeRemovals = r.edgeRemovals;
+  s.faceFlips = r.faceFlips;
+  s.smoothed = r.smoothed;
+  s.steinerPoints = r.steinerPoints;
+  s.passes = r.passes;
+  s.minDihedralAfter = minDihedralDegrees(mesh, nullptr, minAngle, false);
+  s.minDihedralUnforced = minDihedralDegrees(mesh, &remover.constrained(), minAngle, true);
+  s.forcedAfter = countForcedTetrahedra(mesh, p.minDihedralDegrees);
+  return s;
+}
+
+long countForcedTetrahedra(const TetMesh& mesh, double minDihedralDegrees) {
+  const FaceSet constrained = constrainedFaces(mesh);
+  long n = 0;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) n += isForced(mesh, constrained, t, minDihedralDegrees * kDegree);
+  return n;
+}
+
+}  // namespace dsc
