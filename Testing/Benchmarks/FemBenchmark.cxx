@@ -4,7 +4,7 @@
 // the pass's time, a check that the interface triangles survived, and the tetrahedra
 // still below the dihedral target by where they sit.
 // Usage: DSCFemBenchmark [size=100] [min-dihedral=10] [radius-edge=1.5] [max-dihedral=150]
-//        [grade=1]
+//        [grade=1] [slivers=1]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   if (argc > 3) fp.maxRadiusEdgeRatio = std::atof(argv[3]);
   if (argc > 4) fp.maxDihedralDegrees = std::atof(argv[4]);
   if (argc > 5) fp.gradeBoundary = std::atoi(argv[5]) != 0;
+  if (argc > 6) fp.removeSlivers = std::atoi(argv[6]) != 0;
 
   PhantomParameters pp;
   pp.size = {size, size, size};
@@ -109,6 +110,13 @@ int main(int argc, char** argv) {
   std::printf("phantom %d^3, 3 phases, noise variance 0.01; segmentation %.2f s; TetGen switches %s; "
               "boundary edges split %ld\n",
               size, segSeconds, femRemeshSwitches(fp).c_str(), report.boundarySplits);
+  const SliverRemovalStats& sl = report.slivers;
+  std::printf("sliver removal: %ld bad (below %.1f or above %.1f degrees) -> %ld, %d passes; %ld edge removals, "
+              "%ld face flips, %ld vertices moved, %ld Steiner points; dihedral min %.2f -> %.2f, %ld forced, "
+              "min over the others %.2f\n",
+              sl.badBefore, fp.minDihedralDegrees, fp.sliverRemoval.maxDihedralDegrees, sl.badAfter, sl.passes,
+              sl.edgeRemovals, sl.faceFlips, sl.smoothed, sl.steinerPoints, sl.minDihedralBefore, sl.minDihedralAfter,
+              sl.forcedAfter, sl.minDihedralUnforced);
   std::printf("| mesh | tetrahedra | points | dihedral min | dihedral max | time s |\n|---|---:|---:|---:|---:|---:|\n");
   std::printf("| DSC segmentation | %ld | %zu | %.2f | %.2f | %.2f |\n", a.tetrahedra, seg.points.size(),
               a.minDihedralDegrees, a.maxDihedralDegrees, segSeconds);
