@@ -174,15 +174,19 @@ TEST(FemRemesh, RejectsBadParametersAndMeshes) {
   EXPECT_THROW(dsc::remeshForFem(TetMesh{}, {}), dsc::ParameterError);
 }
 
-// The benchmark's phantom (Testing/Benchmarks/FemBenchmark.cxx) at 40^3: segmented with
-// the defaults, then the FEM pass with the defaults of --fem-quality. Of the sizes tried
-// (24 to 100, Documentation/Benchmarks.md) this is one where the pass meets the 10 degree
-// bound; without the boundary grading and the optimisation bound it gives 5.2 degrees
-// with 53 tetrahedra below 10. A change that loses either, or the segmentation's
-// interface quality, shows here.
-TEST(FemRemesh, SegmentedPhantomKeepsItsInterfacesAndReachesTenDegrees) {
+// The benchmark's phantom (Testing/Benchmarks/FemBenchmark.cxx) at 32^3, 40^3 and 48^3:
+// segmented with the defaults, then the FEM pass with the defaults of --fem-quality.
+// TetGen alone leaves 3, 2 and 8 tetrahedra below 10 degrees here (minimum 6.99, 9.19,
+// 7.12); the sliver pass after it must bring every one to the bound without changing a
+// constrained triangle, and the result must be a valid tiling for the engine's validator.
+// A change that loses the grading, the optimisation bound, the sliver pass or the
+// segmentation's interface quality shows here.
+class FemRemeshPhantom : public ::testing::TestWithParam<int> {};
+
+TEST_P(FemRemeshPhantom, SegmentedPhantomKeepsItsInterfacesAndReachesTenDegrees) {
+  const int n = GetParam();
   dsc::PhantomParameters pp;
-  pp.size = {40, 40, 40};
+  pp.size = {n, n, n};
   pp.phases = 3;
   pp.noiseVariance = 0.01;
   pp.seed = 1;
@@ -217,10 +221,22 @@ TEST(FemRemesh, SegmentedPhantomKeepsItsInterfacesAndReachesTenDegrees) {
     EXPECT_NEAR(after.labelVolumes[k], before.labelVolumes[k], 1e-9 * before.labelVolumes[k]) << "phase " << k;
   }
   EXPECT_GT(after.minSignedVolume, 0.0);
+  // The bound everywhere: no tetrahedron is forced on these meshes (none of their
+  // dihedral angles below 10 degrees lies between two constrained triangles).
+  EXPECT_EQ(dsc::countForcedTetrahedra(fem, p.minDihedralDegrees), 0);
+  EXPECT_EQ(report.slivers.badAfter, 0);
   EXPECT_GE(after.minDihedralDegrees, p.minDihedralDegrees);
-  std::printf("segmented 40^3: %ld -> %ld tetrahedra (%ld box edges split), dihedral %.2f -> %.2f-%.2f degrees\n",
-              before.tetrahedra, after.tetrahedra, g.splits, before.minDihedralDegrees, after.minDihedralDegrees,
-              after.maxDihedralDegrees);
+  EXPECT_NEAR(report.slivers.minDihedralAfter, after.minDihedralDegrees, 1e-9);
+  EXPECT_TRUE(dsc::test::tilesBoxValidly(fem, r.complex.box(), r.complex.edgeLength()));
+  std::printf("segmented %d^3: %ld -> %ld tetrahedra (%ld box edges split), dihedral %.2f -> %.2f (TetGen) -> "
+              "%.2f-%.2f degrees (%ld Steiner points, %ld vertex moves, %ld edge removals, %ld face flips)\n",
+              n, before.tetrahedra, after.tetrahedra, g.splits, before.minDihedralDegrees,
+              report.slivers.minDihedralBefore, after.minDihedralDegrees, after.maxDihedralDegrees,
+              report.slivers.steinerPoints, report.slivers.smoothed, report.slivers.edgeRemovals,
+              report.slivers.faceFlips);
 }
+
+INSTANTIATE_TEST_SUITE_P(Sizes, FemRemeshPhantom, ::testing::Values(32, 40, 48),
+                         [](const ::testing::TestParamInfo<int>& size) { return "N" + std::to_string(size.param); });
 
 }  // namespace
