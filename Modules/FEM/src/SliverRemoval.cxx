@@ -163,8 +163,18 @@ class SliverRemover {
   static constexpr double kEps = 1e-4;  // smallest accepted gain in quality
 
   // --- geometry ---
+  // Quality as in SliverRemovalParameters for a positive tetrahedron; below -1 for an
+  // inverted or flat one, the lower the more inverted (so that a search started where
+  // some new tetrahedron is inverted can climb out).
   double qualityOf(const std::array<Point, 4>& p) const {
-    if (!(orient(p[0], p[1], p[2], p[3]) > 0.0)) return -1.0;
+    const double o = orient(p[0], p[1], p[2], p[3]);
+    if (!(o > 0.0)) {
+      double l2 = 0.0;
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = i + 1; j < 4; ++j) l2 += dot(sub(p[i], p[j]), sub(p[i], p[j]));
+      l2 /= 6.0;
+      return l2 > 0.0 && std::isfinite(o) ? -1.0 + o / (l2 * std::sqrt(l2)) : -2.0;
+    }
     double lo = 0.0, hi = 0.0;
     dihedralRange(p, lo, hi);
     return std::min(lo / minAngle_, (kPi - hi) / (kPi - maxAngle_));

@@ -8,6 +8,8 @@
 // region whose attribute is the label, so the labels survive the re-meshing. Before
 // that, the long boundary (box) triangles are split to the size of the interfaces near
 // them (BoundaryGrading.h), which moves no point and changes no interface triangle.
+// After it, the slivers TetGen leaves are removed by operations that keep every
+// interface and boundary triangle (SliverRemoval.h).
 #pragma once
 
 #include <stdexcept>
@@ -29,9 +31,10 @@ struct FemRemeshParameters {
   // Quality bounds of TetGen's "-q<ratio>/<angle>". TetGen refines until every
   // tetrahedron has circumradius / shortest edge <= maxRadiusEdgeRatio (> 1.0; TetGen's
   // refinement terminates for ratios >= about 1.1) and then improves the mesh towards a
-  // minimum dihedral angle of minDihedralDegrees. The dihedral bound is a target of
-  // TetGen's optimisation, not a guarantee: tetrahedra whose four vertices all lie on the
-  // preserved interfaces cannot always be repaired (see Documentation/Benchmarks.md).
+  // minimum dihedral angle of minDihedralDegrees. For TetGen the dihedral bound is only
+  // a target; the sliver pass after it (removeSlivers) then works to the same bound. What
+  // no mesh of the preserved triangles can reach (a wedge between two of them narrower
+  // than the bound) stays and is counted as forced (see Documentation/Benchmarks.md).
   double maxRadiusEdgeRatio = 1.5;
   double minDihedralDegrees = 10.0;  // degrees, in (0, 70)
   // TetGen's optimisation (flips, smoothing) works on the tetrahedra with a dihedral
@@ -65,8 +68,10 @@ struct FemRemeshReport {
 // same phases (copied), points in LPS mm, tetrahedra positively oriented, labels from
 // the region attributes; every interface triangle of the input and every boundary
 // triangle of the graded mesh is present, with the same labels on both sides, and
-// there are no others; the box and the phase volumes are those of the input.
-// Cost: that of TetGen, about O(n log n) in the output size. Throws ParameterError for
+// there are no others; the box and the phase volumes are those of the input. Then, if
+// parameters.removeSlivers, removeSlivers with minDihedralDegrees as its bound (points
+// may be added strictly inside phases; no point on a preserved triangle moves).
+// Cost: that of TetGen, about O(n log n) in the output size, plus the sliver pass. Throws ParameterError for
 // bad parameters or a malformed mesh (index out of range, a degenerate or negatively
 // oriented tetrahedron, a face shared by more than two tetrahedra), FemRemeshError if
 // TetGen fails.
