@@ -46,7 +46,7 @@ struct SliverRemovalStats {
   int passes = 0;
   double minDihedralBefore = 0.0, minDihedralAfter = 0.0;  // degrees, whole mesh
   // The smallest dihedral angle over the tetrahedra that are not forced (degrees; 180 if
-  // every tetrahedron is forced, which only an empty mesh is).
+  // there are none).
   double minDihedralUnforced = 0.0;
 };
 
