@@ -12,7 +12,6 @@ DataTerm DataTerm::intensity(ImageField image, int phases) {
   const auto& n = d.image_.size();
   const std::size_t columns = static_cast<std::size_t>(n[0]) * n[1], nz = n[2];
   d.prefix1_.assign(columns * (nz + 1), 0.0);
-  d.prefix2_.assign(columns * (nz + 1), 0.0);
   for (std::size_t col = 0; col < columns; ++col) {
     double s1 = 0.0, s2 = 0.0;
     for (std::size_t k = 0; k < nz; ++k) {
@@ -20,8 +19,8 @@ DataTerm DataTerm::intensity(ImageField image, int phases) {
       s1 += v;
       s2 += v * v;
       d.prefix1_[col * (nz + 1) + k + 1] = s1;
-      d.prefix2_[col * (nz + 1) + k + 1] = s2;
     }
+    d.sumSquares_ += s2;
   }
   d.means_.resize(phases);
   for (int k = 0; k < phases; ++k) d.means_[k] = static_cast<double>(k) / (phases - 1);
@@ -54,20 +53,23 @@ void DataTerm::costs(const Vec3& p, double* cost) const {
 
 double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
   if (!isProbability() && !labelling.runs.empty()) {
-    // Sums per phase from the runs: S1, S2 and counts, then c = S1 / n and
-    // sum (I - c)^2 = S2 - 2 c S1 + n c^2.
+    // Sums per phase from the runs: S1 and counts, then c = S1 / n and, the runs tiling
+    // the image, sum (I - c)^2 = sum I^2 + sum_k (n_k c_k^2 - 2 c_k S1_k).
     const std::size_t stride = static_cast<std::size_t>(image_.size()[2]) + 1;
-    std::vector<double> s1(phases_, 0.0), s2(phases_, 0.0), count(phases_, 0.0);
+    std::vector<double> s1(phases_, 0.0), count(phases_, 0.0);
+    double covered = 0.0;
     for (const VoxelRun& r : labelling.runs) {
       const std::size_t base = static_cast<std::size_t>(r.column) * stride;
       s1[r.label] += prefix1_[base + r.k1] - prefix1_[base + r.k0];
-      s2[r.label] += prefix2_[base + r.k1] - prefix2_[base + r.k0];
       count[r.label] += r.k1 - r.k0;
+      covered += r.k1 - r.k0;
     }
-    double energy = 0.0;
+    if (covered != static_cast<double>(image_.voxels().size()))
+      throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
+    double energy = sumSquares_;
     for (int k = 0; k < phases_; ++k) {
       if (count[k] > 0) means_[k] = s1[k] / count[k];
-      energy += s2[k] - 2.0 * means_[k] * s1[k] + count[k] * means_[k] * means_[k];
+      energy += count[k] * means_[k] * means_[k] - 2.0 * means_[k] * s1[k];
     }
     return std::max(energy, 0.0);
   }

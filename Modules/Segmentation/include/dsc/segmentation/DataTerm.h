@@ -56,9 +56,11 @@ class DataTerm {
   ImageField image_;
   std::vector<ImageField> maps_;
   std::vector<double> means_;
-  // Per column (i + nx j), prefix sums of I and I^2 along k: entry col * (nz + 1) + k is
-  // the sum over k' < k. Double: exact enough for any column length.
-  std::vector<double> prefix1_, prefix2_;
+  // Per column (i + nx j), prefix sums of I along k: entry col * (nz + 1) + k is the sum
+  // over k' < k. Double: exact enough for any column length. The sum of I^2 needs no
+  // table: over the whole image it does not depend on the labelling.
+  std::vector<double> prefix1_;
+  double sumSquares_ = 0.0;
 };
 
 }  // namespace dsc
