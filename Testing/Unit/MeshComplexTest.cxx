@@ -102,6 +102,54 @@ TEST(MeshComplex, CompactRenumbersAndStaysValid) {
   EXPECT_TRUE(isValid(c));
 }
 
+TEST(MeshComplex, SpatialCompactionIsAPermutationAlongTheMortonCurve) {
+  Complex c = makeComplex(0.2, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
+  // The lattice is numbered in raster order; compaction after collapses (holes) is
+  // tested with the operations.
+  const Complex before = c;
+  const auto map = c.compact(Complex::Order::Spatial);
+  ASSERT_TRUE(isValid(c));
+  ASSERT_EQ(c.vertexCount(), before.vertexCount());
+  ASSERT_EQ(c.tetCount(), before.tetCount());
+  std::vector<int> hit(static_cast<std::size_t>(c.vertexCount()), 0);
+  bool moved = false;
+  for (Index v = 0; v < before.vertexCapacity(); ++v) {
+    ASSERT_NE(map[v], kNoIndex);
+    ++hit[static_cast<std::size_t>(map[v])];
+    EXPECT_EQ(c.position(Vertex(map[v])), before.position(Vertex(v)));
+    EXPECT_EQ(c.isInterface(Vertex(map[v])), before.isInterface(Vertex(v)));
+    moved |= map[v] != v;
+  }
+  for (int h : hit) EXPECT_EQ(h, 1) << "the vertex map is a permutation";
+  EXPECT_TRUE(moved) << "the raster order of the lattice is not a Morton order";
+  const auto va = labelVolumes(c), vb = labelVolumes(before);
+  ASSERT_EQ(va.size(), vb.size());
+  for (std::size_t k = 0; k < va.size(); ++k) EXPECT_NEAR(va[k], vb[k], 1e-12);
+  // Consecutive vertices are close: the mean step along the new order is a small
+  // multiple of the edge, far below the raster order's jumps between rows and planes.
+  double sumStep = 0.0, sumStepBefore = 0.0;
+  for (Index v = 1; v < c.vertexCapacity(); ++v) {
+    sumStep += (c.position(Vertex(v)) - c.position(Vertex(v - 1))).norm();
+    sumStepBefore += (before.position(Vertex(v)) - before.position(Vertex(v - 1))).norm();
+  }
+  EXPECT_LT(sumStep, sumStepBefore);
+}
+
+TEST(MeshComplex, AFailedImprovementStandsUntilItsStarsChange) {
+  Complex c = makeComplex(0.25, [](const Vec3&) { return false; });
+  const Tet t(0);
+  EXPECT_FALSE(c.failedImprovementStands(t));
+  c.markFailedImprovement(t);
+  EXPECT_TRUE(c.failedImprovementStands(t));
+  // Moving a vertex of a neighbouring tetrahedron in a vertex's star lifts the mark.
+  const Vertex v = c.tetVertex(t, 0);
+  c.setPosition(v, c.position(v));
+  EXPECT_FALSE(c.failedImprovementStands(t));
+  c.markFailedImprovement(t);
+  c.compact();
+  EXPECT_FALSE(c.failedImprovementStands(t)) << "compaction forgets the marks";
+}
+
 TEST(MeshComplex, ValidatorReportsBrokenState) {
   Complex c = buildLatticeComplex(unitBox(), 0.5, [](const Vec3&) { return Label(0); });
   ASSERT_TRUE(isValid(c));
