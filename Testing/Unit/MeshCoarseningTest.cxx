@@ -2,9 +2,12 @@
 // interfaces coarsened and curved ones left, junctions untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "MeshTestUtilities.h"
 #include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Measures.h"
+#include "dsc/mesh/Repair.h"
 
 namespace dsc::test {
 namespace {
@@ -66,6 +69,52 @@ TEST(MeshCoarsening, FlatInterfacesCoarsenCurvedOnesStay) {
                                   return (q - Vec3(0.5, 0.5, 0.3)).norm() < 0.12 ? Label(2) : Label(0);
                                 }))[2], 1e-9)
       << "the curved ball was not touched";
+}
+
+TEST(MeshCoarsening, RepairKeepsTheLongEdgesOfACoarsenedFlatInterface) {
+  // After coarsening a plane its interface edges exceed 2 L; the repair's long-edge split
+  // would undo that, unless flat parts get their own, longer limit. (Edges at the box are
+  // left out: the area gradient at the rim of an open surface is not a curvature.)
+  Complex c = buildLatticeComplex(unitBox(), 1.0 / 16, [](const Vec3& p) { return p.z() > 0.625 ? Label(1) : Label(0); });
+  CoarseningParameters cp;
+  cp.maxMeanCurvature = 0.5;
+  for (int sweep = 0; sweep < 4; ++sweep) coarsen(c, cp);
+  ASSERT_TRUE(isValid(c));
+  const double L = c.edgeLength();
+  auto longest = [&](const Complex& m) {
+    double l = 0.0;
+    for (Index t = 0; t < m.tetCapacity(); ++t) {
+      if (!m.isAlive(Tet(t))) continue;
+      const auto& v = m.tetVertices(Tet(t));
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          if (m.isInterface(Vertex(v[i])) && m.isInterface(Vertex(v[j])) && m.boxMask(Vertex(v[i])) == 0 &&
+              m.boxMask(Vertex(v[j])) == 0)
+            l = std::max(l, (m.position(Vertex(v[i])) - m.position(Vertex(v[j]))).norm());
+    }
+    return l;
+  };
+  const double coarsened = longest(c);
+  ASSERT_GT(coarsened, 2.0 * L) << "the test needs long flat interface edges";
+  auto repairedCopy = [&](double flatCurvature) {
+    Complex m = c;
+    RepairParameters rp;
+    rp.flatCurvature = flatCurvature;
+    rp.flatInterfaceEdge = 4.0;
+    std::vector<Vertex> all;
+    for (Index v = 0; v < m.vertexCapacity(); ++v)
+      if (m.isAlive(Vertex(v))) all.push_back(Vertex(v));
+    const RepairStats s = repairAround(m, all, rp);
+    EXPECT_TRUE(isValid(m));
+    return std::make_pair(s.splits, longest(m));
+  };
+  const auto plain = repairedCopy(0.0);  // every interface edge above 2 L is split
+  EXPECT_GT(plain.first, 0);
+  EXPECT_LE(plain.second, 2.0 * L + 1e-12);
+  const auto flat = repairedCopy(0.5);  // the plane is flat: edges up to 4 L stay
+  EXPECT_LT(flat.first, plain.first);
+  ASSERT_LE(coarsened, 4.0 * L);
+  EXPECT_NEAR(flat.second, coarsened, 1e-12) << "longest interface edge " << coarsened / L << " L";
 }
 
 TEST(MeshCoarsening, MeanCurvatureOfASphere) {

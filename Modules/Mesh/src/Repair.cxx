@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/EdgeCollapse.h"
 #include "dsc/mesh/EdgeRemoval.h"
 #include "dsc/mesh/EdgeSplit.h"
@@ -144,13 +145,19 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
     }
     if (p.longInterfaceEdge > 0.0 && !p.keepInterface) {
       const double limit2 = p.longInterfaceEdge * p.longInterfaceEdge * c.edgeLength() * c.edgeLength();
+      const bool flatRule = p.flatCurvature > 0.0 && p.flatInterfaceEdge > p.longInterfaceEdge;
+      const double flat2 = p.flatInterfaceEdge * p.flatInterfaceEdge * c.edgeLength() * c.edgeLength();
       for (Tet t : work) {
         if (!c.isAlive(t)) continue;
         const std::array<Index, 4> v = c.tetVertices(t);
         for (const auto& e : kEdges) {
           const Vertex a(v[e[0]]), b(v[e[1]]);
           if (!c.isInterface(a) || !c.isInterface(b)) continue;
-          if ((c.position(a) - c.position(b)).squaredNorm() <= limit2) continue;
+          const double len2 = (c.position(a) - c.position(b)).squaredNorm();
+          if (len2 <= limit2) continue;
+          if (flatRule && len2 <= flat2 && interfaceMeanCurvature(c, a) < p.flatCurvature &&
+              interfaceMeanCurvature(c, b) < p.flatCurvature)
+            continue;
           if (c.interfaceFaceCountAroundEdge(a, b, t) < 2) continue;
           // The halves must not be degenerate already, or the split is undone at once.
           const Vertex m = splitEdge(c, a, b, 0.5, p.degenerateQuality);

@@ -67,6 +67,13 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   r.stats.initialTetrahedra = c.tetCount();
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
+  // Flat interface parts keep the long edges the coarsening gives them (the same
+  // flatness bound); curved ones are split beyond 2 L as before.
+  DeformParameters deformParameters = p.deform;
+  if (p.coarseningInterval > 0 && p.coarsening.interface && deformParameters.repair.flatInterfaceEdge == 0.0) {
+    deformParameters.repair.flatCurvature = p.coarsening.maxMeanCurvature / s0;
+    deformParameters.repair.flatInterfaceEdge = 4.0;
+  }
   InterfaceForces forces;
   std::vector<double> dtFactor, energyHistory;
   std::vector<Vec3> lastMove;
@@ -129,7 +136,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
 
     // Mesh: one DSC deformation.
     t0 = Clock::now();
-    deform(c, dest, p.deform);
+    deform(c, dest, deformParameters);
     r.stats.secondsMesh += since(t0);
 
     // Relabelling.

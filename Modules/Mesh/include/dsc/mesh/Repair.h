@@ -20,6 +20,12 @@ struct RepairParameters {
   // Interface edges longer than this times L are split, so the interface keeps its
   // resolution as it stretches (0 = never).
   double longInterfaceEdge = 2.0;
+  // Where the interface is flat (|mean curvature| below flatCurvature, 1 / length, at
+  // both ends of the edge) the limit is flatInterfaceEdge times L instead: flat parts
+  // need no resolution, and coarsening makes their edges long on purpose (0 = no
+  // distinction).
+  double flatCurvature = 0.0;
+  double flatInterfaceEdge = 0.0;
   bool smooth = true;
   // Only vertices of tetrahedra below this quality are smoothed (the lattice's are 0.66).
   double smoothBelowQuality = 0.45;
