@@ -67,12 +67,13 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   r.stats.initialTetrahedra = c.tetCount();
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
-  // Flat interface parts keep the long edges the coarsening gives them (the same
-  // flatness bound); curved ones are split beyond 2 L as before.
+  // Flat interface parts keep edges up to 3 L that the coarsening gives them (the same
+  // flatness bound); curved ones are split beyond 2 L as before. (4 L made the meshes
+  // smaller still, but left flat slivers the FEM pass could not remove at 48^3.)
   DeformParameters deformParameters = p.deform;
   if (p.coarseningInterval > 0 && p.coarsening.interface && deformParameters.repair.flatInterfaceEdge == 0.0) {
     deformParameters.repair.flatCurvature = p.coarsening.maxMeanCurvature / s0;
-    deformParameters.repair.flatInterfaceEdge = 4.0;
+    deformParameters.repair.flatInterfaceEdge = 3.0;
   }
   InterfaceForces forces;
   std::vector<double> dtFactor, energyHistory;
