@@ -1,9 +1,11 @@
 // Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
-// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|all] [size=100]
+// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|all] [size=100]
 #include <algorithm>
 #include <chrono>
+#include <variant>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +22,7 @@
 #include "dsc/baselines/PottsIcm.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/mesh/Validator.h"
+#include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/Segmentation.h"
 
@@ -141,6 +144,63 @@ void adaptivity(int size) {
 
 }  // namespace
 
+// Issue 7: where DSCSeg's wrong voxels lie against the Potts model's, on the 3-phase
+// phantom at variance 0.05: within 2 voxels of two faces of an axis-aligned cuboid
+// (its edges, where the 6-neighbour Potts term, an L1 perimeter, costs nothing extra),
+// or elsewhere.
+void creases(int size) {
+  PhantomParameters pp;
+  pp.size = {size, size, size};
+  pp.noiseVariance = 0.05;
+  pp.seed = 1;
+  const PhantomVolumes ph = generatePhantom(pp);
+  const Phantom phantom = makeDefaultPhantom(pp);
+  const SegmentationResult r = segmentIntensity(ph.image, SegmentationParameters{});
+  LabelVolume potts;
+  double best = -1.0, bestBeta = 0.0;
+  for (double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
+    LabelVolume l = baselines::pottsIcmLabels(ph.image, 3, beta).labels;
+    const double q = baselines::correctVoxelFraction(l, ph.labels);
+    if (q > best) {
+      best = q;
+      bestBeta = beta;
+      potts = std::move(l);
+    }
+  }
+  auto nearCuboidEdge = [&](const Point3& local) {
+    for (const PaintedShape& s : phantom.shapes()) {
+      const Cuboid* c = std::get_if<Cuboid>(&s.shape);
+      if (!c) continue;
+      int near = 0;
+      bool within = true;
+      for (int a = 0; a < 3; ++a) {
+        const double d = std::abs(local[a] - c->centre[a]) - c->halfSize[a];
+        if (std::abs(d) < 2.0 * ph.image.geometry.spacing[a]) ++near;
+        else if (d > 0.0) within = false;
+      }
+      if (within && near >= 2) return true;
+    }
+    return false;
+  };
+  long region = 0, dscNear = 0, dscElse = 0, pottsNear = 0, pottsElse = 0;
+  const auto& g = ph.image.geometry;
+  std::size_t v = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i, ++v) {
+        const Point3 local{i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]};
+        const bool near = nearCuboidEdge(local);
+        region += near;
+        const bool dscWrong = r.voxels.labels[v] != ph.labels.voxels[v];
+        const bool pottsWrong = potts.voxels[v] != ph.labels.voxels[v];
+        (near ? dscNear : dscElse) += dscWrong;
+        (near ? pottsNear : pottsElse) += pottsWrong;
+      }
+  std::printf("| method | wrong voxels | near cuboid edges (%ld voxels) | elsewhere |\n|---|---:|---:|---:|\n", region);
+  std::printf("| DSCSeg | %ld | %ld | %ld |\n", dscNear + dscElse, dscNear, dscElse);
+  std::printf("| Potts ICM (beta %.2f) | %ld | %ld | %ld |\n", bestBeta, pottsNear + pottsElse, pottsNear, pottsElse);
+}
+
 int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "all";
   const int size = argc > 2 ? std::atoi(argv[2]) : 100;
@@ -151,8 +211,9 @@ int main(int argc, char** argv) {
   if (what == "accuracy" || what == "all") accuracy(size);
   if (what == "scaling" || what == "all") scaling();
   if (what == "adaptivity" || what == "all") adaptivity(size);
-  if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "all") {
-    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|all] [size]\n");
+  if (what == "creases" || what == "all") creases(size);
+  if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "creases" && what != "all") {
+    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|all] [size]\n");
     return 2;
   }
   return 0;
