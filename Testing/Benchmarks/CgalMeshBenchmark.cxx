@@ -49,6 +49,7 @@
 #include <string>
 #include <vector>
 
+#include "InterfaceDistances.h"
 #include "dsc/export/LabelRasterizer.h"
 #include "dsc/itk/PhysicalOutput.h"
 #include "dsc/mesh/Geometry.h"
@@ -97,17 +98,8 @@ struct Row {
   double secs = 0.0;
 };
 
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
+using bench::mean;
+using bench::quantile;
 
 Row measure(const Measured& m, const Phantom& phantom, const LabelVolume& truth) {
   Row r;
@@ -125,19 +117,9 @@ Row measure(const Measured& m, const Phantom& phantom, const LabelVolume& truth)
   r.correct = 100.0 * static_cast<double>(ok) / static_cast<double>(truth.voxels.size());
   r.uncovered = raster.uncoveredVoxels;
 
-  std::vector<double> lo, hi;
-  for (std::size_t v = 0; v < m.mesh.points.size(); ++v) {
-    if (!m.interfaceBits[v]) continue;
-    double a = INFINITY, b = 0.0;
-    for (int k = 0; k < phantom.phaseCount(); ++k)
-      if (m.interfaceBits[v] & (1u << k)) {
-        const double d = std::abs(phantom.signedDistance(m.mesh.points[v], k));
-        a = std::min(a, d);
-        b = std::max(b, d);
-      }
-    lo.push_back(a);
-    hi.push_back(b);
-  }
+  const bench::InterfaceDistances d = bench::interfaceDistances(m.mesh.points, m.interfaceBits, phantom);
+  const std::vector<double>& lo = d.minRule;
+  const std::vector<double>& hi = d.maxRule;
   r.interfacePoints = lo.size();
   r.meanMin = mean(lo);
   r.p95Min = quantile(lo, 0.95);
@@ -165,29 +147,7 @@ Row measure(const Measured& m, const Phantom& phantom, const LabelVolume& truth)
 Measured fromDsc(const TetMesh& mesh) {
   Measured m;
   m.mesh = mesh;
-  m.interfaceBits.assign(mesh.points.size(), 0u);
-  struct Face {
-    std::array<int, 3> v;
-    int label;
-  };
-  std::vector<Face> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      Face f{{0, 0, 0}, mesh.labels[t]};
-      int n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != skip) f.v[static_cast<std::size_t>(n++)] = mesh.tets[t][static_cast<std::size_t>(i)];
-      std::sort(f.v.begin(), f.v.end());
-      faces.push_back(f);
-    }
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.v < b.v; });
-  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
-    if (faces[i].v == faces[i + 1].v && faces[i].label != faces[i + 1].label) {
-      ++m.interfaceTriangles;
-      const unsigned pair = (1u << faces[i].label) | (1u << faces[i + 1].label);
-      for (int v : faces[i].v) m.interfaceBits[static_cast<std::size_t>(v)] |= pair;
-    }
+  m.interfaceBits = bench::interfaceLabelBits(mesh, &m.interfaceTriangles);
   return m;
 }
 

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "InterfaceDistances.h"
 #include "dsc/baselines/LabelAgreement.h"
 #include "dsc/baselines/PottsIcm.h"
 #include "dsc/itk/PhysicalOutput.h"
@@ -49,61 +50,14 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct Distances {
-  std::vector<double> minRule, maxRule;
-};
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
+using Distances = bench::InterfaceDistances;
+using bench::mean;
+using bench::quantile;
 
 // Interface faces: triangles shared by two tetrahedra of different labels. Every point of
 // such a face counts once, with the labels of all interface faces it lies on.
 Distances meshDistances(const TetMesh& m, const Phantom& phantom) {
-  struct Face {
-    std::array<int, 3> v;
-    int label;
-  };
-  std::vector<Face> faces;
-  faces.reserve(4 * m.tets.size());
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      Face f{{0, 0, 0}, m.labels[t]};
-      int n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != skip) f.v[n++] = m.tets[t][i];
-      std::sort(f.v.begin(), f.v.end());
-      faces.push_back(f);
-    }
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.v < b.v; });
-  std::vector<unsigned> bits(m.points.size(), 0);
-  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
-    if (faces[i].v == faces[i + 1].v && faces[i].label != faces[i + 1].label) {
-      const unsigned pair = (1u << faces[i].label) | (1u << faces[i + 1].label);
-      for (int v : faces[i].v) bits[v] |= pair;
-    }
-  Distances d;
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    if (!bits[v]) continue;
-    double lo = INFINITY, hi = 0.0;
-    for (int k = 0; k < phantom.phaseCount(); ++k)
-      if (bits[v] & (1u << k)) {
-        const double a = std::abs(phantom.signedDistance(m.points[v], k));
-        lo = std::min(lo, a);
-        hi = std::max(hi, a);
-      }
-    d.minRule.push_back(lo);
-    d.maxRule.push_back(hi);
-  }
-  return d;
+  return bench::interfaceDistances(m.points, bench::interfaceLabelBits(m), phantom);
 }
 
 // Voxel surfaces: vtkDiscreteMarchingCubes once per label value k on the label map with the
