@@ -568,6 +568,12 @@ class SliverRemover {
   double minAngle_ = 0.0, maxAngle_ = 0.0;
 };
 
+long countForced(const TetMesh& m, const FaceSet& constrained, double minAngle) {
+  long n = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) n += isForced(m, constrained, t, minAngle);
+  return n;
+}
+
 double minDihedralDegrees(const TetMesh& m, const FaceSet* constrained, double minAngle, bool skipForced) {
   double lo = 180.0;
   for (std::size_t t = 0; t < m.tets.size(); ++t) {
@@ -592,28 +598,18 @@ SliverRemovalStats removeSlivers(TetMesh& mesh, const SliverRemovalParameters& p
     throw ParameterError("removeSlivers: maxPasses >= 0, maxRing >= 3 and targetMargin in [1, 2] needed");
   if (mesh.labels.size() != mesh.tets.size()) throw ParameterError("removeSlivers: one label per tetrahedron needed");
   const double minAngle = p.minDihedralDegrees * kDegree;
-  SliverRemovalStats s;
-  s.minDihedralBefore = minDihedralDegrees(mesh, nullptr, minAngle, false);
+  const double before = minDihedralDegrees(mesh, nullptr, minAngle, false);
   SliverRemover remover(mesh, p);
-  const SliverRemovalStats r = remover.run();
-  s.badBefore = r.badBefore;
-  s.badAfter = r.badAfter;
-  s.edgeRemovals = r.edgeRemovals;
-  s.faceFlips = r.faceFlips;
-  s.smoothed = r.smoothed;
-  s.steinerPoints = r.steinerPoints;
-  s.passes = r.passes;
+  SliverRemovalStats s = remover.run();  // the operation counts; the angles below
+  s.minDihedralBefore = before;
   s.minDihedralAfter = minDihedralDegrees(mesh, nullptr, minAngle, false);
   s.minDihedralUnforced = minDihedralDegrees(mesh, &remover.constrained(), minAngle, true);
-  s.forcedAfter = countForcedTetrahedra(mesh, p.minDihedralDegrees);
+  s.forcedAfter = countForced(mesh, remover.constrained(), minAngle);
   return s;
 }
 
 long countForcedTetrahedra(const TetMesh& mesh, double minDihedralDegrees) {
-  const FaceSet constrained = constrainedFaces(mesh);
-  long n = 0;
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) n += isForced(mesh, constrained, t, minDihedralDegrees * kDegree);
-  return n;
+  return countForced(mesh, constrainedFaces(mesh), minDihedralDegrees * kDegree);
 }
 
 }  // namespace dsc
