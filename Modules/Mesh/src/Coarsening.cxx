@@ -4,36 +4,9 @@
 #include <utility>
 
 #include "dsc/mesh/EdgeCollapse.h"
+#include "dsc/mesh/InterfaceFan.h"
 
 namespace dsc {
-
-double interfaceMeanCurvature(const Complex& c, Vertex v) {
-  if (!c.isInterface(v)) return 0.0;
-  static thread_local std::vector<Tet> star;
-  c.star(v, star);
-  Vec3 grad = Vec3::Zero();
-  double area = 0.0;
-  for (Tet t : star) {
-    for (int i = 0; i < 4; ++i) {
-      if (c.tetVertex(t, i) == v || !c.isInterfaceFace(t, i)) continue;
-      if (c.label(t) > c.label(c.neighbour(t, i))) continue;  // each face once
-      const auto& tv = c.tetVertices(t);
-      const auto& f = kFaceVertex[i];
-      // Rotate the face so that v comes first, keeping its orientation.
-      int k = 0;
-      while (tv[f[k]] != v.idx()) ++k;
-      const Vec3& p0 = c.position(v);
-      const Vec3& p1 = c.position(Vertex(tv[f[(k + 1) % 3]]));
-      const Vec3& p2 = c.position(Vertex(tv[f[(k + 2) % 3]]));
-      const Vec3 an = triangleAreaNormal(p0, p1, p2);
-      const double len = an.norm();
-      if (len <= 0.0) continue;
-      grad += 0.5 * (an / len).cross(p2 - p1);
-      area += len / 6.0;
-    }
-  }
-  return area > 0.0 ? grad.norm() / (2.0 * area) : 0.0;
-}
 
 CoarseningStats coarsen(Complex& c, const CoarseningParameters& p, CoarseningMemory* memory) {
   if (memory) memory->refusedAt.resize(c.vertexCapacity(), 0);

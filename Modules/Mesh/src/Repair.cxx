@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/EdgeCollapse.h"
 #include "dsc/mesh/EdgeRemoval.h"
 #include "dsc/mesh/EdgeSplit.h"
+#include "dsc/mesh/InterfaceFan.h"
 #include "dsc/mesh/MultiFaceRemoval.h"
 #include "dsc/mesh/Smoothing.h"
 

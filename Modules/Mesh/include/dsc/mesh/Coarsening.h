@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsc/mesh/Complex.h"
+#include "dsc/mesh/InterfaceFan.h"  // interfaceMeanCurvature, the flatness measure
 
 namespace dsc {
 
@@ -25,10 +26,6 @@ struct CoarseningParameters {
 struct CoarseningStats {
   long internalCollapses = 0, interfaceCollapses = 0;
 };
-
-// |mean curvature| at an interface vertex from the area gradient of its interface
-// triangles: |grad area| / (2 * lumped area). 0 for vertices off the interface.
-double interfaceMeanCurvature(const Complex& c, Vertex v);
 
 // Remembers, per vertex index, the complex's version when a collapse at the vertex was
 // last refused, so that a later sweep skips vertices whose neighbourhood has not
