@@ -335,11 +335,12 @@ SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
     }
     return labels;
   };
-  auto classAt = [&](const Vec3& x) {  // the most probable phase
+  // The most probable phase (the first of equals), at a point or at a voxel.
+  auto mostProbable = [&](const auto& probabilityOf) {
     int best = 0;
     double top = -1.0;
-    for (int k = 0; k < data.phases(); ++k) {
-      const double v = fields[k].sample(x);
+    for (int k = 0; k < q.phases; ++k) {
+      const double v = probabilityOf(k);
       if (v > top) {
         top = v;
         best = k;
@@ -347,15 +348,10 @@ SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
     }
     return best;
   };
+  auto classAt = [&](const Vec3& x) { return mostProbable([&](int k) { return fields[k].sample(x); }); };
   std::vector<std::uint8_t> voxelClass(maps[0].voxels.size());
-  for (std::size_t i = 0; i < voxelClass.size(); ++i) {
-    float top = -1.0f;
-    for (int k = 0; k < q.phases; ++k)
-      if (maps[k].voxels[i] > top) {
-        top = maps[k].voxels[i];
-        voxelClass[i] = static_cast<std::uint8_t>(k);
-      }
-  }
+  for (std::size_t i = 0; i < voxelClass.size(); ++i)
+    voxelClass[i] = static_cast<std::uint8_t>(mostProbable([&](int k) { return maps[k].voxels[i]; }));
   const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
   SegmentationResult r = run(data, q, classAt, classes, init, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
