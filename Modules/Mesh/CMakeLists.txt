@@ -7,6 +7,7 @@ add_library(dscmesh
   src/EdgeRemoval.cxx
   src/EdgeSplit.cxx
   src/Geometry.cxx
+  src/InterfaceFairing.cxx
   src/InterfaceFan.cxx
   src/Lattice.cxx
   src/Measures.cxx

@@ -73,6 +73,7 @@ add_dependencies(CLISegmentationTest DSCSegmentation DSCPhantom)
 dscseg_add_gtest(PreviewTest SOURCES PreviewTest.cxx LIBS dscpreview dscphantom)
 target_link_libraries(PreviewTest PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
 dscseg_add_gtest(MeshCoarseningTest SOURCES MeshCoarseningTest.cxx LIBS dscmesh)
+dscseg_add_gtest(MeshFairingTest SOURCES MeshFairingTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshQualityPassTest SOURCES MeshQualityPassTest.cxx LIBS dscmesh dscsegmentation)
 
 # DSCSegmentation as a 3D Slicer CLI module: --xml parsed by Debian's python3, the command

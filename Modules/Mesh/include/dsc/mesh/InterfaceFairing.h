@@ -1,0 +1,51 @@
+// Feature-preserving fairing of the interface: bilateral filtering of the interface
+// triangles' normals, then vertices moved so that their triangles take the filtered
+// normals (Zheng et al., "Bilateral normal filtering for mesh denoising", IEEE TVCG 2011).
+//
+// Why: at the end of a segmentation every interface vertex sits at the equilibrium of
+// the data term over its own ring of triangles, and on a noisy image that equilibrium
+// scatters around the true surface (about 0.3 voxel at noise variance 0.1, the estimator's
+// own noise). A larger area weight averages it away but rounds creases and shrinks small
+// features; the bilateral weights average normals only among triangles that already face
+// nearly the same way, so flat and gently curved sheets lose the scatter while creases
+// and junctions stay where the data put them.
+#pragma once
+
+#include "dsc/mesh/Complex.h"
+#include "dsc/mesh/Deform.h"
+
+namespace dsc {
+
+struct InterfaceFairingParameters {
+  // Range weight exp(-|n_i - n_j|^2 / (2 normalRange^2)): 0.35 gives a neighbour whose
+  // normal is 20 degrees off a weight of 0.7, at 40 degrees 0.3, at 90 degrees 0.0003,
+  // so creases sharper than about 40 degrees are not averaged across.
+  double normalRange = 0.35;
+  // Spatial weight exp(-|c_i - c_j|^2 / (2 s^2)) on triangle centroids, s = this times the
+  // complex's edge length; neighbours are the triangles sharing a vertex (same phase pair).
+  double spatialScale = 1.0;
+  // Normal filtering passes. One pass removes the vertex-scale scatter; more passes
+  // reach further and start to flatten curved sheets (measured: 1 best, 10 worse than
+  // none on the segmentation phantoms).
+  int normalIterations = 1;
+  int vertexIterations = 5;      // vertex-update sweeps towards the filtered normals
+  double maxDisplacement = 0.5;  // times the edge length: a guard, never reached in practice
+  DeformParameters deform;       // how the moves are carried out (quality floor, repair)
+};
+
+struct InterfaceFairingStats {
+  long triangles = 0;         // interface triangles filtered
+  long movedVertices = 0;     // vertices given a destination
+  double meanDisplacement = 0.0;  // of the destinations, length units
+  long unfinished = 0;        // vertices the deformation could not take all the way
+};
+
+// Fairs every interface of c. Only sheet vertices move: interface vertices with a single
+// phase pair around them, not on the box, not on a junction and not on an interface
+// triangle that touches one; junction lines and their ring, box contacts and every label
+// stay as they are. Moves go through deform(), so every
+// tetrahedron stays positive above the repair's quality floor. Deterministic; O(interface
+// triangles) work and O(vertex capacity) memory.
+InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters& p = {});
+
+}  // namespace dsc
