@@ -124,6 +124,10 @@ std::vector<ParameterSpec> buildTable() {
                                "mixture", "mixture|otsu");
   init.elements = {"mixture", "otsu"};
   t.push_back(init);
+  t.push_back(flagged("advanced", K::Boolean, "noFairing", "no-fairing", "No interface fairing",
+                      "Keep the interface vertices where the iterations left them, without the final "
+                      "feature-preserving fairing (bilateral normal filtering) that removes their noise scatter",
+                      "false", ""));
   t.push_back(flagged("advanced", K::StringVector, "exportFiles", "export", "Further mesh files",
                       "Comma-separated paths of further mesh files, format by extension: .vtu .vtk .msh (Gmsh) "
                       ".inp (Abaqus) .mesh (Medit) .node (TetGen) .feb (FEBio) .xdmf (dolfinx) .vtp .stl .obj "

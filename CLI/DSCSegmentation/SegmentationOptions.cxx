@@ -159,6 +159,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     throw ParameterError("--relabel-interval: must be in 0..100000");
   if (a.text("init") == "otsu") o.otsuInit = true;
   else if (a.text("init") != "mixture") throw ParameterError("--init: mixture or otsu, got " + a.text("init"));
+  o.fairing = !a.flag("noFairing");
   std::vector<std::string> slots;  // --probability-1..4 (the Slicer form)
   for (int k = 1; k <= 4; ++k)
     if (a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty())

@@ -27,6 +27,7 @@ struct SegmentationOptions {
   int maxIterations = 200;
   int relabelInterval = 5;
   bool otsuInit = false;        // --init otsu (default: mixture)
+  bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
                                          // (--probability list or --probability-1..4)
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)

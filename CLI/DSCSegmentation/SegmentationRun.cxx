@@ -52,6 +52,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   filter->SetMaximumNumberOfIterations(static_cast<unsigned>(o.maxIterations));
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.otsuInit);
+  filter->SetInterfaceFairing(o.fairing);
   if (o.probability.empty()) {
     filter->SetInput(detail::toItk(input.rescaled));
   } else {

@@ -43,7 +43,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
-     << "},\n";
+     << ", \"interface_fairing\": " << (o.fairing ? "true" : "false") << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {
@@ -76,7 +76,10 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"iterations\": " << s.iterations << ",\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n";
   js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
-     << ", \"labelling\": " << num(s.secondsLabelling) << "},\n";
+     << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing) << "},\n";
+  js << "  \"interface_fairing\": {\"triangles\": " << s.fairing.triangles << ", \"moved_vertices\": "
+     << s.fairing.movedVertices << ", \"mean_displacement_mm\": " << num(s.fairing.meanDisplacement)
+     << ", \"unfinished\": " << s.fairing.unfinished << "},\n";
   js << "  \"tetrahedra\": {\"initial\": " << s.initialTetrahedra << ", \"final\": " << out.mesh.tets.size()
      << "},\n  \"points\": " << out.mesh.points.size() << ",\n";
   js << "  \"interface_triangles\": " << m.interfaceTriangles << ",\n";

@@ -52,7 +52,7 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
                           "\"energy\"", "\"tissue\"", "\"seconds\"", "\"total_volume_mm3\"",
                           "\"specific_surface_area_per_phase_volume_per_mm\"",
                           "\"specific_surface_area_per_total_volume_per_mm\"", "\"junctions\"",
-                          "\"key\": \"0-1-2\""})
+                          "\"key\": \"0-1-2\"", "\"interface_fairing\": true", "\"moved_vertices\""})
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
 
   // The measurements table: every quantity, fractions summing to one, the phantom's
@@ -91,6 +91,23 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
     EXPECT_EQ(check.output.find("not positively oriented"), std::string::npos) << check.output;
     EXPECT_EQ(check.output.find("more than two"), std::string::npos) << check.output;
   }
+}
+
+TEST(CLISegmentation, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 24 --noise-variance 0.01 " + quote(image) + " " +
+                       quote(dir.file("truth.nrrd"))).exitCode,
+            0);
+  const std::string stats = dir.file("stats.json");
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                              " --no-fairing --stats " + quote(stats) + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::ifstream js(stats);
+  std::stringstream text;
+  text << js.rdbuf();
+  EXPECT_NE(text.str().find("\"interface_fairing\": false"), std::string::npos);
+  EXPECT_NE(text.str().find("\"moved_vertices\": 0,"), std::string::npos) << text.str();
 }
 
 TEST(CLISegmentation, UnwritableMeasurementsFailBeforeAnyWork) {

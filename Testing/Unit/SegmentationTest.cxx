@@ -7,6 +7,7 @@
 #include "dsc/Error.h"
 #include "dsc/mesh/Lattice.h"
 #include "dsc/mesh/Validator.h"
+#include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/ImageField.h"
 #include "dsc/segmentation/InitialComplex.h"
@@ -232,6 +233,46 @@ TEST(Segmentation, FivePhases) {
   const SegmentationResult r = segmentIntensity(ph.image, sp);
   EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.98);
   EXPECT_TRUE(validateComplex(r.complex).ok());
+}
+
+// Issue 7's sub-voxel figure in small: on a partial-volume phantom under strong noise the
+// interface fairing brings the interface vertices closer to the analytic surfaces
+// (mean of the nearer phase's |signed distance|; 97^3: 0.254 -> 0.203 mm) and moves the
+// voxel labels by little either way (97^3: +0.10 points, here -0.04); the complex stays valid.
+TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
+  PhantomParameters pp = smallPhantom(3, 0.1, 64);
+  pp.supersampling = 4;
+  const PhantomVolumes ph = generatePhantom(pp);
+  const Phantom phantom = makeDefaultPhantom(pp);
+  auto meanDistance = [&](const Complex& c) {
+    double sum = 0.0;
+    long n = 0;
+    std::vector<Tet> star;
+    for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+      const Vertex v(vi);
+      if (!c.isAlive(v) || !c.isInterface(v)) continue;
+      c.star(v, star);
+      unsigned labels = 0;
+      for (Tet t : star) labels |= 1u << c.label(t);
+      const Vec3& p = c.position(v);  // engine frame = physical here (origin 0, identity)
+      double d = INFINITY;
+      for (int k = 0; k < 3; ++k)
+        if (labels & (1u << k)) d = std::min(d, std::abs(phantom.signedDistance({p.x(), p.y(), p.z()}, k)));
+      sum += d;
+      ++n;
+    }
+    return sum / static_cast<double>(n);
+  };
+  SegmentationParameters sp;
+  sp.interfaceFairing = false;
+  const SegmentationResult raw = segmentIntensity(ph.image, sp);
+  sp.interfaceFairing = true;
+  const SegmentationResult faired = segmentIntensity(ph.image, sp);
+  ASSERT_TRUE(validateComplex(faired.complex).ok()) << validateComplex(faired.complex).summary();
+  EXPECT_GT(faired.stats.fairing.movedVertices, 0);
+  const double before = meanDistance(raw.complex), after = meanDistance(faired.complex);
+  EXPECT_LT(after, 0.9 * before) << "without fairing " << before << " mm, with " << after << " mm";
+  EXPECT_NEAR(correctFraction(faired.voxels.labels, ph.labels), correctFraction(raw.voxels.labels, ph.labels), 1e-3);
 }
 
 TEST(Segmentation, ProbabilityMaps) {

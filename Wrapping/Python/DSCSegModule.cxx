@@ -20,7 +20,7 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 
 py::dict segment(const FloatArray& image, int phases, double alpha, double edgeLength,
                  int maxIterations, std::array<double, 3> spacing, std::array<double, 3> origin,
-                 std::array<double, 9> direction, bool rescale) {
+                 std::array<double, 9> direction, bool rescale, bool fairing) {
   if (image.ndim() != 3) throw py::value_error("image must be a 3-D array indexed [k, j, i]");
   dsc::FloatVolume v;
   v.geometry.size = {static_cast<int>(image.shape(2)), static_cast<int>(image.shape(1)),
@@ -40,6 +40,7 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   p.alpha = alpha;
   p.edgeLength = edgeLength;
   p.maxIterations = maxIterations;
+  p.interfaceFairing = fairing;
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
@@ -74,11 +75,12 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("spacing") = std::array<double, 3>{1, 1, 1},
         py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
-        py::arg("rescale") = true,
+        py::arg("rescale") = true, py::arg("fairing") = true,
         "Segments image (numpy, indexed [k, j, i]) into `phases` phases. Returns a dict:\n"
         "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
         "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
-        "converged. edge_length 0 = three voxel lengths. Raises ValueError on bad input.");
+        "converged. edge_length 0 = three voxel lengths; fairing = the final feature-preserving\n"
+        "interface fairing. Raises ValueError on bad input.");
   py::register_exception<dsc::ParameterError>(m, "ParameterError", PyExc_ValueError);
   py::register_exception<dsc::InputError>(m, "InputError", PyExc_ValueError);
 }

@@ -62,6 +62,11 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkSetMacro(UseOtsuInitialisation, bool);
   itkGetConstMacro(UseOtsuInitialisation, bool);
   itkBooleanMacro(UseOtsuInitialisation);
+  // Feature-preserving fairing of the converged interface (on by default): removes the
+  // noise scatter of the interface vertices; creases and junctions stay.
+  itkSetMacro(InterfaceFairing, bool);
+  itkGetConstMacro(InterfaceFairing, bool);
+  itkBooleanMacro(InterfaceFairing);
   // Inputs are probability maps (paper Eq. 8) rather than one intensity image.
   itkSetMacro(UseProbabilityInputs, bool);
   itkGetConstMacro(UseProbabilityInputs, bool);
@@ -87,6 +92,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   unsigned m_MaximumNumberOfIterations = 200;
   unsigned m_RelabelInterval = 5;
   bool m_UseOtsuInitialisation = false;
+  bool m_InterfaceFairing = true;
   bool m_UseProbabilityInputs = false;
 };
 

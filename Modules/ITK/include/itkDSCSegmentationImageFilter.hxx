@@ -79,6 +79,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   p.maxIterations = static_cast<int>(m_MaximumNumberOfIterations);
   p.relabelInterval = static_cast<int>(m_RelabelInterval);
   p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
+  p.interfaceFairing = m_InterfaceFairing;
   this->UpdateProgress(0.0f);
   auto progress = [this](double fraction, const ::dsc::IterationReport&) {
     this->UpdateProgress(static_cast<float>(std::min(1.0, fraction)));
@@ -151,6 +152,7 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "EdgeLength: " << m_EdgeLength << "\n"
      << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
      << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
+     << indent << "InterfaceFairing: " << m_InterfaceFairing << "\n"
      << indent << "UseOtsuInitialisation: " << m_UseOtsuInitialisation << "\n"
      << indent << "UseProbabilityInputs: " << m_UseProbabilityInputs << "\n";
 }

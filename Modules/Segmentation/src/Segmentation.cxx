@@ -214,6 +214,15 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     }
   }
   r.stats.energyExternal = eExt;
+  if (p.interfaceFairing && !r.stats.aborted) {
+    t0 = Clock::now();
+    InterfaceFairingParameters fp = p.fairing;
+    fp.deform.repair = deformParameters.repair;
+    fp.deform.linkFraction = deformParameters.linkFraction;
+    r.stats.fairing = fairInterface(c, fp);
+    r.stats.secondsFairing = since(t0);
+    r.stats.secondsMesh += since(t0);
+  }
   if (p.finalQualityPass) {
     t0 = Clock::now();
     improveQuality(c);

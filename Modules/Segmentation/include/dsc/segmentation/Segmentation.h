@@ -11,6 +11,7 @@
 #include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Deform.h"
+#include "dsc/mesh/InterfaceFairing.h"
 #include "dsc/segmentation/VoxelLabelling.h"
 
 namespace dsc {
@@ -48,6 +49,11 @@ struct SegmentationParameters {
   // curvature bound is in voxel units here (the paper's 0.03 per voxel) and converted.
   int coarseningInterval = 5;
   CoarseningParameters coarsening;
+  // Feature-preserving fairing of the converged interface (bilateral normal filtering),
+  // which removes the vertices' noise scatter at their data equilibrium; creases and
+  // junctions stay. Its moves use the repair settings of the iterations.
+  bool interfaceFairing = true;
+  InterfaceFairingParameters fairing;
   bool finalQualityPass = true;  // improve the worst elements at the end, interfaces kept
 };
 
@@ -66,10 +72,11 @@ struct SegmentationStats {
   bool aborted = false;
   // secondsMesh includes the coarsening and the quality pass, also given apart.
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
-  double secondsCoarsening = 0, secondsQualityPass = 0;
+  double secondsCoarsening = 0, secondsQualityPass = 0, secondsFairing = 0;
   long initialTetrahedra = 0;
   long relabelled = 0;
   long internalCollapses = 0, interfaceCollapses = 0;  // by the coarsening
+  InterfaceFairingStats fairing;
   double energyExternal = 0.0, energyInternal = 0.0;
   long inconsistentRays = 0;  // voxel-labelling tie events in the final pass
 };
