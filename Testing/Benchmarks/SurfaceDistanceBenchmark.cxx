@@ -1,8 +1,9 @@
 // Issue 7, item 3: sub-voxel interface accuracy. On 100^3 three-phase DSCPhantom volumes
 // (seed 1, noise variance 0.01 and 0.1) the distance of interface points to the analytic
 // phantom's surfaces, for DSCSeg's tetrahedral interfaces and for voxel surfaces
-// (vtkDiscreteMarchingCubes) of the Potts ICM labels and of the ground-truth labels.
-// Usage: DSCSurfaceDistanceBenchmark [size=100] [supersampling=1]
+// (vtkDiscreteMarchingCubes) of the Potts ICM labels (best beta) and of the ground-truth
+// labels; DSCSeg also without its final interface fairing.
+// Usage: DSCSurfaceDistanceBenchmark [size=100] [supersampling=1] [seed=1]
 // With supersampling 1 (the DSCPhantom default) the image is a step function sampled at
 // voxel centres: it carries no information on where a surface lies between two centres.
 // supersampling > 1 adds partial-volume mixing (PhantomParameters::supersampling).
@@ -145,51 +146,60 @@ void print(const std::string& kase, const Row& r) {
 int main(int argc, char** argv) {
   const int size = argc > 1 ? std::atoi(argv[1]) : 100;
   const int supersampling = argc > 2 ? std::atoi(argv[2]) : 1;
-  if (size < 16 || size > 512 || supersampling < 1 || supersampling > 8) {
-    std::fprintf(stderr, "usage: DSCSurfaceDistanceBenchmark [size 16..512] [supersampling 1..8]\n");
+  const int seed = argc > 3 ? std::atoi(argv[3]) : 1;
+  if (size < 16 || size > 512 || supersampling < 1 || supersampling > 8 || seed < 1) {
+    std::fprintf(stderr, "usage: DSCSurfaceDistanceBenchmark [size 16..512] [supersampling 1..8] [seed >= 1]\n");
     return 2;
   }
   std::printf("| case | method | correct voxels %% | mean distance (mm) | 95th percentile (mm) | median (mm) | "
               "mean, max rule (mm) | points < 0.01 mm %% | points | time s |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  struct Case {
-    double variance, beta;
-  };
   std::vector<std::string> ratios;
-  for (const Case& c : {Case{0.01, 0.05}, Case{0.1, 0.2}}) {
+  for (const double variance : {0.01, 0.1}) {
     PhantomParameters pp;
     pp.size = {size, size, size};
     pp.phases = 3;
-    pp.noiseVariance = c.variance;
-    pp.seed = 1;
+    pp.noiseVariance = variance;
+    pp.seed = static_cast<std::uint64_t>(seed);
     pp.supersampling = supersampling;
     const PhantomVolumes ph = generatePhantom(pp);
     const Phantom phantom = makeDefaultPhantom(pp);
     char kase[64];
-    std::snprintf(kase, sizeof kase, "variance %.2f", c.variance);
+    std::snprintf(kase, sizeof kase, "variance %.2f", variance);
 
-    auto t0 = Clock::now();
-    SegmentationParameters sp;
-    const SegmentationResult r = segmentIntensity(ph.image, sp);
-    const TetMesh mesh = physicalTetMesh(r.complex, ph.image.geometry);
-    const LabelVolume dscLabels = labelVolumeOf(r.voxels, ph.image.geometry);
-    Row dsc{"DSCSeg", 100.0 * baselines::correctVoxelFraction(dscLabels, ph.labels), meshDistances(mesh, phantom),
-            0.0};
-    dsc.secs = seconds(t0);
+    auto runDsc = [&](bool fairing, const char* name) {
+      const auto t0 = Clock::now();
+      SegmentationParameters sp;
+      sp.interfaceFairing = fairing;
+      const SegmentationResult r = segmentIntensity(ph.image, sp);
+      const TetMesh mesh = physicalTetMesh(r.complex, ph.image.geometry);
+      const LabelVolume dscLabels = labelVolumeOf(r.voxels, ph.image.geometry);
+      Row row{name, 100.0 * baselines::correctVoxelFraction(dscLabels, ph.labels), meshDistances(mesh, phantom), 0.0};
+      row.secs = seconds(t0);
+      return row;
+    };
+    const Row dsc = runDsc(true, "DSCSeg");
+    const Row unfaired = runDsc(false, "DSCSeg without interface fairing");
 
-    t0 = Clock::now();
-    const baselines::PottsResult potts = baselines::pottsIcmLabels(ph.image, 3, c.beta);
-    char name[64];
-    std::snprintf(name, sizeof name, "Potts ICM (beta %.2f) + discrete MC", c.beta);
-    Row pottsRow{name, 100.0 * baselines::correctVoxelFraction(potts.labels, ph.labels),
-                 voxelSurfaceDistances(potts.labels, phantom), 0.0};
-    pottsRow.secs = seconds(t0);
+    // The Potts model at the beta of {0.01, 0.02, 0.05, 0.1, 0.2} with the most correct
+    // voxels, as in DSCSegmentationBenchmark; the time is that one run's.
+    Row pottsRow{"", -1.0, {}, 0.0};
+    for (const double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
+      const auto t0 = Clock::now();
+      const baselines::PottsResult potts = baselines::pottsIcmLabels(ph.image, 3, beta);
+      const double correct = 100.0 * baselines::correctVoxelFraction(potts.labels, ph.labels);
+      if (correct <= pottsRow.correct) continue;
+      char name[64];
+      std::snprintf(name, sizeof name, "Potts ICM (best beta %.2f) + discrete MC", beta);
+      pottsRow = Row{name, correct, voxelSurfaceDistances(potts.labels, phantom), 0.0};
+      pottsRow.secs = seconds(t0);
+    }
 
-    t0 = Clock::now();
+    const auto t0 = Clock::now();
     Row truth{"ground-truth labels + discrete MC", 100.0, voxelSurfaceDistances(ph.labels, phantom), 0.0};
     truth.secs = seconds(t0);
 
-    for (const Row* row : {&dsc, &pottsRow, &truth}) print(kase, *row);
+    for (const Row* row : std::initializer_list<const Row*>{&dsc, &unfaired, &pottsRow, &truth}) print(kase, *row);
     char line[256];
     std::snprintf(line, sizeof line,
                   "%s: DSCSeg mean / voxel-surface mean = %.2f (Potts), %.2f (ground truth); max rule %.2f, %.2f",
