@@ -6,7 +6,7 @@ dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
 
 add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx)
-target_link_libraries(DSCSegmentationBenchmark PRIVATE dscsegmentation dscphantom dscbaselines)
+target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscsegmentation dscphantom dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
 
 # Issue 5: the FEM-grade pass (only with the optional TetGen component).

@@ -1,10 +1,11 @@
 // Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
-// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|all] [size=100]
+// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|all] [size=100]
+// (tradeoff: fixed sizes, not part of "all")
 #include <algorithm>
 #include <chrono>
-#include <variant>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "BenchmarkSupport.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
@@ -20,6 +23,8 @@
 #include "dsc/baselines/LabelAgreement.h"
 #include "dsc/baselines/OtsuLabels.h"
 #include "dsc/baselines/PottsIcm.h"
+#include "InterfaceDistances.h"
+#include "dsc/itk/PhysicalOutput.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/mesh/Validator.h"
 #include "dsc/phantom/DefaultPhantom.h"
@@ -93,7 +98,7 @@ void accuracy(int size) {
 void scaling() {
   // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
   // other processes. "setup" is everything outside the iterations (smoothing, thresholds,
-  // initial mesh and labels, final pass), "per iteration" the rest divided by the count.
+  // initial mesh and labels, fairing, final pass), "per iteration" the rest divided by the count.
   std::printf("| size | seconds | CPU s | iterations | setup s | coarsening s | per iteration ms | tets initial/final | interface area mm^2 | peak RSS MB | correct %% |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n");
   for (int n : {64, 128, 256}) {
@@ -109,7 +114,8 @@ void scaling() {
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const SegmentationStats& st = r.stats;
-    const double inLoop = st.secondsForces + st.secondsMesh - st.secondsQualityPass + st.secondsRelabel + st.secondsLabelling;
+    const double inLoop = st.secondsForces + st.secondsMesh - st.secondsQualityPass - st.secondsFairing +
+                          st.secondsRelabel + st.secondsLabelling;
     const double perIteration = (inLoop - st.secondsCoarsening) / std::max(1, st.iterations);
     std::printf("| %d^3 | %.2f | %.2f | %d | %.2f | %.2f | %.0f | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, cpu, st.iterations,
                 s - inLoop, st.secondsCoarsening, 1000.0 * perIteration, st.initialTetrahedra, r.complex.tetCount(),
@@ -199,6 +205,114 @@ void creases(int size) {
   std::printf("| method | wrong voxels | near cuboid edges (%ld voxels) | elsewhere |\n|---|---:|---:|---:|\n", region);
   std::printf("| DSCSeg | %ld | %ld | %ld |\n", dscNear + dscElse, dscNear, dscElse);
   std::printf("| Potts ICM (beta %.2f) | %ld | %ld | %ld |\n", bestBeta, pottsNear + pottsElse, pottsNear, pottsElse);
+
+  // By the primitive whose surface is nearest (cuboid edges apart), and the wrong voxels
+  // given the middle phase within 2 voxels of both outer phases (a layer of the middle
+  // phase along a 0|2 interface, where the interpolated image passes through its mean).
+  const auto& shapes = phantom.shapes();
+  const char* names[] = {"block", "inner ball", "side ball", "torus", "cap", "slab", "notch"};
+  std::vector<std::array<long, 2>> dscBy(shapes.size(), {0, 0}), pottsBy(shapes.size(), {0, 0});
+  long dscLayer = 0, pottsLayer = 0;
+  auto truthAt = [&](int i, int j, int k) {
+    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) return -1;
+    return static_cast<int>(ph.labels.at(i, j, k));
+  };
+  v = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i, ++v) {
+        const int truth = ph.labels.voxels[v];
+        const bool dscWrong = r.voxels.labels[v] != truth, pottsWrong = potts.voxels[v] != truth;
+        if (!dscWrong && !pottsWrong) continue;
+        const Point3 local{i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]};
+        std::size_t nearest = 0;
+        double nearestDistance = INFINITY;
+        for (std::size_t s = 0; s < shapes.size(); ++s) {
+          const double d = std::abs(signedDistance(shapes[s].shape, local));
+          if (d < nearestDistance) {
+            nearestDistance = d;
+            nearest = s;
+          }
+        }
+        const int edge = nearCuboidEdge(local) ? 1 : 0;
+        bool has0 = false, has2 = false;
+        for (int dk = -2; dk <= 2; ++dk)
+          for (int dj = -2; dj <= 2; ++dj)
+            for (int di = -2; di <= 2; ++di) {
+              const int q = truthAt(i + di, j + dj, k + dk);
+              has0 |= q == 0;
+              has2 |= q == 2;
+            }
+        const bool layerZone = has0 && has2;
+        if (dscWrong) {
+          ++dscBy[nearest][static_cast<std::size_t>(edge)];
+          dscLayer += layerZone && r.voxels.labels[v] == 1;
+        }
+        if (pottsWrong) {
+          ++pottsBy[nearest][static_cast<std::size_t>(edge)];
+          pottsLayer += layerZone && potts.voxels[v] == 1;
+        }
+      }
+  std::printf("\nWrong voxels by the nearest primitive (cuboids: faces / edges):\n\n| method |");
+  for (std::size_t s = 0; s < shapes.size() && s < 7; ++s) std::printf(" %s |", names[s]);
+  std::printf(" middle phase between 0 and 2 |\n|---|");
+  for (std::size_t s = 0; s < shapes.size() && s < 7; ++s) std::printf("---:|");
+  std::printf("---:|\n");
+  auto row = [&](const char* method, const std::vector<std::array<long, 2>>& by, long layer) {
+    std::printf("| %s |", method);
+    for (std::size_t s = 0; s < shapes.size() && s < 7; ++s) {
+      if (std::holds_alternative<Cuboid>(shapes[s].shape)) std::printf(" %ld / %ld |", by[s][0], by[s][1]);
+      else std::printf(" %ld |", by[s][0]);
+    }
+    std::printf(" %ld |\n", layer);
+  };
+  row("DSCSeg", dscBy, dscLayer);
+  row("Potts ICM", pottsBy, pottsLayer);
+}
+
+// Issue 7: can one setting serve both of its figures? Correct voxels on the accuracy
+// phantom (100^3, three phases, variance 0.05 and 0.1) against the interface vertices'
+// mean distance to the true surfaces on the partial-volume phantom (97^3, supersampling
+// 4, variance 0.1; the min rule of DSCSurfaceDistanceBenchmark), for the default and for
+// the finer and softer settings that close the gap to the Potts model at variance 0.05.
+void tradeoff() {
+  auto phantomOf = [](int size, double variance, int supersampling) {
+    PhantomParameters pp;
+    pp.size = {size, size, size};
+    pp.noiseVariance = variance;
+    pp.seed = 1;
+    pp.supersampling = supersampling;
+    return pp;
+  };
+  const PhantomParameters p05 = phantomOf(100, 0.05, 1), p10 = phantomOf(100, 0.1, 1), pv = phantomOf(97, 0.1, 4);
+  const PhantomVolumes a05 = generatePhantom(p05), a10 = generatePhantom(p10), partial = generatePhantom(pv);
+  const Phantom partialShapes = makeDefaultPhantom(pv);
+  struct Setting {
+    const char* name;
+    double alpha, edgeVoxels;
+  };
+  const Setting settings[] = {{"default (alpha 0.1, edge 3 voxels)", 0.1, 3.0},
+                              {"alpha 0.07", 0.07, 3.0},
+                              {"alpha 0.07, edge 2.5", 0.07, 2.5},
+                              {"alpha 0.07, edge 2", 0.07, 2.0},
+                              {"alpha 0.1, edge 2", 0.1, 2.0}};
+  std::printf("| setting | correct %% variance 0.05 | correct %% variance 0.1 | partial volume, variance 0.1: correct %% | "
+              "mean distance mm | tets final (variance 0.05) | s (variance 0.05) |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  for (const Setting& s : settings) {
+    SegmentationParameters sp;
+    sp.alpha = s.alpha;
+    sp.edgeLength = s.edgeVoxels;  // 1 mm voxels
+    SegmentationResult r05;
+    const double secs = timed([&] { r05 = segmentIntensity(a05.image, sp); });
+    const SegmentationResult r10 = segmentIntensity(a10.image, sp);
+    const SegmentationResult rp = segmentIntensity(partial.image, sp);
+    const TetMesh mesh = physicalTetMesh(rp.complex, partial.image.geometry);
+    const double distance = bench::mean(bench::interfaceDistances(mesh.points, bench::interfaceLabelBits(mesh), partialShapes).minRule);
+    std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %d | %.2f |\n", s.name, percent(r05.voxels.labels, a05.labels),
+                percent(r10.voxels.labels, a10.labels), percent(rp.voxels.labels, partial.labels), distance,
+                static_cast<int>(r05.complex.tetCount()), secs);
+    std::fflush(stdout);
+  }
 }
 
 int main(int argc, char** argv) {
@@ -212,8 +326,10 @@ int main(int argc, char** argv) {
   if (what == "scaling" || what == "all") scaling();
   if (what == "adaptivity" || what == "all") adaptivity(size);
   if (what == "creases" || what == "all") creases(size);
-  if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "creases" && what != "all") {
-    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|all] [size]\n");
+  if (what == "tradeoff") tradeoff();
+  if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "creases" && what != "tradeoff" &&
+      what != "all") {
+    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|all] [size]\n");
     return 2;
   }
   return 0;
