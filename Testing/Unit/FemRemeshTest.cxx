@@ -176,8 +176,8 @@ TEST(FemRemesh, RejectsBadParametersAndMeshes) {
 
 // The benchmark's phantom (Testing/Benchmarks/FemBenchmark.cxx) at 32^3, 40^3 and 48^3:
 // segmented with the defaults, then the FEM pass with the defaults of --fem-quality.
-// TetGen alone leaves 3, 2 and 8 tetrahedra below 10 degrees here (minimum 6.99, 9.19,
-// 7.12); the sliver pass after it must bring every one to the bound without changing a
+// TetGen alone leaves 0, 7 and 4 tetrahedra below 10 degrees here (minimum 10.35, 6.20,
+// 7.13); the sliver pass after it must bring every one to the bound without changing a
 // constrained triangle, and the result must be a valid tiling for the engine's validator.
 // A change that loses the grading, the optimisation bound, the sliver pass or the
 // segmentation's interface quality shows here.
