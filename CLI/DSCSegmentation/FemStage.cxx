@@ -29,7 +29,8 @@ FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   r.tetgenSwitches = femRemeshSwitches(p);
   const TetMeshQuality before = tetMeshQuality(mesh);
   const auto t0 = std::chrono::steady_clock::now();
-  TetMesh fem = remeshForFem(mesh, p);
+  FemRemeshReport report;
+  TetMesh fem = remeshForFem(mesh, p, &report);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const TetMeshQuality after = tetMeshQuality(fem);
   r.applied = true;
@@ -39,6 +40,14 @@ FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   r.maxDihedralBefore = before.maxDihedralDegrees;
   r.minDihedralAfter = after.minDihedralDegrees;
   r.maxDihedralAfter = after.maxDihedralDegrees;
+  r.boundarySplits = report.boundarySplits;
+  r.slivers = report.slivers.badBefore;
+  r.sliversLeft = report.slivers.badAfter;
+  r.sliversForced = report.slivers.forcedAfter;
+  r.steinerPoints = report.slivers.steinerPoints;
+  r.edgeRemovals = report.slivers.edgeRemovals;
+  r.faceFlips = report.slivers.faceFlips;
+  r.verticesMoved = report.slivers.smoothed;
   mesh = std::move(fem);
   return r;
 }

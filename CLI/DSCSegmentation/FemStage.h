@@ -19,6 +19,11 @@ struct FemPassReport {
   double minDihedralBefore = 0.0, maxDihedralBefore = 0.0;  // degrees
   double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;    // degrees
   double seconds = 0.0;                  // wall time of the pass
+  long boundarySplits = 0;               // box edges split towards the interfaces' size
+  // The sliver pass on TetGen's output (dsc::SliverRemovalStats): tetrahedra outside the
+  // dihedral bounds before and after it, forced ones among the latter, and its operations.
+  long slivers = 0, sliversLeft = 0, sliversForced = 0;
+  long steinerPoints = 0, edgeRemovals = 0, faceFlips = 0, verticesMoved = 0;
 };
 
 // Whether this build has the TetGen component.

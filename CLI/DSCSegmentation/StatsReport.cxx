@@ -90,7 +90,11 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
        << ", \"tetrahedra_before\": " << out.fem.tetrahedraBefore << ", \"tetrahedra_after\": " << out.fem.tetrahedraAfter
        << ", \"dihedral_degrees_before\": [" << num(out.fem.minDihedralBefore) << ", " << num(out.fem.maxDihedralBefore)
        << "], \"dihedral_degrees_after\": [" << num(out.fem.minDihedralAfter) << ", " << num(out.fem.maxDihedralAfter)
-       << "], \"seconds\": " << num(out.fem.seconds) << "},\n";
+       << "], \"boundary_edges_split\": " << out.fem.boundarySplits << ", \"sliver_removal\": {\"bad_before\": "
+       << out.fem.slivers << ", \"bad_after\": " << out.fem.sliversLeft << ", \"forced\": " << out.fem.sliversForced
+       << ", \"steiner_points\": " << out.fem.steinerPoints << ", \"edge_removals\": " << out.fem.edgeRemovals
+       << ", \"face_flips\": " << out.fem.faceFlips << ", \"vertices_moved\": " << out.fem.verticesMoved
+       << "}, \"seconds\": " << num(out.fem.seconds) << "},\n";
   js << "  \"quality\": {\"min\": " << num(m.quality.minQuality) << ", \"mean\": " << num(m.quality.meanQuality)
      << "},\n";
   js << "  \"dihedral_degrees\": {\"min\": " << num(m.quality.minDihedral) << ", \"max\": " << num(m.quality.maxDihedral)

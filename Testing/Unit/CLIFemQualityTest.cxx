@@ -35,6 +35,10 @@ TEST(CLIFemQuality, RemeshesOrRefuses) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string js = slurp(stats);
   EXPECT_NE(js.find("\"fem_quality\": {\"tetgen_switches\": \"pq1.5/10o/150AYzQ\""), std::string::npos) << js;
+  // The sliver pass's account: on this phantom it leaves nothing below the bound.
+  EXPECT_NE(js.find("\"sliver_removal\": {\"bad_before\": "), std::string::npos) << js;
+  EXPECT_NE(js.find("\"bad_after\": 0, \"forced\": 0,"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"boundary_edges_split\": "), std::string::npos) << js;
   EXPECT_TRUE(std::ifstream(mesh).good());
   EXPECT_TRUE(std::ifstream(dir.file("out.msh")).good());
   // Bad bounds are refused at parse time.
