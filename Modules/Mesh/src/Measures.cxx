@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "dsc/mesh/InterfaceFaces.h"
+
 namespace dsc {
 
 std::vector<double> labelVolumes(const Complex& c) {
@@ -17,17 +19,6 @@ std::vector<double> labelVolumes(const Complex& c) {
 }
 
 namespace {
-
-// Calls f(t, i) once for every interface face (from its lower-label side).
-template <class F>
-void forEachInterfaceFace(const Complex& c, F&& f) {
-  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    const Tet t(ti);
-    if (!c.isAlive(t)) continue;
-    for (int i = 0; i < 4; ++i)
-      if (c.isInterfaceFace(t, i) && c.label(t) < c.label(c.neighbour(t, i))) f(t, i);
-  }
-}
 
 double faceArea(const Complex& c, Tet t, int i) {
   const auto& v = c.tetVertices(t);
