@@ -7,6 +7,8 @@
 #include <random>
 
 #include "MeshTestUtilities.h"
+#include "dsc/Error.h"
+#include "dsc/mesh/InterfaceFaces.h"
 #include "dsc/mesh/InterfaceFairing.h"
 #include "dsc/mesh/Measures.h"
 
@@ -113,39 +115,72 @@ TEST(MeshFairing, NoisySphereGetsRounderWithoutShrinking) {
   EXPECT_NEAR(labelVolumes(c)[1], volume0, 4.0 * kPi * radius * radius * 0.05 * c.edgeLength());
 }
 
-TEST(MeshFairing, JunctionAndBoxVerticesStayLabelsAreKept) {
+TEST(MeshFairing, JunctionsTheirRingAndBoxVerticesStayLabelsAreKept) {
   Complex c = buildLatticeComplex(unitBox(), 1.0 / 12, [](const Vec3& p) {
     if (p.x() < 0.5) return Label(0);
     return p.y() < 0.5 ? Label(1) : Label(2);
   });
   jitterInterface(c, 0.2 * c.edgeLength(), 4);
   ASSERT_TRUE(isValid(c));
-  std::vector<Vec3> fixedBefore;
-  std::vector<Vertex> fixedVertices;
+  // What must not move: junction and box vertices on the interface, and every vertex of an
+  // interface triangle that touches a junction vertex (the ring).
+  std::vector<unsigned char> fixed(static_cast<std::size_t>(c.vertexCapacity()), 0);
+  long sheet = 0;
   for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
     const Vertex v(vi);
-    if (c.isAlive(v) && c.isInterface(v) && (c.isJunction(v) || c.isBoxVertex(v))) {
-      fixedVertices.push_back(v);
-      fixedBefore.push_back(c.position(v));
-    }
+    if (!c.isAlive(v) || !c.isInterface(v)) continue;
+    fixed[static_cast<std::size_t>(vi)] = c.isJunction(v) || c.isBoxVertex(v);
+    sheet += !fixed[static_cast<std::size_t>(vi)];
   }
-  ASSERT_FALSE(fixedVertices.empty());
+  long ring = 0;
+  forEachInterfaceFace(c, [&](Tet t, int i) {
+    const auto& tv = c.tetVertices(t);
+    const auto& f = kFaceVertex[i];
+    bool touches = false;
+    for (int k = 0; k < 3; ++k) touches |= c.isJunction(Vertex(tv[f[k]]));
+    if (!touches) return;
+    for (int k = 0; k < 3; ++k) {
+      unsigned char& x = fixed[static_cast<std::size_t>(tv[f[k]])];
+      ring += !x;
+      x = 1;
+    }
+  });
+  ASSERT_GT(ring, 0) << "the fixture has sheet vertices next to the junction line";
+  std::vector<Vec3> before;
+  for (Index v = 0; v < c.vertexCapacity(); ++v) before.push_back(c.position(Vertex(v)));
   std::vector<Label> labels;
   for (Index t = 0; t < c.tetCapacity(); ++t) labels.push_back(c.isAlive(Tet(t)) ? c.label(Tet(t)) : Label(255));
   const double junction0 = junctionLength(c);
   const InterfaceFairingStats s = fairInterface(c);
   ASSERT_TRUE(isValid(c));
   EXPECT_GT(s.movedVertices, 0);
-  for (std::size_t k = 0; k < fixedVertices.size(); ++k)
-    EXPECT_EQ(c.position(fixedVertices[k]), fixedBefore[k]) << "vertex " << fixedVertices[k].idx();
+  EXPECT_LT(s.movedVertices, sheet) << "the ring is not among the moved";
+  for (Index v = 0; v < c.vertexCapacity(); ++v) {
+    if (!fixed[static_cast<std::size_t>(v)]) continue;
+    EXPECT_EQ(c.position(Vertex(v)), before[static_cast<std::size_t>(v)]) << "vertex " << v;
+  }
   // Fairing moves vertices only; with nothing to repair no tetrahedron changes label.
+  ASSERT_EQ(s.unfinished, 0);
+  ASSERT_EQ(c.tetCapacity(), static_cast<Index>(labels.size()));
   std::vector<Label> labelsAfter;
   for (Index t = 0; t < c.tetCapacity(); ++t) labelsAfter.push_back(c.isAlive(Tet(t)) ? c.label(Tet(t)) : Label(255));
-  if (s.unfinished == 0 && c.tetCapacity() == static_cast<Index>(labels.size())) {
-    EXPECT_EQ(labelsAfter, labels);
-  }
+  EXPECT_EQ(labelsAfter, labels);
   EXPECT_NEAR(junctionLength(c), junction0, 1e-12);
   EXPECT_EQ(labelVolumes(c).size(), 3u);
+}
+
+TEST(MeshFairing, RejectsBadParameters) {
+  Complex c = makeComplex(1.0 / 6, [](const Vec3& p) { return p.z() > 0.5; });
+  for (auto bad : {+[](InterfaceFairingParameters& p) { p.normalRange = 0.0; },
+                   +[](InterfaceFairingParameters& p) { p.spatialScale = -1.0; },
+                   +[](InterfaceFairingParameters& p) { p.normalIterations = -1; },
+                   +[](InterfaceFairingParameters& p) { p.maxDisplacement = -0.1; },
+                   +[](InterfaceFairingParameters& p) { p.normalRange = std::nan(""); }}) {
+    InterfaceFairingParameters p;
+    bad(p);
+    EXPECT_THROW(fairInterface(c, p), ParameterError);
+  }
+  EXPECT_TRUE(isValid(c));
 }
 
 TEST(MeshFairing, Deterministic) {

@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "dsc/Error.h"
 #include "dsc/mesh/Geometry.h"
+#include "dsc/mesh/InterfaceFaces.h"
 
 namespace dsc {
 namespace {
@@ -12,24 +14,11 @@ namespace {
 // An interface triangle seen from its smaller label, normal pointing into the larger.
 struct Triangle {
   std::array<Index, 3> v;
-  std::uint32_t pair;  // smaller label * 256 + larger
+  std::uint64_t pair;  // (smaller label, larger label), 32 bits each
 };
 
-std::vector<Triangle> interfaceTriangles(const Complex& c) {
-  std::vector<Triangle> out;
-  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    const Tet t(ti);
-    if (!c.isAlive(t)) continue;
-    for (int i = 0; i < 4; ++i) {
-      if (!c.isInterfaceFace(t, i)) continue;
-      const Label a = c.label(t), b = c.label(c.neighbour(t, i));
-      if (a > b) continue;  // each face once
-      const auto& tv = c.tetVertices(t);
-      const auto& f = kFaceVertex[i];
-      out.push_back({{tv[f[0]], tv[f[1]], tv[f[2]]}, static_cast<std::uint32_t>(a) * 256u + b});
-    }
-  }
-  return out;
+std::uint64_t pairKey(Label a, Label b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
 // Vertex -> incident triangles, as offsets into one flat array (CSR).
@@ -54,15 +43,32 @@ Incidence incidence(const std::vector<Triangle>& tris, Index vertexCapacity) {
 
 }  // namespace
 
+void checkFairingParameters(const InterfaceFairingParameters& p) {
+  if (!(p.normalRange > 0.0) || !(p.spatialScale > 0.0))
+    throw ParameterError("interface fairing: normalRange and spatialScale must be positive");
+  if (p.normalIterations < 0 || p.vertexIterations < 0)
+    throw ParameterError("interface fairing: iteration counts must not be negative");
+  if (!(p.maxDisplacement >= 0.0)) throw ParameterError("interface fairing: maxDisplacement must not be negative");
+}
+
 InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters& p) {
+  checkFairingParameters(p);
   InterfaceFairingStats stats;
-  const std::vector<Triangle> tris = interfaceTriangles(c);
+  std::vector<Triangle> tris;
+  forEachInterfaceFace(c, [&](Tet t, int i) {
+    const auto& tv = c.tetVertices(t);
+    const auto& f = kFaceVertex[i];
+    tris.push_back({{tv[f[0]], tv[f[1]], tv[f[2]]}, pairKey(c.label(t), c.label(c.neighbour(t, i)))});
+  });
   const Index nt = static_cast<Index>(tris.size());
   stats.triangles = nt;
   if (nt == 0) return stats;
   const Index nv = c.vertexCapacity();
   const Incidence inc = incidence(tris, nv);
 
+  // Triangles below this area have no reliable normal: they take no part.
+  const double L = c.edgeLength();
+  const double tinyArea = 1e-12 * L * L;
   std::vector<Vec3> centroid(nt), normal(nt);
   std::vector<double> area(nt);
   for (Index i = 0; i < nt; ++i) {
@@ -71,18 +77,22 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
     const Vec3& d = c.position(Vertex(tris[i].v[2]));
     const Vec3 an = triangleAreaNormal(a, b, d);
     area[i] = 0.5 * an.norm();
-    normal[i] = area[i] > 0.0 ? Vec3(an.normalized()) : Vec3::Zero();
+    normal[i] = area[i] > tinyArea ? Vec3(an.normalized()) : Vec3::Zero();
     centroid[i] = (a + b + d) / 3.0;
   }
 
   // Bilateral normal filtering over the triangles sharing a vertex with the same pair.
-  const double s = p.spatialScale * c.edgeLength();
+  const double s = p.spatialScale * L;
   const double spatial = 1.0 / (2.0 * s * s);
   const double range = 1.0 / (2.0 * p.normalRange * p.normalRange);
   std::vector<Vec3> filtered(nt);
   std::vector<Index> seen(nt, -1);  // stamp: neighbour j already summed for triangle i
   for (int pass = 0; pass < p.normalIterations; ++pass) {
     for (Index i = 0; i < nt; ++i) {
+      if (area[i] <= tinyArea) {
+        filtered[i] = normal[i];
+        continue;
+      }
       Vec3 sum = Vec3::Zero();
       for (Index v : tris[i].v)
         for (Index k = inc.begin(v); k < inc.end(v); ++k) {
@@ -102,10 +112,8 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
 
   // Sheet vertices: one pair around them, no junction, not on the box.
   std::vector<unsigned char> movable(nv, 0);
-  std::vector<Vec3> x(nv, Vec3::Zero());
   for (Index v = 0; v < nv; ++v) {
     if (inc.begin(v) == inc.end(v)) continue;
-    x[v] = c.position(Vertex(v));
     bool onePair = true;
     for (Index k = inc.begin(v); k < inc.end(v); ++k)
       onePair &= tris[inc.triangle[k]].pair == tris[inc.triangle[inc.begin(v)]].pair;
@@ -115,42 +123,47 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
   // fairing the ring around a junction vertex sharpens the wedges between its sheets (the
   // FEM pass then found 9.3 degree wedges at 48^3 it could not mend) and moved voxels to
   // the wrong phase. The ring stays.
-  std::vector<unsigned char> nearJunction(nv, 0);
   for (Index v = 0; v < nv; ++v)
     if (inc.begin(v) != inc.end(v) && c.isJunction(Vertex(v)))
       for (Index k = inc.begin(v); k < inc.end(v); ++k)
-        for (Index u : tris[inc.triangle[k]].v) nearJunction[u] = 1;
+        for (Index u : tris[inc.triangle[k]].v) movable[u] = 0;
+  std::vector<Index> sheet;
   for (Index v = 0; v < nv; ++v)
-    if (nearJunction[v]) movable[v] = 0;
+    if (movable[v]) sheet.push_back(v);
 
   // Vertex update (Jacobi sweeps): each vertex moves by the mean of its triangles'
   // offsets along their filtered normals, x += n n.(c - x), the least-squares fit of the
   // triangles' planes to the filtered normals through their current centroids.
-  std::vector<Vec3> next = x;
+  std::vector<Vec3> x(nv, Vec3::Zero());
+  for (Index v = 0; v < nv; ++v)
+    if (inc.begin(v) != inc.end(v)) x[v] = c.position(Vertex(v));
+  std::vector<Vec3> next(sheet.size());
   for (int sweep = 0; sweep < p.vertexIterations; ++sweep) {
     for (Index i = 0; i < nt; ++i) centroid[i] = (x[tris[i].v[0]] + x[tris[i].v[1]] + x[tris[i].v[2]]) / 3.0;
-    for (Index v = 0; v < nv; ++v) {
-      if (!movable[v]) continue;
+    for (std::size_t k = 0; k < sheet.size(); ++k) {
+      const Index v = sheet[k];
       Vec3 d = Vec3::Zero();
-      for (Index k = inc.begin(v); k < inc.end(v); ++k) {
-        const Index j = inc.triangle[k];
+      int used = 0;
+      for (Index e = inc.begin(v); e < inc.end(v); ++e) {
+        const Index j = inc.triangle[e];
+        if (area[j] <= tinyArea) continue;
         d += normal[j] * normal[j].dot(centroid[j] - x[v]);
+        ++used;
       }
-      next[v] = x[v] + d / static_cast<double>(inc.end(v) - inc.begin(v));
+      next[k] = used ? Vec3(x[v] + d / used) : x[v];
     }
-    x.swap(next);
-    for (Index v = 0; v < nv; ++v) next[v] = x[v];
+    for (std::size_t k = 0; k < sheet.size(); ++k) x[sheet[k]] = next[k];
   }
 
   Destinations dest(c);
-  const double cap = p.maxDisplacement * c.edgeLength();
+  const double cap = p.maxDisplacement * L;
+  const double still = p.deform.arrivalTolerance * L;
   double sumMove = 0.0;
-  for (Index v = 0; v < nv; ++v) {
-    if (!movable[v]) continue;
+  for (const Index v : sheet) {
     Vec3 move = x[v] - c.position(Vertex(v));
     const double len = move.norm();
+    if (len <= still || cap <= still) continue;
     if (len > cap) move *= cap / len;
-    if (len == 0.0) continue;
     dest.set(Vertex(v), c.position(Vertex(v)) + move);
     sumMove += std::min(len, cap);
     ++stats.movedVertices;

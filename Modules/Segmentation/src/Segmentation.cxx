@@ -31,6 +31,7 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   if (p.maxIterations < 0 || p.maxIterations > 1000000)
     throw ParameterError("max iterations must be in 0..1000000");
   if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
+  if (p.interfaceFairing) checkFairingParameters(p.fairing);
   for (int a = 0; a < 3; ++a)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
 }

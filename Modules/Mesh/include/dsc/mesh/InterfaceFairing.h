@@ -18,18 +18,21 @@ namespace dsc {
 
 struct InterfaceFairingParameters {
   // Range weight exp(-|n_i - n_j|^2 / (2 normalRange^2)): 0.35 gives a neighbour whose
-  // normal is 20 degrees off a weight of 0.7, at 40 degrees 0.3, at 90 degrees 0.0003,
-  // so creases sharper than about 40 degrees are not averaged across.
+  // normal is 20 degrees off a weight of 0.61, at 40 degrees 0.15, at 60 degrees 0.017,
+  // at 90 degrees 0.0003, so creases sharper than about 60 degrees are not averaged
+  // across. > 0.
   double normalRange = 0.35;
   // Spatial weight exp(-|c_i - c_j|^2 / (2 s^2)) on triangle centroids, s = this times the
   // complex's edge length; neighbours are the triangles sharing a vertex (same phase pair).
+  // > 0.
   double spatialScale = 1.0;
   // Normal filtering passes. One pass removes the vertex-scale scatter; more passes
   // reach further and start to flatten curved sheets (measured: 1 best, 10 worse than
   // none on the segmentation phantoms).
   int normalIterations = 1;
   int vertexIterations = 5;      // vertex-update sweeps towards the filtered normals
-  double maxDisplacement = 0.5;  // times the edge length: a guard, never reached in practice
+  double maxDisplacement = 0.5;  // times the edge length: a guard (largest move measured on
+                                 // a 64^3 segmentation: 0.2), >= 0
   DeformParameters deform;       // how the moves are carried out (quality floor, repair)
 };
 
@@ -44,8 +47,14 @@ struct InterfaceFairingStats {
 // phase pair around them, not on the box, not on a junction and not on an interface
 // triangle that touches one; junction lines and their ring, box contacts and every label
 // stay as they are. Moves go through deform(), so every
-// tetrahedron stays positive above the repair's quality floor. Deterministic; O(interface
-// triangles) work and O(vertex capacity) memory.
+// tetrahedron stays positive above the repair's quality floor. Triangles of (nearly) zero
+// area take no part. Deterministic. Work: one pass over the tetrahedra and one over the
+// vertices, then O(interface triangles) per filtering pass and per sweep; memory
+// O(vertex capacity). Throws ParameterError for bad parameters; labels may be any value.
 InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters& p = {});
+
+// Throws ParameterError unless normalRange, spatialScale > 0, the iteration counts >= 0 and
+// maxDisplacement >= 0 (fairInterface checks this first; callers may check earlier).
+void checkFairingParameters(const InterfaceFairingParameters& p);
 
 }  // namespace dsc

@@ -70,7 +70,7 @@ struct SegmentationStats {
   int iterations = 0;
   bool converged = false;  // a stopping rule fired before the cap
   bool aborted = false;
-  // secondsMesh includes the coarsening and the quality pass, also given apart.
+  // secondsMesh includes the coarsening, the fairing and the quality pass, also given apart.
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
   double secondsCoarsening = 0, secondsQualityPass = 0, secondsFairing = 0;
   long initialTetrahedra = 0;
