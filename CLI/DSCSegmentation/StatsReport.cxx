@@ -43,7 +43,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
-     << ", \"interface_fairing\": " << (o.fairing ? "true" : "false") << "},\n";
+     << ", \"fairing\": " << (o.fairing ? "true" : "false") << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {

@@ -52,7 +52,7 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
                           "\"energy\"", "\"tissue\"", "\"seconds\"", "\"total_volume_mm3\"",
                           "\"specific_surface_area_per_phase_volume_per_mm\"",
                           "\"specific_surface_area_per_total_volume_per_mm\"", "\"junctions\"",
-                          "\"key\": \"0-1-2\"", "\"interface_fairing\": true", "\"moved_vertices\""})
+                          "\"key\": \"0-1-2\"", "\"fairing\": true", "\"moved_vertices\""})
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
 
   // The measurements table: every quantity, fractions summing to one, the phantom's
@@ -106,7 +106,7 @@ TEST(CLISegmentation, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
   std::ifstream js(stats);
   std::stringstream text;
   text << js.rdbuf();
-  EXPECT_NE(text.str().find("\"interface_fairing\": false"), std::string::npos);
+  EXPECT_NE(text.str().find("\"fairing\": false"), std::string::npos);
   EXPECT_NE(text.str().find("\"moved_vertices\": 0,"), std::string::npos) << text.str();
 }
 
