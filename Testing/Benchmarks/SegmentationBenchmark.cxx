@@ -210,6 +210,7 @@ void creases(int size) {
   // given the middle phase within 2 voxels of both outer phases (a layer of the middle
   // phase along a 0|2 interface, where the interpolated image passes through its mean).
   const auto& shapes = phantom.shapes();
+  // The default phantom's shapes in painting order (DefaultPhantom.cxx).
   const char* names[] = {"block", "inner ball", "side ball", "torus", "cap", "slab", "notch"};
   std::vector<std::array<long, 2>> dscBy(shapes.size(), {0, 0}), pottsBy(shapes.size(), {0, 0});
   long dscLayer = 0, pottsLayer = 0;
@@ -262,7 +263,7 @@ void creases(int size) {
     std::printf("| %s |", method);
     for (std::size_t s = 0; s < shapes.size() && s < 7; ++s) {
       if (std::holds_alternative<Cuboid>(shapes[s].shape)) std::printf(" %ld / %ld |", by[s][0], by[s][1]);
-      else std::printf(" %ld |", by[s][0]);
+      else std::printf(" %ld |", by[s][0] + by[s][1]);  // near a cuboid's edge, nearer this surface
     }
     std::printf(" %ld |\n", layer);
   };
