@@ -30,6 +30,10 @@ def main():
     assert abs(det.sum() / 6 - box.prod()) < 1e-6 * box.prod(), "the mesh tiles the box"
     assert len(out["labels"]) == len(t) and set(np.unique(out["labels"])) == {0, 1, 2}
     assert out["means"][0] < out["means"][1] < out["means"][2]
+    # fairing=False keeps the interface vertices where the iterations left them.
+    raw = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), fairing=False)
+    assert float(np.mean(raw["labelmap"] == truth)) > 0.97
+    assert raw["points"].shape != p.shape or not np.array_equal(raw["points"], p), "fairing moved nothing"
     try:
         dscseg.segment(np.zeros((4, 4), np.float32))
         raise AssertionError("a 2-D array must be refused")
