@@ -57,8 +57,8 @@ void accuracy(int size) {
     double variance;
   };
   const Case cases[] = {{3, 0.003}, {3, 0.01}, {3, 0.05}, {3, 0.1}, {5, 0.02}, {5, 0.05}, {5, 0.1}};
-  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | DSCSeg s (forces/mesh/relabel/labelling) | iterations | tets initial/final | dihedral min-max |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---|---:|---|---|\n");
+  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | Potts s (best beta; all five) | DSCSeg s (forces/mesh/relabel/labelling) | iterations | tets initial/final | dihedral min-max |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|---|---:|---|---|\n");
   for (const Case& k : cases) {
     PhantomParameters pp;
     pp.size = {size, size, size};
@@ -76,18 +76,21 @@ void accuracy(int size) {
         100.0 * baselines::correctVoxelFraction(baselines::gaussianOtsuLabels(ph.image, k.phases), ph.labels);
     const double curv = 100.0 * baselines::correctVoxelFraction(
                                     baselines::curvatureDiffusionOtsuLabels(ph.image, k.phases), ph.labels);
-    double potts = 0.0, bestBeta = 0.0;
+    double potts = 0.0, bestBeta = 0.0, pottsSeconds = 0.0, pottsAll = 0.0;
     for (double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
-      const double q =
-          100.0 * baselines::correctVoxelFraction(baselines::pottsIcmLabels(ph.image, k.phases, beta).labels, ph.labels);
+      LabelVolume labels;
+      const double t = timed([&] { labels = baselines::pottsIcmLabels(ph.image, k.phases, beta).labels; });
+      pottsAll += t;
+      const double q = 100.0 * baselines::correctVoxelFraction(labels, ph.labels);
       if (q > potts) {
         potts = q;
         bestBeta = beta;
+        pottsSeconds = t;
       }
     }
     const QualityStats q = qualityStats(r.complex);
-    std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s |\n",
-                k.phases, k.variance, dsc, otsu, gauss, curv, potts, bestBeta, s, r.stats.secondsForces,
+    std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f; %.2f | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s |\n",
+                k.phases, k.variance, dsc, otsu, gauss, curv, potts, bestBeta, pottsSeconds, pottsAll, s, r.stats.secondsForces,
                 r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling, r.stats.iterations,
                 r.stats.initialTetrahedra, r.complex.tetCount(), q.minDihedral, q.maxDihedral,
                 validateComplex(r.complex).ok() ? "" : " INVALID");
