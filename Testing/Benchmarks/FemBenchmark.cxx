@@ -14,6 +14,7 @@
 #include <set>
 #include <vector>
 
+#include "LabelledFaces.h"
 #include "dsc/fem/FemRemesh.h"
 #include "dsc/fem/TetMeshQuality.h"
 #include "dsc/itk/PhysicalOutput.h"
@@ -25,27 +26,9 @@ using namespace dsc;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Key = std::array<std::array<double, 3>, 3>;
-
-// Interface and boundary triangles (sorted coordinates) with the labels on both sides.
-std::map<Key, std::pair<int, int>> labelledFaces(const TetMesh& m) {
-  std::map<Key, std::vector<int>> uses;
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      Key k{};
-      std::size_t n = 0;
-      for (int j = 0; j < 4; ++j)
-        if (j != skip) k[n++] = m.points[static_cast<std::size_t>(m.tets[t][static_cast<std::size_t>(j)])];
-      std::sort(k.begin(), k.end());
-      uses[k].push_back(m.labels[t]);
-    }
-  std::map<Key, std::pair<int, int>> out;
-  for (const auto& [k, l] : uses) {
-    if (l.size() == 1) out[k] = {-1, l[0]};
-    else if (l[0] != l[1]) out[k] = {std::min(l[0], l[1]), std::max(l[0], l[1])};
-  }
-  return out;
-}
+using Key = support::TriangleKey;
+using support::labelledFaces;
+using support::triangleKey;
 
 }  // namespace
 
@@ -146,14 +129,7 @@ int main(int argc, char** argv) {
       onSurface += surface.count(p) > 0 || box.count(p) > 0;
       onBox += box.count(p) > 0;
     }
-    for (int skip = 0; skip < 4; ++skip) {
-      Key k{};
-      std::size_t n = 0;
-      for (int j = 0; j < 4; ++j)
-        if (j != skip) k[n++] = fem.points[static_cast<std::size_t>(fem.tets[t][static_cast<std::size_t>(j)])];
-      std::sort(k.begin(), k.end());
-      faces += preserved.count(k) > 0;
-    }
+    for (int skip = 0; skip < 4; ++skip) faces += preserved.count(triangleKey(fem, t, skip)) > 0;
     if (onSurface == 4) {
       ++allOnSurface;
       twoFaces += faces >= 2;

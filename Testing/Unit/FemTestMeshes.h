@@ -10,6 +10,7 @@
 #include <map>
 #include <vector>
 
+#include "LabelledFaces.h"
 #include "dsc/export/TetMesh.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Validator.h"
@@ -52,27 +53,14 @@ inline ::testing::AssertionResult tilesBoxValidly(const TetMesh& m, const Box& b
   return ::testing::AssertionFailure() << r.violationCount << " violations:\n" << r.summary();
 }
 
-using TriangleKey = std::array<std::array<double, 3>, 3>;  // sorted vertex coordinates
+using support::TriangleKey;
 
 // Interface and boundary triangles with the labels on their two sides (-1: outside),
-// smaller label first.
+// smaller label first; no face may be used by more than two tetrahedra.
 inline std::map<TriangleKey, std::pair<int, int>> labelledFaces(const TetMesh& m) {
-  std::map<TriangleKey, std::vector<int>> uses;
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      TriangleKey k{};
-      std::size_t n = 0;
-      for (int j = 0; j < 4; ++j)
-        if (j != skip) k[n++] = m.points[static_cast<std::size_t>(m.tets[t][static_cast<std::size_t>(j)])];
-      std::sort(k.begin(), k.end());
-      uses[k].push_back(m.labels[t]);
-    }
-  std::map<TriangleKey, std::pair<int, int>> out;
-  for (const auto& [k, labels] : uses) {
-    EXPECT_LE(labels.size(), 2u);
-    if (labels.size() == 1) out[k] = {-1, labels[0]};
-    else if (labels[0] != labels[1]) out[k] = {std::min(labels[0], labels[1]), std::max(labels[0], labels[1])};
-  }
+  long overShared = 0;
+  auto out = support::labelledFaces(m, &overShared);
+  EXPECT_EQ(overShared, 0) << "faces used by more than two tetrahedra";
   return out;
 }
 
