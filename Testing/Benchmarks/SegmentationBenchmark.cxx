@@ -76,21 +76,11 @@ void accuracy(int size) {
         100.0 * baselines::correctVoxelFraction(baselines::gaussianOtsuLabels(ph.image, k.phases), ph.labels);
     const double curv = 100.0 * baselines::correctVoxelFraction(
                                     baselines::curvatureDiffusionOtsuLabels(ph.image, k.phases), ph.labels);
-    double potts = 0.0, bestBeta = 0.0, pottsSeconds = 0.0, pottsAll = 0.0;
-    for (double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
-      LabelVolume labels;
-      const double t = timed([&] { labels = baselines::pottsIcmLabels(ph.image, k.phases, beta).labels; });
-      pottsAll += t;
-      const double q = 100.0 * baselines::correctVoxelFraction(labels, ph.labels);
-      if (q > potts) {
-        potts = q;
-        bestBeta = beta;
-        pottsSeconds = t;
-      }
-    }
+    const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, k.phases, ph.labels);
     const QualityStats q = qualityStats(r.complex);
     std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f; %.2f | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s |\n",
-                k.phases, k.variance, dsc, otsu, gauss, curv, potts, bestBeta, pottsSeconds, pottsAll, s, r.stats.secondsForces,
+                k.phases, k.variance, dsc, otsu, gauss, curv, 100.0 * potts.correct, potts.beta, potts.seconds,
+                potts.allSeconds, s, r.stats.secondsForces,
                 r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling, r.stats.iterations,
                 r.stats.initialTetrahedra, r.complex.tetCount(), q.minDihedral, q.maxDihedral,
                 validateComplex(r.complex).ok() ? "" : " INVALID");
@@ -165,17 +155,8 @@ void creases(int size) {
   const PhantomVolumes ph = generatePhantom(pp);
   const Phantom phantom = makeDefaultPhantom(pp);
   const SegmentationResult r = segmentIntensity(ph.image, SegmentationParameters{});
-  LabelVolume potts;
-  double best = -1.0, bestBeta = 0.0;
-  for (double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
-    LabelVolume l = baselines::pottsIcmLabels(ph.image, 3, beta).labels;
-    const double q = baselines::correctVoxelFraction(l, ph.labels);
-    if (q > best) {
-      best = q;
-      bestBeta = beta;
-      potts = std::move(l);
-    }
-  }
+  const baselines::BestPotts best = baselines::bestPottsIcm(ph.image, 3, ph.labels);
+  const LabelVolume& potts = best.labels;
   auto nearCuboidEdge = [&](const Point3& local) {
     for (const PaintedShape& s : phantom.shapes()) {
       const Cuboid* c = std::get_if<Cuboid>(&s.shape);
@@ -191,8 +172,21 @@ void creases(int size) {
     }
     return false;
   };
-  long region = 0, dscNear = 0, dscElse = 0, pottsNear = 0, pottsElse = 0;
+  // Wrong voxels near the cuboid edges or elsewhere; then by the primitive whose surface
+  // is nearest (cuboid edges apart), and those given the middle phase within 2 voxels of
+  // both outer phases (a layer of the middle phase along a 0|2 interface, where the
+  // interpolated image passes through its mean).
   const auto& g = ph.image.geometry;
+  const auto& shapes = phantom.shapes();
+  // The default phantom's shapes in painting order (DefaultPhantom.cxx).
+  const char* names[] = {"block", "inner ball", "side ball", "torus", "cap", "slab", "notch"};
+  long region = 0, dscNear = 0, dscElse = 0, pottsNear = 0, pottsElse = 0;
+  std::vector<std::array<long, 2>> dscBy(shapes.size(), {0, 0}), pottsBy(shapes.size(), {0, 0});
+  long dscLayer = 0, pottsLayer = 0;
+  auto truthAt = [&](int i, int j, int k) {
+    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) return -1;
+    return static_cast<int>(ph.labels.at(i, j, k));
+  };
   std::size_t v = 0;
   for (int k = 0; k < g.size[2]; ++k)
     for (int j = 0; j < g.size[1]; ++j)
@@ -200,35 +194,11 @@ void creases(int size) {
         const Point3 local{i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]};
         const bool near = nearCuboidEdge(local);
         region += near;
-        const bool dscWrong = r.voxels.labels[v] != ph.labels.voxels[v];
-        const bool pottsWrong = potts.voxels[v] != ph.labels.voxels[v];
-        (near ? dscNear : dscElse) += dscWrong;
-        (near ? pottsNear : pottsElse) += pottsWrong;
-      }
-  std::printf("| method | wrong voxels | near cuboid edges (%ld voxels) | elsewhere |\n|---|---:|---:|---:|\n", region);
-  std::printf("| DSCSeg | %ld | %ld | %ld |\n", dscNear + dscElse, dscNear, dscElse);
-  std::printf("| Potts ICM (beta %.2f) | %ld | %ld | %ld |\n", bestBeta, pottsNear + pottsElse, pottsNear, pottsElse);
-
-  // By the primitive whose surface is nearest (cuboid edges apart), and the wrong voxels
-  // given the middle phase within 2 voxels of both outer phases (a layer of the middle
-  // phase along a 0|2 interface, where the interpolated image passes through its mean).
-  const auto& shapes = phantom.shapes();
-  // The default phantom's shapes in painting order (DefaultPhantom.cxx).
-  const char* names[] = {"block", "inner ball", "side ball", "torus", "cap", "slab", "notch"};
-  std::vector<std::array<long, 2>> dscBy(shapes.size(), {0, 0}), pottsBy(shapes.size(), {0, 0});
-  long dscLayer = 0, pottsLayer = 0;
-  auto truthAt = [&](int i, int j, int k) {
-    if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) return -1;
-    return static_cast<int>(ph.labels.at(i, j, k));
-  };
-  v = 0;
-  for (int k = 0; k < g.size[2]; ++k)
-    for (int j = 0; j < g.size[1]; ++j)
-      for (int i = 0; i < g.size[0]; ++i, ++v) {
         const int truth = ph.labels.voxels[v];
         const bool dscWrong = r.voxels.labels[v] != truth, pottsWrong = potts.voxels[v] != truth;
+        (near ? dscNear : dscElse) += dscWrong;
+        (near ? pottsNear : pottsElse) += pottsWrong;
         if (!dscWrong && !pottsWrong) continue;
-        const Point3 local{i * g.spacing[0], j * g.spacing[1], k * g.spacing[2]};
         std::size_t nearest = 0;
         double nearestDistance = INFINITY;
         for (std::size_t s = 0; s < shapes.size(); ++s) {
@@ -238,7 +208,6 @@ void creases(int size) {
             nearest = s;
           }
         }
-        const int edge = nearCuboidEdge(local) ? 1 : 0;
         bool has0 = false, has2 = false;
         for (int dk = -2; dk <= 2; ++dk)
           for (int dj = -2; dj <= 2; ++dj)
@@ -248,15 +217,20 @@ void creases(int size) {
               has2 |= q == 2;
             }
         const bool layerZone = has0 && has2;
+        const std::size_t edge = near ? 1 : 0;
         if (dscWrong) {
-          ++dscBy[nearest][static_cast<std::size_t>(edge)];
+          ++dscBy[nearest][edge];
           dscLayer += layerZone && r.voxels.labels[v] == 1;
         }
         if (pottsWrong) {
-          ++pottsBy[nearest][static_cast<std::size_t>(edge)];
+          ++pottsBy[nearest][edge];
           pottsLayer += layerZone && potts.voxels[v] == 1;
         }
       }
+  std::printf("| method | wrong voxels | near cuboid edges (%ld voxels) | elsewhere |\n|---|---:|---:|---:|\n", region);
+  std::printf("| DSCSeg | %ld | %ld | %ld |\n", dscNear + dscElse, dscNear, dscElse);
+  std::printf("| Potts ICM (beta %.2f) | %ld | %ld | %ld |\n", best.beta, pottsNear + pottsElse, pottsNear, pottsElse);
+
   std::printf("\nWrong voxels by the nearest primitive (cuboids: faces / edges):\n\n| method |");
   for (std::size_t s = 0; s < shapes.size() && s < 7; ++s) std::printf(" %s |", names[s]);
   std::printf(" middle phase between 0 and 2 |\n|---|");

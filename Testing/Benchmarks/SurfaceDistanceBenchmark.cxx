@@ -182,18 +182,13 @@ int main(int argc, char** argv) {
     const Row unfaired = runDsc(false, "DSCSeg without interface fairing");
 
     // The Potts model at the beta of {0.01, 0.02, 0.05, 0.1, 0.2} with the most correct
-    // voxels, as in DSCSegmentationBenchmark; the time is that one run's.
-    Row pottsRow{"", -1.0, {}, 0.0};
-    for (const double beta : {0.01, 0.02, 0.05, 0.1, 0.2}) {
-      const auto t0 = Clock::now();
-      const baselines::PottsResult potts = baselines::pottsIcmLabels(ph.image, 3, beta);
-      const double correct = 100.0 * baselines::correctVoxelFraction(potts.labels, ph.labels);
-      if (correct <= pottsRow.correct) continue;
-      char name[64];
-      std::snprintf(name, sizeof name, "Potts ICM (best beta %.2f) + discrete MC", beta);
-      pottsRow = Row{name, correct, voxelSurfaceDistances(potts.labels, phantom), 0.0};
-      pottsRow.secs = seconds(t0);
-    }
+    // voxels, as in DSCSegmentationBenchmark; the time is that one run's and its surface's.
+    const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, 3, ph.labels);
+    char name[64];
+    std::snprintf(name, sizeof name, "Potts ICM (best beta %.2f) + discrete MC", potts.beta);
+    auto t1 = Clock::now();
+    Row pottsRow{name, 100.0 * potts.correct, voxelSurfaceDistances(potts.labels, phantom), 0.0};
+    pottsRow.secs = potts.seconds + seconds(t1);
 
     const auto t0 = Clock::now();
     Row truth{"ground-truth labels + discrete MC", 100.0, voxelSurfaceDistances(ph.labels, phantom), 0.0};

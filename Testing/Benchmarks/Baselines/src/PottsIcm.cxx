@@ -1,11 +1,14 @@
 #include "dsc/baselines/PottsIcm.h"
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "PhaseCount.h"
 #include "dsc/Error.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
+#include "dsc/baselines/LabelAgreement.h"
 #include "dsc/baselines/LabelOrder.h"
 #include "dsc/image/VolumeStatistics.h"
 
@@ -166,6 +169,27 @@ PottsResult pottsIcmLabels(const FloatVolume& image, int phases, double beta, in
   for (std::size_t k = 0; k < map.size(); ++k) ordered[static_cast<std::size_t>(map[k])] = r.means[k];
   r.means.swap(ordered);
   return r;
+}
+
+BestPotts bestPottsIcm(const FloatVolume& image, int phases, const LabelVolume& truth,
+                       const std::vector<double>& betas) {
+  using Clock = std::chrono::steady_clock;
+  BestPotts best;
+  best.correct = -1.0;
+  for (const double beta : betas) {
+    const auto t0 = Clock::now();
+    LabelVolume labels = pottsIcmLabels(image, phases, beta).labels;
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    best.allSeconds += seconds;
+    const double correct = correctVoxelFraction(labels, truth);
+    if (correct > best.correct) {
+      best.labels = std::move(labels);
+      best.beta = beta;
+      best.correct = correct;
+      best.seconds = seconds;
+    }
+  }
+  return best;
 }
 
 }  // namespace dsc::baselines

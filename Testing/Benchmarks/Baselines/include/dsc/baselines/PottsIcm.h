@@ -55,4 +55,16 @@ double pottsEnergy(const FloatVolume& image, const LabelVolume& labels, const st
 // Cost: O(#voxels * N) per sweep with flat arrays and no allocation inside the sweep.
 PottsResult pottsIcmLabels(const FloatVolume& image, int phases, double beta, int maxSweeps = 30);
 
+// The benchmarks' "best Potts": pottsIcmLabels at each beta of `betas`, the one whose
+// labels agree best with `truth` kept (ties: the earlier beta).
+struct BestPotts {
+  LabelVolume labels;
+  double beta = 0.0;
+  double correct = 0.0;      // correctVoxelFraction(labels, truth), in [0, 1]
+  double seconds = 0.0;      // the kept run's wall time
+  double allSeconds = 0.0;   // all runs together
+};
+BestPotts bestPottsIcm(const FloatVolume& image, int phases, const LabelVolume& truth,
+                       const std::vector<double>& betas = {0.01, 0.02, 0.05, 0.1, 0.2});
+
 }  // namespace dsc::baselines
