@@ -110,15 +110,11 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
     std::fill(seen.begin(), seen.end(), -1);
   }
 
-  // Sheet vertices: one pair around them, no junction, not on the box.
+  // Sheet vertices: on the interface, no junction, not on the box. (Two phase pairs
+  // around a vertex mean three labels in its star, which the complex flags a junction.)
   std::vector<unsigned char> movable(nv, 0);
-  for (Index v = 0; v < nv; ++v) {
-    if (inc.begin(v) == inc.end(v)) continue;
-    bool onePair = true;
-    for (Index k = inc.begin(v); k < inc.end(v); ++k)
-      onePair &= tris[inc.triangle[k]].pair == tris[inc.triangle[inc.begin(v)]].pair;
-    movable[v] = onePair && !c.isJunction(Vertex(v)) && !c.isBoxVertex(Vertex(v));
-  }
+  for (Index v = 0; v < nv; ++v)
+    movable[v] = inc.begin(v) != inc.end(v) && !c.isJunction(Vertex(v)) && !c.isBoxVertex(Vertex(v));
   // Sheets meet at a junction at the angles the data and the area term set there;
   // fairing the ring around a junction vertex sharpens the wedges between its sheets (the
   // FEM pass then found 9.3 degree wedges at 48^3 it could not mend) and moved voxels to
