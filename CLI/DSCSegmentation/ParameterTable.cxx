@@ -94,9 +94,10 @@ std::vector<ParameterSpec> buildTable() {
                           "0", "10", "0.01"));
   t.push_back(constrained(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
                                   "Initial edge length in voxel lengths (cube root of the voxel volume; 0.5..100 on "
-                                  "the command line)",
-                                  "3", "F"),
-                          "1", "20", "0.5"));
+                                  "the command line); 0 = from the image: 2 where its noise is low against the "
+                                  "contrast between phases, 3 otherwise",
+                                  "0", "F"),
+                          "0", "20", "0.5"));
   t.push_back(constrained(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
                                   "Iteration cap (0..100000 on the command line)", "200", "N"),
                           "0", "5000", "10"));
@@ -124,6 +125,13 @@ std::vector<ParameterSpec> buildTable() {
                                "mixture", "mixture|otsu");
   init.elements = {"mixture", "otsu"};
   t.push_back(init);
+  ParameterSpec sampling = flagged(
+      "advanced", K::StringEnumeration, "sampling", "sampling", "Image sampling",
+      "How the intensities are read between voxel centres: auto (the nearest voxel where the voxels between two "
+      "phases are of one or the other, a sharp image; trilinear where they mix, partial volume), linear or nearest",
+      "auto", "auto|linear|nearest");
+  sampling.elements = {"auto", "linear", "nearest"};
+  t.push_back(sampling);
   t.push_back(flagged("advanced", K::Boolean, "noFairing", "no-fairing", "No interface fairing",
                       "Keep the interface vertices where the iterations left them, without the final "
                       "feature-preserving fairing (bilateral normal filtering) that removes their noise scatter",
@@ -166,7 +174,7 @@ std::vector<ParameterSpec> buildTable() {
   t.push_back(flagged("", K::DoubleVector, "spacing", "spacing",
                       "", "Override the voxel spacing in mm (TIFF has no z spacing)", "", "sx,sy,sz"));
   t.push_back(flagged("", K::Double, "edgeLength", "edge-length", "",
-                      "Initial edge length in mm instead of --edge-voxels (default: 3 voxel lengths)", "0", "L"));
+                      "Initial edge length in mm instead of --edge-voxels (default: from the image, 2 or 3 voxel lengths)", "0", "L"));
   t.push_back(flagged("", K::StringVector, "probability", "probability", "",
                       "Probability maps, one per phase, instead of the intensity model (INPUT then only gives the "
                       "geometry check)",

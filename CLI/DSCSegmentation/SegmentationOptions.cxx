@@ -148,8 +148,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (a.isSet("edgeVoxels")) {
     if (a.isSet("edgeLength")) throw ParameterError("--edge-length and --edge-voxels exclude each other");
     o.edgeVoxels = a.number("edgeVoxels");
-    if (!(o.edgeVoxels >= 0.5 && o.edgeVoxels <= 100.0))
-      throw ParameterError("--edge-voxels: must be in [0.5, 100] voxel lengths");
+    if (!(o.edgeVoxels == 0.0 || (o.edgeVoxels >= 0.5 && o.edgeVoxels <= 100.0)))
+      throw ParameterError("--edge-voxels: must be 0 (from the image) or in [0.5, 100] voxel lengths");
   }
   o.maxIterations = a.integer("maxIterations");
   if (o.maxIterations < 0 || o.maxIterations > 100000)
@@ -160,6 +160,9 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (a.text("init") == "otsu") o.otsuInit = true;
   else if (a.text("init") != "mixture") throw ParameterError("--init: mixture or otsu, got " + a.text("init"));
   o.fairing = !a.flag("noFairing");
+  o.sampling = a.text("sampling");
+  if (o.sampling != "auto" && o.sampling != "linear" && o.sampling != "nearest")
+    throw ParameterError("--sampling: auto, linear or nearest, got " + o.sampling);
   std::vector<std::string> slots;  // --probability-1..4 (the Slicer form)
   for (int k = 1; k <= 4; ++k)
     if (a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty())

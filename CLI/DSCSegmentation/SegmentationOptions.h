@@ -22,12 +22,13 @@ struct SegmentationOptions {
 
   // The segmentation (defaults: see dsc::SegmentationParameters).
   double alpha = 0.1;           // interface weight, voxel units
-  double edgeLength = 0.0;      // mm; 0 = three voxel lengths
+  double edgeLength = 0.0;      // mm; 0 = from the image (2 or 3 voxel lengths)
   double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
   int maxIterations = 200;
   int relabelInterval = 5;
   bool otsuInit = false;        // --init otsu (default: mixture)
   bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)
+  std::string sampling = "auto";  // --sampling auto|linear|nearest (intensity model)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
                                          // (--probability list or --probability-1..4)
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)

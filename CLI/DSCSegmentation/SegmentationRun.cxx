@@ -53,6 +53,9 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.otsuInit);
   filter->SetInterfaceFairing(o.fairing);
+  filter->SetSampling(o.sampling == "linear"    ? Filter::SamplingEnum::Linear
+                      : o.sampling == "nearest" ? Filter::SamplingEnum::Nearest
+                                                : Filter::SamplingEnum::Auto);
   if (o.probability.empty()) {
     filter->SetInput(detail::toItk(input.rescaled));
   } else {

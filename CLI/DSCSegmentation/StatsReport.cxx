@@ -43,7 +43,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
-     << ", \"fairing\": " << (o.fairing ? "true" : "false") << "},\n";
+     << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(o.sampling) << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {
@@ -77,6 +77,13 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
      << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing) << "},\n";
+  // What the image's own statistics made of the defaults (intensity model).
+  js << "  \"image_model\": {\"noise_sigma\": " << num(s.imageModel.noiseSigma)
+     << ", \"min_contrast\": " << num(s.imageModel.minContrast) << ", \"mixedness\": "
+     << (std::isfinite(s.imageModel.mixedness) ? num(s.imageModel.mixedness) : std::string("null"))
+     << ", \"transition_voxels\": " << s.imageModel.transitionVoxels
+     << ", \"sampling\": " << quoted(s.nearestSampling ? "nearest" : "linear")
+     << ", \"edge_length_mm\": " << num(s.edgeLength) << "},\n";
   js << "  \"interface_fairing\": {\"triangles\": " << s.fairing.triangles << ", \"moved_vertices\": "
      << s.fairing.movedVertices << ", \"mean_displacement_mm\": " << num(s.fairing.meanDisplacement)
      << ", \"unfinished\": " << s.fairing.unfinished << "},\n";

@@ -135,6 +135,8 @@ TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
   expectError(in + " --edge-length 0", "--edge-length");
   expectError(in + " --max-iterations -5", "--max-iterations");
   expectError(in + " --init kmeans", "--init");
+  expectError(in + " --sampling cubic", "--sampling");
+  expectError(in + " --edge-voxels 0.2", "--edge-voxels");
   expectError(in + " --probability only.nrrd", "--probability");
   expectError(in + " --phase-names a,b", "--phase-names");
   expectError(in + " --export out.xyz", "out.xyz");

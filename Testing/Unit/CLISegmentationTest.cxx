@@ -110,6 +110,30 @@ TEST(CLISegmentation, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
   EXPECT_NE(text.str().find("\"moved_vertices\": 0,"), std::string::npos) << text.str();
 }
 
+TEST(CLISegmentation, StatsSayWhatTheImageMadeOfTheDefaults) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("phantom.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 24 --noise-variance 0.01 " + quote(image) + " " +
+                       quote(dir.file("truth.nrrd"))).exitCode,
+            0);
+  auto statsOf = [&](const std::string& options) {
+    const std::string stats = dir.file("stats.json");
+    const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) + " " +
+                                options + " --stats " + quote(stats) + " --quiet");
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream js(stats);
+    std::stringstream text;
+    text << js.rdbuf();
+    return text.str();
+  };
+  const std::string sharp = statsOf("");  // a sharp phantom of low noise
+  EXPECT_NE(sharp.find("\"sampling\": \"auto\""), std::string::npos) << sharp;
+  EXPECT_NE(sharp.find("\"sampling\": \"nearest\", \"edge_length_mm\": 2"), std::string::npos) << sharp;
+  EXPECT_NE(sharp.find("\"mixedness\": "), std::string::npos) << sharp;
+  const std::string forced = statsOf("--sampling linear --edge-voxels 3");
+  EXPECT_NE(forced.find("\"sampling\": \"linear\", \"edge_length_mm\": 3"), std::string::npos) << forced;
+}
+
 TEST(CLISegmentation, UnwritableMeasurementsFailBeforeAnyWork) {
   dsc::test::TempDir dir;
   const std::string image = dir.file("phantom.nrrd");

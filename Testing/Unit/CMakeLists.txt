@@ -41,6 +41,7 @@ endif()
 
 # The segmentation model (no ITK).
 dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)
+dscseg_add_gtest(ImageModelTest SOURCES ImageModelTest.cxx LIBS dscsegmentation dscphantom)
 
 # Mesh export (Modules/Export): every format read back by a third-party reader (meshio
 # via Debian's /usr/bin/python3, VTK's readers, HDF5), surfaces, label maps, failures.

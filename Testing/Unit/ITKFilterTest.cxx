@@ -1,6 +1,8 @@
 // itk::DSCSegmentationImageFilter in an ITK pipeline: outputs, geometry, progress, abort.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <itkCommand.h>
 #include <itkImage.h>
 
@@ -80,6 +82,31 @@ TEST(ITKFilter, SegmentsInPhysicalSpaceWithTheInputGeometry) {
   for (std::size_t k = 1; k < progress.size(); ++k) EXPECT_GE(progress[k], progress[k - 1]);
   EXPECT_FLOAT_EQ(progress.back(), 1.0f);
   EXPECT_EQ(filter->GetMeshOutput()->GetPhaseMeans().size(), 3u);
+}
+
+TEST(ITKFilter, SamplingIsAPipelineParameter) {
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  auto filter = Filter::New();
+  EXPECT_EQ(filter->GetSampling(), Filter::SamplingEnum::Auto);
+  const auto before = filter->GetMTime();
+  filter->SetSampling(Filter::SamplingEnum::Linear);
+  EXPECT_EQ(filter->GetSampling(), Filter::SamplingEnum::Linear);
+  EXPECT_GT(filter->GetMTime(), before);
+  std::ostringstream printed;
+  filter->Print(printed);
+  EXPECT_NE(printed.str().find("Sampling: Linear"), std::string::npos) << printed.str();
+
+  // Either sampling segments the phantom.
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  for (auto s : {Filter::SamplingEnum::Linear, Filter::SamplingEnum::Nearest}) {
+    filter->SetInput(toItk(ph.image));
+    filter->SetSampling(s);
+    filter->Update();
+    long ok = 0;
+    for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)
+      ok += filter->GetLabelOutput()->GetBufferPointer()[v] == ph.labels.voxels[v];
+    EXPECT_GE(static_cast<double>(ok) / ph.labels.voxels.size(), 0.97);
+  }
 }
 
 TEST(ITKFilter, AbortAndBadInputRaiseITKExceptions) {

@@ -87,6 +87,10 @@ TEST(ImageFieldSampling, TrilinearAndClamped) {
   const Box b = f.box();
   EXPECT_DOUBLE_EQ(b.lo[1], -1.0);
   EXPECT_DOUBLE_EQ(b.hi[2], 1.25);
+  const ImageField n(v, ImageField::Interpolation::Nearest);
+  EXPECT_EQ(n.sample(Vec3(0.4, 1.2, 0.3)), 0 + 10 * 1 + 100 * 1);  // voxel (0, 1, 1)
+  EXPECT_EQ(n.sample(Vec3(1.6, 0.9, 0.2)), 2 + 0 + 0);            // voxel (2, 0, 0)
+  EXPECT_EQ(n.sample(Vec3(9, -9, 9)), 2 + 0 + 200);               // clamped
 }
 
 TEST(VoxelLabelling, AgreesWithPointLocation) {
@@ -273,6 +277,42 @@ TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
   const double before = meanDistance(raw.complex), after = meanDistance(faired.complex);
   EXPECT_LT(after, 0.9 * before) << "without fairing " << before << " mm, with " << after << " mm";
   EXPECT_NEAR(correctFraction(faired.voxels.labels, ph.labels), correctFraction(raw.voxels.labels, ph.labels), 1e-3);
+}
+
+// Sampling and edge length from the image (issue 7): a sharp image of low noise gets the
+// nearest voxel's value and 2-voxel edges; partial volume or strong noise trilinear
+// sampling and 3 voxels; what the caller sets stays.
+TEST(Segmentation, SamplingAndEdgeLengthFollowTheImage) {
+  auto run = [](const PhantomParameters& pp, SegmentationParameters sp) {
+    const PhantomVolumes ph = generatePhantom(pp);
+    SegmentationResult r = segmentIntensity(ph.image, sp);
+    EXPECT_TRUE(validateComplex(r.complex).ok()) << validateComplex(r.complex).summary();
+    EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.98);
+    return r.stats;
+  };
+  const PhantomParameters sharp = smallPhantom(3, 0.01);
+  PhantomParameters partial = sharp;
+  partial.supersampling = 4;
+  const SegmentationParameters defaults;
+  const SegmentationStats s = run(sharp, defaults);
+  EXPECT_TRUE(s.nearestSampling);
+  EXPECT_LT(s.imageModel.mixedness, kSharpMixedness);
+  EXPECT_DOUBLE_EQ(s.edgeLength, 2.0);
+  const SegmentationStats pv = run(partial, defaults);
+  EXPECT_FALSE(pv.nearestSampling);
+  EXPECT_GT(pv.imageModel.mixedness, kSharpMixedness);
+  EXPECT_DOUBLE_EQ(pv.edgeLength, 3.0);
+  const SegmentationStats noisy = run(smallPhantom(3, 0.1), defaults);
+  EXPECT_FALSE(noisy.nearestSampling);
+  EXPECT_DOUBLE_EQ(noisy.edgeLength, 3.0);
+  SegmentationParameters forced;
+  forced.sampling = Sampling::Linear;
+  forced.edgeLength = 2.5;
+  const SegmentationStats f = run(sharp, forced);
+  EXPECT_FALSE(f.nearestSampling);
+  EXPECT_DOUBLE_EQ(f.edgeLength, 2.5);
+  forced.sampling = Sampling::Nearest;
+  EXPECT_TRUE(run(partial, forced).nearestSampling);
 }
 
 TEST(Segmentation, ProbabilityMaps) {

@@ -20,7 +20,8 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 
 py::dict segment(const FloatArray& image, int phases, double alpha, double edgeLength,
                  int maxIterations, std::array<double, 3> spacing, std::array<double, 3> origin,
-                 std::array<double, 9> direction, bool rescale, bool fairing) {
+                 std::array<double, 9> direction, bool rescale, bool fairing,
+                 const std::string& sampling) {
   if (image.ndim() != 3) throw py::value_error("image must be a 3-D array indexed [k, j, i]");
   dsc::FloatVolume v;
   v.geometry.size = {static_cast<int>(image.shape(2)), static_cast<int>(image.shape(1)),
@@ -41,6 +42,9 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   p.edgeLength = edgeLength;
   p.maxIterations = maxIterations;
   p.interfaceFairing = fairing;
+  if (sampling == "linear") p.sampling = dsc::Sampling::Linear;
+  else if (sampling == "nearest") p.sampling = dsc::Sampling::Nearest;
+  else if (sampling != "auto") throw py::value_error("sampling must be auto, linear or nearest");
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
@@ -63,6 +67,8 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   out["means"] = r.means;
   out["iterations"] = r.stats.iterations;
   out["converged"] = r.stats.converged;
+  out["sampling"] = r.stats.nearestSampling ? "nearest" : "linear";
+  out["edge_length_used"] = r.stats.edgeLength;
   return out;
 }
 
@@ -75,12 +81,15 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("spacing") = std::array<double, 3>{1, 1, 1},
         py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
-        py::arg("rescale") = true, py::arg("fairing") = true,
+        py::arg("rescale") = true, py::arg("fairing") = true, py::arg("sampling") = "auto",
         "Segments image (numpy, indexed [k, j, i]) into `phases` phases. Returns a dict:\n"
         "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
         "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
-        "converged. edge_length 0 = three voxel lengths; fairing = the final feature-preserving\n"
-        "interface fairing. Raises ValueError on bad input.");
+        "converged, sampling and edge_length_used (what the defaults became). edge_length 0 =\n"
+        "from the image's noise and contrast (2 or 3 voxel lengths); fairing = the final\n"
+        "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
+        "images, trilinear for partial-volume ones), linear or nearest. Raises ValueError on\n"
+        "bad input.");
   py::register_exception<dsc::ParameterError>(m, "ParameterError", PyExc_ValueError);
   py::register_exception<dsc::InputError>(m, "InputError", PyExc_ValueError);
 }

@@ -34,6 +34,17 @@ def main():
     raw = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), fairing=False)
     assert float(np.mean(raw["labelmap"] == truth)) > 0.97
     assert raw["points"].shape != p.shape or not np.array_equal(raw["points"], p), "fairing moved nothing"
+    # A sharp image of low noise: sampled at the nearest voxel, 2-voxel edges; forced otherwise.
+    voxel = float(np.prod(spacing)) ** (1.0 / 3.0)
+    assert out["sampling"] == "nearest" and abs(out["edge_length_used"] - 2 * voxel) < 1e-9, (out["sampling"], out["edge_length_used"])
+    lin = dscseg.segment(image, phases=3, spacing=spacing, sampling="linear", edge_length=3.0)
+    assert lin["sampling"] == "linear" and abs(lin["edge_length_used"] - 3.0) < 1e-9
+    assert float(np.mean(lin["labelmap"] == truth)) > 0.97
+    try:
+        dscseg.segment(image, sampling="cubic")
+        raise AssertionError("an unknown sampling must be refused")
+    except ValueError:
+        pass
     try:
         dscseg.segment(np.zeros((4, 4), np.float32))
         raise AssertionError("a 2-D array must be refused")

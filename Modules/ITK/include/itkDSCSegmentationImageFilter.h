@@ -11,6 +11,8 @@
 // this class only converts at the boundary.
 #pragma once
 
+#include <cstdint>
+
 #include <itkImage.h>
 #include <itkProcessObject.h>
 
@@ -67,6 +69,17 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkSetMacro(InterfaceFairing, bool);
   itkGetConstMacro(InterfaceFairing, bool);
   itkBooleanMacro(InterfaceFairing);
+  // How the intensity model reads the image between voxel centres: Auto (default) the
+  // nearest voxel for sharp images and trilinear for partial-volume ones, as the image's
+  // transitions show (dsc::Sampling); Linear or Nearest forced.
+  enum class SamplingEnum : std::uint8_t { Auto, Linear, Nearest };
+  void SetSampling(SamplingEnum s) {
+    if (s != m_Sampling) {
+      m_Sampling = s;
+      this->Modified();
+    }
+  }
+  SamplingEnum GetSampling() const { return m_Sampling; }
   // Inputs are probability maps (paper Eq. 8) rather than one intensity image.
   itkSetMacro(UseProbabilityInputs, bool);
   itkGetConstMacro(UseProbabilityInputs, bool);
@@ -93,6 +106,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   unsigned m_RelabelInterval = 5;
   bool m_UseOtsuInitialisation = false;
   bool m_InterfaceFairing = true;
+  SamplingEnum m_Sampling = SamplingEnum::Auto;
   bool m_UseProbabilityInputs = false;
 };
 

@@ -80,6 +80,9 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   p.relabelInterval = static_cast<int>(m_RelabelInterval);
   p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
   p.interfaceFairing = m_InterfaceFairing;
+  p.sampling = m_Sampling == SamplingEnum::Linear    ? ::dsc::Sampling::Linear
+               : m_Sampling == SamplingEnum::Nearest ? ::dsc::Sampling::Nearest
+                                                     : ::dsc::Sampling::Auto;
   this->UpdateProgress(0.0f);
   auto progress = [this](double fraction, const ::dsc::IterationReport&) {
     this->UpdateProgress(static_cast<float>(std::min(1.0, fraction)));
@@ -153,6 +156,8 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
      << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
      << indent << "InterfaceFairing: " << m_InterfaceFairing << "\n"
+     << indent << "Sampling: "
+     << (m_Sampling == SamplingEnum::Linear ? "Linear" : m_Sampling == SamplingEnum::Nearest ? "Nearest" : "Auto") << "\n"
      << indent << "UseOtsuInitialisation: " << m_UseOtsuInitialisation << "\n"
      << indent << "UseProbabilityInputs: " << m_UseProbabilityInputs << "\n";
 }

@@ -47,6 +47,19 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
   return L;
 }
 
+// 2 voxel lengths for a sharp image in which an equilateral interface triangle of that
+// edge tells the two closest phases apart at 3 sigma by its mean intensity (c sqrt(area
+// / voxel area) >= 3 sigma), 3 otherwise (see SegmentationParameters::edgeLength). Whole
+// voxel lengths keep the lattice's vertices on voxel centres.
+double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g) {
+  const double s0 = std::cbrt(g.spacing[0] * g.spacing[1] * g.spacing[2]);
+  const double fine = 2.0;
+  const double area = std::sqrt(3.0) / 4.0 * fine * fine;  // voxel areas
+  const bool sharp = m.mixedness < kSharpMixedness;        // false for NaN
+  const bool resolved = m.minContrast > 0.0 && m.minContrast * std::sqrt(area) >= 3.0 * m.noiseSigma;
+  return (sharp && resolved ? fine : 3.0) * s0;
+}
+
 // The iteration loop shared by both models; `initialLabel` labels the lattice.
 SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
                        const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
@@ -56,6 +69,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   const ImageField& grid = data.grid();
   const double s0 = std::cbrt(grid.voxelVolume());
   const double L = latticeEdge(p, grid);
+  r.stats.edgeLength = L;
   InitialMeshParameters ip;
   ip.edgeLength = L;
   ip.coarseLevels = p.initialCoarseLevels;
@@ -271,7 +285,6 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
                                     const ProgressCallback& progress) {
   validateParameters(p, rescaled.geometry);
   requireFinite(rescaled, "image");
-  DataTerm data = DataTerm::intensity(ImageField(rescaled), p.phases);
   // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
   // a Gaussian mixture by default, multi-level Otsu on request.
   const FloatVolume smoothed = gaussianBlur(
@@ -287,13 +300,23 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
   std::vector<std::uint8_t> voxelClass(smoothed.voxels.size());
   for (std::size_t i = 0; i < voxelClass.size(); ++i)
     voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed.voxels[i]));
+
+  // The defaults the image decides: its sampling and the edge length.
+  const ImageModelEstimate model = estimateImageModel(rescaled, voxelClass, p.phases);
+  const bool nearest = p.sampling == Sampling::Nearest ||
+                       (p.sampling == Sampling::Auto && model.mixedness < kSharpMixedness);
+  const auto interpolation = nearest ? ImageField::Interpolation::Nearest : ImageField::Interpolation::Linear;
+  SegmentationParameters q = p;
+  if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
+
+  DataTerm data = DataTerm::intensity(ImageField(rescaled, interpolation), p.phases);
   const VoxelClasses classes(smoothed.geometry.size, smoothed.geometry.spacing, std::move(voxelClass));
   auto init = [&](const Complex& c) {
     // The thresholds on each tetrahedron's mean intensity (sampled about once per
     // voxel), or the class of its uniform surroundings in the smoothed image.
     std::vector<Label> labels(c.tetCapacity(), 0);
     std::vector<Vec3> pts;
-    const ImageField f(rescaled);
+    const ImageField& f = data.grid();
     for (Index t = 0; t < c.tetCapacity(); ++t) {
       if (!c.isAlive(Tet(t))) continue;
       const Box b = c.bounds(Tet(t));
@@ -314,7 +337,9 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
   // Where the smoothed image holds more than one class, the initial mesh is fine.
   const ImageField smoothField(smoothed);
   auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
-  SegmentationResult r = run(data, p, classAt, classes, init, progress);
+  SegmentationResult r = run(data, q, classAt, classes, init, progress);
+  r.stats.imageModel = model;
+  r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
   return r;
 }

@@ -1,6 +1,7 @@
 // A scalar image in the engine's frame: voxel (i, j, k) sits at (i sx, j sy, k sz) (the
 // spacing applied, the direction and origin not), so the image box is
-// [-s/2, (n - 1/2) s] per axis. Sampling is trilinear with clamping at the border.
+// [-s/2, (n - 1/2) s] per axis. Sampling is trilinear (or the nearest voxel's value, for
+// sharp images: see ImageModel.h) with clamping at the border.
 #pragma once
 
 #include <algorithm>
@@ -15,11 +16,14 @@ namespace dsc {
 
 class ImageField {
  public:
+  enum class Interpolation { Linear, Nearest };
+
   ImageField() = default;
-  explicit ImageField(const FloatVolume& v)
-      : size_(v.geometry.size), spacing_(v.geometry.spacing), data_(v.voxels) {
+  explicit ImageField(const FloatVolume& v, Interpolation interpolation = Interpolation::Linear)
+      : size_(v.geometry.size), spacing_(v.geometry.spacing), data_(v.voxels), interpolation_(interpolation) {
     for (int a = 0; a < 3; ++a) inv_[a] = 1.0 / spacing_[a];
   }
+  Interpolation interpolation() const { return interpolation_; }
 
   const std::array<int, 3>& size() const { return size_; }
   const std::array<double, 3>& spacing() const { return spacing_; }
@@ -37,8 +41,17 @@ class ImageField {
     return b;
   }
 
-  // Trilinear interpolation at engine point p. O(1).
+  // The image at engine point p. O(1).
   double sample(const Vec3& p) const {
+    if (interpolation_ == Interpolation::Nearest) {
+      std::size_t linear = 0, stride = 1;
+      for (int a = 0; a < 3; ++a) {
+        const double x = std::clamp(p[a] * inv_[a], 0.0, static_cast<double>(size_[a] - 1));
+        linear += stride * static_cast<std::size_t>(x + 0.5);
+        stride *= static_cast<std::size_t>(size_[a]);
+      }
+      return data_[linear];
+    }
     int i0[3];
     double f[3];
     for (int a = 0; a < 3; ++a) {
@@ -64,6 +77,7 @@ class ImageField {
   std::array<double, 3> spacing_{1, 1, 1};
   std::array<double, 3> inv_{1, 1, 1};
   std::vector<float> data_;
+  Interpolation interpolation_ = Interpolation::Linear;
 };
 
 }  // namespace dsc

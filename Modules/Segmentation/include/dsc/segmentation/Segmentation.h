@@ -12,6 +12,7 @@
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Deform.h"
 #include "dsc/mesh/InterfaceFairing.h"
+#include "dsc/segmentation/ImageModel.h"
 #include "dsc/segmentation/VoxelLabelling.h"
 
 namespace dsc {
@@ -23,11 +24,31 @@ enum class Initialisation {
   Otsu,     // multi-level Otsu: maximal between-class variance
 };
 
+// How the intensity model reads the image between voxel centres.
+enum class Sampling {
+  // Nearest when the image is sharp (ImageModelEstimate::mixedness measured and below
+  // kSharpMixedness: the voxels between two phases are of one or the other, so a
+  // trilinear ramp would invent the values of the phases between), trilinear otherwise.
+  Auto,
+  Linear,   // trilinear: sub-voxel interfaces from partial-volume voxels
+  Nearest,  // each voxel's value on its cell
+};
+constexpr double kSharpMixedness = 0.2;
+
 struct SegmentationParameters {
   Initialisation initialisation = Initialisation::Mixture;
+  Sampling sampling = Sampling::Auto;  // intensity model only; probability maps: trilinear
   int phases = 3;                // N, 2..255 (the probability model: the number of maps)
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
-  double edgeLength = 0.0;       // initial edge near interfaces, mm; 0 = 3 voxel lengths
+  // Initial edge near interfaces, mm. 0: from the image (intensity model): 2 voxel
+  // lengths for a sharp image (mixedness below kSharpMixedness) where an equilateral
+  // triangle of that edge averages enough voxels to tell the two closest phases apart at
+  // 3 sigma (contrast c, noise sigma of ImageModelEstimate: c sqrt(sqrt(3)) >= 3 sigma,
+  // i.e. sigma / c <= 0.44); 3 otherwise and for probability maps. In a sharp image only
+  // the mesh rounds creases and junctions, so finer triangles pay; on noisy images each
+  // vertex would average too few voxels, and in blurred ones (every scanner's) the blur
+  // has rounded them already: there 2 voxels cost about twice the time for little.
+  double edgeLength = 0.0;
   // The initial lattice is 2^initialCoarseLevels times coarser where the first
   // classification is uniform, refined by bisection near its interfaces (0: uniform).
   int initialCoarseLevels = 1;
@@ -79,6 +100,10 @@ struct SegmentationStats {
   InterfaceFairingStats fairing;
   double energyExternal = 0.0, energyInternal = 0.0;
   long inconsistentRays = 0;  // voxel-labelling tie events in the final pass
+  // What the defaults were derived from, and what they became.
+  ImageModelEstimate imageModel;  // intensity model only
+  bool nearestSampling = false;
+  double edgeLength = 0.0;        // mm, the lattice edge used
 };
 
 struct SegmentationResult {

@@ -1,0 +1,104 @@
+#include "dsc/segmentation/ImageModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dsc/Error.h"
+
+namespace dsc {
+namespace {
+
+struct Moments {
+  double n = 0.0, sum = 0.0, sumSq = 0.0;
+  void add(double v) {
+    n += 1.0;
+    sum += v;
+    sumSq += v * v;
+  }
+  double mean() const { return sum / n; }
+  double meanSq() const { return sumSq / n; }
+};
+
+}  // namespace
+
+ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vector<std::uint8_t>& classes,
+                                      int classCount) {
+  if (classCount < 1 || classCount > 255) throw ParameterError("class count must be in 1..255");
+  if (classes.size() != image.voxels.size()) throw ParameterError("one class per voxel expected");
+  const auto& size = image.geometry.size;
+  const std::size_t nx = static_cast<std::size_t>(size[0]), ny = static_cast<std::size_t>(size[1]),
+                    nz = static_cast<std::size_t>(size[2]);
+  const std::size_t stride[3] = {1, nx, nx * ny};
+  const std::size_t K = static_cast<std::size_t>(classCount);
+
+  // Inside one class: the voxel and its 6 neighbours agree (border voxels left out).
+  std::vector<Moments> inside(K);
+  for (std::size_t k = 1; k + 1 < nz; ++k)
+    for (std::size_t j = 1; j + 1 < ny; ++j)
+      for (std::size_t i = 1; i + 1 < nx; ++i) {
+        const std::size_t v = i + nx * (j + ny * k);
+        const std::uint8_t c = classes[v];
+        bool uniform = true;
+        for (std::size_t s : stride) uniform = uniform && classes[v - s] == c && classes[v + s] == c;
+        if (uniform && c < K) inside[c].add(image.voxels[v]);
+      }
+
+  ImageModelEstimate e;
+  double pooled = 0.0, count = 0.0;
+  std::vector<int> present;
+  for (std::size_t c = 0; c < K; ++c) {
+    if (inside[c].n < 2.0) continue;
+    present.push_back(static_cast<int>(c));
+    const double var = inside[c].meanSq() - inside[c].mean() * inside[c].mean();
+    pooled += inside[c].n * std::max(var, 0.0);
+    count += inside[c].n;
+  }
+  if (count > 0.0) e.noiseSigma = std::sqrt(pooled / count);
+  for (std::size_t q = 1; q < present.size(); ++q) {
+    const double gap = std::abs(inside[present[q]].mean() - inside[present[q - 1]].mean());
+    e.minContrast = q == 1 ? gap : std::min(e.minContrast, gap);
+  }
+
+  // Voxels between two classes along an axis, per unordered class pair.
+  std::vector<Moments> between(K * K);
+  const std::size_t n[3] = {nx, ny, nz};
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
+        const std::size_t v = i + nx * (j + ny * k);
+        const std::size_t at[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          if (at[a] == 0 || at[a] + 1 >= n[a]) continue;
+          const std::uint8_t lo = classes[v - stride[a]], hi = classes[v + stride[a]];
+          // The voxel itself classed as one of the two: a third class between them is a
+          // thin layer of another phase, not a transition.
+          if (lo == hi || lo >= K || hi >= K || (classes[v] != lo && classes[v] != hi)) continue;
+          between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
+        }
+      }
+  double shortfall = 0.0, spread = 0.0;
+  for (std::size_t a = 0; a < K; ++a)
+    for (std::size_t b = a + 1; b < K; ++b) {
+      const Moments& t = between[a * K + b];
+      if (t.n < 1.0 || inside[a].n < 2.0 || inside[b].n < 2.0) continue;
+      const double ma = inside[a].mean(), mb = inside[b].mean();
+      // Classes closer than twice the noise may be one phase split by a threshold, whose
+      // "transitions" are voxels near the threshold (a spread narrower than sharp), or
+      // two phases too noisy to tell where their voxels belong.
+      if (!(std::abs(ma - mb) >= 2.0 * e.noiseSigma)) continue;
+      // A sharp image: each voxel is of a (with probability p) or of b, so its values
+      // have the mean p ma + (1-p) mb and the second moment p E_a[v^2] + (1-p) E_b[v^2].
+      const double p = std::clamp((t.mean() - mb) / (ma - mb), 0.0, 1.0);
+      // Pairs whose voxels are almost all of one class (or outside the two means) measure
+      // nothing: the two-point spread vanishes while the others' noise does not.
+      if (p * (1.0 - p) < 0.05) continue;
+      const double sharp = p * inside[a].meanSq() + (1.0 - p) * inside[b].meanSq();
+      shortfall += t.n * (sharp - t.meanSq());
+      spread += t.n * p * (1.0 - p) * (ma - mb) * (ma - mb);
+      e.transitionVoxels += static_cast<long>(t.n);
+    }
+  if (spread > 0.0) e.mixedness = shortfall / spread;
+  return e;
+}
+
+}  // namespace dsc
