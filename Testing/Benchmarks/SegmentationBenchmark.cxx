@@ -1,8 +1,9 @@
 // Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
-// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|all] [size=100]
-// (tradeoff: fixed sizes, not part of "all")
+// Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size=100]
+//        [edge voxels for accuracy, 0 = from the image]
+// (tradeoff: fixed sizes; tradeoff and seeds are not part of "all")
 #include <algorithm>
 #include <chrono>
 #include <array>
@@ -51,14 +52,15 @@ double timed(F&& f) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void accuracy(int size) {
+// edgeVoxels 0: the defaults (edge length from the image); otherwise that edge.
+void accuracy(int size, double edgeVoxels) {
   struct Case {
     int phases;
     double variance;
   };
   const Case cases[] = {{3, 0.003}, {3, 0.01}, {3, 0.05}, {3, 0.1}, {5, 0.02}, {5, 0.05}, {5, 0.1}};
-  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | Potts s (best beta; all five) | DSCSeg s (forces/mesh/relabel/labelling) | iterations | tets initial/final | dihedral min-max |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---|---|---:|---|---|\n");
+  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | Potts s (best beta; all five) | DSCSeg s (forces/mesh/relabel/labelling) | iterations | tets initial/final | dihedral min-max | sampling, edge (mixedness; sigma/c) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|---|---:|---|---|---|\n");
   for (const Case& k : cases) {
     PhantomParameters pp;
     pp.size = {size, size, size};
@@ -68,6 +70,7 @@ void accuracy(int size) {
     const PhantomVolumes ph = generatePhantom(pp);
     SegmentationParameters sp;
     sp.phases = k.phases;
+    sp.edgeLength = edgeVoxels;  // 1 mm voxels
     SegmentationResult r;
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
     const double dsc = percent(r.voxels.labels, ph.labels);
@@ -78,14 +81,39 @@ void accuracy(int size) {
                                     baselines::curvatureDiffusionOtsuLabels(ph.image, k.phases), ph.labels);
     const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, k.phases, ph.labels);
     const QualityStats q = qualityStats(r.complex);
-    std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f; %.2f | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s |\n",
+    std::printf("| %d phases, variance %.3f | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %.2f; %.2f | %.2f (%.2f/%.2f/%.2f/%.2f) | %d | %ld/%d | %.1f-%.1f%s | %s, %.0f (%.3f; %.3f) |\n",
                 k.phases, k.variance, dsc, otsu, gauss, curv, 100.0 * potts.correct, potts.beta, potts.seconds,
                 potts.allSeconds, s, r.stats.secondsForces,
                 r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling, r.stats.iterations,
                 r.stats.initialTetrahedra, r.complex.tetCount(), q.minDihedral, q.maxDihedral,
-                validateComplex(r.complex).ok() ? "" : " INVALID");
+                validateComplex(r.complex).ok() ? "" : " INVALID", r.stats.nearestSampling ? "nearest" : "linear",
+                r.stats.edgeLength, r.stats.imageModel.mixedness,
+                r.stats.imageModel.noiseSigma / r.stats.imageModel.minContrast);
     std::fflush(stdout);
   }
+}
+
+// Issue 7 over noise seeds: correct voxels of DSCSeg's defaults and of the best Potts
+// model on the three-phase accuracy phantom at variance 0.05 and 0.1.
+void seeds(int size) {
+  std::printf("| seed | variance | DSCSeg %% (wrong voxels) | Potts ICM best %% (wrong voxels, beta) | sampling, edge |\n"
+              "|---:|---:|---:|---:|---|\n");
+  for (int seed = 1; seed <= 3; ++seed)
+    for (double variance : {0.05, 0.1}) {
+      PhantomParameters pp;
+      pp.size = {size, size, size};
+      pp.noiseVariance = variance;
+      pp.seed = static_cast<std::uint64_t>(seed);
+      const PhantomVolumes ph = generatePhantom(pp);
+      const SegmentationResult r = segmentIntensity(ph.image, SegmentationParameters{});
+      const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, 3, ph.labels);
+      const double n = static_cast<double>(ph.labels.voxels.size());
+      const double dsc = percent(r.voxels.labels, ph.labels);
+      std::printf("| %d | %.2f | %.3f (%.0f) | %.3f (%.0f, %.2f) | %s, %.0f |\n", seed, variance, dsc,
+                  n * (1.0 - dsc / 100.0), 100.0 * potts.correct, n * (1.0 - potts.correct), potts.beta,
+                  r.stats.nearestSampling ? "nearest" : "linear", r.stats.edgeLength);
+      std::fflush(stdout);
+    }
 }
 
 void scaling() {
@@ -252,7 +280,7 @@ void creases(int size) {
 // phantom (100^3, three phases, variance 0.05 and 0.1) against the interface vertices'
 // mean distance to the true surfaces on the partial-volume phantom (97^3, supersampling
 // 4, variance 0.1; the min rule of DSCSurfaceDistanceBenchmark), for the default and for
-// the finer and softer settings that close the gap to the Potts model at variance 0.05.
+// the samplings and finer and softer settings tried against the Potts model at variance 0.05.
 void tradeoff() {
   auto phantomOf = [](int size, double variance, int supersampling) {
     PhantomParameters pp;
@@ -267,18 +295,22 @@ void tradeoff() {
   const Phantom partialShapes = makeDefaultPhantom(pv);
   struct Setting {
     const char* name;
-    double alpha, edgeVoxels;
+    Sampling sampling;
+    double alpha, edgeVoxels;  // edge 0: from the image
   };
-  const Setting settings[] = {{"default (alpha 0.1, edge 3 voxels)", 0.1, 3.0},
-                              {"alpha 0.07", 0.07, 3.0},
-                              {"alpha 0.07, edge 2.5", 0.07, 2.5},
-                              {"alpha 0.07, edge 2", 0.07, 2.0},
-                              {"alpha 0.1, edge 2", 0.1, 2.0}};
+  const Setting settings[] = {{"defaults (sampling and edge from the image)", Sampling::Auto, 0.1, 0.0},
+                              {"linear, edge 3 (the defaults before)", Sampling::Linear, 0.1, 3.0},
+                              {"linear, alpha 0.07", Sampling::Linear, 0.07, 3.0},
+                              {"linear, alpha 0.07, edge 2", Sampling::Linear, 0.07, 2.0},
+                              {"linear, edge 2", Sampling::Linear, 0.1, 2.0},
+                              {"nearest, edge 3", Sampling::Nearest, 0.1, 3.0},
+                              {"nearest, edge 2", Sampling::Nearest, 0.1, 2.0}};
   std::printf("| setting | correct %% variance 0.05 | correct %% variance 0.1 | partial volume, variance 0.1: correct %% | "
               "mean distance mm | tets final (variance 0.05) | s (variance 0.05) |\n|---|---:|---:|---:|---:|---:|---:|\n");
   for (const Setting& s : settings) {
     SegmentationParameters sp;
     sp.alpha = s.alpha;
+    sp.sampling = s.sampling;
     sp.edgeLength = s.edgeVoxels;  // 1 mm voxels
     SegmentationResult r05;
     const double secs = timed([&] { r05 = segmentIntensity(a05.image, sp); });
@@ -300,14 +332,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 16..512\n");
     return 2;
   }
-  if (what == "accuracy" || what == "all") accuracy(size);
+  const double edgeVoxels = argc > 3 ? std::atof(argv[3]) : 0.0;
+  if (!(edgeVoxels == 0.0 || (edgeVoxels >= 1.0 && edgeVoxels <= 10.0))) {
+    std::fprintf(stderr, "DSCSegmentationBenchmark: error: edge must be 0 (from the image) or 1..10 voxels\n");
+    return 2;
+  }
+  if (what == "accuracy" || what == "all") accuracy(size, edgeVoxels);
   if (what == "scaling" || what == "all") scaling();
   if (what == "adaptivity" || what == "all") adaptivity(size);
   if (what == "creases" || what == "all") creases(size);
   if (what == "tradeoff") tradeoff();
+  if (what == "seeds") seeds(size);
   if (what != "accuracy" && what != "scaling" && what != "adaptivity" && what != "creases" && what != "tradeoff" &&
-      what != "all") {
-    std::fprintf(stderr, "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|all] [size]\n");
+      what != "seeds" && what != "all") {
+    std::fprintf(stderr,
+                 "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size] "
+                 "[edge voxels]\n");
     return 2;
   }
   return 0;

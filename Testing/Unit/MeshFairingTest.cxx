@@ -175,12 +175,39 @@ TEST(MeshFairing, RejectsBadParameters) {
                    +[](InterfaceFairingParameters& p) { p.spatialScale = -1.0; },
                    +[](InterfaceFairingParameters& p) { p.normalIterations = -1; },
                    +[](InterfaceFairingParameters& p) { p.maxDisplacement = -0.1; },
+                   +[](InterfaceFairingParameters& p) { p.minQuality = 1.0; },
                    +[](InterfaceFairingParameters& p) { p.normalRange = std::nan(""); }}) {
     InterfaceFairingParameters p;
     bad(p);
     EXPECT_THROW(fairInterface(c, p), ParameterError);
   }
   EXPECT_TRUE(isValid(c));
+}
+
+// The fairing's own quality floor: with it, no tetrahedron ends below the floor that was
+// not already below it; without it (floor 0) the same moves go lower.
+TEST(MeshFairing, KeepsItsQualityFloor) {
+  auto worstAfter = [](double floor, double& worstBefore) {
+    Complex c = makeComplex(1.0 / 14, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
+    jitterInterface(c, 0.3 * c.edgeLength(), 9);
+    auto worst = [&] {
+      double q = 1.0;
+      for (Index t = 0; t < c.tetCapacity(); ++t)
+        if (c.isAlive(Tet(t))) q = std::min(q, c.quality(Tet(t)));
+      return q;
+    };
+    worstBefore = worst();
+    InterfaceFairingParameters p;
+    p.minQuality = floor;
+    fairInterface(c, p);
+    EXPECT_TRUE(isValid(c));
+    return worst();
+  };
+  double before = 0.0;
+  const double floor = 0.35;
+  const double without = worstAfter(0.0, before);
+  ASSERT_LT(without, std::min(before, floor)) << "the test needs moves that go below the floor";
+  EXPECT_GE(worstAfter(floor, before), std::min(before, floor));
 }
 
 TEST(MeshFairing, Deterministic) {

@@ -1,5 +1,6 @@
 #include "dsc/mesh/InterfaceFairing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -49,6 +50,7 @@ void checkFairingParameters(const InterfaceFairingParameters& p) {
   if (p.normalIterations < 0 || p.vertexIterations < 0)
     throw ParameterError("interface fairing: iteration counts must not be negative");
   if (!(p.maxDisplacement >= 0.0)) throw ParameterError("interface fairing: maxDisplacement must not be negative");
+  if (!(p.minQuality >= 0.0 && p.minQuality < 1.0)) throw ParameterError("interface fairing: minQuality must be in [0, 1)");
 }
 
 InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters& p) {
@@ -166,7 +168,9 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
   }
   if (stats.movedVertices == 0) return stats;
   stats.meanDisplacement = sumMove / static_cast<double>(stats.movedVertices);
-  stats.unfinished = deform(c, dest, p.deform).unfinished;
+  DeformParameters moves = p.deform;
+  moves.repair.minQuality = std::max(moves.repair.minQuality, p.minQuality);
+  stats.unfinished = deform(c, dest, moves).unfinished;
   return stats;
 }
 
