@@ -290,21 +290,29 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
 
   std::vector<std::string> notes;
+  // DSCSeg at edge 3 (issue 5's size) and at its defaults (the edge from the image: 2 on
+  // these sharp phantoms of low noise).
+  for (const double edge : {3.0, 0.0})
   for (const auto& [name, image] :
        {std::pair<const char*, const FloatVolume*>{"DSCSeg, variance 0.01", &noisy.image},
         std::pair<const char*, const FloatVolume*>{"DSCSeg, noise-free image", &clean.image}}) {
     const auto t0 = Clock::now();
-    const SegmentationResult r = segmentIntensity(*image, SegmentationParameters{});
+    SegmentationParameters sp;
+    sp.edgeLength = edge;  // 1 mm voxels
+    const SegmentationResult r = segmentIntensity(*image, sp);
     const double secs = seconds(t0);
     Row row = measure(fromDsc(physicalTetMesh(r.complex, image->geometry)), phantom, truth);
     row.method = name;
-    row.setting = "defaults (edge 3 mm)";
+    const std::string used = "edge " + std::to_string(static_cast<int>(r.stats.edgeLength)) + " mm, " +
+                             (r.stats.nearestSampling ? "nearest" : "trilinear");
+    row.setting = edge > 0.0 ? used : "defaults (" + used + ")";
     row.secs = secs;
     print(row);
     long ok = 0;
     for (std::size_t v = 0; v < truth.voxels.size(); ++v) ok += r.voxels.labels[v] == truth.voxels[v];
     char line[200];
-    std::snprintf(line, sizeof line, "%s: correct voxels by its own ray-cast label map %.2f %%", name,
+    std::snprintf(line, sizeof line, "%s, %s: correct voxels by its own ray-cast label map %.2f %%", name,
+                  row.setting.c_str(),
                   100.0 * static_cast<double>(ok) / static_cast<double>(truth.voxels.size()));
     notes.push_back(line);
   }

@@ -4,7 +4,7 @@
 // the pass's time, a check that the interface triangles survived, and the tetrahedra
 // still below the dihedral target by where they sit.
 // Usage: DSCFemBenchmark [size=100] [min-dihedral=10] [radius-edge=1.5] [max-dihedral=150]
-//        [grade=1] [slivers=1]
+//        [grade=1] [slivers=1] [edge voxels=0: from the image]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   if (argc > 4) fp.maxDihedralDegrees = std::atof(argv[4]);
   if (argc > 5) fp.gradeBoundary = std::atoi(argv[5]) != 0;
   if (argc > 6) fp.removeSlivers = std::atoi(argv[6]) != 0;
+  const double edgeVoxels = argc > 7 ? std::atof(argv[7]) : 0.0;  // 0: from the image
 
   PhantomParameters pp;
   pp.size = {size, size, size};
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   const PhantomVolumes ph = generatePhantom(pp);
   SegmentationParameters sp;
   sp.phases = 3;
+  sp.edgeLength = edgeVoxels;  // 1 mm voxels
   auto t0 = Clock::now();
   const SegmentationResult r = segmentIntensity(ph.image, sp);
   const double segSeconds = std::chrono::duration<double>(Clock::now() - t0).count();

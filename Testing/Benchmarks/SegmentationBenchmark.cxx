@@ -2,7 +2,7 @@
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
 // Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size=100]
-//        [edge voxels for accuracy, 0 = from the image]
+//        [edge voxels for accuracy and scaling, 0 = from the image]
 // (tradeoff: fixed sizes; tradeoff and seeds are not part of "all")
 #include <algorithm>
 #include <chrono>
@@ -116,7 +116,7 @@ void seeds(int size) {
     }
 }
 
-void scaling() {
+void scaling(double edgeVoxels) {
   // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
   // other processes. "setup" is everything outside the iterations (smoothing, thresholds,
   // initial mesh and labels, fairing, final pass), "per iteration" the rest divided by the count.
@@ -130,6 +130,7 @@ void scaling() {
     pp.seed = 1;
     const PhantomVolumes ph = generatePhantom(pp);
     SegmentationParameters sp;
+    sp.edgeLength = edgeVoxels;  // 1 mm voxels; 0: from the image
     SegmentationResult r;
     const std::clock_t c0 = std::clock();
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
@@ -154,14 +155,17 @@ void adaptivity(int size) {
   pp.noiseVariance = 0.01;
   pp.seed = 1;
   const PhantomVolumes ph = generatePhantom(pp);
+  // Issue 5 asks at edge length 3; the defaults take 2 on this sharp, low-noise image.
+  for (double edge : {3.0, 0.0})
   for (int interval : {0, 5}) {
     SegmentationParameters sp;
     sp.coarseningInterval = interval;
+    sp.edgeLength = edge;  // 1 mm voxels
     SegmentationResult r;
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
     const QualityStats q = qualityStats(r.complex);
-    std::printf("| %s | %.2f | %ld/%d | %.1f %% | %.1f-%.1f | %.1f | %.2f |\n",
-                interval ? "coarsening every 5 iterations (default)" : "no coarsening",
+    std::printf("| edge %.0f%s, %s | %.2f | %ld/%d | %.1f %% | %.1f-%.1f | %.1f | %.2f |\n", r.stats.edgeLength,
+                edge == 0.0 ? " (default)" : "", interval ? "coarsening every 5 iterations (default)" : "no coarsening",
                 percent(r.voxels.labels, ph.labels), r.stats.initialTetrahedra, r.complex.tetCount(),
                 100.0 * r.complex.tetCount() / r.stats.initialTetrahedra, q.minDihedral, q.maxDihedral,
                 q.meanDihedral, s);
@@ -338,7 +342,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (what == "accuracy" || what == "all") accuracy(size, edgeVoxels);
-  if (what == "scaling" || what == "all") scaling();
+  if (what == "scaling" || what == "all") scaling(edgeVoxels);
   if (what == "adaptivity" || what == "all") adaptivity(size);
   if (what == "creases" || what == "all") creases(size);
   if (what == "tradeoff") tradeoff();
