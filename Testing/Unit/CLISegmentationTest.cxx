@@ -93,30 +93,15 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
   }
 }
 
-TEST(CLISegmentation, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
-  dsc::test::TempDir dir;
-  const std::string image = dir.file("phantom.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 24 --noise-variance 0.01 " + quote(image) + " " +
-                       quote(dir.file("truth.nrrd"))).exitCode,
-            0);
-  const std::string stats = dir.file("stats.json");
-  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
-                              " --no-fairing --stats " + quote(stats) + " --quiet");
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  std::ifstream js(stats);
-  std::stringstream text;
-  text << js.rdbuf();
-  EXPECT_NE(text.str().find("\"fairing\": false"), std::string::npos);
-  EXPECT_NE(text.str().find("\"moved_vertices\": 0,"), std::string::npos) << text.str();
-}
-
-TEST(CLISegmentation, StatsSayWhatTheImageMadeOfTheDefaults) {
-  dsc::test::TempDir dir;
-  const std::string image = dir.file("phantom.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 24 --noise-variance 0.01 " + quote(image) + " " +
-                       quote(dir.file("truth.nrrd"))).exitCode,
-            0);
-  auto statsOf = [&](const std::string& options) {
+// A 24^3 phantom of low noise (sharp), segmented with `options`; returns --stats' JSON.
+class CLIStats : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(runCommand(quote(kPhantom) + " --size 24 --noise-variance 0.01 " + quote(image) + " " +
+                         quote(dir.file("truth.nrrd"))).exitCode,
+              0);
+  }
+  std::string statsOf(const std::string& options) {
     const std::string stats = dir.file("stats.json");
     const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) + " " +
                                 options + " --stats " + quote(stats) + " --quiet");
@@ -125,7 +110,18 @@ TEST(CLISegmentation, StatsSayWhatTheImageMadeOfTheDefaults) {
     std::stringstream text;
     text << js.rdbuf();
     return text.str();
-  };
+  }
+  dsc::test::TempDir dir;
+  std::string image = dir.file("phantom.nrrd");
+};
+
+TEST_F(CLIStats, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
+  const std::string text = statsOf("--no-fairing");
+  EXPECT_NE(text.find("\"fairing\": false"), std::string::npos);
+  EXPECT_NE(text.find("\"moved_vertices\": 0,"), std::string::npos) << text;
+}
+
+TEST_F(CLIStats, SayWhatTheImageMadeOfTheDefaults) {
   const std::string sharp = statsOf("");  // a sharp phantom of low noise
   EXPECT_NE(sharp.find("\"sampling\": \"auto\""), std::string::npos) << sharp;
   EXPECT_NE(sharp.find("\"sampling\": \"nearest\", \"edge_length_mm\": 2"), std::string::npos) << sharp;
