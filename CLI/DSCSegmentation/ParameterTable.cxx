@@ -94,8 +94,8 @@ std::vector<ParameterSpec> buildTable() {
                           "0", "10", "0.01"));
   t.push_back(constrained(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
                                   "Initial edge length in voxel lengths (cube root of the voxel volume; 0.5..100 on "
-                                  "the command line); 0 = from the image: 2 where its noise is low against the "
-                                  "contrast between phases, 3 otherwise",
+                                  "the command line); 0 = from the image: 2 for a sharp image (no partial volume or "
+                                  "blur) whose noise is low against the contrast between phases, 3 otherwise",
                                   "0", "F"),
                           "0", "20", "0.5"));
   t.push_back(constrained(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",

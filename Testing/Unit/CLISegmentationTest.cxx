@@ -124,10 +124,11 @@ TEST_F(CLIStats, NoFairingLeavesTheInterfaceAsTheIterationsLeftIt) {
 TEST_F(CLIStats, SayWhatTheImageMadeOfTheDefaults) {
   const std::string sharp = statsOf("");  // a sharp phantom of low noise
   EXPECT_NE(sharp.find("\"sampling\": \"auto\""), std::string::npos) << sharp;
-  EXPECT_NE(sharp.find("\"sampling\": \"nearest\", \"edge_length_mm\": 2"), std::string::npos) << sharp;
+  EXPECT_NE(sharp.find("\"sampling\": \"nearest\", \"edge_length_mm\": 2}"), std::string::npos) << sharp;
   EXPECT_NE(sharp.find("\"mixedness\": "), std::string::npos) << sharp;
+  EXPECT_EQ(sharp.find("\"mixedness\": null"), std::string::npos) << "measured on this image: " << sharp;
   const std::string forced = statsOf("--sampling linear --edge-voxels 3");
-  EXPECT_NE(forced.find("\"sampling\": \"linear\", \"edge_length_mm\": 3"), std::string::npos) << forced;
+  EXPECT_NE(forced.find("\"sampling\": \"linear\", \"edge_length_mm\": 3}"), std::string::npos) << forced;
 }
 
 TEST(CLISegmentation, UnwritableMeasurementsFailBeforeAnyWork) {

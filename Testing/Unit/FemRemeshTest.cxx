@@ -175,9 +175,10 @@ TEST(FemRemesh, RejectsBadParametersAndMeshes) {
 }
 
 // The benchmark's phantom (Testing/Benchmarks/FemBenchmark.cxx) at 32^3, 40^3 and 48^3:
-// segmented with the defaults, then the FEM pass with the defaults of --fem-quality.
-// TetGen alone leaves 0, 7 and 4 tetrahedra below 10 degrees here (minimum 10.35, 6.20,
-// 7.13); the sliver pass after it must bring every one to the bound without changing a
+// segmented with the defaults (2-voxel edges, nearest sampling on this sharp phantom),
+// then the FEM pass with the defaults of --fem-quality. TetGen alone leaves 5, 3 and 5
+// tetrahedra below 10 degrees (or above 165) here (minimum 4.08, 6.89, 4.03; Benchmarks.md);
+// the sliver pass after it must bring every one to the bound without changing a
 // constrained triangle, and the result must be a valid tiling for the engine's validator.
 // A change that loses the grading, the optimisation bound, the sliver pass or the
 // segmentation's interface quality shows here.

@@ -92,6 +92,9 @@ TEST(ITKFilter, SamplingIsAPipelineParameter) {
   filter->SetSampling(Filter::SamplingEnum::Linear);
   EXPECT_EQ(filter->GetSampling(), Filter::SamplingEnum::Linear);
   EXPECT_GT(filter->GetMTime(), before);
+  const auto set = filter->GetMTime();
+  filter->SetSampling(Filter::SamplingEnum::Linear);  // the same value: not modified
+  EXPECT_EQ(filter->GetMTime(), set);
   std::ostringstream printed;
   filter->Print(printed);
   EXPECT_NE(printed.str().find("Sampling: Linear"), std::string::npos) << printed.str();

@@ -61,6 +61,22 @@ TEST(ImageModel, PartialVolumeAndBlurMixThePhases) {
   EXPECT_LT(partial, blurred);
 }
 
+TEST(ImageModel, FivePhasesSharpAndPartialVolume) {
+  // Many phase pairs, junctions and thin layers: the sharp image stays below the rule's
+  // bound and its partial-volume version above it.
+  auto five = [](int supersampling) {
+    PhantomParameters p;
+    p.size = {61, 61, 61};
+    p.phases = 5;
+    p.noiseVariance = 0.02;
+    p.supersampling = supersampling;
+    p.seed = 5;
+    return estimateOf(p).mixedness;
+  };
+  EXPECT_LT(five(1), 0.2);
+  EXPECT_GT(five(4), 0.2);
+}
+
 TEST(ImageModel, APhaseSplitByThresholdsIsNoTransition) {
   // Practically one phase with noise: the first classification splits its noise into
   // three classes whose means are closer than twice the noise, so nothing is measured.

@@ -315,6 +315,32 @@ TEST(Segmentation, SamplingAndEdgeLengthFollowTheImage) {
   EXPECT_TRUE(run(partial, forced).nearestSampling);
 }
 
+TEST(Segmentation, DefaultEdgeLengthRule) {
+  ImageGeometry g;
+  g.size = {100, 100, 100};
+  ImageModelEstimate m;
+  m.noiseSigma = 0.1;
+  m.minContrast = 0.5;
+  m.mixedness = 0.0;
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 2.0);  // sharp, sigma / c = 0.2
+  m.noiseSigma = 0.25;
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 3.0);  // sigma / c = 0.5 > 0.44
+  m.noiseSigma = 0.1;
+  m.mixedness = 0.5;
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 3.0);  // partial volume
+  m.mixedness = std::nan("");
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 3.0);  // not measured
+  m.mixedness = 0.0;
+  m.minContrast = 0.0;
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 3.0);  // one phase
+  m.minContrast = 0.5;
+  g.spacing = {0.5, 0.5, 2.0};
+  EXPECT_NEAR(defaultEdgeLength(m, g), 2.0 * std::cbrt(0.5), 1e-12);
+  g.spacing = {1.0, 1.0, 1.0};
+  g.size = {700, 700, 700};  // 2 voxels: 2.6e8 initial tetrahedra, over the budget
+  EXPECT_DOUBLE_EQ(defaultEdgeLength(m, g), 3.0);
+}
+
 TEST(Segmentation, ProbabilityMaps) {
   // Soft maps from the ground truth, blurred across the interfaces and noisy.
   PhantomParameters pp = smallPhantom(3, 0.0);

@@ -86,7 +86,7 @@ PYBIND11_MODULE(dscseg, m) {
         "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
         "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
         "converged, sampling and edge_length_used (what the defaults became). edge_length 0 =\n"
-        "from the image's noise and contrast (2 or 3 voxel lengths); fairing = the final\n"
+        "from the image (2 voxel lengths for a sharp image of low noise, 3 otherwise); fairing = the final\n"
         "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
         "images, trilinear for partial-volume ones), linear or nearest. Raises ValueError on\n"
         "bad input.");

@@ -53,7 +53,8 @@ class DSCSegmentationImageFilter : public ProcessObject {
   // Weight of the interface area in voxel units (see the README on alpha).
   itkSetClampMacro(Alpha, double, 0.0, 1e6);
   itkGetConstMacro(Alpha, double);
-  // Initial lattice edge in mm; 0 = three voxel lengths.
+  // Initial lattice edge in mm; 0 = from the image (dsc::defaultEdgeLength: 2 or 3
+  // voxel lengths).
   itkSetClampMacro(EdgeLength, double, 0.0, 1e9);
   itkGetConstMacro(EdgeLength, double);
   itkSetClampMacro(MaximumNumberOfIterations, unsigned, 0, 1000000);

@@ -8,6 +8,8 @@
 namespace dsc {
 namespace {
 
+constexpr std::int64_t kMinTransitionVoxels = 1000;
+
 struct Moments {
   double n = 0.0, sum = 0.0, sumSq = 0.0;
   void add(double v) {
@@ -68,11 +70,16 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
         const std::size_t v = i + nx * (j + ny * k);
         const std::size_t at[3] = {i, j, k};
         for (int a = 0; a < 3; ++a) {
-          if (at[a] == 0 || at[a] + 1 >= n[a]) continue;
-          const std::uint8_t lo = classes[v - stride[a]], hi = classes[v + stride[a]];
-          // The voxel itself classed as one of the two: a third class between them is a
-          // thin layer of another phase, not a transition.
+          if (at[a] < 2 || at[a] + 2 >= n[a]) continue;
+          const std::size_t d = stride[a];
+          const std::uint8_t lo = classes[v - d], hi = classes[v + d];
+          // The voxel itself classed as one of the two (a third class between them is a
+          // thin layer of another phase), and two voxels of each class on either side: a
+          // layer one voxel thick, or a class boundary next to a step between two other
+          // phases, puts values of a third phase among the transition's (measured: -0.4 on
+          // sharp four- and five-phase phantoms with single neighbours, -0.2 with two).
           if (lo == hi || lo >= K || hi >= K || (classes[v] != lo && classes[v] != hi)) continue;
+          if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
           between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
         }
       }
@@ -85,7 +92,7 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
       // Classes closer than twice the noise may be one phase split by a threshold, whose
       // "transitions" are voxels near the threshold (a spread narrower than sharp), or
       // two phases too noisy to tell where their voxels belong.
-      if (!(std::abs(ma - mb) >= 2.0 * e.noiseSigma)) continue;
+      if (!(std::abs(ma - mb) > 0.0 && std::abs(ma - mb) >= 2.0 * e.noiseSigma)) continue;
       // A sharp image: each voxel is of a (with probability p) or of b, so its values
       // have the mean p ma + (1-p) mb and the second moment p E_a[v^2] + (1-p) E_b[v^2].
       const double p = std::clamp((t.mean() - mb) / (ma - mb), 0.0, 1.0);
@@ -95,9 +102,11 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
       const double sharp = p * inside[a].meanSq() + (1.0 - p) * inside[b].meanSq();
       shortfall += t.n * (sharp - t.meanSq());
       spread += t.n * p * (1.0 - p) * (ma - mb) * (ma - mb);
-      e.transitionVoxels += static_cast<long>(t.n);
+      e.transitionVoxels += static_cast<std::int64_t>(t.n);
     }
-  if (spread > 0.0) e.mixedness = shortfall / spread;
+  // A few hundred voxels measure noise (the five-phase phantom at variance 0.05: 3 of them,
+  // at -0.18); a small image measures nothing.
+  if (spread > 0.0 && e.transitionVoxels >= kMinTransitionVoxels) e.mixedness = shortfall / spread;
   return e;
 }
 

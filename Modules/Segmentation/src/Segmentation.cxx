@@ -36,6 +36,8 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
 }
 
+constexpr double kMaxLatticeTetrahedra = 2e8;
+
 // The lattice edge: the requested one, bounded so that the box holds at least one cell
 // per axis and the mesh stays below ~2e8 tetrahedra.
 double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
@@ -43,21 +45,9 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
   double L = p.edgeLength > 0.0 ? p.edgeLength : 3.0 * s0;
   const Vec3 ext = f.box().extent();
   const double cells = ext.prod() / (L * L * L);
-  if (cells * 6.0 > 2e8) throw ParameterError("edge length too small for this image (over 2e8 tetrahedra)");
+  if (cells * 6.0 > kMaxLatticeTetrahedra)
+    throw ParameterError("edge length too small for this image (over 2e8 tetrahedra)");
   return L;
-}
-
-// 2 voxel lengths for a sharp image in which an equilateral interface triangle of that
-// edge tells the two closest phases apart at 3 sigma by its mean intensity (c sqrt(area
-// / voxel area) >= 3 sigma), 3 otherwise (see SegmentationParameters::edgeLength). Whole
-// voxel lengths keep the lattice's vertices on voxel centres.
-double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g) {
-  const double s0 = std::cbrt(g.spacing[0] * g.spacing[1] * g.spacing[2]);
-  const double fine = 2.0;
-  const double area = std::sqrt(3.0) / 4.0 * fine * fine;  // voxel areas
-  const bool sharp = m.mixedness < kSharpMixedness;        // false for NaN
-  const bool resolved = m.minContrast > 0.0 && m.minContrast * std::sqrt(area) >= 3.0 * m.noiseSigma;
-  return (sharp && resolved ? fine : 3.0) * s0;
 }
 
 // The iteration loop shared by both models; `initialLabel` labels the lattice.
@@ -251,6 +241,27 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   r.means = data.means();
   return r;
 }
+
+}  // namespace
+
+// 2 voxel lengths for a sharp image in which an equilateral interface triangle of that
+// edge tells the two closest phases apart at 3 sigma by its mean intensity (c sqrt(area
+// / voxel area) >= 3 sigma) and whose lattice at that edge stays within the budget, 3
+// otherwise. (Measured on the variance-0.05 phantom: edges of 2.05 and 2.2 voxels gave 791
+// and 881 wrong voxels against 704 at 2, so the choice is between whole voxel lengths.)
+double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g) {
+  const double s0 = std::cbrt(g.spacing[0] * g.spacing[1] * g.spacing[2]);
+  const double fine = 2.0;
+  const double area = std::sqrt(3.0) / 4.0 * fine * fine;  // voxel areas
+  const bool sharp = m.mixedness < kSharpMixedness;        // false for NaN
+  const bool resolved = m.minContrast > 0.0 && m.minContrast * std::sqrt(area) >= 3.0 * m.noiseSigma;
+  double volume = 1.0;
+  for (int a = 0; a < 3; ++a) volume *= g.size[a] * g.spacing[a];
+  const bool affordable = volume / std::pow(fine * s0, 3) * 6.0 <= kMaxLatticeTetrahedra;
+  return (sharp && resolved && affordable ? fine : 3.0) * s0;
+}
+
+namespace {
 
 // Relabels everything by increasing mean (0 = darkest): tets, voxels and means.
 void orderLabelsByMean(SegmentationResult& r) {

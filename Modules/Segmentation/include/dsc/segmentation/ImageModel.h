@@ -19,16 +19,18 @@ struct ImageModelEstimate {
   // The smallest gap between the mean intensities of consecutive classes (0 with fewer
   // than two classes present).
   double minContrast = 0.0;
-  // For the voxels whose two neighbours along an axis are of different classes a and b:
+  // For the voxels whose two neighbours on each side along an axis are of classes a and b
+  // (a != b; the voxel itself of a or b):
   // how far their values fall short of the spread a sharp image gives them (each is a
   // voxel of a or of b, so their values are drawn from the two classes' own values),
   // relative to the spread of a two-point mix: 0 for a sharp image; a box-filtered partial
   // volume gives about 1/3 (half of these voxels are the mixed ones), a blur of several
   // voxels more. Only voxels classed as a or b count (a third class between them is a thin
   // layer), and only pairs whose means are at least 2 noiseSigma apart and whose voxels
-  // are not almost all of one class. NaN when no pair qualifies (very noisy images).
+  // are not almost all of one class. NaN when fewer than 1000 voxels qualify (very noisy
+  // or small images).
   double mixedness = std::numeric_limits<double>::quiet_NaN();
-  long transitionVoxels = 0;  // the voxel triples the mixedness is measured on
+  std::int64_t transitionVoxels = 0;  // the voxel rows the mixedness is measured on
 };
 
 // `classes`: a first classification, one per voxel of `image` (0..classCount-1), e.g.

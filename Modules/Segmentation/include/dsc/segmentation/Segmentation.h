@@ -119,6 +119,11 @@ struct SegmentationResult {
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress = {});
 
+// The intensity model's default edge length in mm (SegmentationParameters::edgeLength =
+// 0) for an image of geometry g whose estimate is m: 2 or 3 voxel lengths, 3 also where a
+// lattice of 2 would exceed the budget of 2e8 initial tetrahedra (about 640^3 voxels).
+double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g);
+
 // Probability model (paper Eq. 8): one map per phase on one grid, values in [0, 1];
 // label k is map k. Initialisation: the arg-max phase of each tetrahedron.
 SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
