@@ -33,6 +33,17 @@ ParameterSpec constrained(ParameterSpec p, const char* minimum, const char* maxi
   return p;
 }
 
+// A choice among `elements`; the first is the default, the value hint lists them all.
+ParameterSpec choice(const char* group, const char* name, const char* flag, const char* label,
+                     const char* description, std::vector<std::string> elements) {
+  std::string hint;
+  for (const std::string& e : elements) hint += (hint.empty() ? "" : "|") + e;
+  ParameterSpec p = flagged(group, ParamKind::StringEnumeration, name, flag, label, description,
+                            elements.front().c_str(), hint.c_str());
+  p.elements = std::move(elements);
+  return p;
+}
+
 ParameterSpec fileParam(const char* group, ParamKind kind, const char* name, const char* flag, const char* label,
                         const char* description, const char* channel, const char* type, const char* extensions,
                         const char* hint) {
@@ -103,12 +114,9 @@ std::vector<ParameterSpec> buildTable() {
                           "0", "5000", "10"));
 
   // Intensity rescaling (advanced).
-  ParameterSpec rescale = flagged("intensity", K::StringEnumeration, "rescale", "rescale", "Rescaling",
-                                  "Intensities mapped to [0,1]: minmax, percentile (see Percentiles) or window (see "
-                                  "Window)",
-                                  "minmax", "minmax|percentile|window");
-  rescale.elements = {"minmax", "percentile", "window"};
-  t.push_back(rescale);
+  t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",
+                     "Intensities mapped to [0,1]: minmax, percentile (see Percentiles) or window (see Window)",
+                     {"minmax", "percentile", "window"}));
   t.push_back(flagged("intensity", K::DoubleVector, "window", "window", "Window",
                       "Fixed window lo,hi in input units (e.g. HU) mapped to [0,1]; with Rescaling = window", "",
                       "lo,hi"));
@@ -120,18 +128,14 @@ std::vector<ParameterSpec> buildTable() {
   t.push_back(constrained(flagged("advanced", K::Integer, "relabelInterval", "relabel-interval", "Relabel interval",
                                   "Relabel tetrahedra every N iterations, 0 = never", "5", "N"),
                           "0", "100", "1"));
-  ParameterSpec init = flagged("advanced", K::StringEnumeration, "init", "init", "Initialisation",
-                               "Initial labels from thresholds: mixture (Gaussian mixture) or otsu (multi-level Otsu)",
-                               "mixture", "mixture|otsu");
-  init.elements = {"mixture", "otsu"};
-  t.push_back(init);
-  ParameterSpec sampling = flagged(
-      "advanced", K::StringEnumeration, "sampling", "sampling", "Image sampling",
-      "How the intensities are read between voxel centres: auto (the nearest voxel where the voxels between two "
-      "phases are of one or the other, a sharp image; trilinear where they mix, partial volume), linear or nearest",
-      "auto", "auto|linear|nearest");
-  sampling.elements = {"auto", "linear", "nearest"};
-  t.push_back(sampling);
+  t.push_back(choice("advanced", "init", "init", "Initialisation",
+                     "Initial labels from thresholds: mixture (Gaussian mixture) or otsu (multi-level Otsu)",
+                     {"mixture", "otsu"}));
+  t.push_back(choice("advanced", "sampling", "sampling", "Image sampling",
+                     "How the intensities are read between voxel centres: auto (the nearest voxel where the voxels "
+                     "between two phases are of one or the other, a sharp image; trilinear where they mix, partial "
+                     "volume), linear or nearest",
+                     {"auto", "linear", "nearest"}));
   t.push_back(flagged("advanced", K::Boolean, "noFairing", "no-fairing", "No interface fairing",
                       "Keep the interface vertices where the iterations left them, without the final "
                       "feature-preserving fairing (bilateral normal filtering) that removes their noise scatter",
