@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
     try {
       return run(argc, argv);
     } catch (const dsc::cli::Cancelled& c) {  // exit status as if the signal had ended it
-      dsc::cli::reportError("DSCSegmentation", c.what());
+      if (dsc::cli::claimCancelReport()) dsc::cli::reportError("DSCSegmentation", c.what());
       return 128 + c.signalNumber;
     }
   });

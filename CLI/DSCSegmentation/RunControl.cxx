@@ -14,6 +14,7 @@ namespace {
 
 std::atomic<int> g_signal{0};
 std::atomic<int> g_writing{0};
+std::atomic<bool> g_reported{false};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
 extern "C" void onCancelSignal(int signalNumber) {
@@ -40,9 +41,11 @@ void watchdog(std::chrono::milliseconds grace) {
       armed = true;
     }
     if (g_writing.load() == 0 && Clock::now() - seen >= grace) {
-      const std::string line = "DSCSegmentation: error: " + cancelMessage(s) + "\n";
       std::fflush(stdout);
-      [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, line.data(), line.size());
+      if (claimCancelReport()) {  // else the run has reported it and is ending
+        const std::string line = "DSCSegmentation: error: " + cancelMessage(s) + "\n";
+        [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, line.data(), line.size());
+      }
       ::_exit(128 + s);
     }
   }
@@ -63,6 +66,8 @@ void installCancellation(std::chrono::milliseconds grace) {
 }
 
 int cancelSignal() { return g_signal.load(); }
+
+bool claimCancelReport() { return !g_reported.exchange(true); }
 
 void throwIfCancelled() {
   if (const int s = g_signal.load()) throw Cancelled(s);

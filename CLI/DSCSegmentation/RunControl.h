@@ -27,6 +27,11 @@ int cancelSignal();
 // Throws Cancelled after a signal.
 void throwIfCancelled();
 
+// The one-line cancellation error is printed once: by the watchdog or by the caller of
+// the run, whoever claims it first (true for that one). Without the claim both printed
+// when the run stopped just as the grace ran out.
+bool claimCancelReport();
+
 // While one lives, outputs are being written: the watchdog waits (writes are atomic and
 // short; the writing code checks throwIfCancelled between files).
 class OutputWriting {
