@@ -36,16 +36,15 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
 }
 
-constexpr double kMaxLatticeTetrahedra = 2e8;
+// Whether a lattice of edge L over a box of this volume stays below ~2e8 tetrahedra (6
+// per cube).
+bool withinLatticeBudget(double boxVolume, double L) { return boxVolume / (L * L * L) * 6.0 <= 2e8; }
 
-// The lattice edge: the requested one, bounded so that the box holds at least one cell
-// per axis and the mesh stays below ~2e8 tetrahedra.
+// The lattice edge: the requested one, bounded so that the mesh stays within the budget.
 double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
   const double s0 = std::cbrt(f.voxelVolume());
   double L = p.edgeLength > 0.0 ? p.edgeLength : 3.0 * s0;
-  const Vec3 ext = f.box().extent();
-  const double cells = ext.prod() / (L * L * L);
-  if (cells * 6.0 > kMaxLatticeTetrahedra)
+  if (!withinLatticeBudget(f.box().extent().prod(), L))
     throw ParameterError("edge length too small for this image (over 2e8 tetrahedra)");
   return L;
 }
@@ -257,8 +256,7 @@ double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g) {
   const bool resolved = m.minContrast > 0.0 && m.minContrast * std::sqrt(area) >= 3.0 * m.noiseSigma;
   double volume = 1.0;
   for (int a = 0; a < 3; ++a) volume *= g.size[a] * g.spacing[a];
-  const bool affordable = volume / std::pow(fine * s0, 3) * 6.0 <= kMaxLatticeTetrahedra;
-  return (sharp && resolved && affordable ? fine : 3.0) * s0;
+  return (sharp && resolved && withinLatticeBudget(volume, fine * s0) ? fine : 3.0) * s0;
 }
 
 namespace {

@@ -23,7 +23,6 @@ class ImageField {
       : size_(v.geometry.size), spacing_(v.geometry.spacing), data_(v.voxels), interpolation_(interpolation) {
     for (int a = 0; a < 3; ++a) inv_[a] = 1.0 / spacing_[a];
   }
-  Interpolation interpolation() const { return interpolation_; }
 
   const std::array<int, 3>& size() const { return size_; }
   const std::array<double, 3>& spacing() const { return spacing_; }
