@@ -33,16 +33,35 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
   const std::size_t stride[3] = {1, nx, nx * ny};
   const std::size_t K = static_cast<std::size_t>(classCount);
 
-  // Inside one class: the voxel and its 6 neighbours agree (border voxels left out).
-  std::vector<Moments> inside(K);
-  for (std::size_t k = 1; k + 1 < nz; ++k)
-    for (std::size_t j = 1; j + 1 < ny; ++j)
-      for (std::size_t i = 1; i + 1 < nx; ++i) {
+  // One pass: the voxels inside one class (the voxel and its 6 neighbours agree, border
+  // voxels left out), and the voxels between two classes along an axis, per unordered
+  // class pair.
+  std::vector<Moments> inside(K), between(K * K);
+  const std::size_t n[3] = {nx, ny, nz};
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
         const std::size_t v = i + nx * (j + ny * k);
         const std::uint8_t c = classes[v];
-        bool uniform = true;
-        for (std::size_t s : stride) uniform = uniform && classes[v - s] == c && classes[v + s] == c;
-        if (uniform && c < K) inside[c].add(image.voxels[v]);
+        if (i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz) {
+          bool uniform = true;
+          for (std::size_t s : stride) uniform = uniform && classes[v - s] == c && classes[v + s] == c;
+          if (uniform && c < K) inside[c].add(image.voxels[v]);
+        }
+        const std::size_t at[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          if (at[a] < 2 || at[a] + 2 >= n[a]) continue;
+          const std::size_t d = stride[a];
+          const std::uint8_t lo = classes[v - d], hi = classes[v + d];
+          // The voxel itself classed as one of the two (a third class between them is a
+          // thin layer of another phase), and two voxels of each class on either side: a
+          // layer one voxel thick, or a class boundary next to a step between two other
+          // phases, puts values of a third phase among the transition's (measured: -0.4 on
+          // sharp four- and five-phase phantoms with single neighbours, -0.2 with two).
+          if (lo == hi || lo >= K || hi >= K || (c != lo && c != hi)) continue;
+          if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
+          between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
+        }
       }
 
   ImageModelEstimate e;
@@ -61,28 +80,6 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
     e.minContrast = q == 1 ? gap : std::min(e.minContrast, gap);
   }
 
-  // Voxels between two classes along an axis, per unordered class pair.
-  std::vector<Moments> between(K * K);
-  const std::size_t n[3] = {nx, ny, nz};
-  for (std::size_t k = 0; k < nz; ++k)
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        const std::size_t v = i + nx * (j + ny * k);
-        const std::size_t at[3] = {i, j, k};
-        for (int a = 0; a < 3; ++a) {
-          if (at[a] < 2 || at[a] + 2 >= n[a]) continue;
-          const std::size_t d = stride[a];
-          const std::uint8_t lo = classes[v - d], hi = classes[v + d];
-          // The voxel itself classed as one of the two (a third class between them is a
-          // thin layer of another phase), and two voxels of each class on either side: a
-          // layer one voxel thick, or a class boundary next to a step between two other
-          // phases, puts values of a third phase among the transition's (measured: -0.4 on
-          // sharp four- and five-phase phantoms with single neighbours, -0.2 with two).
-          if (lo == hi || lo >= K || hi >= K || (classes[v] != lo && classes[v] != hi)) continue;
-          if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
-          between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
-        }
-      }
   double shortfall = 0.0, spread = 0.0;
   for (std::size_t a = 0; a < K; ++a)
     for (std::size_t b = a + 1; b < K; ++b) {

@@ -34,8 +34,7 @@ struct ImageModelEstimate {
 };
 
 // `classes`: a first classification, one per voxel of `image` (0..classCount-1), e.g.
-// thresholds on the image smoothed by one voxel. O(voxels), one pass for the classes'
-// statistics, one for the transitions.
+// thresholds on the image smoothed by one voxel. One pass over the voxels.
 ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vector<std::uint8_t>& classes,
                                       int classCount);
 
