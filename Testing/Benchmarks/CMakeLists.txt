@@ -5,8 +5,8 @@ target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
 dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
 
-add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx)
-target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscsegmentation dscphantom dscbaselines)
+add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx)
+target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
 
 # Issue 5: the FEM-grade pass (only with the optional TetGen component).

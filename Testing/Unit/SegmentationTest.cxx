@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "dsc/Error.h"
 #include "dsc/mesh/Lattice.h"
@@ -375,20 +376,76 @@ TEST(Segmentation, AnisotropicSpacingKeepsTheGrid) {
   EXPECT_NEAR(b.hi[2] - b.lo[2], 40 * 1.6, 1e-9);
 }
 
+// The same mesh, bit for bit: positions, tetrahedra, labels and the voxel labels.
+void expectIdentical(const SegmentationResult& a, const SegmentationResult& b, const std::string& what) {
+  ASSERT_EQ(a.complex.tetCount(), b.complex.tetCount()) << what;
+  ASSERT_EQ(a.complex.vertexCount(), b.complex.vertexCount()) << what;
+  for (Index v = 0; v < a.complex.vertexCapacity(); ++v)
+    ASSERT_EQ(a.complex.position(Vertex(v)), b.complex.position(Vertex(v))) << what << ", vertex " << v;
+  for (Index t = 0; t < a.complex.tetCapacity(); ++t) {
+    ASSERT_EQ(a.complex.tetVertices(Tet(t)), b.complex.tetVertices(Tet(t))) << what << ", tetrahedron " << t;
+    ASSERT_EQ(a.complex.label(Tet(t)), b.complex.label(Tet(t))) << what << ", tetrahedron " << t;
+  }
+  EXPECT_EQ(a.voxels.labels, b.voxels.labels) << what;
+  EXPECT_EQ(a.means, b.means) << what;
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations) << what;
+}
+
 TEST(Segmentation, DeterministicForTheSameInput) {
   const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 32));
   SegmentationParameters sp;
   const SegmentationResult a = segmentIntensity(ph.image, sp);
   const SegmentationResult b = segmentIntensity(ph.image, sp);
-  ASSERT_EQ(a.complex.tetCount(), b.complex.tetCount());
-  ASSERT_EQ(a.complex.vertexCount(), b.complex.vertexCount());
-  for (Index v = 0; v < a.complex.vertexCapacity(); ++v)
-    ASSERT_EQ(a.complex.position(Vertex(v)), b.complex.position(Vertex(v)));
-  for (Index t = 0; t < a.complex.tetCapacity(); ++t) {
-    ASSERT_EQ(a.complex.tetVertices(Tet(t)), b.complex.tetVertices(Tet(t)));
-    ASSERT_EQ(a.complex.label(Tet(t)), b.complex.label(Tet(t)));
+  expectIdentical(a, b, "two runs");
+}
+
+TEST(Segmentation, IdenticalForAnyThreadCount) {
+  // Both models, at an edge where the mesh work is spread over several spatial blocks.
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 40));
+  SegmentationParameters sp;
+  sp.threads = 1;
+  const SegmentationResult one = segmentIntensity(ph.image, sp);
+  EXPECT_TRUE(validateComplex(one.complex).ok());
+  for (int threads : {2, 4}) {
+    sp.threads = threads;
+    expectIdentical(one, segmentIntensity(ph.image, sp), std::to_string(threads) + " threads, intensities");
   }
-  EXPECT_EQ(a.voxels.labels, b.voxels.labels);
+  std::vector<FloatVolume> maps(3, ph.image);
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)
+      maps[k].voxels[v] = ph.labels.voxels[v] == k ? 0.8f : 0.1f;
+  sp.threads = 1;
+  const SegmentationResult pOne = segmentProbabilities(maps, sp);
+  for (int threads : {2, 4}) {
+    sp.threads = threads;
+    expectIdentical(pOne, segmentProbabilities(maps, sp), std::to_string(threads) + " threads, probabilities");
+  }
+  sp.threads = -1;
+  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
+}
+
+TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
+  // The active set leaves vertices at their noise floor where they are: fewer moves in
+  // all, the same accuracy within a few voxels of 40^3.
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 40));
+  long movesAll = 0, movesActive = 0;
+  auto counter = [](long& moves) {
+    return [&moves](double, const IterationReport& r) {
+      moves += r.activeVertices;
+      return true;
+    };
+  };
+  SegmentationParameters sp;
+  sp.freezeDisplacement = 0.0;
+  const SegmentationResult all = segmentIntensity(ph.image, sp, counter(movesAll));
+  sp.freezeDisplacement = 0.05;
+  const SegmentationResult active = segmentIntensity(ph.image, sp, counter(movesActive));
+  EXPECT_TRUE(validateComplex(active.complex).ok());
+  EXPECT_LT(movesActive, movesAll * 9 / 10);  // measured: 0.81
+  EXPECT_NEAR(correctFraction(active.voxels.labels, ph.labels), correctFraction(all.voxels.labels, ph.labels),
+              2e-4);
+  sp.freezeDisplacement = -0.1;
+  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
 }
 
 TEST(Segmentation, RejectsBadParametersAndInput) {

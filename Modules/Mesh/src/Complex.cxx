@@ -54,6 +54,7 @@ Tet Complex::addTet(const std::array<Index, 4>& v, Label label) {
   tlabel_.push_back(label);
   talive_.push_back(1);
   tfailed_.push_back(0);
+  tfailedQuality_.push_back(0.0f);
   tstamp_.push_back(0);
   return Tet(static_cast<Index>(tv_.size() - 1));
 }
@@ -588,6 +589,7 @@ std::vector<Index> Complex::compact(Order order) {
   freeV_.clear();
   freeT_.clear();
   tfailed_.assign(nt, 0);
+  tfailedQuality_.assign(nt, 0.0f);
   tstampNow_ = vstampNow_ = 0;
   return vmap;
 }

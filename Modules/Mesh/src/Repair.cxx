@@ -40,12 +40,16 @@ bool tryImproveTet(Complex& c, Tet t, RepairStats& s) {
   return false;
 }
 
-// tryImproveTet, unless it failed on t before and nothing changed around since: most
-// low-quality tetrahedra near a moving interface cannot be improved, and retrying them
-// at every sub-step was most of the repair time (edge and multi-face removal look only
-// into the stars of t's vertices).
-
-bool improveTet(Complex& c, Tet t, RepairStats& s) {
+// tryImproveTet, unless it failed on t before and nothing changed around since (or,
+// with retryQualityDrop, t has not got worse by that much since): most low-quality
+// tetrahedra near a moving interface cannot be improved, and retrying them at every
+// sub-step was most of the repair time (edge and multi-face removal look only into the
+// stars of t's vertices).
+bool improveTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s) {
+  if (p.retryQualityDrop > 0.0) {
+    const double before = c.failedImprovementQuality(t);
+    if (before >= 0.0 && c.quality(t) >= before - p.retryQualityDrop) return false;
+  }
   if (c.failedImprovementStands(t)) return false;
   const bool changed = tryImproveTet(c, t, s);
   if (!changed) c.markFailedImprovement(t);
@@ -90,10 +94,43 @@ Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairS
   return nv;
 }
 
+// interfaceMeanCurvature per vertex, computed on first use within a sweep.
+class CurvatureMemo {
+ public:
+  void beginSweep(Index capacity) {
+    if (stamp_.size() < static_cast<std::size_t>(capacity)) {
+      stamp_.resize(capacity, 0);
+      value_.resize(capacity, 0.0);
+    }
+    if (++now_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      now_ = 1;
+    }
+  }
+  double get(const Complex& c, Vertex v) {
+    const auto i = static_cast<std::size_t>(v.idx());
+    if (i >= stamp_.size()) return interfaceMeanCurvature(c, v);  // created in this sweep
+    if (stamp_[i] != now_) {
+      value_[i] = interfaceMeanCurvature(c, v);
+      stamp_[i] = now_;
+    }
+    return value_[i];
+  }
+  void forget(Vertex v) {
+    if (static_cast<std::size_t>(v.idx()) < stamp_.size()) stamp_[v.idx()] = 0;
+  }
+
+ private:
+  std::vector<std::uint32_t> stamp_;
+  std::vector<double> value_;
+  std::uint32_t now_ = 0;
+};
+
 }  // namespace
 
 RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p) {
   RepairStats s;
+  static thread_local CurvatureMemo curvature;
   static thread_local std::vector<Tet> star, work;
   static thread_local std::vector<Vertex> smoothList;
   static thread_local std::vector<std::uint32_t> seen;
@@ -133,7 +170,7 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
     bool changed = false;
     for (Tet t : work) {
       if (!c.isAlive(t) || c.quality(t) >= p.lowQuality) continue;
-      changed |= improveTet(c, t, s);
+      changed |= improveTet(c, t, p, s);
     }
     for (Tet t : work) {
       if (!c.isAlive(t) || c.quality(t) >= p.degenerateQuality) continue;
@@ -147,6 +184,11 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
       const double limit2 = p.longInterfaceEdge * p.longInterfaceEdge * c.edgeLength() * c.edgeLength();
       const bool flatRule = p.flatCurvature > 0.0 && p.flatInterfaceEdge > p.longInterfaceEdge;
       const double flat2 = p.flatInterfaceEdge * p.flatInterfaceEdge * c.edgeLength() * c.edgeLength();
+      // An interface edge lies in several tetrahedra of the work list: each end's
+      // curvature is computed once per sweep, and again only after a split at it (a split
+      // leaves the fans of the edge's ring vertices the same surface).
+      curvature.beginSweep(c.vertexCapacity());
+      auto flatAt = [&](Vertex x) { return curvature.get(c, x) < p.flatCurvature; };
       for (Tet t : work) {
         if (!c.isAlive(t)) continue;
         const std::array<Index, 4> v = c.tetVertices(t);
@@ -155,14 +197,15 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
           if (!c.isInterface(a) || !c.isInterface(b)) continue;
           const double len2 = (c.position(a) - c.position(b)).squaredNorm();
           if (len2 <= limit2) continue;
-          if (flatRule && len2 <= flat2 && interfaceMeanCurvature(c, a) < p.flatCurvature &&
-              interfaceMeanCurvature(c, b) < p.flatCurvature)
-            continue;
+          if (flatRule && len2 <= flat2 && flatAt(a) && flatAt(b)) continue;
           if (c.interfaceFaceCountAroundEdge(a, b, t) < 2) continue;
           // The halves must not be degenerate already, or the split is undone at once.
           const Vertex m = splitEdge(c, a, b, 0.5, p.degenerateQuality);
           if (m.isValid()) {
             ++s.splits;
+            curvature.forget(a);
+            curvature.forget(b);
+            curvature.forget(m);  // a recycled index
             vertices.push_back(m);
             changed = true;
             break;  // t is gone

@@ -1,9 +1,24 @@
 #include "dsc/segmentation/InterfaceForces.h"
 
+#include <utility>
+
+#include "dsc/Parallel.h"
 #include "dsc/mesh/InterfaceFaces.h"
 #include "dsc/segmentation/TriangleQuadrature.h"
 
 namespace dsc {
+
+namespace {
+
+// What one interface triangle adds to its three corners.
+struct FaceForce {
+  Index v[3];
+  Vec3 external[3], internal[3];
+  Vec3 areaNormal;  // area * unit normal
+  double area = 0.0;
+};
+
+}  // namespace
 
 void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha,
                             double voxelLength, InterfaceForces& out) {
@@ -14,45 +29,71 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
   out.area.assign(n, 0.0);
   out.interfaceArea = 0.0;
   const double voxelArea = voxelLength * voxelLength;
-  static thread_local std::vector<QuadraturePoint> rule;
 
-  // Each face once; the outward normal of t points from a to b.
-  forEachInterfaceFace(c, [&](Tet t, int i) {
-    const Label a = c.label(t), b = c.label(c.neighbour(t, i));
-    const auto& tv = c.tetVertices(t);
-    const auto& f = kFaceVertex[i];
-    const Index v[3] = {tv[f[0]], tv[f[1]], tv[f[2]]};
-    const Vec3 p[3] = {c.position(Vertex(v[0])), c.position(Vertex(v[1])),
-                       c.position(Vertex(v[2]))};
-    const Vec3 an = triangleAreaNormal(p[0], p[1], p[2]);
-    const double twiceArea = an.norm();
-    if (twiceArea <= 0.0) return;
-    const double area = 0.5 * twiceArea;
-    const Vec3 nHat = an / twiceArea;
-    out.interfaceArea += area;
+  // Each face once; the outward normal of t points from a to b. The quadrature runs in
+  // parallel; the sums over faces are taken in the walk's order, as a serial loop would.
+  // Buffers reused across calls on this thread; the workers reach them by reference.
+  static thread_local std::vector<std::pair<Index, int>> faceBuffer;
+  static thread_local std::vector<FaceForce> forceBuffer;
+  std::vector<std::pair<Index, int>>& faces = faceBuffer;
+  std::vector<FaceForce>& force = forceBuffer;
+  faces.clear();
+  forEachInterfaceFace(c, [&](Tet t, int i) { faces.emplace_back(t.idx(), i); });
+  force.resize(faces.size());
+  parallelFor(faces.size(), 512, [&](std::size_t begin, std::size_t end) {
+    static thread_local std::vector<QuadraturePoint> rule;
+    for (std::size_t j = begin; j < end; ++j) {
+      const Tet t(faces[j].first);
+      const int i = faces[j].second;
+      FaceForce& ff = force[j];
+      const Label a = c.label(t), b = c.label(c.neighbour(t, i));
+      const auto& tv = c.tetVertices(t);
+      const auto& f = kFaceVertex[i];
+      for (int k = 0; k < 3; ++k) ff.v[k] = tv[f[k]];
+      const Vec3 p[3] = {c.position(Vertex(ff.v[0])), c.position(Vertex(ff.v[1])),
+                         c.position(Vertex(ff.v[2]))};
+      const Vec3 an = triangleAreaNormal(p[0], p[1], p[2]);
+      const double twiceArea = an.norm();
+      ff.area = 0.0;
+      if (twiceArea <= 0.0) continue;
+      const double area = 0.5 * twiceArea;
+      const Vec3 nHat = an / twiceArea;
+      ff.area = area;
+      ff.areaNormal = area * nHat;
 
-    // Data term: dE/dp_k = n * integral over the face of (cost_a - cost_b) xi_k dA.
-    rule.clear();
-    quadratureForArea(area / voxelArea, rule);
-    double g[3] = {0.0, 0.0, 0.0};
-    for (const QuadraturePoint& q : rule) {
-      const Vec3 x = q.xi[0] * p[0] + q.xi[1] * p[1] + q.xi[2] * p[2];
-      const double d = q.w * data.costDifference(a, b, x);
-      for (int k = 0; k < 3; ++k) g[k] += d * q.xi[k];
-    }
-    for (int k = 0; k < 3; ++k) {
-      out.external[v[k]] += (area * g[k]) * nHat;
-      // d(area)/dp_k = n x (p_{k+2} - p_{k+1}) / 2, in the face's orientation order.
-      out.internal[v[k]] += (0.5 * alpha * voxelLength) * nHat.cross(p[(k + 2) % 3] - p[(k + 1) % 3]);
-      out.normal[v[k]] += area * nHat;
-      out.area[v[k]] += area / 3.0;
+      // Data term: dE/dp_k = n * integral over the face of (cost_a - cost_b) xi_k dA.
+      rule.clear();
+      quadratureForArea(area / voxelArea, rule);
+      double g[3] = {0.0, 0.0, 0.0};
+      for (const QuadraturePoint& q : rule) {
+        const Vec3 x = q.xi[0] * p[0] + q.xi[1] * p[1] + q.xi[2] * p[2];
+        const double d = q.w * data.costDifference(a, b, x);
+        for (int k = 0; k < 3; ++k) g[k] += d * q.xi[k];
+      }
+      for (int k = 0; k < 3; ++k) {
+        ff.external[k] = (area * g[k]) * nHat;
+        // d(area)/dp_k = n x (p_{k+2} - p_{k+1}) / 2, in the face's orientation order.
+        ff.internal[k] = (0.5 * alpha * voxelLength) * nHat.cross(p[(k + 2) % 3] - p[(k + 1) % 3]);
+      }
     }
   });
-  for (std::size_t k = 0; k < n; ++k)
-    if (out.area[k] > 0.0) {
-      out.external[k] /= out.area[k];
-      out.internal[k] /= out.area[k];
+  for (const FaceForce& ff : force) {
+    if (ff.area <= 0.0) continue;
+    out.interfaceArea += ff.area;
+    for (int k = 0; k < 3; ++k) {
+      out.external[ff.v[k]] += ff.external[k];
+      out.internal[ff.v[k]] += ff.internal[k];
+      out.normal[ff.v[k]] += ff.areaNormal;
+      out.area[ff.v[k]] += ff.area / 3.0;
     }
+  }
+  parallelFor(n, 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      if (out.area[k] > 0.0) {
+        out.external[k] /= out.area[k];
+        out.internal[k] /= out.area[k];
+      }
+  });
 }
 
 }  // namespace dsc

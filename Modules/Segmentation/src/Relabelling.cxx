@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsc/Parallel.h"
+
 namespace dsc {
 
 void tetSamplePoints(const Complex& c, Tet t, double voxelVolume, std::vector<Vec3>& out) {
@@ -28,45 +30,87 @@ void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& c
   const int n = data.phases();
   cost.assign(static_cast<std::size_t>(c.tetCapacity()) * n, 0.0);
   const double voxelVolume = data.grid().voxelVolume();
-  std::vector<Vec3> pts;
-  std::vector<double> k(n);
-  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    if (!c.isAlive(Tet(ti))) continue;
-    tetSamplePoints(c, Tet(ti), voxelVolume, pts);
-    double* out = &cost[static_cast<std::size_t>(ti) * n];
-    for (const Vec3& x : pts) {
-      data.costs(x, k.data());
-      for (int l = 0; l < n; ++l) out[l] += k[l];
+  parallelFor(static_cast<std::size_t>(c.tetCapacity()), 1024, [&](std::size_t begin, std::size_t end) {
+    static thread_local std::vector<Vec3> pts;
+    static thread_local std::vector<double> k;
+    k.resize(n);
+    for (std::size_t ti = begin; ti < end; ++ti) {
+      if (!c.isAlive(Tet(static_cast<Index>(ti)))) continue;
+      tetSamplePoints(c, Tet(static_cast<Index>(ti)), voxelVolume, pts);
+      double* out = &cost[ti * n];
+      for (const Vec3& x : pts) {
+        data.costs(x, k.data());
+        for (int l = 0; l < n; ++l) out[l] += k[l];
+      }
+      for (int l = 0; l < n; ++l) out[l] /= static_cast<double>(pts.size());
     }
-    for (int l = 0; l < n; ++l) out[l] /= static_cast<double>(pts.size());
-  }
+  });
 }
+
+namespace {
+
+// The data energy of each label over t's samples, in voxel units, into cost[0..n).
+void tetDataCosts(const Complex& c, const DataTerm& data, Tet t, std::vector<Vec3>& pts,
+                  std::vector<double>& k, double* cost) {
+  const int n = data.phases();
+  const double voxelVolume = data.grid().voxelVolume();
+  tetSamplePoints(c, t, voxelVolume, pts);
+  k.resize(n);
+  std::fill(cost, cost + n, 0.0);
+  for (const Vec3& x : pts) {
+    data.costs(x, k.data());
+    for (int l = 0; l < n; ++l) cost[l] += k[l];
+  }
+  const double perSample = c.volume(t) / voxelVolume / static_cast<double>(pts.size());
+  for (int l = 0; l < n; ++l) cost[l] *= perSample;
+}
+
+}  // namespace
 
 long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   const int n = data.phases();
-  const double voxelVolume = data.grid().voxelVolume();
   const double voxelArea = p.voxelLength * p.voxelLength;
+  const std::size_t capacity = static_cast<std::size_t>(c.tetCapacity());
+  auto candidate = [&](Tet t) {
+    if (!c.isAlive(t)) return false;
+    if (!p.interfaceOnly) return true;
+    for (Index v : c.tetVertices(t))
+      if (c.isInterface(Vertex(v))) return true;
+    return false;
+  };
+  // The data costs do not depend on the labels: those of today's candidates in
+  // parallel first; a tetrahedron that becomes a candidate during the sweep (a
+  // neighbour's relabelling put one of its vertices on the interface) gets its own later.
+  // Buffers reused across calls on this thread; the workers reach them by reference.
+  static thread_local std::vector<double> dataCostBuffer;
+  static thread_local std::vector<unsigned char> readyBuffer;
+  std::vector<double>& dataCost = dataCostBuffer;
+  std::vector<unsigned char>& ready = readyBuffer;
+  dataCost.resize(capacity * n);
+  ready.assign(capacity, 0);
+  parallelFor(capacity, 1024, [&](std::size_t begin, std::size_t end) {
+    static thread_local std::vector<Vec3> pts;
+    static thread_local std::vector<double> k;
+    for (std::size_t ti = begin; ti < end; ++ti) {
+      const Tet t(static_cast<Index>(ti));
+      if (!candidate(t)) continue;
+      tetDataCosts(c, data, t, pts, k, &dataCost[ti * n]);
+      ready[ti] = 1;
+    }
+  });
+
   static thread_local std::vector<Vec3> pts;
-  std::vector<double> cost(n), k(n);
+  static thread_local std::vector<double> k;
+  std::vector<double> cost(n);
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
     const Tet t(ti);
-    if (!c.isAlive(t)) continue;
-    if (p.interfaceOnly) {
-      bool near = false;
-      for (Index v : c.tetVertices(t)) near |= c.isInterface(Vertex(v));
-      if (!near) continue;
-    }
+    if (!candidate(t)) continue;
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
-    tetSamplePoints(c, t, voxelVolume, pts);
-    std::fill(cost.begin(), cost.end(), 0.0);
-    for (const Vec3& x : pts) {
-      data.costs(x, k.data());
-      for (int l = 0; l < n; ++l) cost[l] += k[l];
-    }
-    const double perSample = c.volume(t) / voxelVolume / static_cast<double>(pts.size());
-    for (int l = 0; l < n; ++l) cost[l] *= perSample;
+    double* d = &dataCost[static_cast<std::size_t>(ti) * n];
+    if (!ready[ti]) tetDataCosts(c, data, t, pts, k, d);
+    std::copy(d, d + n, cost.begin());
     for (int i = 0; i < 4; ++i) {
       const Tet nb = c.neighbour(t, i);
       if (!nb.isValid()) continue;  // the box costs nothing

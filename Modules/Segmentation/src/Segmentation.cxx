@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
@@ -31,7 +32,10 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   if (p.maxIterations < 0 || p.maxIterations > 1000000)
     throw ParameterError("max iterations must be in 0..1000000");
   if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
+  if (!(p.freezeDisplacement >= 0.0 && p.freezeDisplacement < 1.0))
+    throw ParameterError("freeze displacement must be in [0, 1) voxel lengths");
   if (p.interfaceFairing) checkFairingParameters(p.fairing);
+  resolveThreads(p.threads);  // throws for a negative or absurd count
   for (int a = 0; a < 3; ++a)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
 }
@@ -89,6 +93,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
   rp.voxelLength = s0;
 
   int calm = 0;  // iterations in a row below stopDisplacement
+  const double freeze = p.freezeDisplacement * s0;
   auto t0 = Clock::now();
   labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
   double eExt = data.updateMeansAndEnergy(r.voxels);
@@ -105,7 +110,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     wasInterface.resize(nv, 0);
     Destinations dest(c);
     double sumMove = 0.0;
-    long moving = 0;
+    long moving = 0, interfaceVertices = 0;
     for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
       const Vertex v(vi);
       if (!c.isAlive(v) || !c.isInterface(v) || forces.area[vi] <= 0.0) {
@@ -133,6 +138,8 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
       if (turn > 0.0) dtFactor[vi] = std::min(3.0, dtFactor[vi] * 1.1);
       else if (turn < 0.0) dtFactor[vi] = std::max(0.1, dtFactor[vi] * 0.9);
       lastMove[vi] = move;
+      ++interfaceVertices;
+      if (move.norm() < freeze) continue;
       sumMove += move.norm();
       ++moving;
       dest.set(v, c.position(v) + move);
@@ -190,11 +197,12 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     r.stats.iterations = it;
     r.stats.energyExternal = eExt;
     r.stats.energyInternal = eInt;
-    const double meanMove = moving > 0 ? sumMove / moving / s0 : 0.0;
+    // Over all interface vertices, the frozen ones with 0.
+    const double meanMove = interfaceVertices > 0 ? sumMove / interfaceVertices / s0 : 0.0;
     const double energy = eExt + eInt;
     energyHistory.push_back(energy);
     if (progress) {
-      IterationReport rep{it, eExt, eInt, meanMove, c.tetCount()};
+      IterationReport rep{it, eExt, eInt, meanMove, c.tetCount(), moving};
       if (!progress(static_cast<double>(it) / std::max(1, p.maxIterations), rep)) {
         r.stats.aborted = true;
         break;
@@ -290,9 +298,10 @@ void requireFinite(const FloatVolume& v, const char* what) {
 
 }  // namespace
 
-SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
-                                    const ProgressCallback& progress) {
-  validateParameters(p, rescaled.geometry);
+namespace {
+
+SegmentationResult segmentIntensityOnThreads(const FloatVolume& rescaled, const SegmentationParameters& p,
+                                             const ProgressCallback& progress) {
   requireFinite(rescaled, "image");
   // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
   // a Gaussian mixture by default, multi-level Otsu on request.
@@ -307,8 +316,9 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
     return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
   };
   std::vector<std::uint8_t> voxelClass(smoothed.voxels.size());
-  for (std::size_t i = 0; i < voxelClass.size(); ++i)
-    voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed.voxels[i]));
+  parallelFor(voxelClass.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed.voxels[i]));
+  });
 
   // The defaults the image decides: its sampling and the edge length.
   const ImageModelEstimate model = estimateImageModel(rescaled, voxelClass, p.phases);
@@ -324,23 +334,26 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
     // The thresholds on each tetrahedron's mean intensity (sampled about once per
     // voxel), or the class of its uniform surroundings in the smoothed image.
     std::vector<Label> labels(c.tetCapacity(), 0);
-    std::vector<Vec3> pts;
     const ImageField& f = data.grid();
-    for (Index t = 0; t < c.tetCapacity(); ++t) {
-      if (!c.isAlive(Tet(t))) continue;
-      const Box b = c.bounds(Tet(t));
-      const int uniform = classes.uniformIn(b.lo, b.hi);
-      if (uniform >= 0) {
-        labels[t] = static_cast<Label>(uniform);
-        continue;
+    parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
+      static thread_local std::vector<Vec3> pts;
+      for (std::size_t ti = begin; ti < end; ++ti) {
+        const Tet t(static_cast<Index>(ti));
+        if (!c.isAlive(t)) continue;
+        const Box b = c.bounds(t);
+        const int uniform = classes.uniformIn(b.lo, b.hi);
+        if (uniform >= 0) {
+          labels[ti] = static_cast<Label>(uniform);
+          continue;
+        }
+        tetSamplePoints(c, t, f.voxelVolume(), pts);
+        double mean = 0.0;
+        for (const Vec3& x : pts) mean += f.sample(x);
+        mean /= static_cast<double>(pts.size());
+        labels[ti] = static_cast<Label>(
+            std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
       }
-      tetSamplePoints(c, Tet(t), f.voxelVolume(), pts);
-      double mean = 0.0;
-      for (const Vec3& x : pts) mean += f.sample(x);
-      mean /= static_cast<double>(pts.size());
-      labels[t] = static_cast<Label>(
-          std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
-    }
+    });
     return labels;
   };
   // Where the smoothed image holds more than one class, the initial mesh is fine.
@@ -353,9 +366,9 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
   return r;
 }
 
-SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
-                                        const SegmentationParameters& p,
-                                        const ProgressCallback& progress) {
+SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>& maps,
+                                                 const SegmentationParameters& p,
+                                                 const ProgressCallback& progress) {
   if (maps.size() < 2) throw ParameterError("the probability model needs at least 2 maps");
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
@@ -399,6 +412,24 @@ SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
   const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
   SegmentationResult r = run(data, q, classAt, classes, init, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
+  return r;
+}
+
+}  // namespace
+
+SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
+                                    const ProgressCallback& progress) {
+  validateParameters(p, rescaled.geometry);
+  SegmentationResult r;
+  withThreads(p.threads, [&] { r = segmentIntensityOnThreads(rescaled, p, progress); });
+  return r;
+}
+
+SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
+                                        const SegmentationParameters& p,
+                                        const ProgressCallback& progress) {
+  SegmentationResult r;
+  withThreads(p.threads, [&] { r = segmentProbabilitiesOnThreads(maps, p, progress); });
   return r;
 }
 

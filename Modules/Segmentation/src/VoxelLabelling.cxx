@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsc/Parallel.h"
+
 namespace dsc {
 
 namespace {
@@ -77,83 +79,132 @@ void rasterise(const Complex& c, const std::array<Index, 3>& v, const VoxelGrid&
 void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool fillVoxels) {
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const std::size_t columns = static_cast<std::size_t>(nx) * ny;
-  static thread_local std::vector<std::int16_t> start;
-  static thread_local std::vector<Crossing> crossings, sorted;
-  static thread_local std::vector<std::int32_t> offset;
-  start.assign(columns, -1);
-  crossings.clear();
   const double zlo = c.box().lo[2];
   const double tol = 1e-9 * c.edgeLength();
 
-  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    const Tet t(ti);
-    if (!c.isAlive(t)) continue;
-    const auto& tv = c.tetVertices(t);
-    for (int i = 0; i < 4; ++i) {
-      const auto& f = kFaceVertex[i];
-      const std::array<Index, 3> fv{tv[f[0]], tv[f[1]], tv[f[2]]};
-      const Tet n = c.neighbour(t, i);
-      if (!n.isValid()) {
-        // A face on the bottom of the box gives the label at the start of its columns.
-        bool bottom = true;
-        for (Index x : fv) bottom &= std::abs(c.position(Vertex(x))[2] - zlo) <= tol;
-        if (!bottom) continue;
-        const auto l = static_cast<std::int16_t>(c.label(t));
-        rasterise(c, fv, g, [&](int col, const double*) { start[col] = l; });
-        continue;
+  // The crossings and the bottom faces' claims, per chunk of tetrahedra in parallel,
+  // then joined in chunk order: the same lists in the same order as one serial walk.
+  struct Claim {
+    std::int32_t column;
+    std::int16_t label;
+  };
+  struct Part {
+    std::vector<Crossing> crossings;
+    std::vector<Claim> claims;
+  };
+  constexpr std::size_t kGrain = 8192;
+  const std::size_t capacity = static_cast<std::size_t>(c.tetCapacity());
+  // Buffers reused across calls on this thread; the workers reach them by reference.
+  static thread_local std::vector<Part> partBuffer;
+  std::vector<Part>& parts = partBuffer;
+  parts.resize(std::max(parts.size(), chunkCount(capacity, kGrain)));
+  parallelChunks(capacity, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    Part& part = parts[chunk];
+    part.crossings.clear();
+    part.claims.clear();
+    for (std::size_t ti = begin; ti < end; ++ti) {
+      const Tet t(static_cast<Index>(ti));
+      if (!c.isAlive(t)) continue;
+      const auto& tv = c.tetVertices(t);
+      for (int i = 0; i < 4; ++i) {
+        const auto& f = kFaceVertex[i];
+        const std::array<Index, 3> fv{tv[f[0]], tv[f[1]], tv[f[2]]};
+        const Tet n = c.neighbour(t, i);
+        if (!n.isValid()) {
+          // A face on the bottom of the box gives the label at the start of its columns.
+          bool bottom = true;
+          for (Index x : fv) bottom &= std::abs(c.position(Vertex(x))[2] - zlo) <= tol;
+          if (!bottom) continue;
+          const auto l = static_cast<std::int16_t>(c.label(t));
+          rasterise(c, fv, g, [&](int col, const double*) { part.claims.push_back({col, l}); });
+          continue;
+        }
+        const Label a = c.label(t), b = c.label(n);
+        if (a >= b) continue;  // each interface face once, from its lower-label side
+        const Vec3 p0 = c.position(Vertex(fv[0])), p1 = c.position(Vertex(fv[1])),
+                   p2 = c.position(Vertex(fv[2]));
+        // The outward normal of t points from a into b: upwards means a lies below.
+        const bool aBelow = triangleAreaNormal(p0, p1, p2)[2] > 0.0;
+        rasterise(c, fv, g, [&](int col, const double* bary) {
+          // bary[k] weighs the vertex opposite edge k, i.e. vertex k.
+          const double z = bary[0] * p0[2] + bary[1] * p1[2] + bary[2] * p2[2];
+          part.crossings.push_back({col, z, static_cast<std::uint8_t>(aBelow ? a : b),
+                                    static_cast<std::uint8_t>(aBelow ? b : a)});
+        });
       }
-      const Label a = c.label(t), b = c.label(n);
-      if (a >= b) continue;  // each interface face once, from its lower-label side
-      const Vec3 p0 = c.position(Vertex(fv[0])), p1 = c.position(Vertex(fv[1])),
-                 p2 = c.position(Vertex(fv[2]));
-      // The outward normal of t points from a into b: upwards means a lies below.
-      const bool aBelow = triangleAreaNormal(p0, p1, p2)[2] > 0.0;
-      rasterise(c, fv, g, [&](int col, const double* bary) {
-        // bary[k] weighs the vertex opposite edge k, i.e. vertex k.
-        const double z = bary[0] * p0[2] + bary[1] * p1[2] + bary[2] * p2[2];
-        crossings.push_back({col, z,
-                             static_cast<std::uint8_t>(aBelow ? a : b),
-                             static_cast<std::uint8_t>(aBelow ? b : a)});
-      });
     }
+  });
+  static thread_local std::vector<std::int16_t> startBuffer;
+  static thread_local std::vector<Crossing> sortedBuffer;
+  static thread_local std::vector<std::int32_t> offsetBuffer, fillBuffer;
+  std::vector<std::int16_t>& start = startBuffer;
+  std::vector<Crossing>& sorted = sortedBuffer;
+  std::vector<std::int32_t>& offset = offsetBuffer;
+  std::vector<std::int32_t>& fill = fillBuffer;
+  start.assign(columns, -1);
+  offset.assign(columns + 1, 0);
+  const std::size_t chunks = chunkCount(capacity, kGrain);
+  for (std::size_t k = 0; k < chunks; ++k) {
+    for (const Claim& x : parts[k].claims) start[x.column] = x.label;
+    for (const Crossing& x : parts[k].crossings) ++offset[x.column + 1];
   }
 
   // Counting sort of the crossings by column, then by height within each column.
-  offset.assign(columns + 1, 0);
-  for (const Crossing& x : crossings) ++offset[x.column + 1];
   for (std::size_t k = 0; k < columns; ++k) offset[k + 1] += offset[k];
-  sorted.resize(crossings.size());
-  {
-    static thread_local std::vector<std::int32_t> fill;
-    fill.assign(offset.begin(), offset.end() - 1);
-    for (const Crossing& x : crossings) sorted[fill[x.column]++] = x;
-  }
+  sorted.resize(offset[columns]);
+  fill.assign(offset.begin(), offset.end() - 1);
+  for (std::size_t k = 0; k < chunks; ++k)
+    for (const Crossing& x : parts[k].crossings) sorted[fill[x.column]++] = x;
 
-  if (fillVoxels) out.labels.resize(columns * static_cast<std::size_t>(nz));
+  // Runs per block of columns in parallel, joined in column order.
+  struct RunPart {
+    std::vector<VoxelRun> runs;
+    long inconsistent = 0;
+  };
+  const std::size_t colGrain = std::max<std::size_t>(64, columns / 64);
+  static thread_local std::vector<RunPart> runPartBuffer;
+  std::vector<RunPart>& runParts = runPartBuffer;
+  runParts.resize(std::max(runParts.size(), chunkCount(columns, colGrain)));
+  const double invDz = 1.0 / g.spacing[2];
+  parallelChunks(columns, colGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    RunPart& part = runParts[chunk];
+    part.runs.clear();
+    part.inconsistent = 0;
+    for (std::size_t col = begin; col < end; ++col) {
+      Crossing* b = sorted.data() + offset[col];
+      Crossing* e = sorted.data() + offset[col + 1];
+      std::sort(b, e, [](const Crossing& x, const Crossing& y) { return x.z < y.z; });
+      int label = start[col] >= 0 ? start[col] : (b != e ? b->below : 0);
+      int k0 = 0;
+      for (Crossing* x = b; x != e && k0 < nz; ++x) {
+        // Voxel centres k dz <= x->z keep the current label (a crossing exactly at a
+        // centre takes effect after it, as the per-voxel walk did).
+        const int k1 = std::clamp(static_cast<int>(std::floor(x->z * invDz)) + 1, k0, nz);
+        if (x->below != label) ++part.inconsistent;
+        if (k1 > k0)
+          part.runs.push_back({static_cast<std::int32_t>(col), k0, k1, static_cast<std::uint8_t>(label)});
+        k0 = k1;
+        label = x->above;
+      }
+      if (k0 < nz)
+        part.runs.push_back({static_cast<std::int32_t>(col), k0, nz, static_cast<std::uint8_t>(label)});
+    }
+  });
   out.runs.clear();
   out.inconsistentCrossings = 0;
-  const double invDz = 1.0 / g.spacing[2];
-  for (std::size_t col = 0; col < columns; ++col) {
-    Crossing* b = sorted.data() + offset[col];
-    Crossing* e = sorted.data() + offset[col + 1];
-    std::sort(b, e, [](const Crossing& x, const Crossing& y) { return x.z < y.z; });
-    int label = start[col] >= 0 ? start[col] : (b != e ? b->below : 0);
-    int k0 = 0;
-    for (Crossing* x = b; x != e && k0 < nz; ++x) {
-      // Voxel centres k dz <= x->z keep the current label (a crossing exactly at a
-      // centre takes effect after it, as the per-voxel walk did).
-      const int k1 = std::clamp(static_cast<int>(std::floor(x->z * invDz)) + 1, k0, nz);
-      if (x->below != label) ++out.inconsistentCrossings;
-      if (k1 > k0) out.runs.push_back({static_cast<std::int32_t>(col), k0, k1, static_cast<std::uint8_t>(label)});
-      k0 = k1;
-      label = x->above;
-    }
-    if (k0 < nz) out.runs.push_back({static_cast<std::int32_t>(col), k0, nz, static_cast<std::uint8_t>(label)});
+  for (std::size_t k = 0; k < chunkCount(columns, colGrain); ++k) {
+    out.runs.insert(out.runs.end(), runParts[k].runs.begin(), runParts[k].runs.end());
+    out.inconsistentCrossings += runParts[k].inconsistent;
   }
-  if (fillVoxels)
-    for (const VoxelRun& r : out.runs)
-      for (int k = r.k0; k < r.k1; ++k)
-        out.labels[r.column + columns * static_cast<std::size_t>(k)] = r.label;
+  if (fillVoxels) {
+    out.labels.resize(columns * static_cast<std::size_t>(nz));
+    parallelFor(out.runs.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t j = begin; j < end; ++j) {
+        const VoxelRun& r = out.runs[j];
+        for (int k = r.k0; k < r.k1; ++k) out.labels[r.column + columns * static_cast<std::size_t>(k)] = r.label;
+      }
+    });
+  }
 }
 
 }  // namespace dsc

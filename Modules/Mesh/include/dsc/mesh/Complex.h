@@ -102,8 +102,15 @@ class Complex {
   // A failed improvement of t, remembered until its surroundings change: true if t was
   // marked and no vertex of its vertices' stars changed since (O(4 stars)). New
   // tetrahedra and compact() clear the mark.
-  void markFailedImprovement(Tet t) { tfailed_[t.idx()] = version_ + 1; }
+  void markFailedImprovement(Tet t) {
+    tfailed_[t.idx()] = version_ + 1;
+    tfailedQuality_[t.idx()] = static_cast<float>(quality(t));
+  }
   bool failedImprovementStands(Tet t) const;
+  // The quality t had when its improvement last failed, or -1 if it is not marked.
+  double failedImprovementQuality(Tet t) const {
+    return tfailed_[t.idx()] != 0 ? tfailedQuality_[t.idx()] : -1.0;
+  }
 
   std::uint8_t boxMask(Vertex v) const { return vbox_[v.idx()]; }
   bool isBoxVertex(Vertex v) const { return vbox_[v.idx()] != 0; }
@@ -214,6 +221,7 @@ class Complex {
   std::vector<Label> tlabel_;
   std::vector<std::uint8_t> talive_;
   std::vector<std::uint64_t> tfailed_;  // markFailedImprovement's version, 0 = none
+  std::vector<float> tfailedQuality_;   // and the tetrahedron's quality then
   std::vector<Index> freeT_;
 
   // Scratch for traversals: an element is visited when its stamp equals the current one,

@@ -30,6 +30,11 @@ struct RepairParameters {
   // Only vertices of tetrahedra below this quality are smoothed (the lattice's are 0.66).
   double smoothBelowQuality = 0.45;
   int passes = 2;  // sweeps over the neighbourhood per call
+  // A tetrahedron whose improvement failed is tried again only once its neighbourhood
+  // changed and, when this is > 0, its quality dropped by more than this since: while
+  // the interface moves, every star changes at every sub-step, and retrying the same
+  // hopeless low-quality tetrahedra was most of the mesh time. 0: retry on any change.
+  double retryQualityDrop = 0.0;
   // Never change the interface: only interface-preserving collapses, no long-edge splits
   // (the final quality pass).
   bool keepInterface = false;

@@ -35,6 +35,15 @@ enum class Sampling {
 };
 constexpr double kSharpMixedness = 0.2;
 
+// The engine's deformation settings as the segmentation uses them: a tetrahedron whose
+// improvement failed is retried only once its quality dropped by 0.05 (the interface
+// moves at every sub-step, so its neighbourhood always changed).
+inline DeformParameters segmentationDeformParameters() {
+  DeformParameters d;
+  d.repair.retryQualityDrop = 0.05;
+  return d;
+}
+
 struct SegmentationParameters {
   Initialisation initialisation = Initialisation::Mixture;
   Sampling sampling = Sampling::Auto;  // intensity model only; probability maps: trilinear
@@ -62,10 +71,16 @@ struct SegmentationParameters {
   // iterations. On noisy images the energy keeps creeping down by ~0.01 % per
   // iteration as the interface jitters; 0.1 % per 10 iterations ends that plateau.
   double stopDisplacement = 0.01;
+  // The active set: an interface vertex whose step this iteration is shorter than this
+  // (voxel lengths) stays where it is, and its star is not repaired. Its adaptive step
+  // keeps following the forces, so a vertex that creeps one way grows its step and
+  // wakes, while one that jitters about its data equilibrium (the noise floor of real
+  // scans) shrinks its step and stays frozen. 0 = every vertex moves.
+  double freezeDisplacement = 0.05;
   int stopCalmIterations = 3;
   double stopEnergyChange = 1e-3;
   int stopWindow = 10;
-  DeformParameters deform;
+  DeformParameters deform = segmentationDeformParameters();
   // Adaptivity (paper section 4): coarsen every this many iterations (0 = never). The
   // curvature bound is in voxel units here (the paper's 0.03 per voxel) and converted.
   int coarseningInterval = 5;
@@ -76,6 +91,9 @@ struct SegmentationParameters {
   bool interfaceFairing = true;
   InterfaceFairingParameters fairing;
   bool finalQualityPass = true;  // improve the worst elements at the end, interfaces kept
+  // Worker threads for the voxel passes, the forces, the relabelling and the mesh work
+  // (0 = all cores). The result is the same for every thread count.
+  int threads = 0;
 };
 
 // One line of progress; the callback returns false to abort.
@@ -84,6 +102,7 @@ struct IterationReport {
   double energyExternal = 0.0, energyInternal = 0.0;
   double meanDisplacement = 0.0;  // voxel lengths
   long tetrahedra = 0;
+  long activeVertices = 0;  // interface vertices given a destination this iteration
 };
 using ProgressCallback = std::function<bool(double fraction, const IterationReport&)>;
 

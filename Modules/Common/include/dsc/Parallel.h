@@ -1,0 +1,38 @@
+// Threads for the voxel passes, the forces and the mesh work, with results that do not
+// depend on how many there are: work is cut into chunks whose boundaries depend only on
+// the problem size and a grain, each chunk writes its own outputs, and whatever is
+// combined across chunks is combined in chunk order. oneTBB stays inside Parallel.cxx.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace dsc {
+
+// The worker count that `requested` threads means here: requested itself if > 0, else
+// every core the process may use. Throws ParameterError if requested < 0 or > 4096.
+int resolveThreads(int requested);
+
+// Runs f with at most resolveThreads(threads) workers for every parallel loop inside it
+// (nested calls keep the outer limit when they ask for 0). Exceptions thrown by f or by
+// a loop body reach the caller.
+void withThreads(int threads, const std::function<void()>& f);
+
+// Calls body(chunk, begin, end) for the consecutive chunks [begin, end) of [0, n), each
+// of `grain` items (the last may be shorter), in parallel and in no particular order.
+void parallelChunks(std::size_t n, std::size_t grain,
+                    const std::function<void(std::size_t chunk, std::size_t begin, std::size_t end)>& body);
+
+// The number of chunks parallelChunks makes of n items.
+inline std::size_t chunkCount(std::size_t n, std::size_t grain) {
+  return grain == 0 ? 0 : (n + grain - 1) / grain;
+}
+
+// parallelChunks without the chunk index: for loops whose iterations write only their
+// own outputs.
+inline void parallelFor(std::size_t n, std::size_t grain,
+                        const std::function<void(std::size_t begin, std::size_t end)>& body) {
+  parallelChunks(n, grain, [&](std::size_t, std::size_t b, std::size_t e) { body(b, e); });
+}
+
+}  // namespace dsc
