@@ -112,6 +112,11 @@ std::vector<ParameterSpec> buildTable() {
   t.push_back(constrained(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
                                   "Iteration cap (0..100000 on the command line)", "200", "N"),
                           "0", "5000", "10"));
+  t.push_back(constrained(flagged("segmentation", K::Integer, "threads", "threads", "Threads",
+                                  "Worker threads (0 = all cores; 0..4096 on the command line); the result is the "
+                                  "same for every count",
+                                  "0", "N"),
+                          "0", "256", "1"));
 
   // Intensity rescaling (advanced).
   t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",

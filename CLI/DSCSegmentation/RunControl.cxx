@@ -104,8 +104,11 @@ void ProgressReporter::stageProgress(double fraction) {
   stageLast_ = fraction;
   if (mode_ == Mode::Human && showHuman_) {
     const int percent = static_cast<int>(100.0 * fraction);
-    if (percent / 10 != lastPercent_ / 10 || (percent == 100 && lastPercent_ != 100)) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool due = percent != lastPercent_ && now - lastHuman_ >= std::chrono::seconds(2);
+    if (percent / 10 != lastPercent_ / 10 || (percent == 100 && lastPercent_ != 100) || due) {
       lastPercent_ = percent;
+      lastHuman_ = now;
       std::fprintf(stderr, "DSCSegmentation: %3d %%\n", percent);
       std::fflush(stderr);
     }
@@ -115,9 +118,13 @@ void ProgressReporter::stageProgress(double fraction) {
 
 void ProgressReporter::emit(double overall, double stageFraction) {
   if (mode_ != Mode::Slicer) return;
-  overall = std::clamp(overall, 0.0, 1.0);
-  if (overall < lastOverall_ + 0.005 && !(overall == 1.0 && lastOverall_ < 1.0) && lastOverall_ >= 0.0) return;
+  overall = std::clamp(std::max(overall, lastOverall_), 0.0, 1.0);  // never falls
+  const auto now = std::chrono::steady_clock::now();
+  const bool quiet = now - lastEmit_ < std::chrono::seconds(1);
+  if (overall < lastOverall_ + 0.005 && quiet && !(overall == 1.0 && lastOverall_ < 1.0) && lastOverall_ >= 0.0)
+    return;
   lastOverall_ = overall;
+  lastEmit_ = now;
   std::printf("<filter-progress>%.4f</filter-progress>\n<filter-stage-progress>%.4f</filter-stage-progress>\n",
               overall, stageFraction);
   std::fflush(stdout);

@@ -47,7 +47,8 @@ class OutputWriting {
 //    <filter-stage-progress> (current stage) on stdout, flushed, then <filter-end> with
 //    the wall time in seconds.
 //  - human: a line "DSCSegmentation: NN %" on stderr every 10 % of the stages that ask
-//    for it; nothing when quiet.
+//    for it, and at least every 2 seconds while they advance; nothing when quiet.
+// Slicer's value is sent when it has grown by 0.005, or after a second without one.
 class ProgressReporter {
  public:
   enum class Mode { Slicer, Human, Quiet };
@@ -71,6 +72,7 @@ class ProgressReporter {
   double begin_ = 0.0, end_ = 0.0, stageLast_ = 0.0, lastOverall_ = -1.0;
   bool showHuman_ = false;
   int lastPercent_ = -10;
+  std::chrono::steady_clock::time_point lastHuman_, lastEmit_;
 };
 
 }  // namespace dsc::cli

@@ -151,6 +151,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     if (!(o.edgeVoxels == 0.0 || (o.edgeVoxels >= 0.5 && o.edgeVoxels <= 100.0)))
       throw ParameterError("--edge-voxels: must be 0 (from the image) or in [0.5, 100] voxel lengths");
   }
+  o.threads = a.integer("threads");
+  if (o.threads < 0 || o.threads > 4096) throw ParameterError("--threads: must be in 0..4096 (0 = all cores)");
   o.maxIterations = a.integer("maxIterations");
   if (o.maxIterations < 0 || o.maxIterations > 100000)
     throw ParameterError("--max-iterations: must be in 0..100000");

@@ -25,6 +25,7 @@ struct SegmentationOptions {
   double edgeLength = 0.0;      // mm; 0 = from the image (2 or 3 voxel lengths)
   double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
   int maxIterations = 200;
+  int threads = 0;              // 0 = all cores
   int relabelInterval = 5;
   bool otsuInit = false;        // --init otsu (default: mixture)
   bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)

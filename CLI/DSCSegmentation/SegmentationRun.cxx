@@ -50,6 +50,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   filter->SetAlpha(o.alpha);
   filter->SetEdgeLength(o.edgeLength);
   filter->SetMaximumNumberOfIterations(static_cast<unsigned>(o.maxIterations));
+  filter->SetNumberOfThreads(static_cast<unsigned>(o.threads));
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.otsuInit);
   filter->SetInterfaceFairing(o.fairing);

@@ -6,6 +6,7 @@
 
 #include "MeasurementsReport.h"
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/StagedFile.h"
 
 namespace dsc::cli {
@@ -43,7 +44,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
-     << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(o.sampling) << "},\n";
+     << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(o.sampling)
+     << ", \"threads\": " << resolveThreads(o.threads) << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {

@@ -180,22 +180,21 @@ int speedBenchmark(int argc, char** argv) {
   }
   std::vector<Case> list;
   PhantomVolumes p100, p512;
+  auto phantom = [](int n, double variance) {
+    PhantomParameters pp;
+    pp.size = {n, n, n};
+    pp.noiseVariance = variance;
+    pp.seed = 1;
+    return generatePhantom(pp);
+  };
   if (has("cement") && !cement.voxels.empty()) list.push_back({"cement 128^3", cement});
   if (has("phantom100")) {
-    PhantomParameters pp;
-    pp.size = {100, 100, 100};
-    pp.noiseVariance = 0.1;
-    pp.seed = 1;
-    p100 = generatePhantom(pp);
+    p100 = phantom(100, 0.1);
     list.push_back({"phantom 100^3, variance 0.1", p100.image, &p100.labels});
   }
   if (has("cement256") && !cement.voxels.empty()) list.push_back({"cement mirrored 256^3", mirrorTile(cement, 2)});
   if (has("phantom512")) {
-    PhantomParameters pp;
-    pp.size = {512, 512, 512};
-    pp.noiseVariance = 0.05;
-    pp.seed = 1;
-    p512 = generatePhantom(pp);
+    p512 = phantom(512, 0.05);
     list.push_back({"phantom 512^3, variance 0.05", p512.image, &p512.labels});
   }
   if (has("cement512") && !cement.voxels.empty()) list.push_back({"cement mirrored 512^3", mirrorTile(cement, 4)});

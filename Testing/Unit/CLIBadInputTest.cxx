@@ -134,6 +134,8 @@ TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
   expectError(in + " --alpha -1", "--alpha");
   expectError(in + " --edge-length 0", "--edge-length");
   expectError(in + " --max-iterations -5", "--max-iterations");
+  expectError(in + " --threads -1", "--threads");
+  expectError(in + " --threads 100000", "--threads");
   expectError(in + " --init kmeans", "--init");
   expectError(in + " --sampling cubic", "--sampling");
   expectError(in + " --edge-voxels 0.2", "--edge-voxels");

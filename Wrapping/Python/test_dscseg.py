@@ -40,6 +40,16 @@ def main():
     lin = dscseg.segment(image, phases=3, spacing=spacing, sampling="linear", edge_length=3.0)
     assert lin["sampling"] == "linear" and abs(lin["edge_length_used"] - 3.0) < 1e-9
     assert float(np.mean(lin["labelmap"] == truth)) > 0.97
+    # The same mesh for any thread count.
+    one = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=1)
+    two = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=2)
+    assert np.array_equal(one["points"], two["points"]) and np.array_equal(one["tetrahedra"], two["tetrahedra"])
+    assert np.array_equal(one["labels"], two["labels"]) and np.array_equal(one["labelmap"], two["labelmap"])
+    try:
+        dscseg.segment(image, threads=-1)
+        raise AssertionError("a negative thread count must be refused")
+    except ValueError:
+        pass
     try:
         dscseg.segment(image, sampling="cubic")
         raise AssertionError("an unknown sampling must be refused")

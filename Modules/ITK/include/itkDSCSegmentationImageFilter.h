@@ -59,6 +59,11 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkGetConstMacro(EdgeLength, double);
   itkSetClampMacro(MaximumNumberOfIterations, unsigned, 0, 1000000);
   itkGetConstMacro(MaximumNumberOfIterations, unsigned);
+  // Worker threads of the segmentation (0 = all cores). The mesh and the label image are
+  // the same for every count. (ITK's NumberOfWorkUnits is for region-split filters; this
+  // one is global.)
+  itkSetClampMacro(NumberOfThreads, unsigned, 0, 4096);
+  itkGetConstMacro(NumberOfThreads, unsigned);
   itkSetMacro(RelabelInterval, unsigned);
   itkGetConstMacro(RelabelInterval, unsigned);
   // Multi-level Otsu instead of the Gaussian mixture for the initial labels.
@@ -104,6 +109,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   double m_Alpha = 0.1;
   double m_EdgeLength = 0.0;
   unsigned m_MaximumNumberOfIterations = 200;
+  unsigned m_NumberOfThreads = 0;
   unsigned m_RelabelInterval = 5;
   bool m_UseOtsuInitialisation = false;
   bool m_InterfaceFairing = true;

@@ -77,6 +77,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   p.alpha = m_Alpha;
   p.edgeLength = m_EdgeLength;
   p.maxIterations = static_cast<int>(m_MaximumNumberOfIterations);
+  p.threads = static_cast<int>(m_NumberOfThreads);
   p.relabelInterval = static_cast<int>(m_RelabelInterval);
   p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
   p.interfaceFairing = m_InterfaceFairing;

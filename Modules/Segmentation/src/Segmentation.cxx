@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
@@ -53,26 +54,44 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
   return L;
 }
 
-// The iteration loop shared by both models; `initialLabel` labels the lattice.
-SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
+// The first complex of both models: the lattice, fine where the first classification
+// (classAt, classes) is not uniform, labelled by `initialLabels`.
+Complex initialComplex(const DataTerm& data, const SegmentationParameters& p,
                        const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
-                       const std::function<std::vector<Label>(const Complex&)>& initialLabels,
+                       const std::function<std::vector<Label>(const Complex&)>& initialLabels) {
+  const ImageField& grid = data.grid();
+  InitialMeshParameters ip;
+  ip.edgeLength = latticeEdge(p, grid);
+  ip.coarseLevels = p.initialCoarseLevels;
+  ip.voxelVolume = grid.voxelVolume();
+  Complex c = buildInitialComplex(grid.box(), ip, classAt,
+                                  [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); });
+  c.setAllLabels(initialLabels(c));
+  c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
+  return c;
+}
+
+// The iteration loop shared by both models, from the initial complex.
+SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParameters& p,
                        const ProgressCallback& progress) {
   SegmentationResult r;
+  // Progress never falls; the iterations take it to kIterationShare, the final fairing
+  // and quality pass the rest; the set-up reports 0 (a sign of life on big images).
+  constexpr double kIterationShare = 0.95;
+  double reported = 0.0;
+  IterationReport last;
+  auto report = [&](double fraction) {
+    reported = std::max(reported, std::min(1.0, fraction));
+    return !progress || progress(reported, last);
+  };
   const ImageField& grid = data.grid();
   const double s0 = std::cbrt(grid.voxelVolume());
   const double L = latticeEdge(p, grid);
   r.stats.edgeLength = L;
-  InitialMeshParameters ip;
-  ip.edgeLength = L;
-  ip.coarseLevels = p.initialCoarseLevels;
-  ip.voxelVolume = grid.voxelVolume();
-  r.complex = buildInitialComplex(grid.box(), ip, classAt,
-                                  [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); });
+  r.complex = std::move(initial);
   Complex& c = r.complex;
-  c.setAllLabels(initialLabels(c));
-  c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   r.stats.initialTetrahedra = c.tetCount();
+  report(0.0);
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
   // Flat interface parts keep edges up to 3 L that the coarsening gives them (the same
@@ -150,6 +169,11 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     t0 = Clock::now();
     deform(c, dest, deformParameters);
     r.stats.secondsMesh += since(t0);
+    if (!report(reported)) {  // a sign of life within the iteration; the caller may stop here
+      r.stats.iterations = it;
+      r.stats.aborted = true;
+      break;
+    }
 
     // Relabelling.
     if (p.relabelInterval > 0 && it % p.relabelInterval == 0) {
@@ -201,12 +225,13 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     const double meanMove = interfaceVertices > 0 ? sumMove / interfaceVertices / s0 : 0.0;
     const double energy = eExt + eInt;
     energyHistory.push_back(energy);
-    if (progress) {
-      IterationReport rep{it, eExt, eInt, meanMove, c.tetCount(), moving};
-      if (!progress(static_cast<double>(it) / std::max(1, p.maxIterations), rep)) {
-        r.stats.aborted = true;
-        break;
-      }
+    last = IterationReport{it, eExt, eInt, meanMove, c.tetCount(), moving};
+    // How far along: the iterations against the cap, or the frozen share of the
+    // interface (which reaches about 1 as it converges), whichever is further.
+    const double frozen = interfaceVertices > 0 ? 1.0 - static_cast<double>(moving) / interfaceVertices : 1.0;
+    if (!report(kIterationShare * std::max(static_cast<double>(it) / std::max(1, p.maxIterations), frozen))) {
+      r.stats.aborted = true;
+      break;
     }
     // Stopping rules: the interface stands still, or the energy no longer drops.
     calm = meanMove < p.stopDisplacement ? calm + 1 : 0;
@@ -226,6 +251,7 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     }
   }
   r.stats.energyExternal = eExt;
+  if (!r.stats.aborted && !report(kIterationShare)) r.stats.aborted = true;
   if (p.interfaceFairing && !r.stats.aborted) {
     t0 = Clock::now();
     InterfaceFairingParameters fp = p.fairing;
@@ -234,8 +260,9 @@ SegmentationResult run(DataTerm& data, const SegmentationParameters& p,
     r.stats.fairing = fairInterface(c, fp);
     r.stats.secondsFairing = since(t0);
     r.stats.secondsMesh += since(t0);
+    if (!report(0.5 * (1.0 + kIterationShare))) r.stats.aborted = true;
   }
-  if (p.finalQualityPass) {
+  if (p.finalQualityPass && !r.stats.aborted) {
     t0 = Clock::now();
     improveQuality(c);
     r.stats.secondsQualityPass = since(t0);
@@ -304,23 +331,25 @@ SegmentationResult segmentIntensityOnThreads(const FloatVolume& rescaled, const 
                                              const ProgressCallback& progress) {
   requireFinite(rescaled, "image");
   // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
-  // a Gaussian mixture by default, multi-level Otsu on request.
-  const FloatVolume smoothed = gaussianBlur(
+  // a Gaussian mixture by default, multi-level Otsu on request. The smoothed image and
+  // its classes serve the start only and are released before the iterations.
+  std::optional<FloatVolume> smoothed = gaussianBlur(
       rescaled, std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
                           rescaled.geometry.spacing[2]));
   const std::vector<double> thresholds =
       p.initialisation == Initialisation::Otsu
-          ? otsuThresholds(smoothed, p.phases)
-          : fitMixtureThresholds(computeHistogram(smoothed, 256), p.phases).thresholds;
+          ? otsuThresholds(*smoothed, p.phases)
+          : fitMixtureThresholds(computeHistogram(*smoothed, 256), p.phases).thresholds;
   auto classOf = [&](double value) {
     return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
   };
-  std::vector<std::uint8_t> voxelClass(smoothed.voxels.size());
+  std::vector<std::uint8_t> voxelClass(smoothed->voxels.size());
   parallelFor(voxelClass.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed.voxels[i]));
+    for (std::size_t i = begin; i < end; ++i) voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed->voxels[i]));
   });
 
   // The defaults the image decides: its sampling and the edge length.
+  if (progress) progress(0.0, IterationReport{});
   const ImageModelEstimate model = estimateImageModel(rescaled, voxelClass, p.phases);
   const bool nearest = p.sampling == Sampling::Nearest ||
                        (p.sampling == Sampling::Auto && model.mixedness < kSharpMixedness);
@@ -329,37 +358,42 @@ SegmentationResult segmentIntensityOnThreads(const FloatVolume& rescaled, const 
   if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
 
   DataTerm data = DataTerm::intensity(ImageField(rescaled, interpolation), p.phases);
-  const VoxelClasses classes(smoothed.geometry.size, smoothed.geometry.spacing, std::move(voxelClass));
-  auto init = [&](const Complex& c) {
-    // The thresholds on each tetrahedron's mean intensity (sampled about once per
-    // voxel), or the class of its uniform surroundings in the smoothed image.
-    std::vector<Label> labels(c.tetCapacity(), 0);
-    const ImageField& f = data.grid();
-    parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
-      static thread_local std::vector<Vec3> pts;
-      for (std::size_t ti = begin; ti < end; ++ti) {
-        const Tet t(static_cast<Index>(ti));
-        if (!c.isAlive(t)) continue;
-        const Box b = c.bounds(t);
-        const int uniform = classes.uniformIn(b.lo, b.hi);
-        if (uniform >= 0) {
-          labels[ti] = static_cast<Label>(uniform);
-          continue;
+  Complex initial;
+  {
+    const VoxelClasses classes(smoothed->geometry.size, smoothed->geometry.spacing, std::move(voxelClass));
+    // Where the smoothed image holds more than one class, the initial mesh is fine.
+    const ImageField smoothField(std::move(*smoothed));
+    smoothed.reset();
+    auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
+    auto init = [&](const Complex& c) {
+      // The thresholds on each tetrahedron's mean intensity (sampled about once per
+      // voxel), or the class of its uniform surroundings in the smoothed image.
+      std::vector<Label> labels(c.tetCapacity(), 0);
+      const ImageField& f = data.grid();
+      parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
+        static thread_local std::vector<Vec3> pts;
+        for (std::size_t ti = begin; ti < end; ++ti) {
+          const Tet t(static_cast<Index>(ti));
+          if (!c.isAlive(t)) continue;
+          const Box b = c.bounds(t);
+          const int uniform = classes.uniformIn(b.lo, b.hi);
+          if (uniform >= 0) {
+            labels[ti] = static_cast<Label>(uniform);
+            continue;
+          }
+          tetSamplePoints(c, t, f.voxelVolume(), pts);
+          double mean = 0.0;
+          for (const Vec3& x : pts) mean += f.sample(x);
+          mean /= static_cast<double>(pts.size());
+          labels[ti] = static_cast<Label>(
+              std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
         }
-        tetSamplePoints(c, t, f.voxelVolume(), pts);
-        double mean = 0.0;
-        for (const Vec3& x : pts) mean += f.sample(x);
-        mean /= static_cast<double>(pts.size());
-        labels[ti] = static_cast<Label>(
-            std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
-      }
-    });
-    return labels;
-  };
-  // Where the smoothed image holds more than one class, the initial mesh is fine.
-  const ImageField smoothField(smoothed);
-  auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
-  SegmentationResult r = run(data, q, classAt, classes, init, progress);
+      });
+      return labels;
+    };
+    initial = initialComplex(data, q, classAt, classes, init);
+  }
+  SegmentationResult r = run(std::move(initial), data, q, progress);
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
@@ -409,8 +443,12 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
   std::vector<std::uint8_t> voxelClass(maps[0].voxels.size());
   for (std::size_t i = 0; i < voxelClass.size(); ++i)
     voxelClass[i] = static_cast<std::uint8_t>(mostProbable([&](int k) { return maps[k].voxels[i]; }));
-  const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
-  SegmentationResult r = run(data, q, classAt, classes, init, progress);
+  Complex initial;
+  {
+    const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
+    initial = initialComplex(data, q, classAt, classes, init);
+  }
+  SegmentationResult r = run(std::move(initial), data, q, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   return r;
 }

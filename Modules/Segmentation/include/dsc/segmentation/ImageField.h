@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "dsc/image/Volume.h"
@@ -21,6 +22,12 @@ class ImageField {
   ImageField() = default;
   explicit ImageField(const FloatVolume& v, Interpolation interpolation = Interpolation::Linear)
       : size_(v.geometry.size), spacing_(v.geometry.spacing), data_(v.voxels), interpolation_(interpolation) {
+    for (int a = 0; a < 3; ++a) inv_[a] = 1.0 / spacing_[a];
+  }
+  // Takes the voxels over instead of copying them.
+  explicit ImageField(FloatVolume&& v, Interpolation interpolation = Interpolation::Linear)
+      : size_(v.geometry.size), spacing_(v.geometry.spacing), data_(std::move(v.voxels)),
+        interpolation_(interpolation) {
     for (int a = 0; a < 3; ++a) inv_[a] = 1.0 / spacing_[a];
   }
 
