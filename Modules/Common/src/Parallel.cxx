@@ -1,27 +1,153 @@
 #include "dsc/Parallel.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "dsc/Error.h"
 
 namespace dsc {
 
+namespace {
+
+// The cores this process may run on (its affinity mask, which a batch scheduler sets),
+// at least 1.
+int availableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// Workers that sleep on a condition variable between loops. (A pool whose idle workers
+// spin, as oneTBB's do, took cycles from the serial mesh work on a machine whose two
+// cores are hyper-threads of one.) One loop at a time; a loop started while another
+// runs, or from inside one, runs on its calling thread alone.
+class WorkerPool {
+ public:
+  static WorkerPool& instance() {
+    static WorkerPool pool(availableCores() - 1);
+    return pool;
+  }
+
+  // Runs body(c) for c in [0, chunks) on the caller and up to helpers workers.
+  void run(std::size_t chunks, int helpers, const std::function<void(std::size_t)>& body) {
+    helpers = std::min(helpers, static_cast<int>(threads_.size()));
+    std::unique_lock<std::mutex> busy(busy_, std::defer_lock);
+    if (insideLoop() || helpers <= 0 || !busy.try_lock()) {
+      for (std::size_t c = 0; c < chunks; ++c) body(c);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      body_ = &body;
+      chunks_ = chunks;
+      next_.store(0);
+      wanted_ = helpers;
+      working_ = helpers;
+      error_ = nullptr;
+      ++generation_;
+    }
+    wake_.notify_all();
+    work();
+    std::unique_lock<std::mutex> lock(m_);
+    done_.wait(lock, [&] { return working_ == 0; });
+    body_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+
+ private:
+  explicit WorkerPool(int workers) {
+    for (int id = 0; id < workers; ++id) threads_.emplace_back([this, id] { loop(id); });
+  }
+
+  static bool& insideLoopFlag() {
+    static thread_local bool inside = false;
+    return inside;
+  }
+  static bool insideLoop() { return insideLoopFlag(); }
+
+  // Takes chunks until none is left; the first exception is kept for the caller.
+  void work() {
+    insideLoopFlag() = true;
+    for (std::size_t c; (c = next_.fetch_add(1)) < chunks_;) {
+      try {
+        (*body_)(c);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m_);
+        if (!error_) error_ = std::current_exception();
+      }
+    }
+    insideLoopFlag() = false;
+  }
+
+  void loop(int id) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        wake_.wait(lock, [&] { return stop_ || (generation_ != seen && id < wanted_); });
+        if (stop_) return;
+        seen = generation_;
+      }
+      work();
+      std::lock_guard<std::mutex> lock(m_);
+      if (--working_ == 0) done_.notify_one();
+    }
+  }
+
+  std::mutex busy_;  // held by the caller of the running loop
+  std::mutex m_;
+  std::condition_variable wake_, done_;
+  std::vector<std::thread> threads_;
+  const std::function<void(std::size_t)>* body_ = nullptr;
+  std::size_t chunks_ = 0;
+  std::atomic<std::size_t> next_{0};
+  int wanted_ = 0, working_ = 0;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+// The thread limit of the calling thread's current withThreads scope (0: none).
+int& threadLimit() {
+  static thread_local int limit = 0;
+  return limit;
+}
+
+}  // namespace
+
 int resolveThreads(int requested) {
   if (requested < 0 || requested > 4096) throw ParameterError("threads must be in 0..4096 (0 = all cores)");
-  if (requested > 0) return requested;
-  return tbb::info::default_concurrency();
+  return requested > 0 ? requested : availableCores();
 }
 
 void withThreads(int threads, const std::function<void()>& f) {
-  if (threads == 0 && tbb::this_task_arena::current_thread_index() != tbb::task_arena::not_initialized) {
-    f();  // inside an arena already: keep its limit
-    return;
+  const int outer = threadLimit();
+  const int limit = threads == 0 && outer > 0 ? outer : resolveThreads(threads);
+  threadLimit() = limit;
+  try {
+    f();
+  } catch (...) {
+    threadLimit() = outer;
+    throw;
   }
-  tbb::task_arena arena(resolveThreads(threads));
-  arena.execute(f);
+  threadLimit() = outer;
 }
 
 void parallelChunks(std::size_t n, std::size_t grain,
@@ -29,16 +155,12 @@ void parallelChunks(std::size_t n, std::size_t grain,
   if (n == 0) return;
   if (grain == 0) grain = 1;
   const std::size_t chunks = chunkCount(n, grain);
-  auto run = [&](std::size_t c) { body(c, c * grain, std::min(n, (c + 1) * grain)); };
-  if (chunks == 1 || tbb::this_task_arena::max_concurrency() == 1) {
-    for (std::size_t c = 0; c < chunks; ++c) run(c);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t c = r.begin(); c != r.end(); ++c) run(c);
-                    },
-                    tbb::simple_partitioner());
+  const std::function<void(std::size_t)> chunk = [&](std::size_t c) {
+    body(c, c * grain, std::min(n, (c + 1) * grain));
+  };
+  const int limit = threadLimit() > 0 ? threadLimit() : availableCores();
+  const int helpers = static_cast<int>(std::min<std::size_t>(chunks, static_cast<std::size_t>(limit))) - 1;
+  WorkerPool::instance().run(chunks, helpers, chunk);
 }
 
 }  // namespace dsc

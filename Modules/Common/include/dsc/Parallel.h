@@ -1,7 +1,8 @@
-// Threads for the voxel passes, the forces and the mesh work, with results that do not
+// Threads for the voxel passes, the forces and the relabelling, with results that do not
 // depend on how many there are: work is cut into chunks whose boundaries depend only on
 // the problem size and a grain, each chunk writes its own outputs, and whatever is
-// combined across chunks is combined in chunk order. oneTBB stays inside Parallel.cxx.
+// combined across chunks is combined in chunk order. The workers (standard threads, one
+// pool per process) live in Parallel.cxx.
 #pragma once
 
 #include <cstddef>
@@ -10,7 +11,8 @@
 namespace dsc {
 
 // The worker count that `requested` threads means here: requested itself if > 0, else
-// every core the process may use. Throws ParameterError if requested < 0 or > 4096.
+// every core the process may use (its CPU affinity, as a batch scheduler sets it).
+// Throws ParameterError if requested < 0 or > 4096. No more threads than cores run.
 int resolveThreads(int requested);
 
 // Runs f with at most resolveThreads(threads) workers for every parallel loop inside it
