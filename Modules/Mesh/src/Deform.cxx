@@ -112,6 +112,7 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
     moved.insert(moved.end(), blocked.begin(), blocked.end());
     if (!moved.empty()) s.repair += repairAround(c, moved, p.repair);
     d.fit(c);
+    if (p.afterSubstep && !p.afterSubstep()) break;
   }
   s.unfinished = std::count(d.active.begin(), d.active.end(), 1);
   return s;

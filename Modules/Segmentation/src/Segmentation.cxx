@@ -167,9 +167,15 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
 
     // Mesh: one DSC deformation.
     t0 = Clock::now();
+    bool stop = false;
+    deformParameters.afterSubstep = [&] {
+      stop = !report(reported);
+      return !stop;
+    };
     deform(c, dest, deformParameters);
+    deformParameters.afterSubstep = nullptr;
     r.stats.secondsMesh += since(t0);
-    if (!report(reported)) {  // a sign of life within the iteration; the caller may stop here
+    if (stop || !report(reported)) {  // signs of life within the iteration; the caller may stop here
       r.stats.iterations = it;
       r.stats.aborted = true;
       break;

@@ -3,6 +3,7 @@
 // arrived or a sub-step cap. Topology changes happen inside the repair.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "dsc/mesh/Complex.h"
@@ -35,6 +36,9 @@ struct DeformParameters {
   double arrivalTolerance = 1e-4;  // times L: a vertex this close has arrived
   bool moveNonInterface = false;   // true: also move active vertices off the interface
   RepairParameters repair;     // repair.minQuality also bounds every move
+  // Called after every move-and-repair round, when the complex is valid; returning false
+  // ends the call there (a caller's progress display and cancellation on big meshes).
+  std::function<bool()> afterSubstep;
 };
 
 struct DeformStats {
