@@ -16,6 +16,10 @@ LoadedInput loadInput(const SegmentationOptions& options) {
     throw InputError(options.input + ": " + e.what());
   }
   in.rescaled = applyWindow(in.image.volume, in.window);
+  if (!options.info) {  // only --info reads the input units again; the geometry stays
+    in.image.volume.voxels.clear();
+    in.image.volume.voxels.shrink_to_fit();
+  }
   return in;
 }
 

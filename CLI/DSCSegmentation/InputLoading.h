@@ -8,7 +8,7 @@
 namespace dsc::cli {
 
 struct LoadedInput {
-  LoadedImage image;       // as read, in input units (HU for CT)
+  LoadedImage image;       // as read, in input units (HU for CT); voxels kept for --info only
   IntensityWindow window;  // input interval mapped onto [0,1]
   FloatVolume rescaled;    // intensities in [0,1], same geometry
 };

@@ -103,12 +103,12 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
       geometry = maps[0].geometry;
       r = ::dsc::segmentProbabilities(maps, p, progress);
     } else {
-      const ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInputImage(0));
+      ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInputImage(0));
       for (float x : image.voxels)
         if (!(x >= -1e-6f && x <= 1.0f + 1e-6f))
           itkExceptionMacro(<< "intensities must lie in [0, 1] (rescale the image first), found " << x);
       geometry = image.geometry;
-      r = ::dsc::segmentIntensity(image, p, progress);
+      r = ::dsc::segmentIntensity(std::move(image), p, progress);  // the copy becomes the model's
     }
   } catch (const ExceptionObject&) {
     throw;

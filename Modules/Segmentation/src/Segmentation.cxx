@@ -333,7 +333,8 @@ void requireFinite(const FloatVolume& v, const char* what) {
 
 namespace {
 
-SegmentationResult segmentIntensityOnThreads(const FloatVolume& rescaled, const SegmentationParameters& p,
+// `rescaled` becomes the data term's image.
+SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& p,
                                              const ProgressCallback& progress) {
   requireFinite(rescaled, "image");
   // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
@@ -363,7 +364,7 @@ SegmentationResult segmentIntensityOnThreads(const FloatVolume& rescaled, const 
   SegmentationParameters q = p;
   if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
 
-  DataTerm data = DataTerm::intensity(ImageField(rescaled, interpolation), p.phases);
+  DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases);
   Complex initial;
   {
     const VoxelClasses classes(smoothed->geometry.size, smoothed->geometry.spacing, std::move(voxelClass));
@@ -464,8 +465,14 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress) {
   validateParameters(p, rescaled.geometry);
+  return segmentIntensity(FloatVolume(rescaled), p, progress);
+}
+
+SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationParameters& p,
+                                    const ProgressCallback& progress) {
+  validateParameters(p, rescaled.geometry);
   SegmentationResult r;
-  withThreads(p.threads, [&] { r = segmentIntensityOnThreads(rescaled, p, progress); });
+  withThreads(p.threads, [&] { r = segmentIntensityOnThreads(std::move(rescaled), p, progress); });
   return r;
 }
 

@@ -65,8 +65,9 @@ struct SegmentationParameters {
   int relabelInterval = 5;       // relabel tetrahedra every this many iterations (0 = never)
   double timeStep = 1.0;         // times the edge length: displacement per unit velocity
   double maxDisplacement = 0.5;  // times the edge length, per iteration
-  // Stop when the mean interface displacement stays below stopDisplacement (voxel
-  // lengths; the paper's 0.01) for stopCalmIterations iterations in a row, or when the
+  // Stop when the mean interface displacement (over all interface vertices, the frozen
+  // ones below counting 0) stays below stopDisplacement (voxel lengths; the paper's
+  // 0.01) for stopCalmIterations iterations in a row, or when the
   // energy has not dropped by stopEnergyChange (relative) within the last stopWindow
   // iterations. On noisy images the energy keeps creeping down by ~0.01 % per
   // iteration as the interface jitters; 0.1 % per 10 iterations ends that plateau.
@@ -100,7 +101,7 @@ struct SegmentationParameters {
 struct IterationReport {
   int iteration = 0;
   double energyExternal = 0.0, energyInternal = 0.0;
-  double meanDisplacement = 0.0;  // voxel lengths
+  double meanDisplacement = 0.0;  // voxel lengths, over all interface vertices
   long tetrahedra = 0;
   long activeVertices = 0;  // interface vertices given a destination this iteration
 };
@@ -136,6 +137,9 @@ struct SegmentationResult {
 // increasing phase mean (0 = darkest). Initialisation: multi-level Otsu on the image,
 // applied to each tetrahedron's mean intensity.
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
+                                    const ProgressCallback& progress = {});
+// The same, taking the image over (one copy of the volume less in memory).
+SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress = {});
 
 // The intensity model's default edge length in mm (SegmentationParameters::edgeLength =
