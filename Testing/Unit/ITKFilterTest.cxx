@@ -112,6 +112,29 @@ TEST(ITKFilter, SamplingIsAPipelineParameter) {
   }
 }
 
+TEST(ITKFilter, TheSameOutputsForAnyNumberOfThreads) {
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  std::vector<std::vector<unsigned char>> labels;
+  std::vector<dsc::TetMesh> meshes;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    auto filter = Filter::New();
+    filter->SetInput(toItk(ph.image));
+    filter->SetNumberOfThreads(threads);
+    EXPECT_EQ(filter->GetNumberOfThreads(), threads);
+    filter->Update();
+    const auto* l = filter->GetLabelOutput();
+    labels.emplace_back(l->GetBufferPointer(), l->GetBufferPointer() + ph.labels.voxels.size());
+    meshes.push_back(filter->GetMeshOutput()->GetMesh());
+  }
+  for (std::size_t k = 1; k < labels.size(); ++k) {
+    EXPECT_EQ(labels[k], labels[0]);
+    EXPECT_EQ(meshes[k].points, meshes[0].points);
+    EXPECT_EQ(meshes[k].tets, meshes[0].tets);
+    EXPECT_EQ(meshes[k].labels, meshes[0].labels);
+  }
+}
+
 TEST(ITKFilter, AbortAndBadInputRaiseITKExceptions) {
   const dsc::PhantomVolumes ph = rotatedPhantom();
   auto filter = itk::DSCSegmentationImageFilter<ImageType>::New();

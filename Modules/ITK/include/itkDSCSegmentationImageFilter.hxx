@@ -155,6 +155,7 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "Alpha: " << m_Alpha << "\n"
      << indent << "EdgeLength: " << m_EdgeLength << "\n"
      << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
+     << indent << "NumberOfThreads: " << m_NumberOfThreads << " (0 = all cores)\n"
      << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
      << indent << "InterfaceFairing: " << m_InterfaceFairing << "\n"
      << indent << "Sampling: "
