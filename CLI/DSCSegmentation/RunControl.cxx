@@ -78,7 +78,26 @@ OutputWriting::~OutputWriting() { --g_writing; }
 
 ProgressReporter::ProgressReporter(Mode mode) : mode_(mode), t0_(std::chrono::steady_clock::now()) {}
 
+ProgressReporter::~ProgressReporter() { stopHeartbeat(); }
+
+void ProgressReporter::stopHeartbeat() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  stop_.notify_all();
+  if (heartbeat_.joinable()) heartbeat_.join();
+}
+
+void ProgressReporter::heartbeat() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_.wait_for(lock, std::chrono::milliseconds(250), [&] { return stopping_; }))
+    if (std::chrono::steady_clock::now() - lastEmit_ >= std::chrono::seconds(1) && lastOverall_ >= 0.0)
+      emit(lastOverall_, lastStageFraction_);
+}
+
 void ProgressReporter::start(const std::string& comment) {
+  std::lock_guard<std::mutex> lock(mutex_);
   t0_ = std::chrono::steady_clock::now();
   if (mode_ != Mode::Slicer) return;
   std::string c;  // Slicer cuts the comment at the first '<'
@@ -87,9 +106,11 @@ void ProgressReporter::start(const std::string& comment) {
               name_.c_str(), c.c_str());
   std::fflush(stdout);
   emit(0.0, 0.0);
+  if (!heartbeat_.joinable()) heartbeat_ = std::thread([this] { heartbeat(); });
 }
 
 void ProgressReporter::stage(double begin, double end, bool showHuman) {
+  std::lock_guard<std::mutex> lock(mutex_);
   begin_ = std::max(begin, std::max(lastOverall_, 0.0));
   end_ = std::max(end, begin_);
   stageLast_ = 0.0;
@@ -99,6 +120,7 @@ void ProgressReporter::stage(double begin, double end, bool showHuman) {
 }
 
 void ProgressReporter::stageProgress(double fraction) {
+  std::lock_guard<std::mutex> lock(mutex_);
   fraction = std::clamp(fraction, 0.0, 1.0);
   if (fraction < stageLast_) return;
   stageLast_ = fraction;
@@ -124,6 +146,7 @@ void ProgressReporter::emit(double overall, double stageFraction) {
   if (overall < lastOverall_ + 0.005 && quiet && !(overall == 1.0 && lastOverall_ < 1.0) && lastOverall_ >= 0.0)
     return;
   lastOverall_ = overall;
+  lastStageFraction_ = stageFraction;
   lastEmit_ = now;
   std::printf("<filter-progress>%.4f</filter-progress>\n<filter-stage-progress>%.4f</filter-stage-progress>\n",
               overall, stageFraction);
@@ -131,6 +154,8 @@ void ProgressReporter::emit(double overall, double stageFraction) {
 }
 
 void ProgressReporter::end() {
+  stopHeartbeat();
+  std::lock_guard<std::mutex> lock(mutex_);
   if (mode_ != Mode::Slicer) return;
   emit(1.0, 1.0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace dsc::cli {
 
@@ -48,11 +51,16 @@ class OutputWriting {
 //    the wall time in seconds.
 //  - human: a line "DSCSegmentation: NN %" on stderr every 10 % of the stages that ask
 //    for it, and at least every 2 seconds while they advance; nothing when quiet.
-// Slicer's value is sent when it has grown by 0.005, or after a second without one.
+// Slicer's value is sent when it has grown by 0.005, or after a second without one; a
+// heartbeat thread sends the last value again during stages that report nothing for a
+// second (reading a big file, building the first mesh, the final quality pass).
 class ProgressReporter {
  public:
   enum class Mode { Slicer, Human, Quiet };
   explicit ProgressReporter(Mode mode);
+  ~ProgressReporter();
+  ProgressReporter(const ProgressReporter&) = delete;
+  ProgressReporter& operator=(const ProgressReporter&) = delete;
 
   Mode mode() const { return mode_; }
   void start(const std::string& comment);
@@ -64,7 +72,9 @@ class ProgressReporter {
   void end();
 
  private:
-  void emit(double overall, double stageFraction);
+  void emit(double overall, double stageFraction);  // with mutex_ held
+  void heartbeat();
+  void stopHeartbeat();
 
   Mode mode_;
   std::string name_ = "DSCSegmentation";
@@ -73,6 +83,11 @@ class ProgressReporter {
   bool showHuman_ = false;
   int lastPercent_ = -10;
   std::chrono::steady_clock::time_point lastHuman_, lastEmit_;
+  double lastStageFraction_ = 0.0;
+  std::mutex mutex_;  // the state above and stdout, between the run and the heartbeat
+  std::condition_variable stop_;
+  bool stopping_ = false;
+  std::thread heartbeat_;
 };
 
 }  // namespace dsc::cli

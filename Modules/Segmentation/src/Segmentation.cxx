@@ -232,10 +232,20 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
     const double energy = eExt + eInt;
     energyHistory.push_back(energy);
     last = IterationReport{it, eExt, eInt, meanMove, c.tetCount(), moving};
-    // How far along: the iterations against the cap, or the frozen share of the
-    // interface (which reaches about 1 as it converges), whichever is further.
+    // How far along: the iterations against the cap, the frozen share of the interface
+    // (about 1 at convergence), or how close the energy's drop over the last window is
+    // to the stopping rule's threshold, whichever is furthest.
     const double frozen = interfaceVertices > 0 ? 1.0 - static_cast<double>(moving) / interfaceVertices : 1.0;
-    if (!report(kIterationShare * std::max(static_cast<double>(it) / std::max(1, p.maxIterations), frozen))) {
+    double stalled = 0.0;
+    const int window = p.stopWindow;
+    if (window > 0 && static_cast<int>(energyHistory.size()) > window) {
+      const auto end = energyHistory.end();
+      const double drop = *std::min_element(energyHistory.begin(), end - window) - *std::min_element(end - window, end);
+      const double threshold = p.stopEnergyChange * std::abs(energyHistory.front());
+      stalled = drop > 0.0 ? std::min(1.0, threshold / drop) : 1.0;
+    }
+    const double along = std::max({static_cast<double>(it) / std::max(1, p.maxIterations), frozen, stalled});
+    if (!report(kIterationShare * along)) {
       r.stats.aborted = true;
       break;
     }
