@@ -45,7 +45,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
      << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(o.sampling)
-     << ", \"threads\": " << resolveThreads(o.threads) << "},\n";
+     << ", \"threads\": " << usableThreads(o.threads) << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {

@@ -463,11 +463,17 @@ TEST(Segmentation, RejectsBadParametersAndInput) {
   FloatVolume bad = ph.image;
   bad.voxels[5] = std::nanf("");
   EXPECT_THROW(segmentIntensity(bad, sp), InputError);
-  // Aborting through the progress callback stops at once.
+  // Aborting through the progress callback stops at once: at the first report, which
+  // comes at the end of the set-up, before any iteration.
   const SegmentationResult r =
       segmentIntensity(ph.image, sp, [](double, const IterationReport&) { return false; });
   EXPECT_TRUE(r.stats.aborted);
-  EXPECT_EQ(r.stats.iterations, 1);
+  EXPECT_EQ(r.stats.iterations, 0);
+  int calls = 0;
+  const SegmentationResult later =
+      segmentIntensity(ph.image, sp, [&](double, const IterationReport&) { return ++calls < 3; });
+  EXPECT_TRUE(later.stats.aborted);
+  EXPECT_EQ(later.stats.iterations, 1);  // the third report: after the first sub-step
 }
 
 }  // namespace

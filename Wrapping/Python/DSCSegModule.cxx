@@ -46,12 +46,13 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   if (sampling == "linear") p.sampling = dsc::Sampling::Linear;
   else if (sampling == "nearest") p.sampling = dsc::Sampling::Nearest;
   else if (sampling != "auto") throw py::value_error("sampling must be auto, linear or nearest");
+  const dsc::ImageGeometry geometry = v.geometry;
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
-    r = dsc::segmentIntensity(v, p);
+    r = dsc::segmentIntensity(std::move(v), p);  // no copy: the volume becomes the model's
   }
-  const dsc::TetMesh m = dsc::physicalTetMesh(r.complex, v.geometry);
+  const dsc::TetMesh m = dsc::physicalTetMesh(r.complex, geometry);
   py::array_t<double> points({static_cast<py::ssize_t>(m.points.size()), py::ssize_t(3)});
   py::array_t<int> tets({static_cast<py::ssize_t>(m.tets.size()), py::ssize_t(4)});
   py::array_t<int> labels(static_cast<py::ssize_t>(m.labels.size()));

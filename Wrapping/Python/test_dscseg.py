@@ -1,9 +1,14 @@
 """The Python binding end to end on a small generated volume (run by CTest)."""
+import multiprocessing
 import sys
 
 import numpy as np
 
 import dscseg
+
+
+def _child_labels(image, spacing):
+    return dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=2)["labelmap"]
 
 
 def main():
@@ -45,6 +50,12 @@ def main():
     two = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=2)
     assert np.array_equal(one["points"], two["points"]) and np.array_equal(one["tetrahedra"], two["tetrahedra"])
     assert np.array_equal(one["labels"], two["labels"]) and np.array_equal(one["labelmap"], two["labelmap"])
+    # A process forked after a run (multiprocessing's default on Linux) has none of the
+    # parent's worker threads: its runs go on one thread, with the same result.
+    ctx = multiprocessing.get_context("fork")
+    with ctx.Pool(1) as pool:
+        child = pool.apply_async(_child_labels, (image, spacing)).get(timeout=120)
+    assert np.array_equal(child, two["labelmap"]), "a forked child segments as the parent does"
     try:
         dscseg.segment(image, threads=-1)
         raise AssertionError("a negative thread count must be refused")

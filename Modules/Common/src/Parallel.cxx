@@ -1,11 +1,13 @@
 #include "dsc/Parallel.h"
 
 #include <sched.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <system_error>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -28,19 +30,21 @@ int availableCores() {
 // Workers that sleep on a condition variable between loops. (A pool whose idle workers
 // spin, as oneTBB's do, took cycles from the serial mesh work on a machine whose two
 // cores are hyper-threads of one.) One loop at a time; a loop started while another
-// runs, or from inside one, runs on its calling thread alone.
+// runs, from inside one, or in a child process after fork() (which has no workers)
+// runs on its calling thread alone. The pool is never destroyed: a host thread may
+// still be inside a loop when the process exits.
 class WorkerPool {
  public:
   static WorkerPool& instance() {
-    static WorkerPool pool(availableCores() - 1);
-    return pool;
+    static WorkerPool* pool = new WorkerPool(availableCores() - 1);
+    return *pool;
   }
 
   // Runs body(c) for c in [0, chunks) on the caller and up to helpers workers.
   void run(std::size_t chunks, int helpers, const std::function<void(std::size_t)>& body) {
     helpers = std::min(helpers, static_cast<int>(threads_.size()));
     std::unique_lock<std::mutex> busy(busy_, std::defer_lock);
-    if (insideLoop() || helpers <= 0 || !busy.try_lock()) {
+    if (insideLoop() || helpers <= 0 || ::getpid() != owner_ || !busy.try_lock()) {
       for (std::size_t c = 0; c < chunks; ++c) body(c);
       return;
     }
@@ -52,6 +56,7 @@ class WorkerPool {
       wanted_ = helpers;
       working_ = helpers;
       error_ = nullptr;
+      errorChunk_ = chunks;
       ++generation_;
     }
     wake_.notify_all();
@@ -62,18 +67,16 @@ class WorkerPool {
     if (error_) std::rethrow_exception(error_);
   }
 
-  ~WorkerPool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& t : threads_) t.join();
-  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
 
  private:
   explicit WorkerPool(int workers) {
-    for (int id = 0; id < workers; ++id) threads_.emplace_back([this, id] { loop(id); });
+    try {
+      for (int id = 0; id < workers; ++id) threads_.emplace_back([this, id] { loop(id); });
+    } catch (const std::system_error&) {
+      // fewer threads than cores could be started: work with those
+    }
   }
 
   static bool& insideLoopFlag() {
@@ -82,7 +85,8 @@ class WorkerPool {
   }
   static bool insideLoop() { return insideLoopFlag(); }
 
-  // Takes chunks until none is left; the first exception is kept for the caller.
+  // Takes chunks until none is left. After a failure no new chunk starts, and the
+  // caller gets the exception of the lowest failed chunk, as a serial loop would.
   void work() {
     insideLoopFlag() = true;
     for (std::size_t c; (c = next_.fetch_add(1)) < chunks_;) {
@@ -90,7 +94,11 @@ class WorkerPool {
         (*body_)(c);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m_);
-        if (!error_) error_ = std::current_exception();
+        if (c < errorChunk_) {
+          errorChunk_ = c;
+          error_ = std::current_exception();
+        }
+        next_.store(chunks_);
       }
     }
     insideLoopFlag() = false;
@@ -101,8 +109,7 @@ class WorkerPool {
     for (;;) {
       {
         std::unique_lock<std::mutex> lock(m_);
-        wake_.wait(lock, [&] { return stop_ || (generation_ != seen && id < wanted_); });
-        if (stop_) return;
+        wake_.wait(lock, [&] { return generation_ != seen && id < wanted_; });
         seen = generation_;
       }
       work();
@@ -120,8 +127,9 @@ class WorkerPool {
   std::atomic<std::size_t> next_{0};
   int wanted_ = 0, working_ = 0;
   std::uint64_t generation_ = 0;
-  bool stop_ = false;
+  std::size_t errorChunk_ = 0;
   std::exception_ptr error_;
+  const pid_t owner_ = ::getpid();
 };
 
 // The thread limit of the calling thread's current withThreads scope (0: none).
@@ -136,6 +144,8 @@ int resolveThreads(int requested) {
   if (requested < 0 || requested > 4096) throw ParameterError("threads must be in 0..4096 (0 = all cores)");
   return requested > 0 ? requested : availableCores();
 }
+
+int usableThreads(int requested) { return std::min(resolveThreads(requested), availableCores()); }
 
 void withThreads(int threads, const std::function<void()>& f) {
   const int outer = threadLimit();

@@ -91,7 +91,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   r.complex = std::move(initial);
   Complex& c = r.complex;
   r.stats.initialTetrahedra = c.tetCount();
-  report(0.0);
+  if (!report(0.0)) r.stats.aborted = true;  // cancelled during the set-up
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
   // Flat interface parts keep edges up to 3 L that the coarsening gives them (the same
@@ -118,7 +118,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   double eExt = data.updateMeansAndEnergy(r.voxels);
   r.stats.secondsLabelling += since(t0);
 
-  for (int it = 1; it <= p.maxIterations; ++it) {
+  for (int it = 1; it <= p.maxIterations && !r.stats.aborted; ++it) {
     // Forces.
     t0 = Clock::now();
     computeInterfaceForces(c, data, p.alpha, s0, forces);

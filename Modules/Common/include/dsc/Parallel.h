@@ -15,6 +15,9 @@ namespace dsc {
 // Throws ParameterError if requested < 0 or > 4096. No more threads than cores run.
 int resolveThreads(int requested);
 
+// How many threads a loop actually runs on for `requested` (at most the cores).
+int usableThreads(int requested);
+
 // Runs f with at most resolveThreads(threads) workers for every parallel loop inside it
 // (nested calls keep the outer limit when they ask for 0). Exceptions thrown by f or by
 // a loop body reach the caller.
