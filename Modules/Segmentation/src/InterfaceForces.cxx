@@ -32,11 +32,9 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
 
   // Each face once; the outward normal of t points from a to b. The quadrature runs in
   // parallel; the sums over faces are taken in the walk's order, as a serial loop would.
-  // Buffers reused across calls on this thread; the workers reach them by reference.
-  static thread_local std::vector<std::pair<Index, int>> faceBuffer;
-  static thread_local std::vector<FaceForce> forceBuffer;
-  std::vector<std::pair<Index, int>>& faces = faceBuffer;
-  std::vector<FaceForce>& force = forceBuffer;
+  // Per call, not kept per host thread after the segmentation (Slicer, Python).
+  std::vector<std::pair<Index, int>> faces;
+  std::vector<FaceForce> force;
   faces.clear();
   forEachInterfaceFace(c, [&](Tet t, int i) { faces.emplace_back(t.idx(), i); });
   force.resize(faces.size());

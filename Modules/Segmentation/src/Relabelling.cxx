@@ -81,11 +81,8 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   // The data costs do not depend on the labels: those of today's candidates in
   // parallel first; a tetrahedron that becomes a candidate during the sweep (a
   // neighbour's relabelling put one of its vertices on the interface) gets its own later.
-  // Buffers reused across calls on this thread; the workers reach them by reference.
-  static thread_local std::vector<double> dataCostBuffer;
-  static thread_local std::vector<unsigned char> readyBuffer;
-  std::vector<double>& dataCost = dataCostBuffer;
-  std::vector<unsigned char>& ready = readyBuffer;
+  std::vector<double> dataCost;  // per call: not kept per host thread afterwards
+  std::vector<unsigned char> ready;
   dataCost.resize(capacity * n);
   ready.assign(capacity, 0);
   parallelFor(capacity, 1024, [&](std::size_t begin, std::size_t end) {

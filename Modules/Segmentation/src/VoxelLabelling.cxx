@@ -94,10 +94,9 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
   };
   constexpr std::size_t kGrain = 8192;
   const std::size_t capacity = static_cast<std::size_t>(c.tetCapacity());
-  // Buffers reused across calls on this thread; the workers reach them by reference.
-  static thread_local std::vector<Part> partBuffer;
-  std::vector<Part>& parts = partBuffer;
-  parts.resize(std::max(parts.size(), chunkCount(capacity, kGrain)));
+  // Per call (not kept per host thread after the segmentation).
+  std::vector<Part> parts;
+  parts.resize(chunkCount(capacity, kGrain));
   parallelChunks(capacity, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
     Part& part = parts[chunk];
     part.crossings.clear();
@@ -134,13 +133,9 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
       }
     }
   });
-  static thread_local std::vector<std::int16_t> startBuffer;
-  static thread_local std::vector<Crossing> sortedBuffer;
-  static thread_local std::vector<std::int32_t> offsetBuffer, fillBuffer;
-  std::vector<std::int16_t>& start = startBuffer;
-  std::vector<Crossing>& sorted = sortedBuffer;
-  std::vector<std::int32_t>& offset = offsetBuffer;
-  std::vector<std::int32_t>& fill = fillBuffer;
+  std::vector<std::int16_t> start;
+  std::vector<Crossing> sorted;
+  std::vector<std::int32_t> offset, fill;
   start.assign(columns, -1);
   offset.assign(columns + 1, 0);
   const std::size_t chunks = chunkCount(capacity, kGrain);
@@ -162,9 +157,8 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
     long inconsistent = 0;
   };
   const std::size_t colGrain = std::max<std::size_t>(64, columns / 64);
-  static thread_local std::vector<RunPart> runPartBuffer;
-  std::vector<RunPart>& runParts = runPartBuffer;
-  runParts.resize(std::max(runParts.size(), chunkCount(columns, colGrain)));
+  std::vector<RunPart> runParts;
+  runParts.resize(chunkCount(columns, colGrain));
   const double invDz = 1.0 / g.spacing[2];
   parallelChunks(columns, colGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
     RunPart& part = runParts[chunk];
