@@ -10,6 +10,7 @@
 #include "FemStage.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 
 namespace dsc::cli {
 
@@ -152,7 +153,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
       throw ParameterError("--edge-voxels: must be 0 (from the image) or in [0.5, 100] voxel lengths");
   }
   o.threads = a.integer("threads");
-  if (o.threads < 0 || o.threads > 4096) throw ParameterError("--threads: must be in 0..4096 (0 = all cores)");
+  if (o.threads < 0 || o.threads > kMaxThreads)
+    throw ParameterError("--threads: must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
   o.maxIterations = a.integer("maxIterations");
   if (o.maxIterations < 0 || o.maxIterations > 100000)
     throw ParameterError("--max-iterations: must be in 0..100000");

@@ -9,6 +9,7 @@
 #include <exception>
 #include <system_error>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -141,23 +142,20 @@ int& threadLimit() {
 }  // namespace
 
 int resolveThreads(int requested) {
-  if (requested < 0 || requested > 4096) throw ParameterError("threads must be in 0..4096 (0 = all cores)");
+  if (requested < 0 || requested > kMaxThreads)
+    throw ParameterError("threads must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
   return requested > 0 ? requested : availableCores();
 }
 
 int usableThreads(int requested) { return std::min(resolveThreads(requested), availableCores()); }
 
 void withThreads(int threads, const std::function<void()>& f) {
-  const int outer = threadLimit();
-  const int limit = threads == 0 && outer > 0 ? outer : resolveThreads(threads);
-  threadLimit() = limit;
-  try {
-    f();
-  } catch (...) {
-    threadLimit() = outer;
-    throw;
-  }
-  threadLimit() = outer;
+  struct Scope {  // the outer limit comes back however f ends
+    int outer = threadLimit();
+    ~Scope() { threadLimit() = outer; }
+  } scope;
+  threadLimit() = threads == 0 && scope.outer > 0 ? scope.outer : resolveThreads(threads);
+  f();
 }
 
 void parallelChunks(std::size_t n, std::size_t grain,
@@ -168,9 +166,9 @@ void parallelChunks(std::size_t n, std::size_t grain,
   const std::function<void(std::size_t)> chunk = [&](std::size_t c) {
     body(c, c * grain, std::min(n, (c + 1) * grain));
   };
-  const int limit = threadLimit() > 0 ? threadLimit() : availableCores();
-  const int helpers = static_cast<int>(std::min<std::size_t>(chunks, static_cast<std::size_t>(limit))) - 1;
-  WorkerPool::instance().run(chunks, helpers, chunk);
+  // Outside a withThreads scope, every worker the pool has (it caps the count).
+  const std::size_t limit = threadLimit() > 0 ? static_cast<std::size_t>(threadLimit()) : chunks;
+  WorkerPool::instance().run(chunks, static_cast<int>(std::min(chunks, limit)) - 1, chunk);
 }
 
 }  // namespace dsc

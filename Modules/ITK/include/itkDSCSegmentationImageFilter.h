@@ -16,6 +16,7 @@
 #include <itkImage.h>
 #include <itkProcessObject.h>
 
+#include "dsc/Parallel.h"
 #include "itkDSCMeshObject.h"
 
 namespace itk {
@@ -62,7 +63,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   // Worker threads of the segmentation (0 = all cores). The mesh and the label image are
   // the same for every count. (ITK's NumberOfWorkUnits is for region-split filters; this
   // one is global.)
-  itkSetClampMacro(NumberOfThreads, unsigned, 0, 4096);
+  itkSetClampMacro(NumberOfThreads, unsigned, 0, static_cast<unsigned>(::dsc::kMaxThreads));
   itkGetConstMacro(NumberOfThreads, unsigned);
   itkSetMacro(RelabelInterval, unsigned);
   itkGetConstMacro(RelabelInterval, unsigned);

@@ -35,7 +35,6 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
   // Per call, not kept per host thread after the segmentation (Slicer, Python).
   std::vector<std::pair<Index, int>> faces;
   std::vector<FaceForce> force;
-  faces.clear();
   forEachInterfaceFace(c, [&](Tet t, int i) { faces.emplace_back(t.idx(), i); });
   force.resize(faces.size());
   parallelFor(faces.size(), 512, [&](std::size_t begin, std::size_t end) {

@@ -26,46 +26,48 @@ void tetSamplePoints(const Complex& c, Tet t, double voxelVolume, std::vector<Ve
       }
 }
 
-void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& cost) {
-  const int n = data.phases();
-  cost.assign(static_cast<std::size_t>(c.tetCapacity()) * n, 0.0);
-  const double voxelVolume = data.grid().voxelVolume();
-  parallelFor(static_cast<std::size_t>(c.tetCapacity()), 1024, [&](std::size_t begin, std::size_t end) {
-    static thread_local std::vector<Vec3> pts;
-    static thread_local std::vector<double> k;
-    k.resize(n);
-    for (std::size_t ti = begin; ti < end; ++ti) {
-      if (!c.isAlive(Tet(static_cast<Index>(ti)))) continue;
-      tetSamplePoints(c, Tet(static_cast<Index>(ti)), voxelVolume, pts);
-      double* out = &cost[ti * n];
-      for (const Vec3& x : pts) {
-        data.costs(x, k.data());
-        for (int l = 0; l < n; ++l) out[l] += k[l];
-      }
-      for (int l = 0; l < n; ++l) out[l] /= static_cast<double>(pts.size());
-    }
-  });
-}
-
 namespace {
 
-// The data energy of each label over t's samples, in voxel units, into cost[0..n).
-void tetDataCosts(const Complex& c, const DataTerm& data, Tet t, std::vector<Vec3>& pts,
-                  std::vector<double>& k, double* cost) {
+// The sum of every phase's cost over t's sample points, into cost[0..n); returns how
+// many points there were.
+std::size_t sumSampleCosts(const Complex& c, const DataTerm& data, Tet t, std::vector<Vec3>& pts,
+                           std::vector<double>& k, double* cost) {
   const int n = data.phases();
-  const double voxelVolume = data.grid().voxelVolume();
-  tetSamplePoints(c, t, voxelVolume, pts);
+  tetSamplePoints(c, t, data.grid().voxelVolume(), pts);
   k.resize(n);
   std::fill(cost, cost + n, 0.0);
   for (const Vec3& x : pts) {
     data.costs(x, k.data());
     for (int l = 0; l < n; ++l) cost[l] += k[l];
   }
-  const double perSample = c.volume(t) / voxelVolume / static_cast<double>(pts.size());
-  for (int l = 0; l < n; ++l) cost[l] *= perSample;
+  return pts.size();
+}
+
+// The data energy of each label over t, in voxel units, into cost[0..n).
+void tetDataCosts(const Complex& c, const DataTerm& data, Tet t, std::vector<Vec3>& pts,
+                  std::vector<double>& k, double* cost) {
+  const std::size_t samples = sumSampleCosts(c, data, t, pts, k, cost);
+  const double perSample = c.volume(t) / data.grid().voxelVolume() / static_cast<double>(samples);
+  for (int l = 0; l < data.phases(); ++l) cost[l] *= perSample;
 }
 
 }  // namespace
+
+void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& cost) {
+  const int n = data.phases();
+  cost.assign(static_cast<std::size_t>(c.tetCapacity()) * n, 0.0);
+  parallelFor(static_cast<std::size_t>(c.tetCapacity()), 1024, [&](std::size_t begin, std::size_t end) {
+    static thread_local std::vector<Vec3> pts;
+    static thread_local std::vector<double> k;
+    for (std::size_t ti = begin; ti < end; ++ti) {
+      const Tet t(static_cast<Index>(ti));
+      if (!c.isAlive(t)) continue;
+      double* out = &cost[ti * n];
+      const std::size_t samples = sumSampleCosts(c, data, t, pts, k, out);
+      for (int l = 0; l < n; ++l) out[l] /= static_cast<double>(samples);
+    }
+  });
+}
 
 long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   const int n = data.phases();

@@ -86,10 +86,10 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   };
   const ImageField& grid = data.grid();
   const double s0 = std::cbrt(grid.voxelVolume());
-  const double L = latticeEdge(p, grid);
-  r.stats.edgeLength = L;
   r.complex = std::move(initial);
   Complex& c = r.complex;
+  const double L = c.edgeLength();  // latticeEdge(p, grid), as initialComplex set it
+  r.stats.edgeLength = L;
   r.stats.initialTetrahedra = c.tetCount();
   if (!report(0.0)) r.stats.aborted = true;  // cancelled during the set-up
 
@@ -236,14 +236,18 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
     // (about 1 at convergence), or how close the energy's drop over the last window is
     // to the stopping rule's threshold, whichever is furthest.
     const double frozen = interfaceVertices > 0 ? 1.0 - static_cast<double>(moving) / interfaceVertices : 1.0;
-    double stalled = 0.0;
-    const int window = p.stopWindow;
-    if (window > 0 && static_cast<int>(energyHistory.size()) > window) {
+    // The energy's lowest values within the last stopWindow iterations and before them.
+    const int w = p.stopWindow;
+    const bool windowed = w > 0 && static_cast<int>(energyHistory.size()) > w;
+    double recent = 0.0, before = 0.0;
+    if (windowed) {
       const auto end = energyHistory.end();
-      const double drop = *std::min_element(energyHistory.begin(), end - window) - *std::min_element(end - window, end);
-      const double threshold = p.stopEnergyChange * std::abs(energyHistory.front());
-      stalled = drop > 0.0 ? std::min(1.0, threshold / drop) : 1.0;
+      recent = *std::min_element(end - w, end);
+      before = *std::min_element(energyHistory.begin(), end - w);
     }
+    const double threshold = p.stopEnergyChange * std::abs(before);
+    double stalled = 0.0;
+    if (windowed) stalled = before - recent > 0.0 ? std::min(1.0, threshold / (before - recent)) : 1.0;
     const double along = std::max({static_cast<double>(it) / std::max(1, p.maxIterations), frozen, stalled});
     if (!report(kIterationShare * along)) {
       r.stats.aborted = true;
@@ -255,15 +259,9 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       r.stats.converged = true;
       break;
     }
-    const int w = p.stopWindow;
-    if (w > 0 && static_cast<int>(energyHistory.size()) > 2 * w) {
-      const auto end = energyHistory.end();
-      const double recent = *std::min_element(end - w, end);
-      const double before = *std::min_element(energyHistory.begin(), end - w);
-      if (recent > before - p.stopEnergyChange * std::abs(before)) {
-        r.stats.converged = true;
-        break;
-      }
+    if (windowed && static_cast<int>(energyHistory.size()) > 2 * w && recent > before - threshold) {
+      r.stats.converged = true;
+      break;
     }
   }
   r.stats.energyExternal = eExt;

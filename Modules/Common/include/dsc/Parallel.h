@@ -10,9 +10,12 @@
 
 namespace dsc {
 
+// The largest thread count accepted anywhere (CLI, ITK filter, Python).
+inline constexpr int kMaxThreads = 4096;
+
 // The worker count that `requested` threads means here: requested itself if > 0, else
 // every core the process may use (its CPU affinity, as a batch scheduler sets it).
-// Throws ParameterError if requested < 0 or > 4096. No more threads than cores run.
+// Throws ParameterError if requested < 0 or > kMaxThreads. No more threads than cores run.
 int resolveThreads(int requested);
 
 // How many threads a loop actually runs on for `requested` (at most the cores).
