@@ -31,6 +31,10 @@ PhantomCommandLine parse(int argc, char** argv) {
   TCLAP::UnlabeledValueArg<std::string> image("image", "Output image (float; .nrrd, .nii, .nii.gz, .mha)", true, "",
                                               "IMAGE", cmd);
   TCLAP::UnlabeledValueArg<std::string> labels("labels", "Output ground-truth labels (uint8)", true, "", "LABELS", cmd);
+  TCLAP::ValueArg<std::string> layout("", "layout",
+                                      "shapes (default): seven shapes meeting in junction lines, N phases; electrode: "
+                                      "pores, particles and a thin bright network coating them (3 phases)",
+                                      false, "shapes", "shapes|electrode", cmd);
   TCLAP::ValueArg<std::string> size("", "size", "Voxels: n or nx,ny,nz (default 100)", false, "100", "n|nx,ny,nz", cmd);
   TCLAP::ValueArg<int> phases("", "phases", "Number of phases N, 2..8 (default 3)", false, 3, "N", cmd);
   TCLAP::ValueArg<std::string> spacing("", "spacing", "Voxel spacing in mm (default 1,1,1)", false, "1,1,1", "sx,sy,sz", cmd);
@@ -63,6 +67,8 @@ PhantomCommandLine parse(int argc, char** argv) {
     if (v < 8 || v > 4096) throw dsc::ParameterError("--size: 8..4096 voxels per axis");
     p.size[static_cast<std::size_t>(a)] = static_cast<int>(v);
   }
+  if (layout.getValue() == "electrode") p.layout = dsc::PhantomLayout::Electrode;
+  else if (layout.getValue() != "shapes") throw dsc::ParameterError("--layout: shapes or electrode");
   p.phases = phases.getValue();
   const auto s = parseDoubles(spacing.getValue(), 3, "--spacing");
   const auto o = parseDoubles(origin.getValue(), 3, "--origin");
@@ -94,7 +100,8 @@ int run(int argc, char** argv) {
   dsc::writeVolume(v.image, cl.imagePath);
   dsc::writeVolume(v.labels, cl.labelPath);
   const auto& p = cl.parameters;
-  std::cout << "DSCPhantom: wrote " << cl.imagePath << " and " << cl.labelPath << " (" << p.size[0] << "x" << p.size[1]
+  std::cout << "DSCPhantom: wrote " << cl.imagePath << " and " << cl.labelPath << " ("
+            << (p.layout == dsc::PhantomLayout::Electrode ? "electrode, " : "") << p.size[0] << "x" << p.size[1]
             << "x" << p.size[2] << ", " << p.phases << " phases, blur " << p.blurSigma << " mm, noise variance "
             << p.noiseVariance << ", seed " << p.seed << ")" << std::endl;
   return 0;

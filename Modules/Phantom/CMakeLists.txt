@@ -4,6 +4,7 @@ add_library(dscphantom
   src/Phantom.cxx
   src/PhantomParameters.cxx
   src/DefaultPhantom.cxx
+  src/ElectrodePhantom.cxx
   src/GaussianNoise.cxx
   src/GeneratePhantom.cxx
 )

@@ -235,3 +235,39 @@ TEST(Phantom, InvalidParametersAreRefused) {
   p.noiseVariance = -1.0;
   EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
 }
+
+// The electrode layout: the volume shares of its description, a network that is thin
+// (most of its voxels touch another phase), the same layout for any noise seed.
+TEST(Phantom, ElectrodeHasThinNetworkAndItsVolumeShares) {
+  dsc::PhantomParameters p;
+  p.layout = dsc::PhantomLayout::Electrode;
+  p.size = {64, 64, 64};
+  const dsc::PhantomVolumes v = dsc::generatePhantom(p);
+  std::array<double, 3> count{};
+  for (auto l : v.labels.voxels) count[l] += 1.0;
+  const double n = static_cast<double>(v.labels.voxels.size());
+  EXPECT_NEAR(count[0] / n, 0.45, 0.07);
+  EXPECT_NEAR(count[1] / n, 0.40, 0.07);
+  EXPECT_NEAR(count[2] / n, 0.15, 0.07);
+  long network = 0, touching = 0;
+  for (int k = 1; k < 63; ++k)
+    for (int j = 1; j < 63; ++j)
+      for (int i = 1; i < 63; ++i) {
+        if (v.labels.voxels[v.labels.linearIndex(i, j, k)] != 2) continue;
+        ++network;
+        bool other = false;
+        for (int d = -1; d <= 1; d += 2)
+          other = other || v.labels.voxels[v.labels.linearIndex(i + d, j, k)] != 2 ||
+                  v.labels.voxels[v.labels.linearIndex(i, j + d, k)] != 2 ||
+                  v.labels.voxels[v.labels.linearIndex(i, j, k + d)] != 2;
+        touching += other;
+      }
+  EXPECT_GT(static_cast<double>(touching) / network, 0.8);
+  EXPECT_FLOAT_EQ(v.image.voxels[v.image.linearIndex(32, 32, 32)],
+                  static_cast<float>(dsc::phaseIntensities(p)[v.labels.voxels[v.labels.linearIndex(32, 32, 32)]]));
+  p.seed = 5;
+  p.noiseVariance = 0.03;
+  EXPECT_EQ(dsc::generatePhantom(p).labels.voxels, v.labels.voxels);
+  p.phases = 4;
+  EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
+}

@@ -51,6 +51,14 @@ Point3 Phantom::toWorld(const Point3& local) const {
   return world;
 }
 
+int Phantom::labelAmong(const Point3& local, const std::vector<int>& candidates) const {
+  for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
+    const PaintedShape& s = shapes_[static_cast<std::size_t>(*it)];
+    if (dsc::signedDistance(s.shape, local) < 0.0) return s.phase;
+  }
+  return 0;
+}
+
 int Phantom::labelAt(const Point3& world) const {
   const Point3 p = toLocal(world);
   for (auto it = shapes_.rbegin(); it != shapes_.rend(); ++it) {

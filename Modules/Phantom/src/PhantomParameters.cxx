@@ -17,6 +17,8 @@ void validate(const PhantomParameters& p) {
   if (p.phases < 2 || p.phases > 8) {
     throw ParameterError("phantom phases must be 2..8, got " + std::to_string(p.phases));
   }
+  if (p.layout == PhantomLayout::Electrode && p.phases != 3)
+    throw ParameterError("the electrode phantom has 3 phases (pores, particles, network)");
   if (!p.intensities.empty()) {
     if (static_cast<int>(p.intensities.size()) != p.phases) {
       throw ParameterError("give one intensity per phase (" + std::to_string(p.phases) + ")");
@@ -47,6 +49,7 @@ void validate(const PhantomParameters& p) {
 
 std::vector<double> phaseIntensities(const PhantomParameters& p) {
   if (!p.intensities.empty()) return p.intensities;
+  if (p.layout == PhantomLayout::Electrode) return {0.15, 0.55, 0.85};
   std::vector<double> v;
   for (int k = 0; k < p.phases; ++k) v.push_back(static_cast<double>(k) / (p.phases - 1));
   return v;

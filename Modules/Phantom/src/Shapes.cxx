@@ -43,6 +43,21 @@ double signedDistance(const Shape& shape, const Point3& p) {
   return std::visit([&p](const auto& s) { return distance(s, p); }, shape);
 }
 
+ShapeBounds shapeBounds(const Shape& shape) {
+  struct Visitor {
+    ShapeBounds around(const Point3& c, const Point3& half) const {
+      return {{c[0] - half[0], c[1] - half[1], c[2] - half[2]}, {c[0] + half[0], c[1] + half[1], c[2] + half[2]}};
+    }
+    ShapeBounds operator()(const Ball& b) const { return around(b.centre, {b.radius, b.radius, b.radius}); }
+    ShapeBounds operator()(const Cuboid& b) const { return around(b.centre, b.halfSize); }
+    ShapeBounds operator()(const Torus& t) const {
+      const double r = t.majorRadius + t.minorRadius;
+      return around(t.centre, {r, r, r});
+    }
+  };
+  return std::visit(Visitor{}, shape);
+}
+
 double shapeVolume(const Shape& shape) {
   struct Visitor {
     double operator()(const Ball& b) const { return 4.0 / 3.0 * kPi * b.radius * b.radius * b.radius; }

@@ -21,7 +21,10 @@ struct PhantomVolumes {
 PhantomVolumes rasterizePhantom(const Phantom& phantom, const ImageGeometry& geometry,
                                 const std::vector<double>& intensities, int supersampling = 1);
 
-// The default phantom (DefaultPhantom.h) rasterised, blurred by a Gaussian of
+// The phantom of parameters.layout (DefaultPhantom.h, ElectrodePhantom.h).
+Phantom makePhantom(const PhantomParameters& parameters);
+
+// The phantom of parameters.layout rasterised, blurred by a Gaussian of
 // parameters.blurSigma mm, then noise of parameters.noiseVariance added and clipped to
 // [0,1] (GaussianNoise.h). Deterministic for given parameters.
 PhantomVolumes generatePhantom(const PhantomParameters& parameters);

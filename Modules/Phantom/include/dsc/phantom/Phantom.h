@@ -34,6 +34,9 @@ class Phantom {
   // Phase of the last shape containing the point (signed distance < 0), else 0. A point
   // exactly on a surface belongs to the outside. O(#shapes).
   int labelAt(const Point3& world) const;
+  // The same at a local point, among the shapes `candidates` only (increasing indices into
+  // shapes(), e.g. those whose bounds meet a region): the rasteriser's fast path.
+  int labelAmong(const Point3& local, const std::vector<int>& candidates) const;
 
   // Signed distance to the boundary of the region of `phase` (negative inside), by
   // constructive solid geometry over the painting order: shape s of that phase unites

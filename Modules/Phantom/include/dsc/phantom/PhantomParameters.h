@@ -9,13 +9,21 @@
 
 namespace dsc {
 
+// What the phantom holds.
+enum class PhantomLayout {
+  Shapes,     // seven shapes with junction lines, N phases (DefaultPhantom.h)
+  Electrode,  // packed particles coated by a thin bright network in pores (ElectrodePhantom.h)
+};
+
 struct PhantomParameters {
+  PhantomLayout layout = PhantomLayout::Shapes;
   std::array<int, 3> size{100, 100, 100};          // voxels, each >= 8
   std::array<double, 3> spacing{1.0, 1.0, 1.0};    // mm, > 0
   std::array<double, 3> origin{0.0, 0.0, 0.0};     // LPS mm of voxel (0,0,0)'s centre
   std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major, orthonormal
-  int phases = 3;                   // N, 2..8; label k = k-th darkest phase
-  std::vector<double> intensities;  // N strictly increasing values in [0,1]; empty: k/(N-1)
+  int phases = 3;                   // N, 2..8 (the electrode: 3); label k = k-th darkest phase
+  // N strictly increasing values in [0,1]; empty: k/(N-1), for the electrode 0.15/0.55/0.85.
+  std::vector<double> intensities;
   double blurSigma = 0.0;           // mm, standard deviation of a Gaussian point spread; 0 = none
   double noiseVariance = 0.0;       // variance of additive Gaussian noise (then clipped to [0,1])
   std::uint64_t seed = 1;           // noise seed; the same seed gives the same volume everywhere

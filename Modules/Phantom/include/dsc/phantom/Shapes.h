@@ -35,6 +35,12 @@ using Shape = std::variant<Ball, Cuboid, Torus>;
 // Exact Euclidean signed distance to the shape's surface: negative inside, 0 on it.
 double signedDistance(const Shape& shape, const Point3& p);
 
+// An axis-aligned box (local frame) that contains the shape; loose for a tilted torus.
+struct ShapeBounds {
+  Point3 lo{0, 0, 0}, hi{0, 0, 0};
+};
+ShapeBounds shapeBounds(const Shape& shape);
+
 // Exact volume in mm^3 (4/3 pi r^3, 8 hx hy hz, 2 pi^2 R r^2).
 double shapeVolume(const Shape& shape);
 
