@@ -192,6 +192,7 @@ int run(int argc, char** argv) {
     step();
   }
   progress.end();
+  for (const std::string& w : out.stats.warnings) std::cerr << "DSCSegmentation: warning: " << w << std::endl;
   if (!options.quiet)
     (options.slicerProgress ? std::cout : std::cerr)
         << "DSCSegmentation: " << out.mesh.tets.size() << " tetrahedra (" << out.stats.initialTetrahedra

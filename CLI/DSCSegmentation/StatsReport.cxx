@@ -112,7 +112,10 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
     js << (b ? ", " : "") << m.quality.dihedralHistogram[b];
   js << "]},\n";
   js << "  \"energy\": {\"external\": " << num(s.energyExternal) << ", \"internal\": " << num(s.energyInternal)
-     << "}\n}\n";
+     << "},\n";
+  js << "  \"warnings\": [";
+  for (std::size_t i = 0; i < s.warnings.size(); ++i) js << (i ? ", " : "") << quoted(s.warnings[i]);
+  js << "]\n}\n";
 
   const std::string text = js.str();
   writeFileAtomically(path, [&](std::ostream& file) { file << text; });

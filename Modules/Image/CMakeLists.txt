@@ -5,6 +5,7 @@ add_library(dscimage
   src/IntensityHistogram.cxx
   src/OtsuThresholds.cxx
   src/GaussianBlur.cxx
+  src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx
 )
 target_include_directories(dscimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

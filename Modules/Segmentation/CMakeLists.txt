@@ -4,6 +4,7 @@ add_library(dscsegmentation
   src/InitialComplex.cxx
   src/ImageModel.cxx
   src/InterfaceForces.cxx
+  src/PhaseWarnings.cxx
   src/Relabelling.cxx
   src/Segmentation.cxx
   src/TriangleQuadrature.cxx

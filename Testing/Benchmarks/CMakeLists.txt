@@ -5,7 +5,7 @@ target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
 dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
 
-add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx)
+add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx HardCasesBenchmark.cxx)
 target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
 

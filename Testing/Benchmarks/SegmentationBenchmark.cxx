@@ -3,6 +3,7 @@
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
 // Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size=100]
 //        DSCSegmentationBenchmark speed [cases] [threads] [trace] (SpeedBenchmark.h)
+//        DSCSegmentationBenchmark hard [cases] [size] (HardCasesBenchmark.h)
 //        [edge voxels for accuracy and scaling, 0 = from the image]
 // (tradeoff: fixed sizes; tradeoff and seeds are not part of "all")
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "BenchmarkSupport.h"
+#include "HardCasesBenchmark.h"
 #include "SpeedBenchmark.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
@@ -334,6 +336,7 @@ void tradeoff() {
 int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "all";
   if (what == "speed") return bench::speedBenchmark(argc, argv);
+  if (what == "hard") return bench::hardCasesBenchmark(argc, argv);
   const int size = argc > 2 ? std::atoi(argv[2]) : 100;
   if (size < 16 || size > 512) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 16..512\n");

@@ -52,7 +52,8 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
                           "\"energy\"", "\"tissue\"", "\"seconds\"", "\"total_volume_mm3\"",
                           "\"specific_surface_area_per_phase_volume_per_mm\"",
                           "\"specific_surface_area_per_total_volume_per_mm\"", "\"junctions\"",
-                          "\"key\": \"0-1-2\"", "\"fairing\": true", "\"moved_vertices\""})
+                          "\"key\": \"0-1-2\"", "\"fairing\": true", "\"moved_vertices\"",
+                          "\"warnings\": []"})
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
 
   // The measurements table: every quantity, fractions summing to one, the phantom's

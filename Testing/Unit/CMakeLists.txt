@@ -20,6 +20,7 @@ target_link_libraries(dscseg_itk_for_tests INTERFACE ${ITK_LIBRARIES})
 
 dscseg_add_gtest(PhantomTest SOURCES PhantomTest.cxx LIBS dscphantom)
 dscseg_add_gtest(RescaleTest SOURCES RescaleTest.cxx LIBS dscimage)
+dscseg_add_gtest(EdgePreservingDiffusionTest SOURCES EdgePreservingDiffusionTest.cxx LIBS dscimage dscphantom)
 dscseg_add_gtest(OtsuTest SOURCES OtsuTest.cxx LIBS dscimage dscphantom dscseg_itk_for_tests)
 dscseg_add_gtest(ImageWriterTest SOURCES ImageWriterTest.cxx LIBS dscio dscphantom)
 dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx LIBS dscio dscphantom dscseg_itk_for_tests)
@@ -42,6 +43,7 @@ endif()
 # The segmentation model (no ITK).
 dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)
 dscseg_add_gtest(ImageModelTest SOURCES ImageModelTest.cxx LIBS dscsegmentation dscphantom)
+dscseg_add_gtest(PhaseWarningsTest SOURCES PhaseWarningsTest.cxx LIBS dscsegmentation dscphantom)
 
 # Mesh export (Modules/Export): every format read back by a third-party reader (meshio
 # via Debian's /usr/bin/python3, VTK's readers, HDF5), surfaces, label maps, failures.

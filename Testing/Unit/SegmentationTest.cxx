@@ -269,6 +269,7 @@ TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
     return sum / static_cast<double>(n);
   };
   SegmentationParameters sp;
+  sp.startSmoothing = StartSmoothing::Gaussian;  // the start the fairing's figures were measured from
   sp.interfaceFairing = false;
   const SegmentationResult raw = segmentIntensity(ph.image, sp);
   sp.interfaceFairing = true;
@@ -471,9 +472,9 @@ TEST(Segmentation, RejectsBadParametersAndInput) {
   EXPECT_EQ(r.stats.iterations, 0);
   int calls = 0;
   const SegmentationResult later =
-      segmentIntensity(ph.image, sp, [&](double, const IterationReport&) { return ++calls < 3; });
+      segmentIntensity(ph.image, sp, [&](double, const IterationReport&) { return ++calls < 4; });
   EXPECT_TRUE(later.stats.aborted);
-  EXPECT_EQ(later.stats.iterations, 1);  // the third report: after the first sub-step
+  EXPECT_EQ(later.stats.iterations, 1);  // the fourth report (three in the set-up): after the first sub-step
 }
 
 }  // namespace

@@ -69,6 +69,7 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   out["means"] = r.means;
   out["iterations"] = r.stats.iterations;
   out["converged"] = r.stats.converged;
+  out["warnings"] = r.stats.warnings;
   out["sampling"] = r.stats.nearestSampling ? "nearest" : "linear";
   out["edge_length_used"] = r.stats.edgeLength;
   return out;

@@ -8,12 +8,14 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/EdgePreservingDiffusion.h"
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/DataTerm.h"
 #include "dsc/segmentation/InterfaceForces.h"
+#include "dsc/segmentation/PhaseWarnings.h"
 #include "dsc/segmentation/Relabelling.h"
 #include "dsc/segmentation/VoxelClasses.h"
 
@@ -36,6 +38,7 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   if (!(p.freezeDisplacement >= 0.0 && p.freezeDisplacement < 1.0))
     throw ParameterError("freeze displacement must be in [0, 1) voxel lengths");
   if (p.interfaceFairing) checkFairingParameters(p.fairing);
+  checkDiffusionParameters(p.startDiffusion);
   resolveThreads(p.threads);  // throws for a negative or absurd count
   for (int a = 0; a < 3; ++a)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
@@ -345,27 +348,48 @@ namespace {
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& p,
                                              const ProgressCallback& progress) {
   requireFinite(rescaled, "image");
-  // Thresholds on the image smoothed by one voxel (noise widens the histogram's modes):
-  // a Gaussian mixture by default, multi-level Otsu on request. The smoothed image and
-  // its classes serve the start only and are released before the iterations.
-  std::optional<FloatVolume> smoothed = gaussianBlur(
-      rescaled, std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
-                          rescaled.geometry.spacing[2]));
-  const std::vector<double> thresholds =
-      p.initialisation == Initialisation::Otsu
-          ? otsuThresholds(*smoothed, p.phases)
-          : fitMixtureThresholds(computeHistogram(*smoothed, 256), p.phases).thresholds;
+  // The first classification: thresholds on the smoothed image (noise widens the
+  // histogram's modes), a Gaussian mixture by default, multi-level Otsu on request.
+  const double voxelLength = std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
+                                       rescaled.geometry.spacing[2]);
+  auto classify = [&](const FloatVolume& smoothed, std::vector<double>& thresholds) {
+    thresholds = p.initialisation == Initialisation::Otsu
+                     ? otsuThresholds(smoothed, p.phases)
+                     : fitMixtureThresholds(computeHistogram(smoothed, 256), p.phases).thresholds;
+    std::vector<std::uint8_t> classes(smoothed.voxels.size());
+    parallelFor(classes.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        classes[i] = static_cast<std::uint8_t>(
+            std::upper_bound(thresholds.begin(), thresholds.end(), smoothed.voxels[i]) - thresholds.begin());
+    });
+    return classes;
+  };
+  // The image model (sharpness, noise, contrast) is measured on the classes of the image
+  // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
+  // the edge rule) were calibrated on; the start is made on the edge-preserving one.
+  std::vector<double> thresholds;
+  ImageModelEstimate model;
+  {
+    std::vector<double> gaussianThresholds;
+    const std::vector<std::uint8_t> gaussianClasses = classify(gaussianBlur(rescaled, voxelLength), gaussianThresholds);
+    if (progress) progress(0.0, IterationReport{});
+    model = estimateImageModel(rescaled, gaussianClasses, p.phases);
+  }
+  std::optional<FloatVolume> smoothed;
+  std::vector<std::uint8_t> voxelClass;
+  if (p.startSmoothing == StartSmoothing::EdgePreserving) {
+    smoothed = edgePreservingDiffusion(rescaled, p.startDiffusion);
+    voxelClass = classify(*smoothed, thresholds);
+  } else {
+    smoothed = gaussianBlur(rescaled, voxelLength);
+    voxelClass = classify(*smoothed, thresholds);
+  }
+  if (progress) progress(0.0, IterationReport{});
   auto classOf = [&](double value) {
     return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
   };
-  std::vector<std::uint8_t> voxelClass(smoothed->voxels.size());
-  parallelFor(voxelClass.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) voxelClass[i] = static_cast<std::uint8_t>(classOf(smoothed->voxels[i]));
-  });
 
   // The defaults the image decides: its sampling and the edge length.
-  if (progress) progress(0.0, IterationReport{});
-  const ImageModelEstimate model = estimateImageModel(rescaled, voxelClass, p.phases);
   const bool nearest = p.sampling == Sampling::Nearest ||
                        (p.sampling == Sampling::Auto && model.mixedness < kSharpMixedness);
   const auto interpolation = nearest ? ImageField::Interpolation::Nearest : ImageField::Interpolation::Linear;
@@ -381,8 +405,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     smoothed.reset();
     auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
     auto init = [&](const Complex& c) {
-      // The thresholds on each tetrahedron's mean intensity (sampled about once per
-      // voxel), or the class of its uniform surroundings in the smoothed image.
+      // The thresholds on each tetrahedron's mean intensity in the smoothed image they
+      // were found on (sampled about once per voxel), or the class of its uniform
+      // surroundings there.
       std::vector<Label> labels(c.tetCapacity(), 0);
       const ImageField& f = data.grid();
       parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
@@ -398,7 +423,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
           }
           tetSamplePoints(c, t, f.voxelVolume(), pts);
           double mean = 0.0;
-          for (const Vec3& x : pts) mean += f.sample(x);
+          for (const Vec3& x : pts) mean += smoothField.sample(x);
           mean /= static_cast<double>(pts.size());
           labels[ti] = static_cast<Label>(
               std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
@@ -412,6 +437,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
+  const double voxels = static_cast<double>(r.voxels.labels.size());
+  r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, r.means,
+                                   voxels > 0.0 ? std::sqrt(r.stats.energyExternal / voxels) : 0.0);
   return r;
 }
 
@@ -465,6 +493,7 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
   }
   SegmentationResult r = run(std::move(initial), data, q, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
+  r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, {}, 0.0);
   return r;
 }
 

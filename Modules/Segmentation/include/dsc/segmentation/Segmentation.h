@@ -5,8 +5,10 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "dsc/image/EdgePreservingDiffusion.h"
 #include "dsc/image/Volume.h"
 #include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Complex.h"
@@ -17,8 +19,8 @@
 
 namespace dsc {
 
-// How the intensity model labels the initial lattice (thresholds on the image smoothed
-// by one voxel, applied to each tetrahedron's mean intensity).
+// How the intensity model labels the initial lattice (thresholds on the smoothed image,
+// see SegmentationParameters::startSmoothing, applied to each tetrahedron's mean intensity).
 enum class Initialisation {
   Mixture,  // Gaussian mixture (EM): keeps small phases with distinct modes (default)
   Otsu,     // multi-level Otsu: maximal between-class variance
@@ -44,8 +46,16 @@ inline DeformParameters segmentationDeformParameters() {
   return d;
 }
 
+// The smoothing of the image the first classification is made on (intensity model).
+enum class StartSmoothing {
+  EdgePreserving,  // nonlinear diffusion (EdgePreservingDiffusion.h): thin layers survive (default)
+  Gaussian,        // a Gaussian of one voxel length
+};
+
 struct SegmentationParameters {
   Initialisation initialisation = Initialisation::Mixture;
+  StartSmoothing startSmoothing = StartSmoothing::EdgePreserving;
+  DiffusionParameters startDiffusion;
   Sampling sampling = Sampling::Auto;  // intensity model only; probability maps: trilinear
   int phases = 3;                // N, 2..255 (the probability model: the number of maps)
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
@@ -124,6 +134,10 @@ struct SegmentationStats {
   ImageModelEstimate imageModel;  // intensity model only
   bool nearestSampling = false;
   double edgeLength = 0.0;        // mm, the lattice edge used
+  // What the user should know about the result, one sentence each with its evidence
+  // (e.g. a phase that holds almost no voxels, or two phases whose means the noise
+  // cannot tell apart).
+  std::vector<std::string> warnings;
 };
 
 struct SegmentationResult {

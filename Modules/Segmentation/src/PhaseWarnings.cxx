@@ -1,0 +1,53 @@
+#include "dsc/segmentation/PhaseWarnings.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace dsc {
+
+namespace {
+
+std::string format(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, f, a, b, c, d);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, int phases,
+                                       const std::vector<double>& means, double noiseSigma) {
+  std::vector<std::string> out;
+  if (labels.empty() || phases < 2) return out;
+  std::vector<double> count(static_cast<std::size_t>(phases), 0.0);
+  for (std::uint8_t l : labels)
+    if (l < phases) count[l] += 1.0;
+  const double n = static_cast<double>(labels.size());
+  const bool intensity = static_cast<int>(means.size()) == phases;
+  for (int k = 0; k < phases; ++k) {
+    const double share = count[static_cast<std::size_t>(k)] / n;
+    if (share >= kLostPhaseFraction) continue;
+    std::string s = "phase " + std::to_string(k) + " holds " + format("%.3g %% of the volume", 100.0 * share);
+    if (intensity) s += format(" (mean %.3f)", means[static_cast<std::size_t>(k)]);
+    s += ": the image may hold fewer than " + std::to_string(phases) +
+         " phases, or a phase too thin or too faint for the area weight (a smaller alpha keeps more of it)";
+    out.push_back(s);
+  }
+  if (intensity && noiseSigma > 0.0)
+    for (int k = 0; k + 1 < phases; ++k) {
+      if (count[static_cast<std::size_t>(k)] / n < kLostPhaseFraction ||
+          count[static_cast<std::size_t>(k) + 1] / n < kLostPhaseFraction)
+        continue;  // reported above
+      const double gap = means[static_cast<std::size_t>(k) + 1] - means[static_cast<std::size_t>(k)];
+      if (gap >= kIndistinctMeansSigmas * noiseSigma) continue;
+      out.push_back("phases " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                    format(" have means %.3f and %.3f, %.2f noise sigmas apart (sigma %.3f)",
+                           means[static_cast<std::size_t>(k)], means[static_cast<std::size_t>(k) + 1],
+                           gap / noiseSigma, noiseSigma) +
+                    ": they may be one phase split by shading or noise (try " + std::to_string(phases - 1) + " phases" +
+                    ")");
+    }
+  return out;
+}
+
+}  // namespace dsc

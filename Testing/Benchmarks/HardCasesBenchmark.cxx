@@ -1,0 +1,111 @@
+#include "HardCasesBenchmark.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
+#include "dsc/baselines/GaussianOtsuLabels.h"
+#include "dsc/baselines/LabelAgreement.h"
+#include "dsc/baselines/OtsuLabels.h"
+#include "dsc/baselines/PottsIcm.h"
+#include "dsc/mesh/Validator.h"
+#include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/segmentation/Segmentation.h"
+
+namespace dsc::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double percentCorrect(const std::vector<std::uint8_t>& labels, const LabelVolume& truth) {
+  long ok = 0;
+  for (std::size_t v = 0; v < labels.size(); ++v) ok += labels[v] == truth.voxels[v];
+  return 100.0 * static_cast<double>(ok) / static_cast<double>(labels.size());
+}
+
+std::string fractions(const std::vector<std::uint8_t>& labels, int phases) {
+  std::vector<double> n(static_cast<std::size_t>(phases), 0.0);
+  for (std::uint8_t l : labels) n[l] += 1.0;
+  std::ostringstream os;
+  os.precision(1);
+  os << std::fixed;
+  for (int k = 0; k < phases; ++k) os << (k ? "/" : "") << 100.0 * n[static_cast<std::size_t>(k)] / labels.size();
+  return os.str();
+}
+
+void row(const char* name, const PhantomParameters& pp) {
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = pp.phases;
+  const auto t0 = Clock::now();
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double otsu = 100.0 * baselines::correctVoxelFraction(baselines::otsuLabels(ph.image, pp.phases), ph.labels);
+  const double gauss =
+      100.0 * baselines::correctVoxelFraction(baselines::gaussianOtsuLabels(ph.image, pp.phases), ph.labels);
+  const double curv = 100.0 * baselines::correctVoxelFraction(
+                                  baselines::curvatureDiffusionOtsuLabels(ph.image, pp.phases), ph.labels);
+  const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, pp.phases, ph.labels);
+  std::ostringstream means;
+  means.precision(3);
+  means << std::fixed;
+  for (std::size_t k = 0; k < r.means.size(); ++k) means << (k ? "/" : "") << r.means[k];
+  std::string warnings;
+  for (const std::string& w : r.stats.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+  std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f (%.2f) | %s | %s | %s | %s | %d%s | %.1f%s |\n", name,
+              percentCorrect(r.voxels.labels, ph.labels), otsu, gauss, curv, 100.0 * potts.correct, potts.beta,
+              fractions(ph.labels.voxels, pp.phases).c_str(), fractions(r.voxels.labels, pp.phases).c_str(),
+              means.str().c_str(), warnings.empty() ? "-" : warnings.c_str(), r.stats.iterations,
+              r.stats.converged ? "" : " (cap)", seconds, validateComplex(r.complex).ok() ? "" : " INVALID");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int hardCasesBenchmark(int argc, char** argv) {
+  const std::string cases = argc > 2 ? argv[2] : "electrode,five";
+  const int size = argc > 3 ? std::atoi(argv[3]) : 0;
+  if (size != 0 && (size < 32 || size > 512)) {
+    std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 32..512\n");
+    return 2;
+  }
+  std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | "
+              "true fractions %% | DSCSeg fractions %% | DSCSeg means | warnings | iterations | DSCSeg s |\n"
+              "|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+  std::stringstream list(cases);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    if (name == "electrode") {
+      PhantomParameters pp;
+      pp.layout = PhantomLayout::Electrode;
+      const int n = size ? size : 128;
+      pp.size = {n, n, n};
+      pp.blurSigma = 0.4;
+      pp.noiseVariance = 0.03;
+      row("electrode, blur 0.4, variance 0.03", pp);
+    } else if (name == "five") {
+      for (int seed = 1; seed <= 5; ++seed) {
+        PhantomParameters pp;
+        const int n = size ? size : 100;
+        pp.size = {n, n, n};
+        pp.phases = 5;
+        pp.noiseVariance = 0.1;
+        pp.seed = static_cast<std::uint64_t>(seed);
+        const std::string label = "5 phases, variance 0.1, seed " + std::to_string(seed);
+        row(label.c_str(), pp);
+      }
+    } else {
+      std::fprintf(stderr, "DSCSegmentationBenchmark: error: unknown hard case '%s' (electrode, five)\n",
+                   name.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
+
+}  // namespace dsc::bench

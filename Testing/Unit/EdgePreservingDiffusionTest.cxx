@@ -1,0 +1,87 @@
+// Nonlinear diffusion: noise averaged away in flat regions, steps and thin layers kept
+// where a Gaussian of one voxel halves them; deterministic for any thread count.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "dsc/Error.h"
+#include "dsc/Parallel.h"
+#include "dsc/image/EdgePreservingDiffusion.h"
+#include "dsc/image/GaussianBlur.h"
+#include "dsc/phantom/GaussianNoise.h"
+
+namespace {
+
+// A 2-voxel bright layer (x = 15, 16) of 0.8 in a 0.5 background, with noise.
+dsc::FloatVolume layerVolume(double variance) {
+  dsc::FloatVolume v;
+  v.geometry.size = {32, 24, 24};
+  v.voxels.assign(v.geometry.voxelCount(), 0.5f);
+  for (int k = 0; k < 24; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 15; i <= 16; ++i) v.voxels[v.linearIndex(i, j, k)] = 0.8f;
+  dsc::addGaussianNoise(v, variance, 7);
+  return v;
+}
+
+double meanOverX(const dsc::FloatVolume& v, int i) {
+  double s = 0.0;
+  for (int k = 0; k < 24; ++k)
+    for (int j = 0; j < 24; ++j) s += v.voxels[v.linearIndex(i, j, k)];
+  return s / (24.0 * 24.0);
+}
+
+double stdOverX(const dsc::FloatVolume& v, int i) {
+  const double m = meanOverX(v, i);
+  double s = 0.0;
+  for (int k = 0; k < 24; ++k)
+    for (int j = 0; j < 24; ++j) s += std::pow(v.voxels[v.linearIndex(i, j, k)] - m, 2);
+  return std::sqrt(s / (24.0 * 24.0));
+}
+
+}  // namespace
+
+TEST(EdgePreservingDiffusion, KeepsAThinLayerAndRemovesNoise) {
+  const dsc::FloatVolume noisy = layerVolume(0.01);  // sigma 0.1, the layer 3 sigmas up
+  const dsc::FloatVolume d = dsc::edgePreservingDiffusion(noisy);
+  const dsc::FloatVolume g = dsc::gaussianBlur(noisy, 1.0);
+  const double contrastD = meanOverX(d, 15) - meanOverX(d, 5);
+  const double contrastG = meanOverX(g, 15) - meanOverX(g, 5);
+  EXPECT_GT(contrastD, 0.2);   // of 0.3
+  EXPECT_LT(contrastG, 0.2);   // the Gaussian spreads the layer
+  EXPECT_LT(stdOverX(d, 5), 0.5 * stdOverX(noisy, 5));  // flat region: noise at least halved
+}
+
+TEST(EdgePreservingDiffusion, ConstantImageAndZeroIterationsAreCopies) {
+  dsc::FloatVolume c;
+  c.geometry.size = {8, 8, 8};
+  c.voxels.assign(512, 0.25f);
+  EXPECT_EQ(dsc::edgePreservingDiffusion(c).voxels, c.voxels);
+  const dsc::FloatVolume noisy = layerVolume(0.01);
+  dsc::DiffusionParameters p;
+  p.iterations = 0;
+  EXPECT_EQ(dsc::edgePreservingDiffusion(noisy, p).voxels, noisy.voxels);
+}
+
+TEST(EdgePreservingDiffusion, TheSameForAnyThreadCount) {
+  const dsc::FloatVolume noisy = layerVolume(0.03);
+  dsc::FloatVolume one, two, four;
+  dsc::withThreads(1, [&] { one = dsc::edgePreservingDiffusion(noisy); });
+  dsc::withThreads(2, [&] { two = dsc::edgePreservingDiffusion(noisy); });
+  dsc::withThreads(4, [&] { four = dsc::edgePreservingDiffusion(noisy); });
+  EXPECT_EQ(one.voxels, two.voxels);
+  EXPECT_EQ(one.voxels, four.voxels);
+}
+
+TEST(EdgePreservingDiffusion, RefusesUnstableOrAbsurdParameters) {
+  const dsc::FloatVolume v = layerVolume(0.0);
+  dsc::DiffusionParameters p;
+  p.timeStep = 0.2;  // above 1/6
+  EXPECT_THROW(dsc::edgePreservingDiffusion(v, p), dsc::ParameterError);
+  p = {};
+  p.conductance = 0.0;
+  EXPECT_THROW(dsc::edgePreservingDiffusion(v, p), dsc::ParameterError);
+  p = {};
+  p.iterations = -1;
+  EXPECT_THROW(dsc::edgePreservingDiffusion(v, p), dsc::ParameterError);
+}

@@ -1,0 +1,23 @@
+// Phase bookkeeping: a result that lost a phase, or split one phase in two, says so.
+#include <gtest/gtest.h>
+
+#include "dsc/segmentation/PhaseWarnings.h"
+
+TEST(PhaseWarnings, AnEmptyPhaseIsReportedWithItsEvidence) {
+  std::vector<std::uint8_t> labels(10000, 0);
+  for (std::size_t i = 0; i < 5000; ++i) labels[i] = 2;
+  const auto w = dsc::phaseWarnings(labels, 3, {0.1, 0.4, 0.9}, 0.05);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("phase 1 holds 0 %"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("mean 0.400"), std::string::npos) << w[0];
+}
+
+TEST(PhaseWarnings, MeansCloserThanTheNoiseAreReported) {
+  std::vector<std::uint8_t> labels(9000);
+  for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = static_cast<std::uint8_t>(i % 3);
+  EXPECT_TRUE(dsc::phaseWarnings(labels, 3, {0.1, 0.5, 0.9}, 0.1).empty());
+  const auto w = dsc::phaseWarnings(labels, 3, {0.1, 0.50, 0.52}, 0.1);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("phases 1 and 2"), std::string::npos) << w[0];
+  EXPECT_TRUE(dsc::phaseWarnings(labels, 3, {}, 0.0).empty());  // probability maps: volumes only
+}
