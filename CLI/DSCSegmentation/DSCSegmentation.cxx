@@ -18,6 +18,9 @@
 #include "RunControl.h"
 #include "SegmentationRun.h"
 #include "StatsReport.h"
+#include "dsc/image/EdgePreservingDiffusion.h"
+#include "dsc/image/IntensityHistogram.h"
+#include "dsc/image/PhaseCount.h"
 #include "dsc/Error.h"
 #include "dsc/StagedFile.h"
 #include "dsc/export/ColourTable.h"
@@ -126,11 +129,18 @@ int run(int argc, char** argv) {
   ProgressReporter progress(options.slicerProgress ? ProgressReporter::Mode::Slicer
                             : options.quiet         ? ProgressReporter::Mode::Quiet
                                                     : ProgressReporter::Mode::Human);
-  if (!options.info) progress.start("Segmenting " + options.input + " into " + std::to_string(options.phases) +
-                                    " phases");
+  if (!options.info)
+    progress.start("Segmenting " + options.input + " into " +
+                   (options.phases == dsc::kAutoPhases ? std::string("auto") : std::to_string(options.phases)) +
+                   " phases");
   progress.stage(0.0, 0.05, false);
   const LoadedInput input = loadInput(options);
   if (options.info) {
+    if (options.phases == dsc::kAutoPhases) {  // as the segmentation chooses it
+      options.phases =
+          dsc::choosePhaseCount(dsc::computeHistogram(dsc::edgePreservingDiffusion(input.rescaled), 256)).phases;
+      options.phasesChosen = true;
+    }
     const std::vector<double> thresholds = dsc::otsuThresholds(input.rescaled, options.phases, 256);
     printInfo(std::cout, input, options, thresholds);
     return 0;
@@ -143,6 +153,7 @@ int run(int argc, char** argv) {
 
   progress.stage(0.05, options.femQuality ? 0.8 : 0.9, true);
   SegmentationOutput out = runSegmentation(options, input, &progress);
+  if (options.phases == dsc::kAutoPhases) options.phases = out.stats.phases;
   out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
   if (options.femQuality) {  // the mesh outputs use the FEM mesh; the label map stays
     progress.stage(0.8, 0.9, false);

@@ -32,7 +32,7 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
   for (const auto& note : info.notes) os << "note:       " << note << "\n";
   os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
      << input.window.high << "] -> [0, 1]\n";
-  os << "phases:     " << options.phases << "\n";
+  os << "phases:     " << options.phases << (options.phasesChosen ? " (auto: distinct histogram modes)" : "") << "\n";
   os << "otsu:      ";
   for (const double t : thresholds) os << " " << t;
   os << " (rescaled);";

@@ -96,8 +96,11 @@ std::vector<ParameterSpec> buildTable() {
 
   // The segmentation.
   t.push_back(constrained(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
-                                  "Number of phases N (2..255 on the command line)", "3", "N"),
-                          "2", "20", "1"));
+                                  "Number of phases N (2..255 on the command line), or 0 (auto on the command "
+                                  "line): chosen from the image, 2 to 6, by Gaussian mixtures of its smoothed "
+                                  "histogram compared by the Bayesian information criterion",
+                                  "3", "N|auto"),
+                          "0", "20", "1"));
   t.push_back(constrained(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",
                                   "Weight of the interface area in voxel units (0..1000 on the command line): "
                                   "larger values give smoother, simpler interfaces",

@@ -11,6 +11,7 @@
 #include "ParameterTable.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/PhaseCount.h"
 
 namespace dsc::cli {
 
@@ -86,6 +87,11 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     }
   }
   std::vector<std::string> args = normaliseLongFlags(argc, argv);
+  // "--phases auto" is the human spelling of Slicer's 0.
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--phases=auto") args[i] = "--phases=0";
+    if (args[i] == "--phases" && i + 1 < args.size() && args[i + 1] == "auto") args[i + 1] = "0";
+  }
   TCLAP::CmdLine cmd("Multi-phase segmentation of a CT/MRI volume into a labelled tetrahedral mesh "
                      "(Deformable Simplicial Complex, Mumford-Shah). Also a 3D Slicer CLI module (--xml).",
                      ' ', kDSCSegmentationVersion);
@@ -104,8 +110,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.output = a.text("outputMesh");
   o.info = a.flag("info");
   o.phases = a.integer("phases");
-  if (o.phases < 2 || o.phases > 255) {
-    throw ParameterError("--phases: N must be 2..255, got " + std::to_string(o.phases));
+  if ((o.phases < 2 && o.phases != kAutoPhases) || o.phases > 255) {
+    throw ParameterError("--phases: N must be 2..255 or auto, got " + std::to_string(o.phases));
   }
   o.seriesUid = a.text("seriesUid");
   o.rescale.method = parseRescaleMethod(a.text("rescale"));
@@ -176,7 +182,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (a.isSet("probability") || !slots.empty()) {
     o.probability = slots.empty() ? splitList(a.text("probability"), "--probability") : slots;
     if (o.probability.size() < 2) throw ParameterError("--probability: give at least two maps");
-    if (a.isSet("phases") && static_cast<std::size_t>(o.phases) != o.probability.size())
+    if (a.isSet("phases") && o.phases != kAutoPhases && static_cast<std::size_t>(o.phases) != o.probability.size())
       throw ParameterError("--probability: one map per phase (--phases " + std::to_string(o.phases) + ", " +
                            std::to_string(o.probability.size()) + " maps)");
     o.phases = static_cast<int>(o.probability.size());
@@ -187,6 +193,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (a.isSet("exportFiles")) o.exports = splitList(a.text("exportFiles"), "--export");
   if (a.isSet("phaseNames")) {
     o.phaseNames = splitList(a.text("phaseNames"), "--phase-names");
+    if (o.phases == kAutoPhases) throw ParameterError("--phase-names: give --phases N with the names");
     if (static_cast<int>(o.phaseNames.size()) != o.phases)
       throw ParameterError("--phase-names: one name per phase (" + std::to_string(o.phases) + ")");
   }

@@ -113,6 +113,15 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "]},\n";
   js << "  \"energy\": {\"external\": " << num(s.energyExternal) << ", \"internal\": " << num(s.energyInternal)
      << "},\n";
+  if (!s.phaseCountModes.empty()) {  // --phases auto: what the count was read from
+    js << "  \"phase_count\": {\"phases\": " << s.phases << ", \"histogram_modes\": [";
+    for (std::size_t i = 0; i < s.phaseCountModes.size(); ++i) {
+      const HistogramMode& mode = s.phaseCountModes[i];
+      js << (i ? ", " : "") << "{\"position\": " << num(mode.position) << ", \"prominence\": " << num(mode.prominence)
+         << ", \"counted\": " << (mode.counted ? "true" : "false") << "}";
+    }
+    js << "]},\n";
+  }
   js << "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) js << (i ? ", " : "") << quoted(s.warnings[i]);
   js << "]\n}\n";

@@ -7,6 +7,7 @@ add_library(dscimage
   src/GaussianBlur.cxx
   src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx
+  src/PhaseCount.cxx
 )
 target_include_directories(dscimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dscimage PUBLIC dsccommon)

@@ -155,3 +155,12 @@ TEST(CLISegmentation, UnwritableOutputFailsBeforeAnyWork) {
 }
 
 }  // namespace
+
+// --phases auto reads three phases off the three-phase phantom and says what it read.
+TEST_F(CLIStats, PhasesAutoFindsThePhantomsThreePhases) {
+  const std::string text = statsOf("--phases auto");
+  EXPECT_NE(text.find("\"parameters\": {\"phases\": 3,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"phase_count\": {\"phases\": 3, \"histogram_modes\": ["), std::string::npos) << text;
+  EXPECT_NE(text.find("\"label\": 2"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"label\": 3"), std::string::npos) << text;
+}

@@ -70,6 +70,7 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   out["iterations"] = r.stats.iterations;
   out["converged"] = r.stats.converged;
   out["warnings"] = r.stats.warnings;
+  out["phases"] = r.stats.phases;
   out["sampling"] = r.stats.nearestSampling ? "nearest" : "linear";
   out["edge_length_used"] = r.stats.edgeLength;
   return out;
@@ -86,10 +87,12 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
         py::arg("rescale") = true, py::arg("fairing") = true, py::arg("sampling") = "auto",
         py::arg("threads") = 0,
-        "Segments image (numpy, indexed [k, j, i]) into `phases` phases. Returns a dict:\n"
+        "Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
+        "image's histogram modes, 2 to 6). Returns a dict:\n"
         "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
         "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
-        "converged, sampling and edge_length_used (what the defaults became). edge_length 0 =\n"
+        "converged, phases, warnings (a lost phase, or means the noise cannot tell apart),\n"
+        "sampling and edge_length_used (what the defaults became). edge_length 0 =\n"
         "from the image (2 voxel lengths for a sharp image of low noise, 3 otherwise); fairing = the final\n"
         "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
         "images, trilinear for partial-volume ones), linear or nearest; threads = worker threads\n"

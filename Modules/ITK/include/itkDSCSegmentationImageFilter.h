@@ -11,6 +11,7 @@
 // this class only converts at the boundary.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include <itkImage.h>
@@ -48,8 +49,15 @@ class DSCSegmentationImageFilter : public ProcessObject {
   DSCMeshObject* GetMeshOutput() { return dynamic_cast<DSCMeshObject*>(this->GetOutput(0)); }
   LabelImageType* GetLabelOutput() { return dynamic_cast<LabelImageType*>(this->GetOutput(1)); }
 
-  // Number of phases N (intensity model; the probability model uses one input each).
-  itkSetClampMacro(NumberOfPhases, unsigned, 2, 255);
+  // Number of phases N, 2..255 (intensity model; the probability model uses one input
+  // each), or 0: chosen from the image (PhaseCount.h; the mesh object's stats give it).
+  void SetNumberOfPhases(unsigned n) {
+    const unsigned v = n == 0 ? 0u : std::clamp(n, 2u, 255u);
+    if (v != m_NumberOfPhases) {
+      m_NumberOfPhases = v;
+      this->Modified();
+    }
+  }
   itkGetConstMacro(NumberOfPhases, unsigned);
   // Weight of the interface area in voxel units (see the README on alpha).
   itkSetClampMacro(Alpha, double, 0.0, 1e6);

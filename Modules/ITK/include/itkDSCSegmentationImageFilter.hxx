@@ -127,7 +127,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   mesh->SetPhaseMeans(r.means);
   DSCMeshMeasures m;
   m.volumes = ::dsc::labelVolumes(r.complex);
-  m.volumes.resize(std::max<std::size_t>(m.volumes.size(), m_NumberOfPhases), 0.0);
+  m.volumes.resize(std::max<std::size_t>(m.volumes.size(), static_cast<std::size_t>(r.stats.phases)), 0.0);
   m.interfaceAreas = ::dsc::interfaceAreas(r.complex);
   m.components = ::dsc::componentsPerLabel(r.complex);
   m.components.resize(m.volumes.size(), 0);

@@ -29,7 +29,10 @@ double since(Clock::time_point t0) {
 }
 
 void validateParameters(const SegmentationParameters& p, const ImageGeometry& g) {
-  if (p.phases < 2 || p.phases > 255) throw ParameterError("phases must be in 2..255");
+  if ((p.phases < 2 && p.phases != kAutoPhases) || p.phases > 255)
+    throw ParameterError("phases must be in 2..255 (or automatic for intensities)");
+  if (p.phases == kAutoPhases && (p.autoMaxPhases < 2 || p.autoMaxPhases > 20))
+    throw ParameterError("the automatic phase count's maximum must be in 2..20");
   if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("alpha must be in [0, 1e6)");
   if (!(p.edgeLength >= 0.0)) throw ParameterError("edge length must be positive");
   if (p.maxIterations < 0 || p.maxIterations > 1000000)
@@ -93,6 +96,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   Complex& c = r.complex;
   const double L = c.edgeLength();  // latticeEdge(p, grid), as initialComplex set it
   r.stats.edgeLength = L;
+  r.stats.phases = p.phases;
   r.stats.initialTetrahedra = c.tetCount();
   if (!report(0.0)) r.stats.aborted = true;  // cancelled during the set-up
 
@@ -345,45 +349,52 @@ void requireFinite(const FloatVolume& v, const char* what) {
 namespace {
 
 // `rescaled` becomes the data term's image.
-SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& p,
+SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
                                              const ProgressCallback& progress) {
   requireFinite(rescaled, "image");
-  // The first classification: thresholds on the smoothed image (noise widens the
-  // histogram's modes), a Gaussian mixture by default, multi-level Otsu on request.
+  SegmentationParameters p = given;
   const double voxelLength = std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
                                        rescaled.geometry.spacing[2]);
-  auto classify = [&](const FloatVolume& smoothed, std::vector<double>& thresholds) {
+  // The image the start is made on: the edge-preserving diffusion (default) or a
+  // Gaussian of one voxel.
+  std::optional<FloatVolume> smoothed = p.startSmoothing == StartSmoothing::EdgePreserving
+                                            ? edgePreservingDiffusion(rescaled, p.startDiffusion)
+                                            : gaussianBlur(rescaled, voxelLength);
+  if (progress) progress(0.0, IterationReport{});
+  PhaseCountChoice choice;
+  if (p.phases == kAutoPhases) {
+    PhaseCountParameters cp;
+    cp.maxPhases = p.autoMaxPhases;
+    choice = choosePhaseCount(computeHistogram(*smoothed, 256), cp);
+    p.phases = choice.phases;
+  }
+  // The first classification: thresholds on the smoothed image (noise widens the
+  // histogram's modes), a Gaussian mixture by default, multi-level Otsu on request.
+  auto classify = [&](const FloatVolume& image, std::vector<double>& thresholds) {
     thresholds = p.initialisation == Initialisation::Otsu
-                     ? otsuThresholds(smoothed, p.phases)
-                     : fitMixtureThresholds(computeHistogram(smoothed, 256), p.phases).thresholds;
-    std::vector<std::uint8_t> classes(smoothed.voxels.size());
+                     ? otsuThresholds(image, p.phases)
+                     : fitMixtureThresholds(computeHistogram(image, 256), p.phases).thresholds;
+    std::vector<std::uint8_t> classes(image.voxels.size());
     parallelFor(classes.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
         classes[i] = static_cast<std::uint8_t>(
-            std::upper_bound(thresholds.begin(), thresholds.end(), smoothed.voxels[i]) - thresholds.begin());
+            std::upper_bound(thresholds.begin(), thresholds.end(), image.voxels[i]) - thresholds.begin());
     });
     return classes;
   };
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
-  // the edge rule) were calibrated on; the start is made on the edge-preserving one.
-  std::vector<double> thresholds;
+  // the edge rule) were calibrated on.
   ImageModelEstimate model;
   {
     std::vector<double> gaussianThresholds;
-    const std::vector<std::uint8_t> gaussianClasses = classify(gaussianBlur(rescaled, voxelLength), gaussianThresholds);
-    if (progress) progress(0.0, IterationReport{});
+    const std::vector<std::uint8_t> gaussianClasses =
+        p.startSmoothing == StartSmoothing::Gaussian ? classify(*smoothed, gaussianThresholds)
+                                                     : classify(gaussianBlur(rescaled, voxelLength), gaussianThresholds);
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
-  std::optional<FloatVolume> smoothed;
-  std::vector<std::uint8_t> voxelClass;
-  if (p.startSmoothing == StartSmoothing::EdgePreserving) {
-    smoothed = edgePreservingDiffusion(rescaled, p.startDiffusion);
-    voxelClass = classify(*smoothed, thresholds);
-  } else {
-    smoothed = gaussianBlur(rescaled, voxelLength);
-    voxelClass = classify(*smoothed, thresholds);
-  }
+  std::vector<double> thresholds;
+  std::vector<std::uint8_t> voxelClass = classify(*smoothed, thresholds);
   if (progress) progress(0.0, IterationReport{});
   auto classOf = [&](double value) {
     return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
@@ -440,6 +451,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const double voxels = static_cast<double>(r.voxels.labels.size());
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, r.means,
                                    voxels > 0.0 ? std::sqrt(r.stats.energyExternal / voxels) : 0.0);
+  r.stats.phaseCountModes = choice.modes;
   return r;
 }
 

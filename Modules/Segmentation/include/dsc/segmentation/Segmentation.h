@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsc/image/EdgePreservingDiffusion.h"
+#include "dsc/image/PhaseCount.h"
 #include "dsc/image/Volume.h"
 #include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Complex.h"
@@ -57,7 +58,11 @@ struct SegmentationParameters {
   StartSmoothing startSmoothing = StartSmoothing::EdgePreserving;
   DiffusionParameters startDiffusion;
   Sampling sampling = Sampling::Auto;  // intensity model only; probability maps: trilinear
-  int phases = 3;                // N, 2..255 (the probability model: the number of maps)
+  // N, 2..255 (the probability model: the number of maps), or kAutoPhases (intensity
+  // model): the distinct modes of the start's smoothed histogram (PhaseCount.h,
+  // 2..autoMaxPhases).
+  int phases = 3;
+  int autoMaxPhases = 6;
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
   // Initial edge near interfaces, mm. 0: from the image (intensity model): 2 voxel
   // lengths for a sharp image (mixedness below kSharpMixedness) where an equilateral
@@ -134,6 +139,9 @@ struct SegmentationStats {
   ImageModelEstimate imageModel;  // intensity model only
   bool nearestSampling = false;
   double edgeLength = 0.0;        // mm, the lattice edge used
+  // phases = kAutoPhases: the histogram modes the count was read from (PhaseCount.h).
+  std::vector<HistogramMode> phaseCountModes;
+  int phases = 0;                 // the number of phases segmented
   // What the user should know about the result, one sentence each with its evidence
   // (e.g. a phase that holds almost no voxels, or two phases whose means the noise
   // cannot tell apart).
