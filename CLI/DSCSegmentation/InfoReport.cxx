@@ -30,6 +30,9 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
      << g.direction[8] << " (rows)\n";
   os << "range:      " << stats.minimum << " to " << stats.maximum << ", mean " << stats.mean << "\n";
   for (const auto& note : info.notes) os << "note:       " << note << "\n";
+  if (input.padding.found)
+    os << "padding:    " << input.padding.voxels << " voxels at " << input.padding.value
+       << " (the next value is " << input.padding.nextValue << "): outside the model\n";
   os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
      << input.window.high << "] -> [0, 1]\n";
   os << "phases:     " << options.phases << (options.phasesChosen ? " (auto: distinct histogram modes)" : "") << "\n";

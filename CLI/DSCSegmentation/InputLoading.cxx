@@ -10,8 +10,16 @@ LoadedInput loadInput(const SegmentationOptions& options) {
   read.seriesUid = options.seriesUid;
   read.spacing = options.spacing;
   in.image = readImage(options.input, read);
+  if (options.probability.empty()) in.padding = detectPadding(in.image.volume);
   try {
-    in.window = rescaleWindow(in.image.volume, options.rescale);
+    if (in.padding.found) {  // the window of the voxels inside the model
+      FloatVolume inside = in.image.volume;
+      for (std::size_t i = 0; i < inside.voxels.size(); ++i)
+        if (in.padding.padded[i]) inside.voxels[i] = static_cast<float>(in.padding.nextValue);
+      in.window = rescaleWindow(inside, options.rescale);
+    } else {
+      in.window = rescaleWindow(in.image.volume, options.rescale);
+    }
   } catch (const InputError& e) {
     throw InputError(options.input + ": " + e.what());
   }

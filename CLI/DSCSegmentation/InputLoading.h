@@ -3,6 +3,7 @@
 
 #include "SegmentationOptions.h"
 #include "dsc/image/IntensityRescale.h"
+#include "dsc/image/PaddingMask.h"
 #include "dsc/io/ImageReader.h"
 
 namespace dsc::cli {
@@ -11,9 +12,11 @@ struct LoadedInput {
   LoadedImage image;       // as read, in input units (HU for CT); voxels kept for --info only
   IntensityWindow window;  // input interval mapped onto [0,1]
   FloatVolume rescaled;    // intensities in [0,1], same geometry
+  PaddingMask padding;     // the CT padding found (PaddingMask.h), left out of the window and the model
 };
 
-// Reads options.input (series UID and spacing override applied) and rescales it.
+// Reads options.input (series UID and spacing override applied) and rescales it; a
+// padding value (detectPadding) is left out of the rescaling window and maps to 0.
 // Throws InputError / ParameterError with one-line messages naming the input.
 LoadedInput loadInput(const SegmentationOptions& options);
 

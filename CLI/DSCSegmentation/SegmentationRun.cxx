@@ -57,8 +57,17 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   filter->SetSampling(o.sampling == "linear"    ? Filter::SamplingEnum::Linear
                       : o.sampling == "nearest" ? Filter::SamplingEnum::Nearest
                                                 : Filter::SamplingEnum::Auto);
+  itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
   if (o.probability.empty()) {
     filter->SetInput(detail::toItk(input.rescaled));
+    if (input.padding.found) {  // 0 = padding, outside the model
+      LabelVolume inside;
+      inside.geometry = input.rescaled.geometry;
+      inside.voxels.resize(input.padding.padded.size());
+      for (std::size_t i = 0; i < inside.voxels.size(); ++i) inside.voxels[i] = input.padding.padded[i] ? 0 : 1;
+      mask = detail::toItk(inside);
+      filter->SetMaskImage(mask);
+    }
   } else {
     filter->SetUseProbabilityInputs(true);
     for (std::size_t k = 0; k < o.probability.size(); ++k) {

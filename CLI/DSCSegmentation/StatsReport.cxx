@@ -122,6 +122,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
     }
     js << "]},\n";
   }
+  js << "  \"excluded_voxels\": " << s.excludedVoxels << ",\n";
   js << "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) js << (i ? ", " : "") << quoted(s.warnings[i]);
   js << "]\n}\n";

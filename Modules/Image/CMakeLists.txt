@@ -8,6 +8,7 @@ add_library(dscimage
   src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx
   src/PhaseCount.cxx
+  src/PaddingMask.cxx
 )
 target_include_directories(dscimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dscimage PUBLIC dsccommon)

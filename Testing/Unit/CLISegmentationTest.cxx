@@ -7,7 +7,9 @@
 #include <map>
 #include <sstream>
 
+#include "PaddedCtPhantom.h"
 #include "TestSupport.h"
+#include "dsc/io/ImageWriter.h"
 #include "dsc/io/ImageReader.h"
 
 namespace {
@@ -163,4 +165,34 @@ TEST_F(CLIStats, PhasesAutoFindsThePhantomsThreePhases) {
   EXPECT_NE(text.find("\"phase_count\": {\"phases\": 3, \"histogram_modes\": ["), std::string::npos) << text;
   EXPECT_NE(text.find("\"label\": 2"), std::string::npos) << text;
   EXPECT_EQ(text.find("\"label\": 3"), std::string::npos) << text;
+}
+
+// A CT whose reconstruction circle is padded with -1500 HU: the padding is found, left out
+// of the rescaling and of the model, and said so.
+TEST(CLIPadding, CtPaddingIsFoundAndLeftOutOfTheModel) {
+  dsc::test::TempDir dir;
+  const dsc::test::PaddedCt ct = dsc::test::paddedCtPhantom();
+  const std::string image = dir.file("ct.nrrd"), labels = dir.file("labels.nrrd"), stats = dir.file("stats.json");
+  dsc::writeVolume(ct.hu, image);
+  const auto info = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("o.vtu")) + " --info");
+  ASSERT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("padding:"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find(" at -1500 "), std::string::npos) << info.output;
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("o.vtu")) + " --labelmap " +
+                              quote(labels) + " --stats " + quote(stats) + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  long padded = 0;
+  for (auto p : ct.padded) padded += p;
+  std::ifstream js(stats);
+  std::stringstream text;
+  text << js.rdbuf();
+  EXPECT_NE(text.str().find("\"excluded_voxels\": " + std::to_string(padded) + ","), std::string::npos) << text.str();
+  const dsc::LoadedImage lab = dsc::readImage(labels);
+  long right = 0, inside = 0;
+  for (std::size_t v = 0; v < ct.padded.size(); ++v)
+    if (!ct.padded[v]) {
+      ++inside;
+      right += lab.volume.voxels[v] == static_cast<float>(ct.truth.voxels[v]);
+    }
+  EXPECT_GT(static_cast<double>(right) / inside, 0.98);
 }

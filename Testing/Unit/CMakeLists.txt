@@ -22,6 +22,7 @@ dscseg_add_gtest(PhantomTest SOURCES PhantomTest.cxx LIBS dscphantom)
 dscseg_add_gtest(RescaleTest SOURCES RescaleTest.cxx LIBS dscimage)
 dscseg_add_gtest(EdgePreservingDiffusionTest SOURCES EdgePreservingDiffusionTest.cxx LIBS dscimage dscphantom)
 dscseg_add_gtest(PhaseCountTest SOURCES PhaseCountTest.cxx LIBS dscimage)
+dscseg_add_gtest(PaddingMaskTest SOURCES PaddingMaskTest.cxx LIBS dscimage dscphantom)
 dscseg_add_gtest(OtsuTest SOURCES OtsuTest.cxx LIBS dscimage dscphantom dscseg_itk_for_tests)
 dscseg_add_gtest(ImageWriterTest SOURCES ImageWriterTest.cxx LIBS dscio dscphantom)
 dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx LIBS dscio dscphantom dscseg_itk_for_tests)
@@ -70,7 +71,7 @@ endif()
 dscseg_add_gtest(ITKFilterTest SOURCES ITKFilterTest.cxx LIBS dscitk dscio dscphantom)
 
 # The main job end to end through the executable.
-dscseg_add_gtest(CLISegmentationTest SOURCES CLISegmentationTest.cxx LIBS dscio)
+dscseg_add_gtest(CLISegmentationTest SOURCES CLISegmentationTest.cxx LIBS dscio dscphantom)
 add_dependencies(CLISegmentationTest DSCSegmentation DSCPhantom)
 
 # The quick-look preview PNG (Modules/Preview), read back with VTK's PNG reader.

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <string>
 
+#include "PaddedCtPhantom.h"
 #include "dsc/Error.h"
+#include "dsc/image/IntensityRescale.h"
+#include "dsc/image/PaddingMask.h"
 #include "dsc/mesh/Lattice.h"
 #include "dsc/mesh/Validator.h"
 #include "dsc/phantom/DefaultPhantom.h"
@@ -475,6 +478,55 @@ TEST(Segmentation, RejectsBadParametersAndInput) {
       segmentIntensity(ph.image, sp, [&](double, const IterationReport&) { return ++calls < 4; });
   EXPECT_TRUE(later.stats.aborted);
   EXPECT_EQ(later.stats.iterations, 1);  // the fourth report (three in the set-up): after the first sub-step
+}
+
+// The padding around a CT's reconstruction circle is found and masked out of the model:
+// the three phases are air, body and bone, and the air's mean is the air's.
+TEST(Segmentation, MaskedPaddingIsNotAPhase) {
+  const test::PaddedCt ct = test::paddedCtPhantom();
+  const PaddingMask padding = detectPadding(ct.hu);
+  ASSERT_TRUE(padding.found);
+  EXPECT_EQ(padding.value, -1500.0);
+  EXPECT_EQ(padding.padded, ct.padded);
+  FloatVolume inside = ct.hu;
+  for (std::size_t i = 0; i < inside.voxels.size(); ++i)
+    if (ct.padded[i]) inside.voxels[i] = static_cast<float>(padding.nextValue);
+  RescaleSettings minmax;
+  const IntensityWindow window = rescaleWindow(inside, minmax);
+  const FloatVolume rescaled = applyWindow(ct.hu, window);
+
+  SegmentationParameters sp;
+  const SegmentationResult masked = segmentIntensity(FloatVolume(rescaled), ct.padded, sp);
+  ASSERT_TRUE(validateComplex(masked.complex).ok()) << validateComplex(masked.complex).summary();
+  EXPECT_EQ(masked.stats.excludedVoxels, padding.voxels);
+  long right = 0, inCircle = 0;
+  for (std::size_t v = 0; v < ct.padded.size(); ++v) {
+    if (ct.padded[v]) continue;
+    ++inCircle;
+    right += masked.voxels.labels[v] == ct.truth.voxels[v];
+  }
+  EXPECT_GT(static_cast<double>(right) / inCircle, 0.98);
+  EXPECT_TRUE(masked.stats.warnings.empty());
+  // The air's mean is over the air inside the circle alone (the padding, filled with the
+  // lowest value inside, would pull it down by about 0.01).
+  double air = 0.0, airVoxels = 0.0;
+  for (std::size_t v = 0; v < ct.padded.size(); ++v)
+    if (!ct.padded[v] && ct.truth.voxels[v] == 0) {
+      air += rescaled.voxels[v];
+      airVoxels += 1.0;
+    }
+  EXPECT_NEAR(masked.means[0], air / airVoxels, 0.003);
+}
+
+TEST(Segmentation, AMaskOfTheWrongSizeOrCoveringEverythingIsRefused) {
+  PhantomParameters pp;
+  pp.size = {16, 16, 16};
+  const PhantomVolumes ph = generatePhantom(pp);
+  EXPECT_THROW(segmentIntensity(FloatVolume(ph.image), std::vector<std::uint8_t>(10, 0), SegmentationParameters{}),
+               ParameterError);
+  EXPECT_THROW(segmentIntensity(FloatVolume(ph.image), std::vector<std::uint8_t>(ph.image.voxels.size(), 1),
+                                SegmentationParameters{}),
+               InputError);
 }
 
 }  // namespace

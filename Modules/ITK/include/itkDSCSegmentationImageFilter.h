@@ -46,6 +46,15 @@ class DSCSegmentationImageFilter : public ProcessObject {
     return dynamic_cast<const InputImageType*>(this->ProcessObject::GetInput(k));
   }
 
+  // Optional, on the intensity image's grid: voxels where the mask is 0 are outside the
+  // model (e.g. the padding around a CT's reconstruction circle, dsc::detectPadding):
+  // they cost nothing for every phase and take no part in the thresholds or the means.
+  using MaskImageType = Image<unsigned char, 3>;
+  void SetMaskImage(const MaskImageType* mask) { this->ProcessObject::SetInput("MaskImage", const_cast<MaskImageType*>(mask)); }
+  const MaskImageType* GetMaskImage() const {
+    return dynamic_cast<const MaskImageType*>(this->ProcessObject::GetInput("MaskImage"));
+  }
+
   DSCMeshObject* GetMeshOutput() { return dynamic_cast<DSCMeshObject*>(this->GetOutput(0)); }
   LabelImageType* GetLabelOutput() { return dynamic_cast<LabelImageType*>(this->GetOutput(1)); }
 

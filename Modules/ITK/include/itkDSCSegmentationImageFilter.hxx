@@ -34,6 +34,7 @@ template <typename TImage>
 template <typename TInputImage>
 DSCSegmentationImageFilter<TInputImage>::DSCSegmentationImageFilter() {
   this->SetNumberOfRequiredInputs(1);
+  this->AddOptionalInputName("MaskImage");
   this->SetNumberOfRequiredOutputs(2);
   this->SetNthOutput(0, this->MakeOutput(0));
   this->SetNthOutput(1, this->MakeOutput(1));
@@ -62,6 +63,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateInputRequestedRegion() {
     auto* in = const_cast<InputImageType*>(this->GetInputImage(k));
     if (in) in->SetRequestedRegionToLargestPossibleRegion();  // the model is global
   }
+  if (auto* mask = const_cast<MaskImageType*>(this->GetMaskImage())) mask->SetRequestedRegionToLargestPossibleRegion();
 }
 
 template <typename TInputImage>
@@ -108,7 +110,15 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
         if (!(x >= -1e-6f && x <= 1.0f + 1e-6f))
           itkExceptionMacro(<< "intensities must lie in [0, 1] (rescale the image first), found " << x);
       geometry = image.geometry;
-      r = ::dsc::segmentIntensity(std::move(image), p, progress);  // the copy becomes the model's
+      std::vector<std::uint8_t> excluded;
+      if (const MaskImageType* mask = this->GetMaskImage()) {
+        if (mask->GetLargestPossibleRegion().GetSize() != this->GetInputImage(0)->GetLargestPossibleRegion().GetSize())
+          itkExceptionMacro(<< "the mask image must have the intensity image's size");
+        excluded.reserve(image.voxels.size());
+        for (ImageRegionConstIterator<MaskImageType> it(mask, mask->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
+          excluded.push_back(it.Get() == 0 ? 1 : 0);
+      }
+      r = ::dsc::segmentIntensity(std::move(image), std::move(excluded), p, progress);  // the copy becomes the model's
     }
   } catch (const ExceptionObject&) {
     throw;

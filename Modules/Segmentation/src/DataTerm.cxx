@@ -4,21 +4,30 @@
 
 namespace dsc {
 
-DataTerm DataTerm::intensity(ImageField image, int phases) {
+DataTerm DataTerm::intensity(ImageField image, int phases, std::vector<std::uint8_t> excluded) {
   if (phases < 2 || phases > 255) throw ParameterError("phases must be in 2..255");
   DataTerm d;
   d.phases_ = phases;
   d.image_ = std::move(image);
+  d.excluded_ = std::move(excluded);
+  if (!d.excluded_.empty() && d.excluded_.size() != d.image_.voxels().size())
+    throw InternalError("DataTerm: one exclusion flag per voxel expected");
+  const bool masked = !d.excluded_.empty();
   const auto& n = d.image_.size();
   const std::size_t columns = static_cast<std::size_t>(n[0]) * n[1], nz = n[2];
   d.prefix1_.assign(columns * (nz + 1), 0.0);
+  if (masked) d.prefixExcluded_.assign(columns * (nz + 1), 0);
   for (std::size_t col = 0; col < columns; ++col) {
     double s1 = 0.0, s2 = 0.0;
+    std::uint32_t out = 0;
     for (std::size_t k = 0; k < nz; ++k) {
-      const double v = d.image_.voxel(col + columns * k);
-      s1 += v;
-      s2 += v * v;
+      const std::size_t v = col + columns * k;
+      const bool skip = masked && d.excluded_[v];
+      const double value = skip ? 0.0 : d.image_.voxel(v);
+      s1 += value;
+      s2 += value * value;
       d.prefix1_[col * (nz + 1) + k + 1] = s1;
+      if (masked) d.prefixExcluded_[col * (nz + 1) + k + 1] = out += skip ? 1u : 0u;
     }
     d.sumSquares_ += s2;
   }
@@ -41,6 +50,10 @@ DataTerm DataTerm::probability(std::vector<ImageField> maps) {
 
 void DataTerm::costs(const Vec3& p, double* cost) const {
   if (!isProbability()) {
+    if (isExcluded(p)) {
+      for (int k = 0; k < phases_; ++k) cost[k] = 0.0;
+      return;
+    }
     const double i = image_.sample(p);
     for (int k = 0; k < phases_; ++k) cost[k] = (i - means_[k]) * (i - means_[k]);
     return;
@@ -62,6 +75,8 @@ double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
       const std::size_t base = static_cast<std::size_t>(r.column) * stride;
       s1[r.label] += prefix1_[base + r.k1] - prefix1_[base + r.k0];
       count[r.label] += r.k1 - r.k0;
+      if (!prefixExcluded_.empty())
+        count[r.label] -= static_cast<double>(prefixExcluded_[base + r.k1] - prefixExcluded_[base + r.k0]);
       covered += r.k1 - r.k0;
     }
     if (covered != static_cast<double>(image_.voxels().size()))
@@ -79,6 +94,7 @@ double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
     std::vector<double> sum(phases_, 0.0);
     std::vector<long> count(phases_, 0);
     for (std::size_t v = 0; v < n; ++v) {
+      if (!excluded_.empty() && excluded_[v]) continue;
       const int l = labelling.labels[v];
       sum[l] += image_.voxel(v);
       ++count[l];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 
@@ -350,9 +351,35 @@ namespace {
 
 // `rescaled` becomes the data term's image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
-                                             const ProgressCallback& progress) {
+                                             const ProgressCallback& progress, std::vector<std::uint8_t> excluded) {
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
+  // Voxels outside the model take the lowest value inside it, so that smoothing and
+  // sampling see the darkest phase there; the histograms, the noise estimate and the data
+  // term leave them out.
+  long excludedCount = 0;
+  if (!excluded.empty()) {
+    if (excluded.size() != rescaled.voxels.size()) throw ParameterError("the mask must have one value per voxel");
+    float lowest = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < excluded.size(); ++i) {
+      if (excluded[i]) ++excludedCount;
+      else lowest = std::min(lowest, rescaled.voxels[i]);
+    }
+    if (excludedCount == static_cast<long>(excluded.size())) throw InputError("image: every voxel is masked out");
+    if (excludedCount == 0) excluded.clear();
+    for (std::size_t i = 0; i < excluded.size(); ++i)
+      if (excluded[i]) rescaled.voxels[i] = lowest;
+  }
+  auto histogramOf = [&](const FloatVolume& image) {
+    if (excluded.empty()) return computeHistogram(image, 256);
+    FloatVolume inside;
+    inside.geometry = image.geometry;
+    inside.geometry.size = {static_cast<int>(image.voxels.size() - static_cast<std::size_t>(excludedCount)), 1, 1};
+    inside.voxels.reserve(image.voxels.size() - static_cast<std::size_t>(excludedCount));
+    for (std::size_t i = 0; i < image.voxels.size(); ++i)
+      if (!excluded[i]) inside.voxels.push_back(image.voxels[i]);
+    return computeHistogram(inside, 256);
+  };
   const double voxelLength = std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
                                        rescaled.geometry.spacing[2]);
   // The image the start is made on: the edge-preserving diffusion (default) or a
@@ -365,15 +392,15 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   if (p.phases == kAutoPhases) {
     PhaseCountParameters cp;
     cp.maxPhases = p.autoMaxPhases;
-    choice = choosePhaseCount(computeHistogram(*smoothed, 256), cp);
+    choice = choosePhaseCount(histogramOf(*smoothed), cp);
     p.phases = choice.phases;
   }
   // The first classification: thresholds on the smoothed image (noise widens the
   // histogram's modes), a Gaussian mixture by default, multi-level Otsu on request.
   auto classify = [&](const FloatVolume& image, std::vector<double>& thresholds) {
-    thresholds = p.initialisation == Initialisation::Otsu
-                     ? otsuThresholds(image, p.phases)
-                     : fitMixtureThresholds(computeHistogram(image, 256), p.phases).thresholds;
+    const IntensityHistogram h = histogramOf(image);
+    thresholds = p.initialisation == Initialisation::Otsu ? otsuThresholds(h, p.phases)
+                                                          : fitMixtureThresholds(h, p.phases).thresholds;
     std::vector<std::uint8_t> classes(image.voxels.size());
     parallelFor(classes.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -388,9 +415,11 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   ImageModelEstimate model;
   {
     std::vector<double> gaussianThresholds;
-    const std::vector<std::uint8_t> gaussianClasses =
+    std::vector<std::uint8_t> gaussianClasses =
         p.startSmoothing == StartSmoothing::Gaussian ? classify(*smoothed, gaussianThresholds)
                                                      : classify(gaussianBlur(rescaled, voxelLength), gaussianThresholds);
+    for (std::size_t i = 0; i < excluded.size(); ++i)
+      if (excluded[i]) gaussianClasses[i] = 255;  // no class: not measured
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
   std::vector<double> thresholds;
@@ -407,7 +436,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters q = p;
   if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
 
-  DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases);
+  DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded));
   Complex initial;
   {
     const VoxelClasses classes(smoothed->geometry.size, smoothed->geometry.spacing, std::move(voxelClass));
@@ -452,6 +481,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, r.means,
                                    voxels > 0.0 ? std::sqrt(r.stats.energyExternal / voxels) : 0.0);
   r.stats.phaseCountModes = choice.modes;
+  r.stats.excludedVoxels = excludedCount;
   return r;
 }
 
@@ -521,7 +551,17 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationPa
                                     const ProgressCallback& progress) {
   validateParameters(p, rescaled.geometry);
   SegmentationResult r;
-  withThreads(p.threads, [&] { r = segmentIntensityOnThreads(std::move(rescaled), p, progress); });
+  withThreads(p.threads, [&] { r = segmentIntensityOnThreads(std::move(rescaled), p, progress, {}); });
+  return r;
+}
+
+SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uint8_t> excluded,
+                                    const SegmentationParameters& p, const ProgressCallback& progress) {
+  validateParameters(p, rescaled.geometry);
+  SegmentationResult r;
+  withThreads(p.threads, [&] {
+    r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded));
+  });
   return r;
 }
 

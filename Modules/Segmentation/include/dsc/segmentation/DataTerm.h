@@ -3,6 +3,7 @@
 // Probability model (Eq. 8): cost_k = (1 - P_k)^2 from one probability map per phase.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "dsc/segmentation/ImageField.h"
@@ -12,8 +13,11 @@ namespace dsc {
 
 class DataTerm {
  public:
-  // An intensity image rescaled to [0, 1], segmented into `phases` phases.
-  static DataTerm intensity(ImageField image, int phases);
+  // An intensity image rescaled to [0, 1], segmented into `phases` phases. excluded:
+  // empty, or one byte per voxel, nonzero for voxels outside the model (the padding
+  // around a CT's reconstruction circle): every phase costs 0 there, and they are left
+  // out of the means and the energy.
+  static DataTerm intensity(ImageField image, int phases, std::vector<std::uint8_t> excluded = {});
   // One map per phase, values in [0, 1], all of one grid.
   static DataTerm probability(std::vector<ImageField> maps);
 
@@ -27,17 +31,21 @@ class DataTerm {
   // between a and b moves into b. One image sample (intensity) or two (probability).
   double costDifference(int a, int b, const Vec3& p) const {
     if (!isProbability()) {
+      if (isExcluded(p)) return 0.0;
       const double i = image_.sample(p);
       return (means_[b] - means_[a]) * (2.0 * i - means_[a] - means_[b]);
     }
     const double pa = maps_[a].sample(p), pb = maps_[b].sample(p);
     return (pb - pa) * (2.0 - pa - pb);
   }
+  // Whether the voxel nearest to p is outside the model.
+  bool isExcluded(const Vec3& p) const { return !excluded_.empty() && excluded_[image_.nearestVoxel(p)] != 0; }
   // Every phase's cost at p, into cost[0..phases).
   void costs(const Vec3& p, double* cost) const;
   // The cost of label k at voxel `linear`.
   double voxelCost(int k, std::size_t linear) const {
     if (!isProbability()) {
+      if (!excluded_.empty() && excluded_[linear]) return 0.0;
       const double d = image_.voxel(linear) - means_[k];
       return d * d;
     }
@@ -61,6 +69,9 @@ class DataTerm {
   // table: over the whole image it does not depend on the labelling.
   std::vector<double> prefix1_;
   double sumSquares_ = 0.0;
+  std::vector<std::uint8_t> excluded_;
+  // With excluded voxels: per column, prefix counts of the excluded ones (as prefix1_).
+  std::vector<std::uint32_t> prefixExcluded_;
 };
 
 }  // namespace dsc

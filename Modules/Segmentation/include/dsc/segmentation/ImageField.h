@@ -47,6 +47,17 @@ class ImageField {
     return b;
   }
 
+  // The voxel nearest to p (clamped to the grid), as a linear index.
+  std::size_t nearestVoxel(const Vec3& p) const {
+    std::size_t linear = 0, stride = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double x = std::clamp(p[a] * inv_[a], 0.0, static_cast<double>(size_[a] - 1));
+      linear += stride * static_cast<std::size_t>(x + 0.5);
+      stride *= static_cast<std::size_t>(size_[a]);
+    }
+    return linear;
+  }
+
   // The image at engine point p. O(1).
   double sample(const Vec3& p) const {
     if (interpolation_ == Interpolation::Nearest) {

@@ -142,6 +142,7 @@ struct SegmentationStats {
   // phases = kAutoPhases: the histogram modes the count was read from (PhaseCount.h).
   std::vector<HistogramMode> phaseCountModes;
   int phases = 0;                 // the number of phases segmented
+  long excludedVoxels = 0;        // voxels outside the model (segmentIntensity with a mask)
   // What the user should know about the result, one sentence each with its evidence
   // (e.g. a phase that holds almost no voxels, or two phases whose means the noise
   // cannot tell apart).
@@ -163,6 +164,14 @@ SegmentationResult segmentIntensity(const FloatVolume& rescaled, const Segmentat
 // The same, taking the image over (one copy of the volume less in memory).
 SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress = {});
+
+// The same with a mask: excluded holds one byte per voxel (or is empty), nonzero for voxels
+// outside the model, such as the padding around a CT's reconstruction circle (see
+// PaddingMask.h). They cost nothing for every phase, take no part in the thresholds, the
+// noise estimate or the means, and are labelled by the mesh around them (the darkest
+// phase where nothing else reaches). InputError when every voxel is excluded.
+SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uint8_t> excluded,
+                                    const SegmentationParameters& p, const ProgressCallback& progress = {});
 
 // The intensity model's default edge length in mm (SegmentationParameters::edgeLength =
 // 0) for an image of geometry g whose estimate is m: 2 or 3 voxel lengths, 3 also where a

@@ -1,0 +1,33 @@
+// The padding of a CT: the constant written outside the reconstruction circle (DICOM's
+// PixelPaddingValue, commonly -2000 or -3024 HU, or any value far below air). It is not
+// a phase: left in, it takes a class of its own or drags a threshold. It shows as the
+// image's minimum, below any Hounsfield unit a material can have (air is -1000), held by
+// many voxels and standing apart from every other value. The HU bound keeps the darkest
+// phase of a noise-free image (a constant standing apart too) from being taken for it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dsc/image/Volume.h"
+
+namespace dsc {
+
+struct PaddingParameters {
+  double belowValue = -1024.0;  // the minimum is padding only when it lies below this,
+  double minFraction = 0.005;   // this share of voxels holds it
+  double minGap = 0.05;         // and the next value lies this fraction of the range above it
+};
+
+struct PaddingMask {
+  bool found = false;
+  double value = 0.0;                // the padding value, in the volume's units
+  double nextValue = 0.0;            // the lowest value that is not padding
+  long voxels = 0;                   // how many voxels hold it
+  std::vector<std::uint8_t> padded;  // found: one byte per voxel, 1 = padding; else empty
+};
+
+// O(#voxels). A constant image has no padding.
+PaddingMask detectPadding(const FloatVolume& volume, const PaddingParameters& p = {});
+
+}  // namespace dsc
