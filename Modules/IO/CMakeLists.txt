@@ -4,7 +4,9 @@ add_library(dscio
   src/ItkImageIOFactories.cxx
   src/ItkErrorMessage.cxx
   src/ImageReader.cxx
+  src/DetachedData.cxx
   src/DicomSeriesReader.cxx
+  src/DicomFileCheck.cxx
   src/OutputPath.cxx
   src/ImageWriter.cxx
 )

@@ -1,5 +1,11 @@
 // The command-line programs on bad input: one error line naming the file, a non-zero
 // exit, no crash and no output file. Plus the happy path of --info.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "BadInputFiles.h"
@@ -143,4 +149,60 @@ TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
   expectError(in + " --phase-names a,b", "--phase-names");
   expectError(in + " --export out.xyz", "out.xyz");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(outDir.file("mesh.abc")), "mesh.abc");
+}
+
+// A header naming its data elsewhere: only regular files inside the header's directory
+// are read; devices, FIFOs and paths outside are refused with one line.
+TEST_F(CLIBadInput, DetachedDataOutsideTheHeadersDirectoryIsRefused) {
+  auto header = [&](const std::string& name, const std::string& dataLine) {
+    const std::string path = dir.file(name);
+    std::ofstream(path) << (name.find(".mhd") != std::string::npos
+                                ? "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\n" + dataLine + "\n"
+                                : "NRRD0004\ntype: unsigned char\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n" + dataLine + "\n");
+    return path;
+  };
+  expectInputError(header("abs.nhdr", "data file: /etc/passwd"), "outside the header's directory");
+  expectInputError(header("up.nhdr", "data file: ../../../../etc/passwd"), "outside the header's directory");
+  expectInputError(header("dev.nhdr", "data file: /dev/urandom"), "outside the header's directory");
+  expectInputError(header("meta.mhd", "ElementDataFile = /etc/passwd"), "outside the header's directory");
+  expectInputError(header("list.nhdr", "data file: LIST\n/etc/passwd"), "outside the header's directory");
+  expectInputError(header("missing.nhdr", "data file: none.raw"), "does not exist");
+  const std::string fifo = dir.file("pipe.raw");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectInputError(header("fifo.nhdr", "data file: pipe.raw"), "not a regular file");
+  expectInputError(fifo, "not a regular file");
+  // Beside the header, the data is read.
+  std::string bytes(64, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i);
+  std::ofstream(dir.file("ok.raw"), std::ios::binary) << bytes;
+  const CommandResult ok = runCommand(quote(kSegmentation) + " " + quote(header("ok.nhdr", "data file: ok.raw")) + " " +
+                                      quote(output) + " --info");
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+}
+
+// A series with one slice cut short, anywhere from the file meta information to the pixel
+// data: one line naming the file, never GDCM's abort, never a volume with a garbage slice.
+TEST_F(CLIBadInput, TruncatedDicomSliceIsRefused) {
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = "1.2.826.0.1.3680043.2.1125.8.9";
+  s.columns = 64;
+  s.rows = 64;
+  s.positions = dsc::test::stackPositions(4, 2.0);
+  const std::string clean = dir.file("clean");
+  dsc::test::writeSyntheticSeries(clean, "s", s);
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(clean)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 4u);
+  const auto size = std::filesystem::file_size(files[1]);
+  // Just past the preamble, inside the meta group, inside the data set, inside the pixels.
+  for (const std::uintmax_t cut : {std::uintmax_t{132}, std::uintmax_t{160}, std::uintmax_t{600}, size - 100}) {
+    const std::string cutDir = dir.file("cut" + std::to_string(cut));
+    std::filesystem::create_directories(cutDir);
+    for (const auto& f : files) std::filesystem::copy_file(f, cutDir + "/" + f.filename().string());
+    std::filesystem::resize_file(cutDir + "/" + files[1].filename().string(), cut);
+    expectError(quote(cutDir) + " " + quote(output) + " --info", files[1].filename().string() + ": truncated");
+  }
+  const CommandResult ok = runCommand(quote(kSegmentation) + " " + quote(clean) + " " + quote(output) + " --info");
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
 }

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImageSeriesReader.h>
 
+#include "DicomFileCheck.h"
 #include "ItkErrorMessage.h"
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
@@ -110,6 +112,18 @@ std::string listSeries(const std::vector<Candidate>& candidates) {
 }  // namespace
 
 LoadedImage readDicomDirectory(const std::string& dir, const ReadOptions& options) {
+  // Every DICOM file under dir is checked before GDCM scans the folder: GDCM aborts the
+  // process on some truncated files and reads others as if whole.
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(
+           dir, std::filesystem::directory_options::skip_permission_denied, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    std::error_code typeError;
+    if (!it->is_regular_file(typeError)) continue;
+    const std::string problem = dicomStructureProblem(it->path().string());
+    if (!problem.empty())
+      throw InputError(it->path().string() + ": " + problem + " (a truncated or corrupt DICOM file: remove it or repair it)");
+  }
   auto names = itk::GDCMSeriesFileNames::New();
   names->SetUseSeriesDetails(true);
   names->SetRecursive(true);

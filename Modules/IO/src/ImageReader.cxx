@@ -8,6 +8,7 @@
 #include <itkImageFileReader.h>
 #include <itkImageIOFactory.h>
 
+#include "DetachedData.h"
 #include "DicomSeriesReader.h"
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
@@ -31,6 +32,7 @@ std::string formatName(const itk::ImageIOBase& io) {
 }
 
 LoadedImage readImageFile(const std::string& path) {
+  detail::requireSafeDetachedData(path);
   itk::ImageIOBase::Pointer io =
       itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
   if (!io) {
@@ -97,6 +99,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (path.empty() || !fs::exists(status)) throw InputError(path + ": no such file or directory");
+  if (!fs::is_directory(status) && !fs::is_regular_file(status))
+    throw InputError(path + ": not a regular file (a device, FIFO or socket); refusing to read it");
 
   LoadedImage out;
   try {

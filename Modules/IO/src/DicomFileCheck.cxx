@@ -1,0 +1,190 @@
+#include "DicomFileCheck.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace dsc::detail {
+
+namespace {
+
+constexpr std::uint32_t kUndefined = 0xFFFFFFFFu;
+constexpr std::uint32_t kItem = 0xFFFEE000u, kItemEnd = 0xFFFEE00Du, kSequenceEnd = 0xFFFEE0DDu;
+constexpr std::uint32_t kPixelData = 0x7FE00010u;
+constexpr int kMaxDepth = 64;
+
+struct Problem {
+  std::string text;
+};
+
+std::string tagText(std::uint32_t tag) {
+  char b[16];
+  std::snprintf(b, sizeof b, "(%04X,%04X)", tag >> 16, tag & 0xFFFFu);
+  return b;
+}
+
+class Walker {
+ public:
+  explicit Walker(const std::vector<unsigned char>& d) : d_(d) {}
+
+  std::uint16_t u16(std::size_t at) const { return static_cast<std::uint16_t>(d_[at] | (d_[at + 1] << 8)); }
+  std::uint32_t u32(std::size_t at) const {
+    return static_cast<std::uint32_t>(d_[at]) | (static_cast<std::uint32_t>(d_[at + 1]) << 8) |
+           (static_cast<std::uint32_t>(d_[at + 2]) << 16) | (static_cast<std::uint32_t>(d_[at + 3]) << 24);
+  }
+  void need(std::size_t at, std::size_t bytes, std::uint32_t tag) const {
+    if (at > d_.size() || bytes > d_.size() - at)
+      throw Problem{"truncated: element " + tagText(tag) + " needs " + std::to_string(bytes) + " bytes, " +
+                    std::to_string(at > d_.size() ? 0 : d_.size() - at) + " remain"};
+  }
+
+  // Walks elements from `at` to `end` (or to a delimiter when end is npos); returns the
+  // position after the last one.
+  std::size_t dataset(std::size_t at, std::size_t end, bool explicitVr, int depth) {
+    if (depth > kMaxDepth) throw Problem{"sequences nested too deep"};
+    const bool delimited = end == std::string::npos;
+    if (delimited) end = d_.size();
+    while (at < end) {
+      if (!delimited && depth == 0 && end - at < 8) return end;  // trailing padding bytes
+      need(at, 8, 0);
+      const std::uint32_t tag = (static_cast<std::uint32_t>(u16(at)) << 16) | u16(at + 2);
+      if (tag == kItemEnd || tag == kSequenceEnd) {
+        if (!delimited) throw Problem{"a delimiter " + tagText(tag) + " inside an item of defined length"};
+        return at + 8;
+      }
+      std::uint32_t length = 0;
+      std::string vr;
+      std::size_t value = 0;
+      if (tag == kItem || !explicitVr || (tag >> 16) == 0xFFFEu) {
+        length = u32(at + 4);
+        value = at + 8;
+      } else {
+        vr = {static_cast<char>(d_[at + 4]), static_cast<char>(d_[at + 5])};
+        const bool longForm = vr == "OB" || vr == "OD" || vr == "OF" || vr == "OL" || vr == "OV" || vr == "OW" ||
+                              vr == "SQ" || vr == "SV" || vr == "UC" || vr == "UN" || vr == "UR" || vr == "UT" ||
+                              vr == "UV";
+        if (longForm) {
+          need(at, 12, tag);
+          length = u32(at + 8);
+          value = at + 12;
+        } else {
+          length = u16(at + 6);
+          value = at + 8;
+        }
+      }
+      if (length == kUndefined) {
+        // A sequence of items (or encapsulated pixel data: items of fragments) up to its
+        // delimiter; implicit-VR undefined lengths are sequences too.
+        at = items(value, explicitVr, depth + 1, tag);
+        continue;
+      }
+      need(value, length, tag);
+      if (tag == kPixelData) pixelBytes_ = length;
+      if (vr == "SQ") dataset(value, value + length, explicitVr, depth + 1);  // items of defined length
+      if (tag == 0x00280010u && length == 2) rows_ = u16(value);
+      if (tag == 0x00280011u && length == 2) columns_ = u16(value);
+      if (tag == 0x00280100u && length == 2) bitsAllocated_ = u16(value);
+      if (tag == 0x00280002u && length == 2) samples_ = u16(value);
+      if (tag == 0x00280008u) frames_ = std::atol(std::string(d_.begin() + value, d_.begin() + value + length).c_str());
+      at = value + length;
+    }
+    if (delimited) throw Problem{"truncated: a sequence or item has no end"};
+    return at;
+  }
+
+  // Items up to a sequence delimiter, each a dataset (or a pixel fragment) of defined or
+  // undefined length.
+  std::size_t items(std::size_t at, bool explicitVr, int depth, std::uint32_t owner) {
+    if (depth > kMaxDepth) throw Problem{"sequences nested too deep"};
+    while (true) {
+      need(at, 8, owner);
+      const std::uint32_t tag = (static_cast<std::uint32_t>(u16(at)) << 16) | u16(at + 2);
+      const std::uint32_t length = u32(at + 4);
+      if (tag == kSequenceEnd) return at + 8;
+      if (tag != kItem) throw Problem{"element " + tagText(owner) + " holds " + tagText(tag) + " where an item belongs"};
+      if (owner == kPixelData) {  // fragments: bytes, not datasets
+        if (length == kUndefined) throw Problem{"a pixel data fragment of undefined length"};
+        need(at + 8, length, owner);
+        at += 8 + length;
+        encapsulated_ = true;
+        continue;
+      }
+      if (length == kUndefined) {
+        at = dataset(at + 8, std::string::npos, explicitVr, depth + 1);
+      } else {
+        need(at + 8, length, owner);
+        dataset(at + 8, at + 8 + length, explicitVr, depth + 1);
+        at += 8 + length;
+      }
+    }
+  }
+
+  long rows_ = 0, columns_ = 0, bitsAllocated_ = 0, samples_ = 1, frames_ = 1;
+  std::int64_t pixelBytes_ = -1;
+  bool encapsulated_ = false;
+
+ private:
+  const std::vector<unsigned char>& d_;
+};
+
+// The storage classes of images (CR, DX, CT, MR, US, SC, XA, NM, PET and their enhanced
+// forms): Part 4's 1.2.840.10008.5.1.4.1.1.<n>[.<m>].
+bool isImageStorage(const std::string& uid) {
+  const std::string root = "1.2.840.10008.5.1.4.1.1.";
+  if (uid.rfind(root, 0) != 0) return false;
+  const std::string rest = uid.substr(root.size());
+  const std::string n = rest.substr(0, rest.find('.'));
+  for (const char* image : {"1", "2", "3", "4", "6", "7", "12", "20", "77", "128", "130"})
+    if (n == image) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string dicomStructureProblem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  char magic[132];
+  in.read(magic, sizeof magic);
+  if (in.gcount() < 132 || magic[128] != 'D' || magic[129] != 'I' || magic[130] != 'C' || magic[131] != 'M') return "";
+  in.seekg(0);
+  const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Walker w(d);
+  try {
+    // File meta information: group 0002, explicit VR little endian.
+    std::size_t at = 132;
+    std::string syntax, sopClass;
+    while (true) {
+      w.need(at, 8, 0x00020000u);
+      if (w.u16(at) != 0x0002) break;
+      const std::size_t before = at;
+      at = w.dataset(at, at + 1, true, 1);  // one element (the loop stops after it)
+      const std::uint32_t tag = (static_cast<std::uint32_t>(w.u16(before)) << 16) | w.u16(before + 2);
+      if (tag == 0x00020010u || tag == 0x00020002u) {
+        std::string& text = tag == 0x00020010u ? syntax : sopClass;
+        text.assign(d.begin() + static_cast<long>(before + 8), d.begin() + static_cast<long>(at));
+        while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
+      }
+    }
+    if (syntax == "1.2.840.10008.1.2.2") return "";  // explicit big endian (retired): GDCM decides
+    w.dataset(at, d.size(), syntax != "1.2.840.10008.1.2", 0);
+    // An image's file must hold its pixels: a file cut between two elements parses,
+    // but lacks them.
+    if (w.pixelBytes_ < 0 && (w.rows_ > 0 || isImageStorage(sopClass))) return "truncated: no pixel data";
+  } catch (const Problem& p) {
+    return p.text;
+  }
+  if (w.pixelBytes_ >= 0 && !w.encapsulated_ && w.rows_ > 0 && w.columns_ > 0 && w.bitsAllocated_ > 0) {
+    const std::int64_t expected = static_cast<std::int64_t>(w.rows_) * w.columns_ * std::max(1L, w.frames_) *
+                                  std::max(1L, w.samples_) * w.bitsAllocated_ / 8;
+    if (w.pixelBytes_ < expected)
+      return "truncated pixel data: " + std::to_string(w.pixelBytes_) + " bytes for " + std::to_string(expected);
+  }
+  return "";
+}
+
+}  // namespace dsc::detail
