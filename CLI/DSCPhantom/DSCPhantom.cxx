@@ -90,6 +90,7 @@ PhantomCommandLine parse(int argc, char** argv) {
 int run(int argc, char** argv) {
   const PhantomCommandLine cl = parse(argc, argv);
   if (cl.exitNow) return 0;
+  dsc::requireDistinctPaths({}, {{"IMAGE", cl.imagePath}, {"LABELS", cl.labelPath}});
   dsc::requireWritableOutput(cl.imagePath);
   dsc::requireWritableOutput(cl.labelPath);
   if (!dsc::isSupportedVolumeExtension(cl.imagePath) || !dsc::isSupportedVolumeExtension(cl.labelPath)) {

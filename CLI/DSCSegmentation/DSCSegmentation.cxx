@@ -117,6 +117,21 @@ int run(int argc, char** argv) {
     if (!options.preview.empty() && !hasSuffix(options.preview, ".png"))
       throw dsc::ParameterError(options.preview + ": the preview is a PNG (use .png)");
   }
+  {
+    std::vector<dsc::NamedPath> inputs{{"INPUT", options.input}}, outputs;
+    for (const std::string& m : options.probability) inputs.push_back({"--probability", m});
+    if (!options.info) outputs.push_back({"OUTPUT", options.output});
+    for (const std::string& e : options.exports) outputs.push_back({"--export", e});
+    if (!options.labelmap.empty()) {
+      outputs.push_back({"--labelmap", options.labelmap});
+      outputs.push_back({"--labelmap's colour table", colourTablePath(options.labelmap)});
+    }
+    if (!options.stats.empty()) outputs.push_back({"--stats", options.stats});
+    if (!options.measurements.empty()) outputs.push_back({"--measurements", options.measurements});
+    if (!options.preview.empty()) outputs.push_back({"--preview", options.preview});
+    if (!options.returnParameterFile.empty()) outputs.push_back({"--returnparameterfile", options.returnParameterFile});
+    dsc::requireDistinctPaths(inputs, outputs);
+  }
   dsc::requireWritableOutput(options.output);
   for (const std::string& e : options.exports) dsc::requireWritableOutput(e);
   if (!options.labelmap.empty()) dsc::requireWritableOutput(options.labelmap);

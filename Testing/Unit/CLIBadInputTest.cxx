@@ -206,3 +206,26 @@ TEST_F(CLIBadInput, TruncatedDicomSliceIsRefused) {
   const CommandResult ok = runCommand(quote(kSegmentation) + " " + quote(clean) + " " + quote(output) + " --info");
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
 }
+
+// No run replaces its input or one of its own outputs: refused before any work, the
+// input untouched.
+TEST_F(CLIBadInput, OutputsThatWouldReplaceTheInputOrEachOtherAreRefused) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const auto before = std::filesystem::file_size(image);
+  const std::string out = quote(output);
+  expectError(quote(image) + " " + out + " --labelmap " + quote(image), "would replace the input");
+  expectError(quote(image) + " " + out + " --stats " + quote(dir.file("./v.nrrd")), "would replace the input");
+  expectError(quote(image) + " " + out + " --measurements " + quote(dir.file("sub/../v.nrrd")), "would replace the input");
+  expectError(quote(image) + " " + out + " --stats " + out, "name the same file");
+  expectError(quote(image) + " " + out + " --labelmap " + quote(outDir.file("x.nrrd")) + " --stats " +
+                  quote(outDir.file("x.nrrd")),
+              "name the same file");
+  expectError(quote(image) + " " + out + " --probability " + quote(image) + "," + quote(output), "would replace the input");
+  ASSERT_EQ(::link(image.c_str(), dir.file("hard.nrrd").c_str()), 0);
+  expectError(quote(image) + " " + out + " --labelmap " + quote(dir.file("hard.nrrd")), "would replace the input");
+  EXPECT_EQ(std::filesystem::file_size(image), before);
+  const CommandResult p = runCommand(quote(kPhantom) + " " + quote(dir.file("same.nrrd")) + " " + quote(dir.file("same.nrrd")));
+  EXPECT_NE(p.exitCode, 0);
+  EXPECT_NE(p.output.find("name the same file"), std::string::npos) << p.output;
+}

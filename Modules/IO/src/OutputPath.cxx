@@ -34,4 +34,33 @@ void requireWritableOutput(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
+namespace {
+
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  return ec ? std::filesystem::path(path).lexically_normal() : p;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  if (resolved(a) == resolved(b)) return true;
+  std::error_code ec;
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
+}
+
+}  // namespace
+
+void requireDistinctPaths(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (const NamedPath& in : inputs)
+      if (sameFile(outputs[i].second, in.second))
+        throw ParameterError(outputs[i].second + ": " + outputs[i].first + " would replace the input (" + in.first +
+                             "); choose another name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (sameFile(outputs[i].second, outputs[j].second))
+        throw ParameterError(outputs[i].second + ": " + outputs[j].first + " and " + outputs[i].first +
+                             " name the same file; choose distinct names");
+  }
+}
+
 }  // namespace dsc
