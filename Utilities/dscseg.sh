@@ -14,7 +14,7 @@ JOBS="$(nproc 2>/dev/null || echo 2)"
 PACKAGES=(
   libinsighttoolkit5-dev libvtk9-dev libeigen3-dev libtet1.5-dev libtclap-dev
   pybind11-dev python3-dev python3-numpy python3-meshio python3-vtk9
-  ccache cmake g++ libgtest-dev
+  ccache cmake g++ libgtest-dev zlib1g-dev
 )
 
 log() { echo "dscseg.sh: $*"; }

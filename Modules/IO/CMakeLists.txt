@@ -5,6 +5,7 @@ add_library(dscio
   src/ItkErrorMessage.cxx
   src/ImageReader.cxx
   src/DetachedData.cxx
+  src/DataSizeCheck.cxx
   src/DicomSeriesReader.cxx
   src/DicomFileCheck.cxx
   src/OutputPath.cxx
@@ -12,5 +13,6 @@ add_library(dscio
 )
 target_include_directories(dscio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(dscio SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
-target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES})
+find_package(ZLIB REQUIRED)  # the decompressed size of .nii.gz files (DataSizeCheck.cxx)
+target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES} ZLIB::ZLIB)
 dscseg_warnings(dscio)

@@ -229,3 +229,27 @@ TEST_F(CLIBadInput, OutputsThatWouldReplaceTheInputOrEachOtherAreRefused) {
   EXPECT_NE(p.exitCode, 0);
   EXPECT_NE(p.output.find("name the same file"), std::string::npos) << p.output;
 }
+
+// NIfTI and MetaImage files cut short: refused, not read with whatever memory held.
+TEST_F(CLIBadInput, TruncatedNiftiAndMetaImageAreRefused) {
+  for (const std::string name : {"v.nii", "v.nii.gz", "v.mha"}) {
+    const std::string image = dir.file(name);
+    ASSERT_EQ(runCommand(quote(kPhantom) + " --size 20 --noise-variance 0.01 " + quote(image) + " " +
+                         quote(dir.file("t_" + name)))
+                  .exitCode,
+              0);
+    const auto size = std::filesystem::file_size(image);
+    for (const double share : {0.3, 0.7, 0.99}) {
+      const std::string cut = dir.file("cut" + std::to_string(static_cast<int>(share * 100)) + "_" + name);
+      std::filesystem::copy_file(image, cut);
+      std::filesystem::resize_file(cut, static_cast<std::uintmax_t>(static_cast<double>(size) * share));
+      expectError(quote(cut) + " " + quote(output) + " --info", "truncated");
+    }
+  }
+  // An uncompressed MetaImage with its data beside it, the data file cut short.
+  const std::string raw = dir.file("d.raw");
+  std::ofstream(dir.file("d.mhd")) << "ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementType = MET_UCHAR\n"
+                                      "ElementDataFile = d.raw\n";
+  std::ofstream(raw, std::ios::binary) << std::string(300, '\x01');
+  expectError(quote(dir.file("d.mhd")) + " " + quote(output) + " --info", "truncated: 300 bytes");
+}

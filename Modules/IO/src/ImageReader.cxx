@@ -8,6 +8,7 @@
 #include <itkImageFileReader.h>
 #include <itkImageIOFactory.h>
 
+#include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomSeriesReader.h"
 #include "ItkErrorMessage.h"
@@ -71,6 +72,7 @@ LoadedImage readImageFile(const std::string& path) {
     throw InputError(path + ": 2-D image (" + sizeText.str() + ", a single slice); a 3-D volume is needed");
   }
 
+  detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
   using ImageType = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(path);
