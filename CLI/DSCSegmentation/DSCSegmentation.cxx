@@ -75,14 +75,20 @@ void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput&
   dsc::writeFileAtomically(path, [&](std::ostream& file) { file << text.str(); });
 }
 
-// The outputs of one run: each is written atomically; a cancel between two of them
-// removes those already written, so a cancelled run leaves nothing.
+// The outputs of one run: each is written atomically; a cancel or a failure (a full disk,
+// an unwritable path) between two of them removes those already written, so a run that
+// does not succeed leaves none of its outputs.
 class RunOutputs {
  public:
   template <typename Write>
   void write(const std::string& path, Write&& writeFile) {
     dsc::cli::throwIfCancelled();
-    writeFile();
+    try {
+      writeFile();
+    } catch (...) {
+      removeAll();
+      throw;
+    }
     written_.push_back(path);
     try {
       dsc::cli::throwIfCancelled();

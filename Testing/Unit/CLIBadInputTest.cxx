@@ -253,3 +253,22 @@ TEST_F(CLIBadInput, TruncatedNiftiAndMetaImageAreRefused) {
   std::ofstream(raw, std::ios::binary) << std::string(300, '\x01');
   expectError(quote(dir.file("d.mhd")) + " " + quote(output) + " --info", "truncated: 300 bytes");
 }
+
+// An output that cannot be written after others were: the run fails and leaves none.
+TEST_F(CLIBadInput, AFailedOutputRemovesTheOthers) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --labelmap " +
+                                     quote(outDir.file("l.nrrd")) + " --stats /dev/full --quiet");
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_LT(r.exitCode, 128) << r.output;
+  EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u) << r.output;
+}
+
+// A legal name too long once the temporary suffix is added fails before the computation.
+TEST_F(CLIBadInput, ANameTooLongForTheTemporaryFileFailsFirst) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string name = std::string(245, 'n') + ".vtu";  // 249 characters: legal alone
+  expectError(quote(image) + " " + quote(outDir.file(name)), "too long");
+}

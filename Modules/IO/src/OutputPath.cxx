@@ -24,10 +24,16 @@ void requireWritableOutput(const std::string& path) {
   if (!fs::exists(dir, ec)) throw OutputError(path + ": directory '" + dir.string() + "' does not exist");
   if (!fs::is_directory(dir, ec)) throw OutputError(path + ": '" + dir.string() + "' is not a directory");
   static std::atomic<unsigned> counter{0};
-  const fs::path probe =
-      dir / (".dscseg-probe-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  // The probe's name is at least as long as the temporary file the writers stage (the
+  // name, a leading dot and a ".dscseg-tmp-PID-N" suffix), so a name too long for the
+  // file system fails here and not after the computation.
+  const fs::path probe = dir / ("." + p.filename().string() + ".dscseg-probe-" + std::to_string(::getpid()) + "-" +
+                                std::to_string(counter++) + "-0000");
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
   if (fd < 0) {
+    if (errno == ENAMETOOLONG)
+      throw OutputError(path + ": the file name is too long for this file system (with the temporary suffix "
+                               "written beside it)");
     throw OutputError(path + ": directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
   }
   ::close(fd);
