@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "dsc/Error.h"
+#include "dsc/image/IntensityRescale.h"
 #include "dsc/itk/PhysicalOutput.h"
 #include "dsc/segmentation/Segmentation.h"
 
@@ -31,10 +33,15 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   v.geometry.direction = direction;
   v.voxels.assign(image.data(), image.data() + image.size());
   if (v.voxels.empty()) throw py::value_error("image is empty");
-  if (rescale) {  // min-max onto [0, 1], as the CLI does by default
+  // The CLI's checks and rescaling: finite values, some contrast, min-max onto [0, 1].
+  for (float x : v.voxels)
+    if (!std::isfinite(x)) throw dsc::InputError("image: NaN or infinite voxels");
+  if (rescale) {
+    v = dsc::applyWindow(v, dsc::rescaleWindow(v, dsc::RescaleSettings{}));  // InputError without contrast
+  } else {
     const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
-    const float a = *lo, range = *hi - *lo;
-    for (float& x : v.voxels) x = range > 0.0f ? (x - a) / range : 0.0f;
+    if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
+    if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
   }
   dsc::SegmentationParameters p;
   p.phases = phases;

@@ -76,6 +76,21 @@ def main():
         raise AssertionError("one phase must be refused")
     except ValueError:
         pass
+    # The CLI's input checks: no NaN or infinity, some contrast, [0, 1] without rescaling.
+    for bad, kwargs in [(np.zeros((10, 10, 10), np.float32), {}),
+                        (np.full((10, 10, 10), np.nan, np.float32), {}),
+                        (np.full((10, 10, 10), np.inf, np.float32), {}),
+                        (np.full((10, 10, 10), 0.5, np.float32), {"rescale": False}),
+                        (image * 100.0, {"rescale": False})]:
+        try:
+            dscseg.segment(bad, **kwargs)
+            raise AssertionError(f"a bad image must be refused ({kwargs})")
+        except ValueError:
+            pass
+    # --phases auto: the three phases of this image.
+    auto = dscseg.segment(image, phases=0, spacing=spacing)
+    assert auto["phases"] == 3, auto["phases"]
+    assert auto["warnings"] == [], auto["warnings"]
     print(f"python binding: {len(t)} tetrahedra, {correct * 100:.2f} % correct voxels")
     return 0
 
