@@ -6,6 +6,7 @@ add_library(dscio
   src/ImageReader.cxx
   src/DetachedData.cxx
   src/DataSizeCheck.cxx
+  src/TiffPageCheck.cxx
   src/DicomSeriesReader.cxx
   src/DicomFileCheck.cxx
   src/OutputPath.cxx

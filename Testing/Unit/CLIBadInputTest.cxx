@@ -272,3 +272,57 @@ TEST_F(CLIBadInput, ANameTooLongForTheTemporaryFileFailsFirst) {
   const std::string name = std::string(245, 'n') + ".vtu";  // 249 characters: legal alone
   expectError(quote(image) + " " + quote(outDir.file(name)), "too long");
 }
+
+namespace {
+
+// A little-endian classic TIFF of 8x8 pages, uncompressed, one strip each: bits and
+// sample format per page.
+void writeTiff(const std::string& path, const std::vector<std::pair<int, int>>& pages) {
+  std::string f = "II";
+  auto put = [&](std::uint64_t v, int bytes) {
+    for (int b = 0; b < bytes; ++b) f.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
+  };
+  put(42, 2);
+  put(8, 4);  // the first directory right after the header
+  for (std::size_t p = 0; p < pages.size(); ++p) {
+    const int bits = pages[p].first, format = pages[p].second;
+    const std::uint64_t ifd = f.size(), entries = 9;
+    const std::uint64_t data = ifd + 2 + entries * 12 + 4, bytes = 64u * static_cast<std::uint64_t>(bits / 8);
+    put(entries, 2);
+    auto entry = [&](int tag, int type, std::uint64_t value) {
+      put(static_cast<std::uint64_t>(tag), 2);
+      put(static_cast<std::uint64_t>(type), 2);
+      put(1, 4);
+      put(value, 4);
+    };
+    entry(256, 3, 8);                                   // width
+    entry(257, 3, 8);                                   // height
+    entry(258, 3, static_cast<std::uint64_t>(bits));    // bits per sample
+    entry(259, 3, 1);                                   // no compression
+    entry(262, 3, 1);                                   // black is zero
+    entry(273, 4, data);                                // strip offset
+    entry(277, 3, 1);                                   // samples per pixel
+    entry(279, 4, bytes);                               // strip bytes
+    entry(339, 3, static_cast<std::uint64_t>(format));  // sample format
+    put(p + 1 < pages.size() ? data + bytes : 0, 4);    // the next directory
+    for (std::uint64_t b = 0; b < bytes; ++b) f.push_back(static_cast<char>(b * 7 + p));
+  }
+  std::ofstream(path, std::ios::binary) << f;
+}
+
+}  // namespace
+
+// A multi-page TIFF whose pages differ (a float page among 8-bit ones), or whose page
+// chain runs past the end: refused, not read as garbage.
+TEST_F(CLIBadInput, MixedOrTruncatedTiffPagesAreRefused) {
+  const std::string mixed = dir.file("mixed.tif"), same = dir.file("same.tif");
+  writeTiff(mixed, {{8, 1}, {8, 1}, {32, 3}, {8, 1}});
+  expectInputError(mixed, "page 2 is 8x8, 32-bit float where page 0 is 8x8, 8-bit unsigned");
+  writeTiff(same, {{8, 1}, {8, 1}, {8, 1}, {8, 1}});
+  const CommandResult ok = runCommand(quote(kSegmentation) + " " + quote(same) + " " + quote(output) + " --info");
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  const std::string cut = dir.file("cut.tif");
+  std::filesystem::copy_file(same, cut);
+  std::filesystem::resize_file(cut, std::filesystem::file_size(same) - 100);
+  expectInputError(cut, "truncated");
+}

@@ -11,6 +11,7 @@
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomSeriesReader.h"
+#include "TiffPageCheck.h"
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
 #include "dsc/io/ItkVolumeConversion.h"
@@ -73,6 +74,10 @@ LoadedImage readImageFile(const std::string& path) {
   }
 
   detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
+  if (out.info.format == "TIFF") {
+    const std::string problem = detail::tiffPageProblem(path);
+    if (!problem.empty()) throw InputError(path + ": " + problem);
+  }
   using ImageType = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(path);
