@@ -3,7 +3,7 @@
 // report) -> segmentation (itk::DSCSegmentationImageFilter) -> write mesh, exports,
 // label map, statistics, measurements, preview, and for 3D Slicer the return parameters. Every file is
 // written to a temporary name and renamed. `--xml` prints the Slicer module description;
-// SIGTERM/SIGINT cancel (RunControl.h).
+// SIGTERM/SIGINT/SIGHUP cancel (RunControl.h).
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -80,8 +80,9 @@ void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput&
 // does not succeed leaves none of its outputs.
 class RunOutputs {
  public:
+  // files: every file writeFile creates (path, or its sidecars: meshOutputFiles).
   template <typename Write>
-  void write(const std::string& path, Write&& writeFile) {
+  void write(const std::vector<std::string>& files, Write&& writeFile) {
     dsc::cli::throwIfCancelled();
     try {
       writeFile();
@@ -89,13 +90,17 @@ class RunOutputs {
       removeAll();
       throw;
     }
-    written_.push_back(path);
+    written_.insert(written_.end(), files.begin(), files.end());
     try {
       dsc::cli::throwIfCancelled();
     } catch (...) {
       removeAll();
       throw;
     }
+  }
+  template <typename Write>
+  void write(const std::string& path, Write&& writeFile) {
+    write(std::vector<std::string>{path}, std::forward<Write>(writeFile));
   }
   void removeAll() {
     for (const std::string& p : written_) std::remove(p.c_str());
@@ -192,10 +197,10 @@ int run(int argc, char** argv) {
                             (options.returnParameterFile.empty() ? 0 : 1);
   std::size_t done = 0;
   auto step = [&] { progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total)); };
-  outputs.write(options.output, [&] { dsc::writeMesh(out.mesh, options.output); });
+  outputs.write(dsc::meshOutputFiles(out.mesh, options.output), [&] { dsc::writeMesh(out.mesh, options.output); });
   step();
   for (const std::string& e : options.exports) {
-    outputs.write(e, [&] { dsc::writeMesh(out.mesh, e); });
+    outputs.write(dsc::meshOutputFiles(out.mesh, e), [&] { dsc::writeMesh(out.mesh, e); });
     step();
   }
   if (!options.labelmap.empty()) {

@@ -22,7 +22,9 @@ extern "C" void onCancelSignal(int signalNumber) {
   g_signal.compare_exchange_strong(none, signalNumber);
 }
 
-const char* signalName(int s) { return s == SIGTERM ? "SIGTERM" : s == SIGINT ? "SIGINT" : "a signal"; }
+const char* signalName(int s) {
+  return s == SIGTERM ? "SIGTERM" : s == SIGINT ? "SIGINT" : s == SIGHUP ? "SIGHUP" : "a signal";
+}
 
 std::string cancelMessage(int s) {
   return std::string("cancelled (") + signalName(s) + "); no output written";
@@ -62,6 +64,7 @@ void installCancellation(std::chrono::milliseconds grace) {
   sa.sa_flags = SA_RESTART;
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);  // the terminal closed: as a cancel, no partial outputs
   std::thread(watchdog, grace).detach();
 }
 

@@ -18,7 +18,7 @@ struct Cancelled : std::runtime_error {
   int signalNumber;
 };
 
-// Installs handlers for SIGTERM and SIGINT that only set a flag, and a watchdog thread:
+// Installs handlers for SIGTERM, SIGINT and SIGHUP that only set a flag, and a watchdog thread:
 // if the run has not stopped `grace` after the signal and no output is being written
 // (see OutputWriting), the watchdog prints the one-line error itself and ends the
 // process with status 128 + signal (nothing has been written then, so nothing is left).

@@ -254,12 +254,16 @@ TEST_F(CLIBadInput, TruncatedNiftiAndMetaImageAreRefused) {
   expectError(quote(dir.file("d.mhd")) + " " + quote(output) + " --info", "truncated: 300 bytes");
 }
 
-// An output that cannot be written after others were: the run fails and leaves none.
+// An output that cannot be written after others were: the run fails and leaves none of
+// them, sidecar files included.
 TEST_F(CLIBadInput, AFailedOutputRemovesTheOthers) {
   const std::string image = dir.file("v.nrrd");
   ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  // The exports' sidecars (one .stl per phase, the .xdmf's .h5, the .node's .ele) go too.
   const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --labelmap " +
-                                     quote(outDir.file("l.nrrd")) + " --stats /dev/full --quiet");
+                                     quote(outDir.file("l.nrrd")) + " --export " + quote(outDir.file("s.stl")) + "," +
+                                     quote(outDir.file("x.xdmf")) + "," + quote(outDir.file("t.node")) +
+                                     " --stats /dev/full --quiet");
   EXPECT_NE(r.exitCode, 0) << r.output;
   EXPECT_LT(r.exitCode, 128) << r.output;
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u) << r.output;

@@ -525,7 +525,7 @@ TEST_F(SlicerCLI, HumanInterfaceKeepsProgressOnStderr) {
   EXPECT_EQ(s.err, "");
 }
 
-// Slicer's Cancel: SIGTERM stops the run within a second or so, with a non-zero status,
+// Slicer's Cancel: SIGTERM (or SIGHUP) stops the run within a second or so, with a non-zero status,
 // one error line and no output (not even a temporary file).
 TEST_F(SlicerCLI, SigtermStopsQuicklyAndLeavesNoOutput) {
   const std::string big = dir.file("big.nrrd");
@@ -536,8 +536,9 @@ TEST_F(SlicerCLI, SigtermStopsQuicklyAndLeavesNoOutput) {
   const std::vector<std::string> args = {kSegmentation, "--returnparameterfile", outDir.file("return.params"),
                                          "--labelmap", outDir.file("labels.nrrd"), "--stats",
                                          outDir.file("stats.json"), big, outDir.file("mesh.vtu")};
-  for (const int delayMs : {1000, 2500}) {
-    SCOPED_TRACE(delayMs);
+  // SIGHUP (a closed terminal or ssh session) is a cancel too.
+  for (const auto& [delayMs, signal] : {std::pair{1000, SIGTERM}, std::pair{2500, SIGTERM}, std::pair{1500, SIGHUP}}) {
+    SCOPED_TRACE(std::to_string(delayMs) + " ms, signal " + std::to_string(signal));
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -553,7 +554,7 @@ TEST_F(SlicerCLI, SigtermStopsQuicklyAndLeavesNoOutput) {
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "finished before the signal; use a bigger phantom";
     const auto t0 = std::chrono::steady_clock::now();
-    ASSERT_EQ(::kill(pid, SIGTERM), 0);
+    ASSERT_EQ(::kill(pid, signal), 0);
     pid_t done = 0;
     while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 &&
            std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
