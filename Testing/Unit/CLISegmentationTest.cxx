@@ -196,3 +196,20 @@ TEST(CLIPadding, CtPaddingIsFoundAndLeftOutOfTheModel) {
     }
   EXPECT_GT(static_cast<double>(right) / inside, 0.98);
 }
+
+// A temporary file left by a killed run (its process gone) is removed by the next run on
+// the same output; one of a live process is not.
+TEST(CLILeftovers, DeadWritersTemporaryFilesAreRemoved) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("p.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string dead = dir.file(".out.vtu.dscseg-tmp-4194303-0");  // above any pid in use here
+  const std::string live = dir.file(".out.vtu.dscseg-tmp-" + std::to_string(::getpid()) + "-7");
+  std::ofstream(dead) << "partial";
+  std::ofstream(live) << "in progress";
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dead));
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out.vtu")));
+}

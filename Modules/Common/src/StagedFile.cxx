@@ -1,9 +1,11 @@
 #include "dsc/StagedFile.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,30 @@
 
 namespace dsc {
 namespace fs = std::filesystem;
+
+namespace {
+
+// Temporary files of this target left by a writer that no longer runs (killed with
+// SIGKILL, or the machine went down): ".NAME.dscseg-tmp-PID-N" with no process PID.
+// Another user's or a live process's files are left alone.
+void removeLeftovers(const fs::path& dir, const std::string& name) {
+  const std::string prefix = "." + name + ".dscseg-tmp-";
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    if (file.rfind(prefix, 0) != 0) continue;
+    const std::string rest = file.substr(prefix.size());
+    const auto dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789-") != std::string::npos) continue;
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      std::error_code removeError;
+      fs::remove(it->path(), removeError);
+    }
+  }
+}
+
+}  // namespace
 
 StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("(empty output path): no output file given");
@@ -31,6 +57,7 @@ StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
   if (!fs::is_directory(dir, ec)) throw OutputError(path_ + ": directory '" + dir.string() + "' does not exist");
   // A leading dot hides the temporary file from casual listings; pid and counter keep
   // concurrent writers (threads, processes) apart.
+  removeLeftovers(dir, target.filename().string());
   static std::atomic<unsigned> counter{0};
   write_ = (dir / ("." + target.filename().string() + ".dscseg-tmp-" + std::to_string(::getpid()) + "-" +
                    std::to_string(counter++)))
