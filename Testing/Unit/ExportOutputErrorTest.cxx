@@ -63,6 +63,7 @@ TEST(ExportErrors, FullDiskIsDetected) {
       ADD_FAILURE() << format << ": a write to /dev/full succeeded";
     } catch (const OutputError& e) {
       EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the disk is full"), std::string::npos) << format << ": " << e.what();
     }
   }
   // XDMF inline, and XDMF+HDF5 (which needs a regular file); the device must survive.

@@ -88,14 +88,22 @@ void StagedFile::write(const std::function<void(std::ostream&)>& produce) {
   }
   // Numbers must not depend on the user's locale (decimal commas, digit grouping).
   out.imbue(std::locale::classic());
-  produce(out);
+  // The stream keeps no error code: errno is read as soon as the stream fails, before
+  // anything else can change it (a full disk fails in the middle of produce, when the
+  // buffer is written out, and the stream ignores everything after).
   errno = 0;
-  out.flush();
-  const int flushErrno = errno;
+  produce(out);
+  int e = out ? 0 : errno;
+  if (!e) {
+    errno = 0;
+    out.flush();
+    if (!out) e = errno;
+  }
   out.close();
-  if (out.fail()) {
-    const int e = flushErrno ? flushErrno : errno;
-    throw OutputError(path_ + ": write failed (" + (e ? std::strerror(e) : "I/O error") + ")");
+  if (!e && out.fail()) e = errno;
+  if (out.fail() || e) {
+    if (!e) e = EIO;
+    throw OutputError(path_ + ": write failed (" + std::strerror(e) + (e == ENOSPC ? ": the disk is full" : "") + ")");
   }
 }
 
