@@ -24,6 +24,17 @@ LoadedInput loadInput(const SegmentationOptions& options) {
     throw InputError(options.input + ": " + e.what());
   }
   in.rescaled = applyWindow(in.image.volume, in.window);
+  {  // a window that clamps every voxel to one end leaves nothing to segment
+    bool low = false, high = false, inside = false;
+    for (float v : in.rescaled.voxels) {
+      low = low || v <= 0.0f;
+      high = high || v >= 1.0f;
+      inside = inside || (v > 0.0f && v < 1.0f);
+    }
+    if (!inside && !(low && high))
+      throw InputError(options.input + ": the window [" + std::to_string(in.window.low) + ", " +
+                       std::to_string(in.window.high) + "] leaves no voxel inside it (the image spans other values)");
+  }
   if (!options.info) {  // only --info reads the input units again; the geometry stays
     in.image.volume.voxels.clear();
     in.image.volume.voxels.shrink_to_fit();

@@ -91,6 +91,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--phases=auto") args[i] = "--phases=0";
     if (args[i] == "--phases" && i + 1 < args.size() && args[i + 1] == "auto") args[i + 1] = "0";
+    if ((args[i] == "--phases" && i + 1 < args.size() && args[i + 1].empty()) || args[i] == "--phases=")
+      throw ParameterError("--phases: give a number of phases N (2..255) or auto");
   }
   TCLAP::CmdLine cmd("Multi-phase segmentation of a CT/MRI volume into a labelled tetrahedral mesh "
                      "(Deformable Simplicial Complex, Mumford-Shah). Also a 3D Slicer CLI module (--xml).",
@@ -151,7 +153,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (!(o.alpha >= 0.0 && o.alpha <= 1e3)) throw ParameterError("--alpha: must be in [0, 1000]");
   o.edgeLength = a.number("edgeLength");
   if (a.isSet("edgeLength") && !(o.edgeLength > 0.0 && o.edgeLength < 1e6))
-    throw ParameterError("--edge-length: must be a positive length in mm");
+    throw ParameterError("--edge-length: must be a length in (0, 1e6) mm");
   if (a.isSet("edgeVoxels")) {
     if (a.isSet("edgeLength")) throw ParameterError("--edge-length and --edge-voxels exclude each other");
     o.edgeVoxels = a.number("edgeVoxels");

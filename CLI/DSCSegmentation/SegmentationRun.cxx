@@ -90,6 +90,15 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
     filter->Update();
   } catch (const itk::ProcessAborted&) {
     throw Cancelled(cancelSignal());
+  } catch (const itk::ExceptionObject& e) {
+    // The filter's message without ITK's decoration (source file, class and address).
+    std::string text = e.GetDescription();
+    const std::string prefix = "ITK ERROR: ";
+    if (text.rfind(prefix, 0) == 0) {
+      const auto end = text.find("): ");
+      text = end == std::string::npos ? text.substr(prefix.size()) : text.substr(end + 3);
+    }
+    throw InputError(o.input + ": " + text);
   }
   SegmentationOutput out;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

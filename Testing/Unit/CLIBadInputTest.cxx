@@ -330,3 +330,23 @@ TEST_F(CLIBadInput, MixedOrTruncatedTiffPagesAreRefused) {
   std::filesystem::resize_file(cut, std::filesystem::file_size(same) - 100);
   expectInputError(cut, "truncated");
 }
+
+// Absurd geometry and options: one line each, no crash, no ITK decoration in the message.
+TEST_F(CLIBadInput, AbsurdSpacingsWindowsAndEdgesAreRefusedCleanly) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string run = quote(image) + " " + quote(output) + " --quiet ";  // no progress lines
+  expectError(run + "--spacing 1e-300,1,1", "voxel spacing must lie in");  // crashed
+  expectError(run + "--spacing 1e300,1,1", "voxel spacing must lie in");
+  expectError(run + "--spacing 0.001,1,1000", "resample the volume first");
+  expectError(run + "--edge-length 1e-9", "edge length too small");
+  expectError(run + "--edge-length 1e9", "(0, 1e6) mm");
+  expectError(run + "--phases ''", "--phases");
+  expectError(run + "--window 5,6", "leaves no voxel inside");
+  for (const std::string& args : {run + "--edge-length 1e-9", run + "--spacing 1e300,1,1"}) {
+    const CommandResult r = runCommand(quote(kSegmentation) + " " + args);
+    EXPECT_EQ(r.output.find("ITK ERROR"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(".hxx"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("0x"), std::string::npos) << r.output;
+  }
+}

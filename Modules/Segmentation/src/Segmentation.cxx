@@ -46,6 +46,17 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   resolveThreads(p.threads);  // throws for a negative or absurd count
   for (int a = 0; a < 3; ++a)
     if (g.size[a] < 2) throw InputError("the image must have at least 2 voxels along each axis");
+  // Spacings from a nanometre to a kilometre, and voxels at most 100 times longer along
+  // one axis than along another: beyond, the lattice and its tolerances break down
+  // (resample such volumes first).
+  const double smallest = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  const double largest = std::max({g.spacing[0], g.spacing[1], g.spacing[2]});
+  if (!(smallest >= 1e-6 && largest <= 1e6))
+    throw InputError("voxel spacing must lie in [1e-6, 1e6] mm along every axis");
+  if (largest > 100.0 * smallest)
+    throw InputError("voxels more than 100 times longer along one axis than another (spacing " +
+                     std::to_string(g.spacing[0]) + ", " + std::to_string(g.spacing[1]) + ", " +
+                     std::to_string(g.spacing[2]) + " mm); resample the volume first");
 }
 
 // Whether a lattice of edge L over a box of this volume stays below ~2e8 tetrahedra (6
