@@ -21,12 +21,13 @@ bool femQualityAvailable() {
 }
 
 #ifdef DSCSEG_HAVE_TETGEN
+static_assert(kFemMaxMinDihedral == kMaxFemMinDihedral, "one bound for the CLI and the FEM module");
+
 FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   FemRemeshParameters p;
   p.minDihedralDegrees = options.femMinDihedral;
   p.maxRadiusEdgeRatio = options.femRadiusEdge;
   FemPassReport r;
-  r.tetgenSwitches = femRemeshSwitches(p);
   const TetMeshQuality before = tetMeshQuality(mesh);
   const auto t0 = std::chrono::steady_clock::now();
   FemRemeshReport report;
@@ -40,6 +41,7 @@ FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   r.maxDihedralBefore = before.maxDihedralDegrees;
   r.minDihedralAfter = after.minDihedralDegrees;
   r.maxDihedralAfter = after.maxDihedralDegrees;
+  r.tetgenSwitches = report.switches;
   r.boundarySplits = report.boundarySplits;
   r.slivers = report.slivers.badBefore;
   r.sliversLeft = report.slivers.badAfter;

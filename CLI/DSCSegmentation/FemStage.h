@@ -11,6 +11,10 @@ namespace dsc::cli {
 
 struct SegmentationOptions;
 
+// The highest --fem-min-dihedral: dsc::kMaxFemMinDihedral (FemRemesh.h), here for builds
+// without the component too.
+inline constexpr double kFemMaxMinDihedral = 20.0;
+
 // What the pass did, for the statistics and the summary line.
 struct FemPassReport {
   bool applied = false;

@@ -168,8 +168,8 @@ std::vector<ParameterSpec> buildTable() {
                       "false", ""));
   t.push_back(constrained(flagged("advanced", K::Double, "femMinDihedral", "fem-min-dihedral",
                                   "FEM minimum dihedral angle", "With the FEM-grade mesh: dihedral angle target in "
-                                  "degrees (TetGen -q, 0..70)", "10", "DEG"),
-                          "1", "30", "1"));
+                                  "degrees (TetGen -q, up to 20: higher targets do not finish)", "10", "DEG"),
+                          "1", "20", "1"));
   t.push_back(constrained(flagged("advanced", K::Double, "femRadiusEdge", "fem-radius-edge",
                                   "FEM radius-edge ratio", "With the FEM-grade mesh: circumradius / shortest edge "
                                   "bound (TetGen -q, 1..100)", "1.5", "R"),

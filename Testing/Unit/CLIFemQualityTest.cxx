@@ -34,7 +34,7 @@ TEST(CLIFemQuality, RemeshesOrRefuses) {
 #ifdef DSCSEG_HAVE_TETGEN
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string js = slurp(stats);
-  EXPECT_NE(js.find("\"fem_quality\": {\"tetgen_switches\": \"pq1.5/10o/150AYzQ\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"fem_quality\": {\"tetgen_switches\": \"pq1.5/10o/150S100000AYzQ\""), std::string::npos) << js;
   // The sliver pass's account: on this phantom it leaves nothing below the bound.
   EXPECT_NE(js.find("\"sliver_removal\": {\"bad_before\": "), std::string::npos) << js;
   EXPECT_NE(js.find("\"bad_after\": 0, \"forced\": 0,"), std::string::npos) << js;
@@ -45,6 +45,11 @@ TEST(CLIFemQuality, RemeshesOrRefuses) {
   EXPECT_EQ(runCommand(binDir() + "/DSCSegmentation " + image + " " + mesh + " --fem-quality --fem-min-dihedral 80")
                 .exitCode,
             2);
+  // 25 degrees ran for minutes, growing by a GB every 30 s: refused at once.
+  const auto runaway = runCommand(binDir() + "/DSCSegmentation " + image + " " + mesh +
+                                  " --fem-quality --fem-min-dihedral 25");
+  EXPECT_EQ(runaway.exitCode, 2) << runaway.output;
+  EXPECT_NE(runaway.output.find("(0, 20] degrees"), std::string::npos) << runaway.output;
 #else
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.output,

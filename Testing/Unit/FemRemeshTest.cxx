@@ -149,12 +149,16 @@ TEST(FemRemesh, PhasesAreCopiedAndSwitchesDocumented) {
   dsc::FemRemeshParameters p;
   p.maxVolume = 0.25;
   EXPECT_EQ(dsc::femRemeshSwitches(p), "pq1.5/10o/150a0.25AYzQ");
+  p.maxSteinerPoints = 5000;
+  EXPECT_EQ(dsc::femRemeshSwitches(p), "pq1.5/10o/150a0.25S5000AYzQ");
 }
 
 TEST(FemRemesh, RejectsBadParametersAndMeshes) {
   const TetMesh good = threePhaseBox(2);
   dsc::FemRemeshParameters p;
   p.minDihedralDegrees = 80;
+  EXPECT_THROW(dsc::remeshForFem(good, p), dsc::ParameterError);
+  p.minDihedralDegrees = 25;  // above kMaxFemMinDihedral
   EXPECT_THROW(dsc::remeshForFem(good, p), dsc::ParameterError);
   p = {};
   p.maxRadiusEdgeRatio = 0.5;

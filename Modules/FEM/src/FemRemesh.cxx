@@ -87,8 +87,8 @@ void checkInput(const TetMesh& mesh) {
 std::string femRemeshSwitches(const FemRemeshParameters& p) {
   if (!(p.maxRadiusEdgeRatio >= 1.0 && p.maxRadiusEdgeRatio <= 100.0))
     throw ParameterError("remeshForFem: the radius-edge ratio bound must be in [1, 100]");
-  if (!(p.minDihedralDegrees > 0.0 && p.minDihedralDegrees < 70.0))
-    throw ParameterError("remeshForFem: the minimum dihedral angle must be in (0, 70) degrees");
+  if (!(p.minDihedralDegrees > 0.0 && p.minDihedralDegrees <= kMaxFemMinDihedral))
+    throw ParameterError("remeshForFem: the minimum dihedral angle must be in (0, 20] degrees");
   if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
     throw ParameterError("remeshForFem: the optimisation's dihedral angle bound must be in (90, 180) degrees");
   if (!(p.maxVolume >= 0.0 && std::isfinite(p.maxVolume)))
@@ -100,12 +100,18 @@ std::string femRemeshSwitches(const FemRemeshParameters& p) {
   // dihedral angle above which the optimisation acts.
   s << "pq" << p.maxRadiusEdgeRatio << '/' << p.minDihedralDegrees << "o/" << p.maxDihedralDegrees;
   if (p.maxVolume > 0.0) s << 'a' << p.maxVolume;
+  if (p.maxSteinerPoints > 0) s << 'S' << p.maxSteinerPoints;
   s << "AYzQ";
   return s.str();
 }
 
-TetMesh remeshForFem(const TetMesh& input, const FemRemeshParameters& parameters, FemRemeshReport* report) {
+TetMesh remeshForFem(const TetMesh& input, const FemRemeshParameters& given, FemRemeshReport* report) {
+  FemRemeshParameters parameters = given;
+  if (parameters.maxSteinerPoints < 0) throw ParameterError("remeshForFem: the Steiner point bound must be >= 0");
+  if (parameters.maxSteinerPoints == 0)
+    parameters.maxSteinerPoints = std::max<long>(100000, 20 * static_cast<long>(input.points.size()));
   const std::string switches = femRemeshSwitches(parameters);
+  if (report) report->switches = switches;
   checkInput(input);
   TetMesh graded;
   if (parameters.gradeBoundary) {

@@ -27,6 +27,10 @@ struct FemRemeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The highest dihedral target the FEM pass accepts: above it, TetGen's refinement and the
+// sliver pass grow without end or run for minutes even on small meshes.
+constexpr double kMaxFemMinDihedral = 20.0;
+
 struct FemRemeshParameters {
   // Quality bounds of TetGen's "-q<ratio>/<angle>". TetGen refines until every
   // tetrahedron has circumradius / shortest edge <= maxRadiusEdgeRatio (> 1.0; TetGen's
@@ -36,7 +40,7 @@ struct FemRemeshParameters {
   // no mesh of the preserved triangles can reach (a wedge between two of them narrower
   // than the bound) stays and is counted as forced (see Documentation/Benchmarks.md).
   double maxRadiusEdgeRatio = 1.5;
-  double minDihedralDegrees = 10.0;  // degrees, in (0, 70)
+  double minDihedralDegrees = 10.0;  // degrees, in (0, kMaxFemMinDihedral]
   // TetGen's optimisation (flips, smoothing) works on the tetrahedra with a dihedral
   // angle above this ("-o/<angle>", degrees in (90, 180); TetGen's own default is 165).
   // Most tetrahedra below minDihedralDegrees have their largest angle between 150 and
@@ -51,10 +55,15 @@ struct FemRemeshParameters {
   SliverRemovalParameters sliverRemoval;
   // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
   double maxVolume = 0.0;
+  // At most this many points added by TetGen ("-S"): a dihedral target it cannot reach
+  // would otherwise make it refine without end (a 24^3 phantom at 25 degrees grew by a
+  // GB every 30 s). 0: 20 times the input's points, at least 100000.
+  long maxSteinerPoints = 0;
 };
 
 // What remeshForFem did besides calling TetGen.
 struct FemRemeshReport {
+  std::string switches;      // the TetGen switches used (with the Steiner bound)
   long boundarySplits = 0;  // boundary edges split by the grading
   long facets = 0;          // interface and boundary triangles given to TetGen
   SliverRemovalStats slivers;  // the post-pass on TetGen's output (zeros if not run)
