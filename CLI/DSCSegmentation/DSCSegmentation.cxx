@@ -161,6 +161,11 @@ int run(int argc, char** argv) {
                    " phases");
   progress.stage(0.0, 0.05, false);
   const LoadedInput input = loadInput(options);
+  const auto& series = input.image.info.allSeries;
+  if (series.size() > 1 && options.seriesUid.empty() && !options.info && !options.quiet)
+    std::cerr << "DSCSegmentation: note: " << series.size() << " series in " << options.input << "; segmenting "
+              << input.image.info.series.uid << " (" << input.image.info.series.sliceCount
+              << " slices); --info lists them, --series-uid UID chooses another" << std::endl;
   if (options.info) {
     if (options.phases == dsc::kAutoPhases) {  // as the segmentation chooses it
       options.phases =

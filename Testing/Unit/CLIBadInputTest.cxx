@@ -85,6 +85,14 @@ TEST_F(CLIBadInput, SeveralSeriesAndAnUnknownSeriesUid) {
                                      " --info --series-uid " + b.seriesUid);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("series:     " + b.seriesUid), std::string::npos) << r.output;
+  // A run without --series-uid says which series it took and how to choose another.
+  const CommandResult run = runCommand(quote(kSegmentation) + " " + quote(dicom) + " " + quote(output));
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("note: 2 series in " + dicom + "; segmenting " + a.seriesUid + " (4 slices)"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("--series-uid UID chooses another"), std::string::npos) << run.output;
+  std::filesystem::remove(output);
 }
 
 TEST_F(CLIBadInput, PhasesOutOfRange) {
