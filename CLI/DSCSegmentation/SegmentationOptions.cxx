@@ -175,10 +175,20 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.sampling = a.text("sampling");
   if (o.sampling != "auto" && o.sampling != "linear" && o.sampling != "nearest")
     throw ParameterError("--sampling: auto, linear or nearest, got " + o.sampling);
-  std::vector<std::string> slots;  // --probability-1..4 (the Slicer form)
-  for (int k = 1; k <= 4; ++k)
-    if (a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty())
-      slots.push_back(a.text("probabilityMap" + std::to_string(k)));
+  std::vector<std::string> slots;  // --probability-1..4 (the Slicer form), in order, no gaps
+  int gap = 0;
+  for (int k = 1; k <= 4; ++k) {
+    const bool given =
+        a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty();
+    if (!given) {
+      if (!gap) gap = k;
+      continue;
+    }
+    if (gap)
+      throw ParameterError("--probability-" + std::to_string(k) + " given without --probability-" +
+                           std::to_string(gap) + ": the maps are phases 1, 2, ... in order");
+    slots.push_back(a.text("probabilityMap" + std::to_string(k)));
+  }
   if (a.isSet("probability") && !slots.empty())
     throw ParameterError("--probability and --probability-1..4 exclude each other");
   if (a.isSet("probability") || !slots.empty()) {

@@ -11,6 +11,7 @@
 #include "BadInputFiles.h"
 #include "SyntheticDicom.h"
 #include "TestSupport.h"
+#include "dsc/io/ImageWriter.h"
 
 namespace {
 
@@ -357,4 +358,20 @@ TEST_F(CLIBadInput, AbsurdSpacingsWindowsAndEdgesAreRefusedCleanly) {
     EXPECT_EQ(r.output.find(".hxx"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("0x"), std::string::npos) << r.output;
   }
+}
+
+// Probability maps: a slot left out in the Slicer form, maps that are zero everywhere.
+TEST_F(CLIBadInput, ProbabilityMapsWithAGapOrNoMassAreRefused) {
+  dsc::FloatVolume zero;
+  zero.geometry.size = {8, 8, 8};
+  zero.voxels.assign(512, 0.0f);
+  dsc::FloatVolume ramp = zero;
+  for (std::size_t i = 0; i < 512; ++i) ramp.voxels[i] = static_cast<float>(i) / 511.0f;
+  const std::string image = dir.file("img.nrrd"), z = dir.file("z.nrrd");
+  dsc::writeVolume(ramp, image);
+  dsc::writeVolume(zero, z);
+  expectError(quote(image) + " " + quote(output) + " --probability-1 " + quote(image) + " --probability-3 " + quote(image),
+              "--probability-3 given without --probability-2");
+  expectError(quote(image) + " " + quote(output) + " --quiet --probability " + quote(z) + "," + quote(z),
+              "zero everywhere");
 }

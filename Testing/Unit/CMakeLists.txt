@@ -27,7 +27,7 @@ dscseg_add_gtest(OtsuTest SOURCES OtsuTest.cxx LIBS dscimage dscphantom dscseg_i
 dscseg_add_gtest(ImageWriterTest SOURCES ImageWriterTest.cxx LIBS dscio dscphantom)
 dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx LIBS dscio dscphantom dscseg_itk_for_tests)
 dscseg_add_gtest(DicomSeriesTest SOURCES DicomSeriesTest.cxx SyntheticDicom.cxx LIBS dscio dscseg_itk_for_tests)
-dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests)
+dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests dscio)
 add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)
 
 # The DSC engine: no ITK; the validator runs after every operation.
