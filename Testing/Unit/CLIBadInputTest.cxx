@@ -375,3 +375,14 @@ TEST_F(CLIBadInput, ProbabilityMapsWithAGapOrNoMassAreRefused) {
   expectError(quote(image) + " " + quote(output) + " --quiet --probability " + quote(z) + "," + quote(z),
               "zero everywhere");
 }
+
+// A header whose direction matrix shears or scales: refused (the mesh would be distorted).
+TEST_F(CLIBadInput, NonOrthonormalDirectionIsRefused) {
+  const std::string path = dir.file("shear.nrrd");
+  std::string bytes(64, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i);
+  std::ofstream(path, std::ios::binary) << "NRRD0004\ntype: unsigned char\ndimension: 3\nspace: left-posterior-superior\n"
+                                           "sizes: 4 4 4\nspace directions: (1,0,0) (0.5,1,0) (0,0,1)\nencoding: raw\n\n"
+                                        << bytes;
+  expectInputError(path, "not orthonormal");
+}
