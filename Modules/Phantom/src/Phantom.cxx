@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dsc/Error.h"
+#include "dsc/image/Volume.h"
 
 namespace dsc {
 
@@ -14,16 +15,8 @@ Phantom::Phantom(const Point3& origin, const std::array<double, 9>& direction, i
   if (phaseCount < 2 || phaseCount > 255) {
     throw ParameterError("a phantom needs 2..255 phases, got " + std::to_string(phaseCount));
   }
-  // D^T D = I within rounding.
-  for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) {
-      double dot = 0.0;
-      for (int r = 0; r < 3; ++r) dot += direction[r * 3 + a] * direction[r * 3 + b];
-      if (std::abs(dot - (a == b ? 1.0 : 0.0)) > 1e-6) {
-        throw ParameterError("the direction matrix must be orthonormal (a rotation or reflection)");
-      }
-    }
-  }
+  if (!isOrthonormal(direction, 1e-6))  // within rounding
+    throw ParameterError("the direction matrix must be orthonormal (a rotation or reflection)");
 }
 
 void Phantom::addShape(const Shape& shape, int phase) {

@@ -36,15 +36,7 @@ void validate(const PhantomParameters& p) {
     throw ParameterError("noise variance must be >= 0");
   }
   if (p.supersampling < 1 || p.supersampling > 8) throw ParameterError("supersampling must be 1..8");
-  for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) {
-      double dot = 0.0;
-      for (int r = 0; r < 3; ++r) dot += p.direction[r * 3 + a] * p.direction[r * 3 + b];
-      if (std::abs(dot - (a == b ? 1.0 : 0.0)) > 1e-6) {
-        throw ParameterError("the direction matrix must be orthonormal");
-      }
-    }
-  }
+  if (!isOrthonormal(p.direction, 1e-6)) throw ParameterError("the direction matrix must be orthonormal");
 }
 
 std::vector<double> phaseIntensities(const PhantomParameters& p) {

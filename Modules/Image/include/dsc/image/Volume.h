@@ -23,6 +23,19 @@ struct ImageGeometry {
   }
 };
 
+// Whether a row-major direction matrix (columns = axes) is a rotation or reflection:
+// D^T D = I within `tolerance` in every entry (false for NaN).
+inline bool isOrthonormal(const std::array<double, 9>& d, double tolerance) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double dot = 0.0;
+      for (int r = 0; r < 3; ++r) dot += d[static_cast<std::size_t>(r * 3 + a)] * d[static_cast<std::size_t>(r * 3 + b)];
+      const double off = dot - (a == b ? 1.0 : 0.0);
+      if (!(off <= tolerance && -off <= tolerance)) return false;
+    }
+  return true;
+}
+
 // Voxels stored x fastest (index = i + size[0] * (j + size[1] * k)), as ITK stores them.
 template <typename T>
 struct Volume {
