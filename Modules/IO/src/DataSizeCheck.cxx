@@ -2,12 +2,13 @@
 
 #include <zlib.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
+#include "HeaderText.h"
 #include "dsc/Error.h"
 
 namespace dsc::detail {
@@ -85,36 +86,17 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
   if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
 void checkMeta(const std::string& path, std::uint64_t expected) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text(1 << 20, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  bool compressed = false;
-  std::uint64_t compressedSize = 0, headerEnd = 0;
-  std::string dataFile;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t eol = text.find('\n', at);
-    const std::string line = text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
-    at = eol == std::string::npos ? text.size() : eol + 1;
-    const auto eq = line.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-    if (key == "CompressedData") compressed = value == "True" || value == "true" || value == "1";
-    if (key == "CompressedDataSize") compressedSize = std::strtoull(value.c_str(), nullptr, 10);
-    if (key == "ElementDataFile") {
-      dataFile = value;
-      headerEnd = at;
-      break;
-    }
-  }
+  const std::vector<HeaderField> fields = metaImageFields(readHeaderText(path));
+  const HeaderField* dataField = findField(fields, "ElementDataFile");
+  if (!dataField) return;
+  const HeaderField* compressedField = findField(fields, "CompressedData");
+  const HeaderField* sizeField = findField(fields, "CompressedDataSize");
+  const bool compressed =
+      compressedField && (compressedField->value == "True" || compressedField->value == "true" || compressedField->value == "1");
+  const std::uint64_t compressedSize = sizeField ? std::strtoull(sizeField->value.c_str(), nullptr, 10) : 0;
+  const std::uint64_t headerEnd = dataField->lineEnd;
+  const std::string& dataFile = dataField->value;
   if (dataFile.empty() || dataFile.find(' ') != std::string::npos || dataFile.find('%') != std::string::npos ||
       dataFile.rfind("LIST", 0) == 0)
     return;  // lists and patterns: not checked here

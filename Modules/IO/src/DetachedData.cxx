@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "HeaderText.h"
 #include "dsc/Error.h"
 
 namespace dsc::detail {
@@ -15,14 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kHeaderBytes = 1 << 20;
 constexpr long kMaxPatternFiles = 100000;
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::istringstream in(s);
@@ -76,58 +69,35 @@ void requirePattern(const std::string& header, const fs::path& dir, const std::v
 }  // namespace
 
 void requireSafeDetachedData(const std::string& header) {
-  std::ifstream in(header, std::ios::binary);
-  if (!in) return;  // the reader reports it
-  std::string text(kHeaderBytes, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string text = readHeaderText(header);
+  if (text.empty()) return;  // the reader reports it
   const bool nrrd = text.rfind("NRRD", 0) == 0;
   const bool meta = !nrrd && (text.find("ElementDataFile") != std::string::npos) &&
                     (text.find("NDims") != std::string::npos || text.find("ObjectType") != std::string::npos);
   if (!nrrd && !meta) return;
   const fs::path dir = fs::path(header).parent_path().empty() ? fs::path(".") : fs::path(header).parent_path();
 
-  std::istringstream lines(text);
-  std::vector<std::string> header_lines;
-  for (std::string line; std::getline(lines, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (nrrd && line.empty()) break;  // the end of a NRRD header
-    header_lines.push_back(line);
-    if (meta && trim(line.substr(0, line.find('='))) == "ElementDataFile") break;  // the last header line
-  }
-  for (std::size_t i = 0; i < header_lines.size(); ++i) {
-    const std::string& line = header_lines[i];
-    std::string value;
-    if (nrrd) {
-      const auto colon = line.find(':');
-      if (colon == std::string::npos || line[0] == '#') continue;
-      const std::string key = trim(line.substr(0, colon));
-      if (key != "data file" && key != "datafile") continue;
-      value = trim(line.substr(colon + 1));
-    } else {
-      const auto eq = line.find('=');
-      if (eq == std::string::npos || trim(line.substr(0, eq)) != "ElementDataFile") continue;
-      value = trim(line.substr(eq + 1));
-      if (value == "LOCAL" || value == "Local" || value == "local") return;
+  const std::vector<HeaderField> fields = nrrd ? nrrdFields(text) : metaImageFields(text);
+  const HeaderField* data = nrrd ? findField(fields, "data file") : findField(fields, "ElementDataFile");
+  if (nrrd && !data) data = findField(fields, "datafile");
+  if (!data) return;
+  const std::string& value = data->value;
+  if (meta && (value == "LOCAL" || value == "Local" || value == "local")) return;
+  const std::vector<std::string> w = split(value);
+  if (w.empty()) throw InputError(header + ": an empty data file name");
+  if (w[0] == "LIST") {  // the names follow, one per line, to the end of the file
+    std::istringstream rest(text.substr(std::min(text.size(), data->lineEnd)));
+    for (std::string name; std::getline(rest, name);) {
+      name = trim(name);
+      if (!name.empty()) requireInside(header, dir, name);
     }
-    const std::vector<std::string> w = split(value);
-    if (w.empty()) throw InputError(header + ": an empty data file name");
-    if (w[0] == "LIST") {
-      // NRRD: the names follow, one per line, to the end of the file; MetaImage: to the end too.
-      std::istringstream rest(text.substr(std::min(text.size(), text.find(line) + line.size())));
-      for (std::string name; std::getline(rest, name);) {
-        name = trim(name);
-        if (!name.empty()) requireInside(header, dir, name);
-      }
-      return;
-    }
-    if (w[0].find('%') != std::string::npos) {
-      requirePattern(header, dir, w);
-      return;
-    }
-    requireInside(header, dir, value);
     return;
   }
+  if (w[0].find('%') != std::string::npos) {
+    requirePattern(header, dir, w);
+    return;
+  }
+  requireInside(header, dir, value);
 }
 
 }  // namespace dsc::detail

@@ -10,19 +10,13 @@
 #include <itkImageSeriesReader.h>
 
 #include "DicomFileCheck.h"
+#include "HeaderText.h"
 #include "ItkErrorMessage.h"
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
 
 namespace dsc::detail {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
 
 std::string tag(itk::GDCMImageIO& io, const char* key) {
   std::string value;

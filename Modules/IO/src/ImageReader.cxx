@@ -123,14 +123,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
   requireFiniteNonEmpty(out.volume, path);
   // The mesh is placed by the direction matrix: a shear or a scale in it would distort
   // and possibly invert it (ITK tolerates such headers).
-  const auto& d = out.volume.geometry.direction;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      double dot = 0.0;
-      for (int r = 0; r < 3; ++r) dot += d[static_cast<std::size_t>(r * 3 + a)] * d[static_cast<std::size_t>(r * 3 + b)];
-      if (!(std::abs(dot - (a == b ? 1.0 : 0.0)) <= 1e-3))
-        throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
-    }
+  if (!isOrthonormal(out.volume.geometry.direction, 1e-3))
+    throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
   if (options.spacing) {
     out.volume.geometry.spacing = *options.spacing;
     out.info.notes.push_back("spacing overridden by the user");
