@@ -399,17 +399,18 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
                                             ? edgePreservingDiffusion(rescaled, p.startDiffusion)
                                             : gaussianBlur(rescaled, voxelLength);
   if (progress) progress(0.0, IterationReport{});
+  // One histogram of the smoothed image serves the phase count and the thresholds.
+  const IntensityHistogram startHistogram = histogramOf(*smoothed);
   PhaseCountChoice choice;
   if (p.phases == kAutoPhases) {
     PhaseCountParameters cp;
     cp.maxPhases = p.autoMaxPhases;
-    choice = choosePhaseCount(histogramOf(*smoothed), cp);
+    choice = choosePhaseCount(startHistogram, cp);
     p.phases = choice.phases;
   }
   // The first classification: thresholds on the smoothed image (noise widens the
   // histogram's modes), a Gaussian mixture by default, multi-level Otsu on request.
-  auto classify = [&](const FloatVolume& image, std::vector<double>& thresholds) {
-    const IntensityHistogram h = histogramOf(image);
+  auto classify = [&](const FloatVolume& image, const IntensityHistogram& h, std::vector<double>& thresholds) {
     thresholds = p.initialisation == Initialisation::Otsu ? otsuThresholds(h, p.phases)
                                                           : fitMixtureThresholds(h, p.phases).thresholds;
     std::vector<std::uint8_t> classes(image.voxels.size());
@@ -420,21 +421,25 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     });
     return classes;
   };
+  std::vector<double> thresholds;
+  std::vector<std::uint8_t> voxelClass = classify(*smoothed, startHistogram, thresholds);
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
-  // the edge rule) were calibrated on.
+  // the edge rule) were calibrated on: the start's own classes when it is that smoothing.
   ImageModelEstimate model;
   {
-    std::vector<double> gaussianThresholds;
-    std::vector<std::uint8_t> gaussianClasses =
-        p.startSmoothing == StartSmoothing::Gaussian ? classify(*smoothed, gaussianThresholds)
-                                                     : classify(gaussianBlur(rescaled, voxelLength), gaussianThresholds);
+    std::vector<std::uint8_t> gaussianClasses;
+    if (p.startSmoothing == StartSmoothing::Gaussian) {
+      gaussianClasses = voxelClass;
+    } else {
+      const FloatVolume gaussian = gaussianBlur(rescaled, voxelLength);
+      std::vector<double> gaussianThresholds;
+      gaussianClasses = classify(gaussian, histogramOf(gaussian), gaussianThresholds);
+    }
     for (std::size_t i = 0; i < excluded.size(); ++i)
       if (excluded[i]) gaussianClasses[i] = 255;  // no class: not measured
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
-  std::vector<double> thresholds;
-  std::vector<std::uint8_t> voxelClass = classify(*smoothed, thresholds);
   if (progress) progress(0.0, IterationReport{});
   auto classOf = [&](double value) {
     return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
