@@ -86,12 +86,8 @@ class RunOutputs {
     dsc::cli::throwIfCancelled();
     try {
       writeFile();
-    } catch (...) {
-      removeAll();
-      throw;
-    }
-    written_.insert(written_.end(), files.begin(), files.end());
-    try {
+      // Recorded only once written: a failed atomic write left the old file in place.
+      written_.insert(written_.end(), files.begin(), files.end());
       dsc::cli::throwIfCancelled();
     } catch (...) {
       removeAll();
