@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchmarkSupport.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
 #include "dsc/baselines/LabelAgreement.h"
@@ -21,12 +22,6 @@ namespace dsc::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double percentCorrect(const std::vector<std::uint8_t>& labels, const LabelVolume& truth) {
-  long ok = 0;
-  for (std::size_t v = 0; v < labels.size(); ++v) ok += labels[v] == truth.voxels[v];
-  return 100.0 * static_cast<double>(ok) / static_cast<double>(labels.size());
-}
 
 std::string fractions(const std::vector<std::uint8_t>& labels, int phases) {
   std::vector<double> n(static_cast<std::size_t>(phases), 0.0);

@@ -43,11 +43,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 
-double percent(const std::vector<std::uint8_t>& labels, const LabelVolume& truth) {
-  long ok = 0;
-  for (std::size_t v = 0; v < labels.size(); ++v) ok += labels[v] == truth.voxels[v];
-  return 100.0 * ok / static_cast<double>(labels.size());
-}
+using bench::percentCorrect;
 
 template <class F>
 double timed(F&& f) {
@@ -77,7 +73,7 @@ void accuracy(int size, double edgeVoxels) {
     sp.edgeLength = edgeVoxels;  // 1 mm voxels
     SegmentationResult r;
     const double s = timed([&] { r = segmentIntensity(ph.image, sp); });
-    const double dsc = percent(r.voxels.labels, ph.labels);
+    const double dsc = percentCorrect(r.voxels.labels, ph.labels);
     const double otsu = 100.0 * baselines::correctVoxelFraction(baselines::otsuLabels(ph.image, k.phases), ph.labels);
     const double gauss =
         100.0 * baselines::correctVoxelFraction(baselines::gaussianOtsuLabels(ph.image, k.phases), ph.labels);
@@ -112,7 +108,7 @@ void seeds(int size) {
       const SegmentationResult r = segmentIntensity(ph.image, SegmentationParameters{});
       const baselines::BestPotts potts = baselines::bestPottsIcm(ph.image, 3, ph.labels);
       const double n = static_cast<double>(ph.labels.voxels.size());
-      const double dsc = percent(r.voxels.labels, ph.labels);
+      const double dsc = percentCorrect(r.voxels.labels, ph.labels);
       std::printf("| %d | %.2f | %.3f (%.0f) | %.3f (%.0f, %.2f) | %s, %.0f |\n", seed, variance, dsc,
                   n * (1.0 - dsc / 100.0), 100.0 * potts.correct, n * (1.0 - potts.correct), potts.beta,
                   r.stats.nearestSampling ? "nearest" : "linear", r.stats.edgeLength);
@@ -145,7 +141,7 @@ void scaling(double edgeVoxels) {
     const double perIteration = (inLoop - st.secondsCoarsening) / std::max(1, st.iterations);
     std::printf("| %d^3 | %.2f | %.2f | %d | %.2f | %.2f | %.0f | %ld/%d | %.0f | %.0f | %.2f |\n", n, s, cpu, st.iterations,
                 s - inLoop, st.secondsCoarsening, 1000.0 * perIteration, st.initialTetrahedra, r.complex.tetCount(),
-                totalInterfaceArea(r.complex), bench::peakRssKb() / 1024.0, percent(r.voxels.labels, ph.labels));
+                totalInterfaceArea(r.complex), bench::peakRssKb() / 1024.0, percentCorrect(r.voxels.labels, ph.labels));
     std::fflush(stdout);
   }
 }
@@ -170,7 +166,7 @@ void adaptivity(int size) {
     const QualityStats q = qualityStats(r.complex);
     std::printf("| edge %.0f%s, %s | %.2f | %ld/%d | %.1f %% | %.1f-%.1f | %.1f | %.2f |\n", r.stats.edgeLength,
                 edge == 0.0 ? " (default)" : "", interval ? "coarsening every 5 iterations (default)" : "no coarsening",
-                percent(r.voxels.labels, ph.labels), r.stats.initialTetrahedra, r.complex.tetCount(),
+                percentCorrect(r.voxels.labels, ph.labels), r.stats.initialTetrahedra, r.complex.tetCount(),
                 100.0 * r.complex.tetCount() / r.stats.initialTetrahedra, q.minDihedral, q.maxDihedral,
                 q.meanDihedral, s);
     std::fflush(stdout);
@@ -326,8 +322,8 @@ void tradeoff() {
     const SegmentationResult rp = segmentIntensity(partial.image, sp);
     const TetMesh mesh = physicalTetMesh(rp.complex, partial.image.geometry);
     const double distance = bench::mean(bench::interfaceDistances(mesh.points, bench::interfaceLabelBits(mesh), partialShapes).minRule);
-    std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %d | %.2f |\n", s.name, percent(r05.voxels.labels, a05.labels),
-                percent(r10.voxels.labels, a10.labels), percent(rp.voxels.labels, partial.labels), distance,
+    std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %d | %.2f |\n", s.name, percentCorrect(r05.voxels.labels, a05.labels),
+                percentCorrect(r10.voxels.labels, a10.labels), percentCorrect(rp.voxels.labels, partial.labels), distance,
                 static_cast<int>(r05.complex.tetCount()), secs);
     std::fflush(stdout);
   }
