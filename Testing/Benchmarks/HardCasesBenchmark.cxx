@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "BenchmarkSupport.h"
+#include "PercentCorrect.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
 #include "dsc/baselines/LabelAgreement.h"

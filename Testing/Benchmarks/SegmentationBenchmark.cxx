@@ -22,6 +22,7 @@
 
 #include "BenchmarkSupport.h"
 #include "HardCasesBenchmark.h"
+#include "PercentCorrect.h"
 #include "SpeedBenchmark.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
