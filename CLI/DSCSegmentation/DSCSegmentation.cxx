@@ -22,6 +22,7 @@
 #include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/PhaseCount.h"
 #include "dsc/Error.h"
+#include "dsc/OutputTransaction.h"
 #include "dsc/StagedFile.h"
 #include "dsc/export/ColourTable.h"
 #include "dsc/export/MeshExport.h"
@@ -74,38 +75,6 @@ void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput&
   text << "finalEnergy = " << out.stats.energyExternal + out.stats.energyInternal << "\n";
   dsc::writeFileAtomically(path, [&](std::ostream& file) { file << text.str(); });
 }
-
-// The outputs of one run: each is written atomically; a cancel or a failure (a full disk,
-// an unwritable path) between two of them removes those already written, so a run that
-// does not succeed leaves none of its outputs.
-class RunOutputs {
- public:
-  // files: every file writeFile creates (path, or its sidecars: meshOutputFiles).
-  template <typename Write>
-  void write(const std::vector<std::string>& files, Write&& writeFile) {
-    dsc::cli::throwIfCancelled();
-    try {
-      writeFile();
-      // Recorded only once written: a failed atomic write left the old file in place.
-      written_.insert(written_.end(), files.begin(), files.end());
-      dsc::cli::throwIfCancelled();
-    } catch (...) {
-      removeAll();
-      throw;
-    }
-  }
-  template <typename Write>
-  void write(const std::string& path, Write&& writeFile) {
-    write(std::vector<std::string>{path}, std::forward<Write>(writeFile));
-  }
-  void removeAll() {
-    for (const std::string& p : written_) std::remove(p.c_str());
-    written_.clear();
-  }
-
- private:
-  std::vector<std::string> written_;
-};
 
 int run(int argc, char** argv) {
   using namespace dsc::cli;
@@ -191,44 +160,47 @@ int run(int argc, char** argv) {
   // Outputs, only now that the segmentation has finished.
   progress.stage(0.9, 1.0, false);
   const OutputWriting writing;
-  RunOutputs outputs;
+  // Every file is staged; none replaces an earlier one until all are written.
+  dsc::OutputTransaction transaction;
   const std::size_t total = 1 + options.exports.size() + (options.labelmap.empty() ? 0 : 2) +
                             (options.stats.empty() ? 0 : 1) + (options.measurements.empty() ? 0 : 1) +
                             (options.preview.empty() ? 0 : 1) +
                             (options.returnParameterFile.empty() ? 0 : 1);
   std::size_t done = 0;
-  auto step = [&] { progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total)); };
-  outputs.write(dsc::meshOutputFiles(out.mesh, options.output), [&] { dsc::writeMesh(out.mesh, options.output); });
+  auto step = [&] {
+    progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total));
+    throwIfCancelled();
+  };
+  dsc::writeMesh(out.mesh, options.output);
   step();
   for (const std::string& e : options.exports) {
-    outputs.write(dsc::meshOutputFiles(out.mesh, e), [&] { dsc::writeMesh(out.mesh, e); });
+    dsc::writeMesh(out.mesh, e);
     step();
   }
   if (!options.labelmap.empty()) {
-    outputs.write(options.labelmap, [&] { dsc::writeVolume(out.labels, options.labelmap); });
+    dsc::writeVolume(out.labels, options.labelmap);
     step();
     const std::string table = colourTablePath(options.labelmap);
-    outputs.write(table, [&] { dsc::writeColourTable(out.mesh.phases, table); });
+    dsc::writeColourTable(out.mesh.phases, table);
     step();
   }
   if (!options.stats.empty()) {
-    outputs.write(options.stats, [&] { writeStatsJson(options.stats, options, out); });
+    writeStatsJson(options.stats, options, out);
     step();
   }
   if (!options.measurements.empty()) {
-    outputs.write(options.measurements, [&] { writeMeasurementsCsv(options.measurements, options, out.measures); });
+    writeMeasurementsCsv(options.measurements, options, out.measures);
     step();
   }
   if (!options.preview.empty()) {
-    outputs.write(options.preview,
-                  [&] { dsc::writePreviewPng(input.rescaled, out.labels, out.mesh.phases, options.preview); });
+    dsc::writePreviewPng(input.rescaled, out.labels, out.mesh.phases, options.preview);
     step();
   }
   if (!options.returnParameterFile.empty()) {
-    outputs.write(options.returnParameterFile,
-                  [&] { writeReturnParameters(options.returnParameterFile, input, options, out); });
+    writeReturnParameters(options.returnParameterFile, input, options, out);
     step();
   }
+  transaction.commit();
   progress.end();
   for (const std::string& w : out.stats.warnings) std::cerr << "DSCSegmentation: warning: " << w << std::endl;
   if (!options.quiet)

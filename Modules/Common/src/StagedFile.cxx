@@ -1,6 +1,7 @@
 #include "dsc/StagedFile.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +14,7 @@
 #include <system_error>
 
 #include "dsc/Error.h"
+#include "dsc/OutputTransaction.h"
 
 namespace dsc {
 namespace fs = std::filesystem;
@@ -28,7 +30,8 @@ void removeLeftovers(const fs::path& dir, const std::string& name) {
   for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string file = it->path().filename().string();
     if (file.rfind(prefix, 0) != 0) continue;
-    const std::string rest = file.substr(prefix.size());
+    std::string rest = file.substr(prefix.size());
+    rest = rest.substr(0, rest.find('.'));  // a suffix that keeps the extension
     const auto dash = rest.find('-');
     if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789-") != std::string::npos) continue;
     const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
@@ -41,7 +44,31 @@ void removeLeftovers(const fs::path& dir, const std::string& name) {
 
 }  // namespace
 
-StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
+void requireReplaceable(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
+  // root may write anything: the permission bits still say what the owner meant.
+  const bool readOnly = ::geteuid() == 0 ? (st.st_mode & 0222) == 0 : ::access(path.c_str(), W_OK) != 0;
+  if (readOnly) throw OutputError(path + ": the existing file is read-only; remove it or choose another name");
+}
+
+void moveIntoPlace(const std::string& temporary, const std::string& destination) {
+  struct stat st {};
+  if (::stat(destination.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
+    // Failures here are not errors: the new file keeps the mode it was created with.
+    (void)::chmod(temporary.c_str(), st.st_mode & 07777);
+    if (::geteuid() == 0) (void)::chown(temporary.c_str(), st.st_uid, st.st_gid);
+  }
+  std::error_code ec;
+  fs::rename(temporary, destination, ec);
+  if (ec) {
+    const std::string reason = ec.message();
+    fs::remove(temporary, ec);
+    throw OutputError(destination + ": cannot move the written file into place (" + reason + ")");
+  }
+}
+
+StagedFile::StagedFile(std::string path, const std::string& suffix) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError("(empty output path): no output file given");
   const fs::path target(path_);
   std::error_code ec;
@@ -53,6 +80,7 @@ StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
     return;
   }
   if (!target.has_filename()) throw OutputError(path_ + ": no file name");
+  requireReplaceable(path_);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) throw OutputError(path_ + ": directory '" + dir.string() + "' does not exist");
   // A leading dot hides the temporary file from casual listings; pid and counter keep
@@ -60,7 +88,7 @@ StagedFile::StagedFile(std::string path) : path_(std::move(path)) {
   removeLeftovers(dir, target.filename().string());
   static std::atomic<unsigned> counter{0};
   write_ = (dir / ("." + target.filename().string() + ".dscseg-tmp-" + std::to_string(::getpid()) + "-" +
-                   std::to_string(counter++)))
+                   std::to_string(counter++) + suffix))
                .string();
 }
 
@@ -112,10 +140,12 @@ void StagedFile::commit() {
     committed_ = true;
     return;
   }
-  std::error_code ec;
-  fs::rename(write_, path_, ec);
-  if (ec) throw OutputError(path_ + ": cannot move the written file into place (" + ec.message() + ")");
-  committed_ = true;
+  committed_ = true;  // from here the transaction or the rename owns the temporary file
+  if (OutputTransaction* t = OutputTransaction::current()) {
+    t->adopt(write_, path_);
+    return;
+  }
+  moveIntoPlace(write_, path_);
 }
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& produce) {

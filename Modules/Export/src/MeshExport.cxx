@@ -67,20 +67,4 @@ void writeMesh(const TetMesh& mesh, const std::string& path, const MeshExportOpt
   }
 }
 
-std::vector<std::string> meshOutputFiles(const TetMesh& mesh, const std::string& path,
-                                         const MeshExportOptions& options) {
-  const std::string ext = extensionOf(options.format.empty() ? path : options.format);
-  const std::filesystem::path p(path);
-  if (ext == ".node") return {path, std::filesystem::path(p).replace_extension(".ele").string()};
-  if (ext == ".xdmf" && options.xdmfData == XdmfHeavyData::Hdf5)
-    return {path, std::filesystem::path(p).replace_extension(".h5").string()};
-  if (ext == ".stl") {  // the names writeSurfacesStl gives
-    std::vector<std::string> files;
-    for (const detail::ExportPhase& phase : detail::collectPhases(mesh))
-      files.push_back((p.parent_path() / (p.stem().string() + "_" + phase.name + ".stl")).string());
-    return files;
-  }
-  return {path};
-}
-
 }  // namespace dsc

@@ -1,10 +1,6 @@
 #include "dsc/io/ImageWriter.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <filesystem>
-#include <system_error>
 
 #include <itkImageFileWriter.h>
 
@@ -12,6 +8,7 @@
 #include "ItkImageIOFactories.h"
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 #include "dsc/io/OutputPath.h"
 
 namespace dsc {
@@ -39,28 +36,18 @@ void writeAtomically(const Volume<T>& volume, const std::string& path) {
   requireWritableOutput(path);
   detail::registerImageIOFactories();
   // The temporary name keeps the destination's extension, which selects the ITK writer.
-  static std::atomic<unsigned> counter{0};
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path temp = dir / (".dscseg-tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-                               target.filename().string());
-  std::error_code ec;
+  const std::string name = lower(fs::path(path).filename().string());
+  StagedFile staged(path, endsWith(name, ".nii.gz") ? ".nii.gz" : fs::path(name).extension().string());
   try {
     auto writer = itk::ImageFileWriter<itk::Image<T, 3>>::New();
-    writer->SetFileName(temp.string());
+    writer->SetFileName(staged.writePath());
     writer->SetInput(detail::toItk(volume));
     writer->SetUseCompression(true);
     writer->Update();
   } catch (const itk::ExceptionObject& e) {
-    fs::remove(temp, ec);
     throw OutputError(path + ": cannot write: " + detail::describe(e));
   }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    fs::remove(temp, ec);
-    throw OutputError(path + ": cannot move the written file into place: " + reason);
-  }
+  staged.commit();
 }
 
 }  // namespace

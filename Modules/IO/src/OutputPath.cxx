@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc {
 
@@ -23,12 +24,13 @@ void requireWritableOutput(const std::string& path) {
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::exists(dir, ec)) throw OutputError(path + ": directory '" + dir.string() + "' does not exist");
   if (!fs::is_directory(dir, ec)) throw OutputError(path + ": '" + dir.string() + "' is not a directory");
+  requireReplaceable(path);
   static std::atomic<unsigned> counter{0};
   // The probe's name is at least as long as the temporary file the writers stage (the
-  // name, a leading dot and a ".dscseg-tmp-PID-N" suffix), so a name too long for the
-  // file system fails here and not after the computation.
+  // name, a leading dot, a ".dscseg-tmp-PID-N" suffix and at most an ".nii.gz"), so a
+  // name too long for the file system fails here and not after the computation.
   const fs::path probe = dir / ("." + p.filename().string() + ".dscseg-probe-" + std::to_string(::getpid()) + "-" +
-                                std::to_string(counter++) + "-0000");
+                                std::to_string(counter++) + "-0000000000");
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
   if (fd < 0) {
     if (errno == ENAMETOOLONG)

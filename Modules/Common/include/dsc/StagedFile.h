@@ -15,8 +15,9 @@ class StagedFile {
   // Checks that `path` can be created (its directory exists and is not the path itself)
   // and picks the temporary name. A path naming an existing device, pipe or socket is
   // written directly: renaming over /dev/stdout or /dev/full would replace the node.
-  // Throws OutputError("<path>: <problem>").
-  explicit StagedFile(std::string path);
+  // `suffix` ends the temporary name (writers that choose the format by the extension).
+  // Throws OutputError("<path>: <problem>"), also for an existing read-only file.
+  explicit StagedFile(std::string path, const std::string& suffix = "");
   ~StagedFile();  // removes the temporary file unless committed
   StagedFile(const StagedFile&) = delete;
   StagedFile& operator=(const StagedFile&) = delete;
@@ -30,7 +31,8 @@ class StagedFile {
   // Writes the file through `produce` (binary mode, classic locale) and checks the
   // stream after closing, which is when a full disk shows. Throws OutputError.
   void write(const std::function<void(std::ostream&)>& produce);
-  // Renames the temporary file onto the destination. Throws OutputError.
+  // Renames the temporary file onto the destination, or hands it to the thread's open
+  // OutputTransaction, which renames it with the run's other outputs. Throws OutputError.
   void commit();
 
  private:
@@ -39,6 +41,15 @@ class StagedFile {
   bool direct_ = false;
   bool committed_ = false;
 };
+
+// Throws OutputError("<path>: ...") when `path` is an existing regular file that its
+// owner made read-only (no write permission bit, or none for this user): replacing it
+// would silently undo that.
+void requireReplaceable(const std::string& path);
+
+// Renames `temporary` onto `destination`, giving it first the permission bits (and, for
+// root, the owner) of the file it replaces. Throws OutputError and removes `temporary`.
+void moveIntoPlace(const std::string& temporary, const std::string& destination);
 
 // Writes one file atomically.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& produce);

@@ -61,12 +61,6 @@ struct MeshExportOptions {
 // <problem>") when a file cannot be created or written (including a full disk).
 void writeMesh(const TetMesh& mesh, const std::string& path, const MeshExportOptions& options = {});
 
-// The files writeMesh(mesh, path, options) creates: path itself, or with it the .ele
-// (.node), the .h5 (.xdmf with HDF5 data), or instead of it one .stl per phase; so that a
-// caller can remove all of them when a run fails.
-std::vector<std::string> meshOutputFiles(const TetMesh& mesh, const std::string& path,
-                                         const MeshExportOptions& options = {});
-
 // True if writeMesh supports the extension of `path` (a file name, or just ".msh").
 bool isSupportedMeshExtension(const std::string& path);
 
