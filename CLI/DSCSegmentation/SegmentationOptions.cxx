@@ -220,7 +220,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (o.femQuality && !femQualityAvailable()) throw ParameterError(kFemUnavailableMessage);
   o.quiet = a.flag("quiet");
   o.returnParameterFile = a.text("returnParameterFile");
-  o.slicerProgress = a.flag("slicerProgress") || a.isSet("returnParameterFile");
+  // Slicer passes a return file and reads the XML progress; --quiet still silences it.
+  o.slicerProgress = a.flag("slicerProgress") || (a.isSet("returnParameterFile") && !o.quiet);
   return parsed;
 }
 
