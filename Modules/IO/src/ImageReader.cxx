@@ -1,6 +1,10 @@
 #include "dsc/io/ImageReader.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
@@ -11,6 +15,7 @@
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomSeriesReader.h"
+#include "StderrCapture.h"
 #include "TiffPageCheck.h"
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
@@ -65,19 +70,22 @@ LoadedImage readImageFile(const std::string& path) {
   for (unsigned a = 0; a < 3; ++a) {
     if (io->GetDimensions(a) == 0) throw InputError(path + ": empty image (" + sizeText.str() + ", 0 voxels)");
   }
+  // Before the component count: ITK reads a 1-bit or packed TIFF as 4-component RGBA.
+  if (out.info.format == "TIFF") {
+    const std::string problem = detail::tiffPageProblem(path);
+    if (!problem.empty()) throw InputError(path + ": " + problem);
+  }
   if (io->GetNumberOfComponents() != 1) {
     throw InputError(path + ": pixels have " + std::to_string(io->GetNumberOfComponents()) +
                      " components (colour or vector image); a scalar volume is needed");
   }
+  if (io->GetDimensions(0) == 1 && io->GetDimensions(1) == 1 && io->GetDimensions(2) == 1)
+    throw InputError(path + ": a single voxel (1x1x1); a 3-D volume is needed");
   if (io->GetDimensions(2) == 1) {
     throw InputError(path + ": 2-D image (" + sizeText.str() + ", a single slice); a 3-D volume is needed");
   }
 
   detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
-  if (out.info.format == "TIFF") {
-    const std::string problem = detail::tiffPageProblem(path);
-    if (!problem.empty()) throw InputError(path + ": " + problem);
-  }
   using ImageType = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(path);
@@ -108,8 +116,11 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
   if (path.empty() || !fs::exists(status)) throw InputError(path + ": no such file or directory");
   if (!fs::is_directory(status) && !fs::is_regular_file(status))
     throw InputError(path + ": not a regular file (a device, FIFO or socket); refusing to read it");
+  if (::access(path.c_str(), fs::is_directory(status) ? (R_OK | X_OK) : R_OK) != 0)
+    throw InputError(path + ": cannot be read (" + std::strerror(errno) + ")");
 
   LoadedImage out;
+  const detail::StderrCapture quiet;  // the readers' own lines stay off the terminal
   try {
     if (fs::is_directory(status)) {
       out = detail::readDicomDirectory(path, options);
@@ -120,7 +131,10 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path + ": " + detail::describe(e));
   }
-  requireFiniteNonEmpty(out.volume, path);
+  // Voxels are computed in single precision: a double beyond its range arrives infinite.
+  requireFiniteNonEmpty(out.volume, path,
+                        out.info.pixelType == "double" ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
+                                                       : "NaN or infinite");
   // The mesh is placed by the direction matrix: a shear or a scale in it would distort
   // and possibly invert it (ITK tolerates such headers).
   if (!isOrthonormal(out.volume.geometry.direction, 1e-3))

@@ -78,6 +78,9 @@ std::string tiffPageProblem(const std::string& path) {
       if (tag == 277) p.samples = value;
       if (tag == 339) p.format = value;
     }
+    if (p.bits != 8 && p.bits != 16 && p.bits != 32 && p.bits != 64)
+      return "page " + std::to_string(page) + " has " + std::to_string(p.bits) +
+             "-bit samples (bilevel or packed); convert the stack to 8, 16 or 32 bits";
     if (page == 0) first = p;
     else if (p != first)
       return "page " + std::to_string(page) + " is " + describe(p) + " where page 0 is " + describe(first) +

@@ -34,7 +34,7 @@ VolumeStatistics computeStatistics(const FloatVolume& volume) {
   return s;
 }
 
-void requireFiniteNonEmpty(const FloatVolume& volume, const std::string& what) {
+void requireFiniteNonEmpty(const FloatVolume& volume, const std::string& what, const std::string& nonFinite) {
   const auto& sz = volume.geometry.size;
   if (volume.geometry.voxelCount() == 0 || volume.voxels.empty()) {
     std::ostringstream msg;
@@ -50,7 +50,7 @@ void requireFiniteNonEmpty(const FloatVolume& volume, const std::string& what) {
     const std::size_t nx = static_cast<std::size_t>(sz[0]);
     const std::size_t ny = static_cast<std::size_t>(sz[1]);
     std::ostringstream msg;
-    msg << what << ": " << s.nonFiniteCount << " voxel(s) are NaN or infinite (first at index "
+    msg << what << ": " << s.nonFiniteCount << " voxel(s) are " << nonFinite << " (first at index "
         << n % nx << "," << (n / nx) % ny << "," << n / (nx * ny) << ")";
     throw InputError(msg.str());
   }

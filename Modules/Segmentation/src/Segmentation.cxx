@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <sstream>
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
@@ -53,6 +54,15 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   const double largest = std::max({g.spacing[0], g.spacing[1], g.spacing[2]});
   if (!(smallest >= 1e-6 && largest <= 1e6))
     throw InputError("voxel spacing must lie in [1e-6, 1e6] mm along every axis");
+  // The mesh is built in physical coordinates: an origin so far out that a voxel is
+  // below its rounding error would leave no orientation to compute.
+  for (int a = 0; a < 3; ++a)
+    if (!(std::abs(g.origin[a]) <= 1e9 && std::abs(g.origin[a]) <= 1e9 * smallest)) {
+      std::ostringstream msg;
+      msg << "the origin (" << g.origin[0] << ", " << g.origin[1] << ", " << g.origin[2]
+          << " mm) lies too far out for the voxel size; it must be within 1e9 mm and 1e9 voxels of zero";
+      throw InputError(msg.str());
+    }
   if (largest > 100.0 * smallest)
     throw InputError("voxels more than 100 times longer along one axis than another (spacing " +
                      std::to_string(g.spacing[0]) + ", " + std::to_string(g.spacing[1]) + ", " +

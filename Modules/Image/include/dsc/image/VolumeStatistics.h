@@ -20,7 +20,9 @@ struct VolumeStatistics {
 VolumeStatistics computeStatistics(const FloatVolume& volume);
 
 // Throws InputError("<what>: ...") if the volume is empty, or if any voxel is NaN or
-// infinite (the message gives the count and the first voxel's index).
-void requireFiniteNonEmpty(const FloatVolume& volume, const std::string& what);
+// infinite (the message gives the count, `nonFinite` as the reason, and the first voxel's
+// index).
+void requireFiniteNonEmpty(const FloatVolume& volume, const std::string& what,
+                           const std::string& nonFinite = "NaN or infinite");
 
 }  // namespace dsc
