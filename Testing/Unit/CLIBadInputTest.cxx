@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -278,6 +279,70 @@ TEST_F(CLIBadInput, AFailedOutputRemovesTheOthers) {
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u) << r.output;
 }
 
+namespace {
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+}  // namespace
+
+// A failed run leaves the files an earlier run wrote at the same paths as they were: the
+// outputs are all staged, and replace the old ones only together.
+TEST_F(CLIBadInput, AFailedRunLeavesEarlierOutputsAsTheyWere) {
+  const std::string image = dir.file("v.nrrd"), other = dir.file("w.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 --noise-variance 0.02 --seed 3 " + quote(other) + " " +
+                       quote(dir.file("u.nrrd")))
+                .exitCode,
+            0);
+  const std::string labels = outDir.file("l.nrrd"), stats = outDir.file("s.json");
+  const std::string outputs = quote(output) + " --labelmap " + quote(labels) + " --quiet";
+  ASSERT_EQ(runCommand(quote(kSegmentation) + " " + quote(image) + " " + outputs + " --stats " + quote(stats)).exitCode, 0);
+  const std::string mesh = fileText(output), map = fileText(labels), json = fileText(stats);
+  const std::size_t files = dsc::test::fileCount(outDir.path());
+  // The second run's stats cannot be written after its mesh and label map were.
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(other) + " " + outputs + " --stats /dev/full");
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("disk is full"), std::string::npos) << r.output;
+  EXPECT_EQ(fileText(output), mesh);
+  EXPECT_EQ(fileText(labels), map);
+  EXPECT_EQ(fileText(stats), json);
+  EXPECT_EQ(dsc::test::fileCount(outDir.path()), files) << "a temporary file stayed";
+}
+
+// An existing output keeps its permission bits when replaced; one its owner made
+// read-only is refused before the run.
+TEST_F(CLIBadInput, ExistingOutputsKeepTheirModeAndReadOnlyOnesAreRefused) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  std::ofstream(output) << "old";
+  ASSERT_EQ(::chmod(output.c_str(), 0640), 0);
+  ASSERT_EQ(runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --quiet").exitCode, 0);
+  struct stat st {};
+  ASSERT_EQ(::stat(output.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  EXPECT_NE(fileText(output), "old");
+  ASSERT_EQ(::chmod(output.c_str(), 0444), 0);
+  const std::string before = fileText(output);
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --quiet");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("read-only"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_EQ(fileText(output), before);
+  ::chmod(output.c_str(), 0644);
+}
+
+// --quiet silences the Slicer progress that a return-parameter file otherwise implies.
+TEST_F(CLIBadInput, QuietWinsOverTheReturnParameterFilesProgress) {
+  const std::string image = dir.file("v.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) +
+                                     " --quiet --returnparameterfile " + quote(outDir.file("r.txt")));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("<filter-"), std::string::npos) << r.output;  // warnings still show
+  EXPECT_NE(fileText(outDir.file("r.txt")).find("iterations = "), std::string::npos);
+}
+
 // A legal name too long once the temporary suffix is added fails before the computation.
 TEST_F(CLIBadInput, ANameTooLongForTheTemporaryFileFailsFirst) {
   const std::string image = dir.file("v.nrrd");
@@ -385,4 +450,48 @@ TEST_F(CLIBadInput, NonOrthonormalDirectionIsRefused) {
                                            "sizes: 4 4 4\nspace directions: (1,0,0) (0.5,1,0) (0,0,1)\nencoding: raw\n\n"
                                         << bytes;
   expectInputError(path, "not orthonormal");
+}
+
+// Inputs whose trouble used to be reported as something else.
+TEST_F(CLIBadInput, OddInputsAreNamedForWhatTheyAre) {
+  const std::string bilevel = dir.file("b1.tif");
+  writeTiff(bilevel, {{1, 1}, {1, 1}, {1, 1}});
+  expectInputError(bilevel, "1-bit samples");
+  const std::string voxel = dir.file("one.nrrd");
+  std::ofstream(voxel, std::ios::binary) << dsc::test::nrrd("dimension: 3\nsizes: 1 1 1", dsc::test::rawFloats({1.0f}));
+  expectInputError(voxel, "a single voxel");
+  // A double beyond the float range the model computes in.
+  std::string ramp(8 * 8 * 8 * 8, '\0'), doubles = ramp;
+  for (std::size_t i = 0; i < 512; ++i) {
+    const double v = static_cast<double>(i % 64), w = i == 7 ? 1e300 : v;
+    std::memcpy(&ramp[8 * i], &v, 8);
+    std::memcpy(&doubles[8 * i], &w, 8);
+  }
+  const std::string big = dir.file("big.nrrd");
+  std::ofstream(big, std::ios::binary) << "NRRD0004\ntype: double\ndimension: 3\nsizes: 8 8 8\nendian: little\n"
+                                          "encoding: raw\n\n"
+                                       << doubles;
+  expectInputError(big, "beyond the single-precision range");
+  // An origin so far out that the mesh could not be oriented: refused before the run.
+  const std::string far = dir.file("far.nrrd");
+  std::ofstream(far, std::ios::binary) << "NRRD0004\ntype: double\ndimension: 3\nsizes: 8 8 8\nendian: little\n"
+                                          "space: left-posterior-superior\nspace origin: (1e300,0,0)\n"
+                                          "space directions: (1,0,0) (0,1,0) (0,0,1)\nencoding: raw\n\n"
+                                       << ramp;
+  expectError(quote(far) + " " + quote(output) + " --quiet", "lies too far out");
+}
+
+// A broken NIfTI header: one line that quotes niftilib's reason, none of its own output.
+TEST_F(CLIBadInput, ReaderLibrariesPrintNothingOfTheirOwn) {
+  const std::string image = dir.file("v.nii");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nii"))).exitCode, 0);
+  std::string header = fileText(image);
+  header[40] = 9;  // dim[0]: more than 7 dimensions
+  header[41] = 0;
+  const std::string bad = dir.file("bad.nii");
+  std::ofstream(bad, std::ios::binary) << header;
+  expectInputError(bad, "bad dim[0]");
+  const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(bad) + " " + quote(output) + " --info");
+  EXPECT_EQ(r.output.find("** ERROR"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("(0x"), std::string::npos) << r.output;
 }
