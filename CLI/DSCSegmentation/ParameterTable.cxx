@@ -97,8 +97,8 @@ std::vector<ParameterSpec> buildTable() {
   // The segmentation.
   t.push_back(constrained(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
                                   "Number of phases N (2..255 on the command line), or 0 (auto on the command "
-                                  "line): chosen from the image, 2 to 6, by Gaussian mixtures of its smoothed "
-                                  "histogram compared by the Bayesian information criterion",
+                                  "line): chosen from the image, 2 to 6, as the count of distinct modes of its "
+                                  "smoothed histogram",
                                   "3", "N|auto"),
                           "0", "20", "1"));
   t.push_back(constrained(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",
@@ -120,6 +120,11 @@ std::vector<ParameterSpec> buildTable() {
                                   "same for every count",
                                   "0", "N"),
                           "0", "256", "1"));
+  t.push_back(constrained(flagged("segmentation", K::Double, "memoryLimit", "memory-limit", "Memory limit (MB)",
+                                  "Memory the run may reach, in MB (0 = what the machine has free when it starts); "
+                                  "a mesh that would need more is refused at once with its estimate",
+                                  "0", "MB"),
+                          "0", "1000000", "100"));
 
   // Intensity rescaling (advanced).
   t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",

@@ -163,6 +163,9 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.threads = a.integer("threads");
   if (o.threads < 0 || o.threads > kMaxThreads)
     throw ParameterError("--threads: must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
+  o.memoryLimit = a.number("memoryLimit");
+  if (!(o.memoryLimit >= 0.0 && o.memoryLimit <= 1e9))
+    throw ParameterError("--memory-limit: must be in [0, 1e9] MB (0 = what the machine has free)");
   o.maxIterations = a.integer("maxIterations");
   if (o.maxIterations < 0 || o.maxIterations > 100000)
     throw ParameterError("--max-iterations: must be in 0..100000");

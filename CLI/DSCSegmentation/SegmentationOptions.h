@@ -27,6 +27,7 @@ struct SegmentationOptions {
   double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
   int maxIterations = 200;
   int threads = 0;              // 0 = all cores
+  double memoryLimit = 0.0;     // MB; 0 = what the machine has free
   int relabelInterval = 5;
   bool otsuInit = false;        // --init otsu (default: mixture)
   bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)

@@ -53,6 +53,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   filter->SetEdgeLength(o.edgeLength);
   filter->SetMaximumNumberOfIterations(static_cast<unsigned>(o.maxIterations));
   filter->SetNumberOfThreads(static_cast<unsigned>(o.threads));
+  filter->SetMemoryLimit(o.memoryLimit);
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.otsuInit);
   filter->SetInterfaceFairing(o.fairing);

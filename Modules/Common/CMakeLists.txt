@@ -1,7 +1,7 @@
 # dsccommon: what every module shares: typed errors, one-line messages, atomic file
 # output (write to a temporary name, rename when complete) and deterministic threads.
 find_package(Threads REQUIRED)
-add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx)
+add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx)
 target_include_directories(dsccommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dsccommon PUBLIC Threads::Threads)
 dscseg_warnings(dsccommon)

@@ -2,6 +2,7 @@
 add_library(dscsegmentation
   src/DataTerm.cxx
   src/InitialComplex.cxx
+  src/MemoryBudget.cxx
   src/ImageModel.cxx
   src/InterfaceForces.cxx
   src/PhaseWarnings.cxx

@@ -15,6 +15,7 @@
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/ImageField.h"
 #include "dsc/segmentation/InitialComplex.h"
+#include "dsc/segmentation/MemoryBudget.h"
 #include "dsc/segmentation/Segmentation.h"
 #include "dsc/segmentation/TriangleQuadrature.h"
 #include "dsc/segmentation/VoxelClasses.h"
@@ -212,6 +213,26 @@ TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
   }
 }
 
+// The refinement stops at its tetrahedron bound (and says so); the lattice count is the
+// coarse lattice's.
+TEST(InitialComplex, RefinementStopsAtItsTetrahedronBound) {
+  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
+  const Vec3 centre(20, 24, 26);
+  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  InitialMeshParameters ip;
+  ip.edgeLength = 1.5;
+  ip.coarseLevels = 2;
+  InitialMeshStats free, bounded;
+  const Complex all = buildInitialComplex(box, ip, classAt, {}, &free);
+  EXPECT_FALSE(free.overBudget);
+  EXPECT_EQ(static_cast<double>(free.latticeTetrahedra), initialLatticeTetrahedra(box, ip));
+  ip.maxTetrahedra = static_cast<std::uint64_t>(free.latticeTetrahedra) + 1000;
+  const Complex cut = buildInitialComplex(box, ip, classAt, {}, &bounded);
+  EXPECT_TRUE(bounded.overBudget);
+  EXPECT_LT(cut.tetCount(), all.tetCount());
+  EXPECT_TRUE(validateComplex(cut).ok()) << validateComplex(cut).summary();
+}
+
 PhantomParameters smallPhantom(int phases, double variance, int n = 48) {
   PhantomParameters p;
   p.size = {n, n, n};
@@ -232,6 +253,26 @@ TEST(Segmentation, ThreePhasesUnderNoise) {
   EXPECT_LT(r.means[0], r.means[1]);
   EXPECT_LT(r.means[1], r.means[2]);
   EXPECT_NEAR(r.means[1], 0.5, 0.03);
+}
+
+// A memory limit too small for the mesh: refused with the estimate, nothing computed.
+TEST(Segmentation, AMeshBeyondTheMemoryLimitIsRefused) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.01, 32));
+  SegmentationParameters sp;
+  sp.edgeLength = 1.0;
+  sp.memoryLimitMB = 45.0;  // the fixed part and the voxels fit, the lattice does not
+  try {
+    segmentIntensity(ph.image, sp);
+    ADD_FAILURE() << "no error";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("would need about"), std::string::npos) << e.what();
+  }
+  MemoryBudget b;
+  b.limitBytes = 100'000'000;
+  b.voxels = 1'000'000;
+  EXPECT_EQ(b.maxTetrahedra(), static_cast<std::uint64_t>((100e6 - 40e6 - 24e6) / 200.0));
+  EXPECT_NO_THROW(b.require(1e5, 1.0, "the mesh"));
+  EXPECT_THROW(b.require(1e6, 1.0, "the mesh"), ParameterError);
 }
 
 TEST(Segmentation, FivePhases) {

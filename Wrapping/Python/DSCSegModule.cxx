@@ -23,7 +23,7 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 py::dict segment(const FloatArray& image, int phases, double alpha, double edgeLength,
                  int maxIterations, std::array<double, 3> spacing, std::array<double, 3> origin,
                  std::array<double, 9> direction, bool rescale, bool fairing,
-                 const std::string& sampling, int threads) {
+                 const std::string& sampling, int threads, double memoryLimitMB) {
   if (image.ndim() != 3) throw py::value_error("image must be a 3-D array indexed [k, j, i]");
   dsc::FloatVolume v;
   v.geometry.size = {static_cast<int>(image.shape(2)), static_cast<int>(image.shape(1)),
@@ -50,6 +50,7 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   p.maxIterations = maxIterations;
   p.interfaceFairing = fairing;
   p.threads = threads;
+  p.memoryLimitMB = memoryLimitMB;
   if (sampling == "linear") p.sampling = dsc::Sampling::Linear;
   else if (sampling == "nearest") p.sampling = dsc::Sampling::Nearest;
   else if (sampling != "auto") throw py::value_error("sampling must be auto, linear or nearest");
@@ -93,7 +94,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
         py::arg("rescale") = true, py::arg("fairing") = true, py::arg("sampling") = "auto",
-        py::arg("threads") = 0,
+        py::arg("threads") = 0, py::arg("memory_limit_mb") = 0.0,
         "Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
         "image's histogram modes, 2 to 6). Returns a dict:\n"
         "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
@@ -103,8 +104,9 @@ PYBIND11_MODULE(dscseg, m) {
         "from the image (2 voxel lengths for a sharp image of low noise, 3 otherwise); fairing = the final\n"
         "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
         "images, trilinear for partial-volume ones), linear or nearest; threads = worker threads\n"
-        "(0 = all cores; the result is the same for every count). Raises ValueError on\n"
-        "bad input.");
+        "(0 = all cores; the result is the same for every count); memory_limit_mb = memory\n"
+        "the run may reach (0 = what the machine has free; a mesh needing more raises\n"
+        "ValueError with its estimate). Raises ValueError on bad input.");
   py::register_exception<dsc::ParameterError>(m, "ParameterError", PyExc_ValueError);
   py::register_exception<dsc::InputError>(m, "InputError", PyExc_ValueError);
 }

@@ -82,6 +82,10 @@ class DSCSegmentationImageFilter : public ProcessObject {
   // one is global.)
   itkSetClampMacro(NumberOfThreads, unsigned, 0, static_cast<unsigned>(::dsc::kMaxThreads));
   itkGetConstMacro(NumberOfThreads, unsigned);
+  // Memory the segmentation may reach, in MB (0 = what the machine has free when it
+  // starts); a mesh that would outgrow it makes Update() throw instead of exhausting RAM.
+  itkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
+  itkGetConstMacro(MemoryLimit, double);
   itkSetMacro(RelabelInterval, unsigned);
   itkGetConstMacro(RelabelInterval, unsigned);
   // Multi-level Otsu instead of the Gaussian mixture for the initial labels.
@@ -128,6 +132,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   double m_EdgeLength = 0.0;
   unsigned m_MaximumNumberOfIterations = 200;
   unsigned m_NumberOfThreads = 0;
+  double m_MemoryLimit = 0.0;
   unsigned m_RelabelInterval = 5;
   bool m_UseOtsuInitialisation = false;
   bool m_InterfaceFairing = true;

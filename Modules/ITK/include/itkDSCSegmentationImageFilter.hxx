@@ -80,6 +80,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   p.edgeLength = m_EdgeLength;
   p.maxIterations = static_cast<int>(m_MaximumNumberOfIterations);
   p.threads = static_cast<int>(m_NumberOfThreads);
+  p.memoryLimitMB = m_MemoryLimit;
   p.relabelInterval = static_cast<int>(m_RelabelInterval);
   p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
   p.interfaceFairing = m_InterfaceFairing;
@@ -166,6 +167,7 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "EdgeLength: " << m_EdgeLength << "\n"
      << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
      << indent << "NumberOfThreads: " << m_NumberOfThreads << " (0 = all cores)\n"
+     << indent << "MemoryLimit: " << m_MemoryLimit << " MB (0 = what is free)\n"
      << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
      << indent << "InterfaceFairing: " << m_InterfaceFairing << "\n"
      << indent << "Sampling: "

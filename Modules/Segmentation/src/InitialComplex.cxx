@@ -50,16 +50,26 @@ bool isMixed(const Complex& c, Tet t, const InitialMeshParameters& p,
   return counts.size() > 1 && counts[1] >= need;
 }
 
+// Not coarser than a quarter of the box's shortest side.
+double coarseEdge(const Box& box, const InitialMeshParameters& p) {
+  const double coarse = p.edgeLength * std::pow(2.0, std::max(0, p.coarseLevels));
+  return std::max(p.edgeLength, std::min(coarse, 0.25 * box.extent().minCoeff()));
+}
+
 }  // namespace
+
+double initialLatticeTetrahedra(const Box& box, const InitialMeshParameters& p) {
+  const double coarse = coarseEdge(box, p);
+  double cubes = 1.0;
+  for (int a = 0; a < 3; ++a) cubes *= std::max(1.0, std::round(box.extent()[a] / coarse));  // as the lattice
+  return 6.0 * cubes;
+}
 
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
                             const std::function<int(const Vec3&)>& classAt,
                             const std::function<int(const Vec3&, const Vec3&)>& uniformIn,
                             InitialMeshStats* stats) {
-  // Not coarser than a quarter of the box's shortest side.
-  double coarse = p.edgeLength * std::pow(2.0, std::max(0, p.coarseLevels));
-  coarse = std::max(p.edgeLength, std::min(coarse, 0.25 * box.extent().minCoeff()));
-  Complex c = buildLatticeComplex(box, coarse, [](const Vec3&) { return Label(0); });
+  Complex c = buildLatticeComplex(box, coarseEdge(box, p), [](const Vec3&) { return Label(0); });
   c.setEdgeLength(p.edgeLength);  // repair thresholds refer to the fine edge
   InitialMeshStats s;
   s.latticeTetrahedra = c.tetCount();
@@ -72,6 +82,10 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
   std::vector<Vec3> pts;
   std::vector<int> counts;
   while (!candidates.empty() && s.rounds < 4 * (p.coarseLevels + 2)) {
+    if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
+      s.overBudget = true;
+      break;
+    }
     ++s.rounds;
     edges.clear();
     for (Tet t : candidates) {
@@ -84,6 +98,10 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     next.clear();
     for (const auto& e : edges) {
+      if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
+        s.overBudget = true;  // tetCount() is O(1): checked at every split, a round can be large
+        break;
+      }
       const Vertex a(e.first), b(e.second);
       if (!c.isAlive(a) || !c.isAlive(b)) continue;
       const Vertex m = splitEdge(c, a, b, 0.5, 0.0);  // bisection keeps the lattice's shapes
@@ -95,6 +113,7 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
     std::sort(next.begin(), next.end());
     next.erase(std::unique(next.begin(), next.end()), next.end());
     candidates.swap(next);
+    if (s.overBudget) break;
   }
   if (stats) *stats = s;
   return c;

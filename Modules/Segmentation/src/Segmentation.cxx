@@ -15,6 +15,7 @@
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/segmentation/InitialComplex.h"
+#include "dsc/segmentation/MemoryBudget.h"
 #include "dsc/segmentation/DataTerm.h"
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/PhaseWarnings.h"
@@ -37,6 +38,8 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     throw ParameterError("the automatic phase count's maximum must be in 2..20");
   if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("alpha must be in [0, 1e6)");
   if (!(p.edgeLength >= 0.0)) throw ParameterError("edge length must be positive");
+  if (!(p.memoryLimitMB >= 0.0 && p.memoryLimitMB <= 1e9))
+    throw ParameterError("memory limit must be in [0, 1e9] MB (0 = what is available)");
   if (p.maxIterations < 0 || p.maxIterations > 1000000)
     throw ParameterError("max iterations must be in 0..1000000");
   if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
@@ -84,7 +87,7 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 
 // The first complex of both models: the lattice, fine where the first classification
 // (classAt, classes) is not uniform, labelled by `initialLabels`.
-Complex initialComplex(const DataTerm& data, const SegmentationParameters& p,
+Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, const MemoryBudget& budget,
                        const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
                        const std::function<std::vector<Label>(const Complex&)>& initialLabels) {
   const ImageField& grid = data.grid();
@@ -92,8 +95,14 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p,
   ip.edgeLength = latticeEdge(p, grid);
   ip.coarseLevels = p.initialCoarseLevels;
   ip.voxelVolume = grid.voxelVolume();
-  Complex c = buildInitialComplex(grid.box(), ip, classAt,
-                                  [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); });
+  // Refused before a byte of mesh is allocated when even the coarse lattice does not fit.
+  budget.require(initialLatticeTetrahedra(grid.box(), ip), ip.edgeLength, "the initial lattice");
+  ip.maxTetrahedra = budget.maxTetrahedra();
+  InitialMeshStats stats;
+  Complex c = buildInitialComplex(
+      grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
+  if (stats.overBudget)
+    budget.require(static_cast<double>(c.tetCount()) * 1.5, ip.edgeLength, "the initial mesh (still refining)");
   c.setAllLabels(initialLabels(c));
   c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   return c;
@@ -101,7 +110,7 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p,
 
 // The iteration loop shared by both models, from the initial complex.
 SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParameters& p,
-                       const ProgressCallback& progress) {
+                       const MemoryBudget& budget, const ProgressCallback& progress) {
   SegmentationResult r;
   // Progress never falls; the iterations take it to kIterationShare, the final fairing
   // and quality pass the rest; the set-up reports 0 (a sign of life on big images).
@@ -148,6 +157,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   r.stats.secondsLabelling += since(t0);
 
   for (int it = 1; it <= p.maxIterations && !r.stats.aborted; ++it) {
+    budget.require(static_cast<double>(c.tetCount()), L, "the mesh");  // refinement near interfaces grows it
     // Forces.
     t0 = Clock::now();
     computeInterfaceForces(c, data, p.alpha, s0, forces);
@@ -373,6 +383,8 @@ namespace {
 // `rescaled` becomes the data term's image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
                                              const ProgressCallback& progress, std::vector<std::uint8_t> excluded) {
+  // The memory this run may reach, fixed now, before the smoothed copies are made.
+  const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
   // Voxels outside the model take the lowest value inside it, so that smoothing and
@@ -497,9 +509,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
       });
       return labels;
     };
-    initial = initialComplex(data, q, classAt, classes, init);
+    initial = initialComplex(data, q, budget, classAt, classes, init);
   }
-  SegmentationResult r = run(std::move(initial), data, q, progress);
+  SegmentationResult r = run(std::move(initial), data, q, budget, progress);
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
@@ -518,6 +530,7 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
   validateParameters(q, maps[0].geometry);
+  const MemoryBudget budget = MemoryBudget::forRun(q.memoryLimitMB, maps[0].voxels.size() * maps.size());
   std::vector<ImageField> fields;
   for (const FloatVolume& m : maps) {
     requireFinite(m, "probability map");
@@ -557,9 +570,9 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
   Complex initial;
   {
     const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
-    initial = initialComplex(data, q, classAt, classes, init);
+    initial = initialComplex(data, q, budget, classAt, classes, init);
   }
-  SegmentationResult r = run(std::move(initial), data, q, progress);
+  SegmentationResult r = run(std::move(initial), data, q, budget, progress);
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, {}, 0.0);
   return r;

@@ -5,6 +5,7 @@
 // Uniform regions stay coarse: the mesh grows with the interface, not with the volume.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 
 #include "dsc/mesh/Complex.h"
@@ -17,11 +18,19 @@ struct InitialMeshParameters {
   double minorityFraction = 0.05;  // a tetrahedron is mixed when its second class holds
                                    // at least this fraction of its samples (and one sample)
   double voxelVolume = 1.0;      // samples are taken about one per voxel
+  // The refinement stops once the complex holds this many tetrahedra (0 = no bound);
+  // InitialMeshStats::overBudget then says so.
+  std::uint64_t maxTetrahedra = 0;
 };
 
 struct InitialMeshStats {
   long latticeTetrahedra = 0, splits = 0, rounds = 0;
+  bool overBudget = false;
 };
+
+// The tetrahedra of the coarse lattice buildInitialComplex starts from (6 per cube),
+// before any refinement: a lower bound of the complex's size. O(1).
+double initialLatticeTetrahedra(const Box& box, const InitialMeshParameters& p);
 
 // classAt: the class (e.g. the Otsu class of the smoothed image) at an engine point.
 // uniformIn (optional): the class of every point of a box when it is known to hold one

@@ -110,6 +110,10 @@ struct SegmentationParameters {
   // Worker threads for the voxel passes, the forces, the relabelling and the mesh work
   // (0 = all cores). The result is the same for every thread count.
   int threads = 0;
+  // Memory the run may reach, in MB (1e6 bytes); 0 = what the machine, or the process's
+  // cgroup, has free when it starts (plus what the process holds already). A mesh that
+  // would outgrow it is refused (ParameterError) instead of exhausting the machine.
+  double memoryLimitMB = 0.0;
 };
 
 // One line of progress; the callback returns false to abort.
