@@ -11,6 +11,15 @@ namespace dsc::cli {
 
 std::string oneLine(const std::string& text) { return dsc::oneLine(text); }
 
+std::string commandLineError(const std::string& error, const std::string& argId) {
+  std::string arg = argId;
+  for (const char* tag : {"Argument: ", "Arguments: "})
+    if (arg.rfind(tag, 0) == 0) arg = arg.substr(std::string(tag).size());
+  if (error.rfind("Couldn't find match for argument", 0) == 0)
+    return (arg.rfind("-", 0) == 0 ? "unknown option " : "unexpected argument ") + arg + " (see --help)";
+  return arg.empty() || arg == " " ? error : error + " (" + arg + ")";
+}
+
 void reportError(const std::string& program, const std::string& message) {
   std::cout.flush();
   std::cerr << program << ": error: " << oneLine(message) << std::endl;

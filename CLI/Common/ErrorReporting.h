@@ -9,6 +9,11 @@ namespace dsc::cli {
 // Newlines and runs of blanks collapsed to single spaces (ITK messages span lines).
 std::string oneLine(const std::string& text);
 
+// The message for a command-line parse error (TCLAP's error text and argument id), in
+// the user's terms: "unknown option --frobnicate (see --help)" rather than TCLAP's
+// "Couldn't find match for argument (Argument: --frobnicate)".
+std::string commandLineError(const std::string& error, const std::string& argId);
+
 // Prints "<program>: error: <message>" (made one line) to stderr.
 void reportError(const std::string& program, const std::string& message);
 

@@ -56,7 +56,7 @@ PhantomCommandLine parse(int argc, char** argv) {
     out.exitNow = true;
     return out;
   } catch (const TCLAP::ArgException& e) {
-    throw dsc::ParameterError(e.error() + " (" + e.argId() + ")");
+    throw dsc::ParameterError(dsc::cli::commandLineError(e.error(), e.argId()));
   }
   out.imagePath = image.getValue();
   out.labelPath = labels.getValue();

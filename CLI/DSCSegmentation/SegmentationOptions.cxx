@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "CommaList.h"
+#include "ErrorReporting.h"
 #include "FemStage.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
@@ -105,7 +106,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     parsed.exitNow = true;
     return parsed;
   } catch (const TCLAP::ArgException& e) {
-    throw ParameterError(e.argId().empty() || e.argId() == " " ? e.error() : e.error() + " (" + e.argId() + ")");
+    throw ParameterError(commandLineError(e.error(), e.argId()));
   }
 
   o.input = a.text("inputVolume");
