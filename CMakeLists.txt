@@ -24,6 +24,28 @@ option(DSCSEG_BUILD_TESTING "Build the GoogleTest suite" ON)
 option(DSCSEG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(DSCSEG_PARANOID "Run the full mesh validator inside the engine after every operation (slow)" OFF)
 
+set(DSCSEG_SANITIZE "" CACHE STRING "Sanitizers for the whole tree, e.g. address,undefined (a checking build, not for use)")
+if(DSCSEG_SANITIZE)
+  # Every error is fatal, so a test that trips one fails.
+  add_compile_options(-fsanitize=${DSCSEG_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DSCSEG_SANITIZE})
+endif()
+# Fuzzing: Debian's ITK headers accept only GCC, so the tree is built with GCC's coverage
+# hooks (trace-pc for edges, trace-cmp for comparisons) and the fuzz targets link clang's
+# libFuzzer runtime (Debian: libclang-rt-14-dev), which implements both hooks.
+option(DSCSEG_BUILD_FUZZERS "Build the libFuzzer targets (GCC with libclang-rt's libFuzzer)" OFF)
+if(DSCSEG_BUILD_FUZZERS)
+  file(GLOB DSCSEG_LIBFUZZER_CANDIDATES /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a)
+  list(SORT DSCSEG_LIBFUZZER_CANDIDATES)
+  list(REVERSE DSCSEG_LIBFUZZER_CANDIDATES)
+  list(GET DSCSEG_LIBFUZZER_CANDIDATES 0 DSCSEG_LIBFUZZER)
+  if(NOT DSCSEG_LIBFUZZER OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "DSCSEG_BUILD_FUZZERS needs GCC and libclang_rt.fuzzer (Debian: libclang-rt-14-dev)")
+  endif()
+  message(STATUS "Fuzzing runtime: ${DSCSEG_LIBFUZZER}")
+  add_compile_options(-fsanitize-coverage=trace-pc,trace-cmp)
+endif()
+
 include(cmake/DSCSegWarnings.cmake)
 
 # The engine needs only Eigen; everything ITK/VTK lives in the modules that face the outside.

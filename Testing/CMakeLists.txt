@@ -8,6 +8,7 @@ get_filename_component(DSCSEG_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSO
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/Support)
 
 add_subdirectory(Unit)
+add_subdirectory(Fuzz)
 if(DSCSEG_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()

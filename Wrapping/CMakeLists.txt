@@ -1,5 +1,9 @@
 # Python bindings (pybind11 + numpy): the segmentation on a numpy volume, without ITK.
 # Optional: built when pybind11 and the Python development files are found.
+if(DSCSEG_SANITIZE)  # python3 itself is not instrumented: the module would not load
+  message(STATUS "DSCSeg: Python bindings off in a sanitizer build")
+  return()
+endif()
 if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, which has numpy and meshio
 endif()
