@@ -2,6 +2,8 @@
 # DSCSeg setup, build and run on a Debian 12 machine.
 #   bash Utilities/dscseg.sh demo   install missing packages, build, run the main job on a phantom
 #   bash Utilities/dscseg.sh test   install missing packages, build, run every test through CTest
+#   bash Utilities/dscseg.sh sanitize  the suite under AddressSanitizer + UBSan (build-sanitize/),
+#                                   and the fuzz targets for DSCSEG_FUZZ_SECONDS each (build-fuzz/)
 # Idempotent: packages are installed only when dpkg-query reports them missing (that
 # needs root), and the build in build/ is incremental (CMake + ccache).
 set -euo pipefail
@@ -56,6 +58,24 @@ demo() {
     "${OUT}/phantom_segmentation.nrrd and ${OUT}/phantom_stats.json"
 }
 
+# A checking build: GCC's ASan and UBSan over the whole tree (every error fatal), then
+# the libFuzzer targets, which need a tree of their own (coverage hooks in every object).
+sanitize() {
+  PACKAGES+=(libclang-rt-14-dev)
+  install_packages
+  local san="${DSCSEG_SANITIZE_BUILD_DIR:-${ROOT}/build-sanitize}" fuzz="${DSCSEG_FUZZ_BUILD_DIR:-${ROOT}/build-fuzz}"
+  local common=(-DCMAKE_BUILD_TYPE=Release -DDSCSEG_SANITIZE=address,undefined -DDSCSEG_BUILD_BENCHMARKS=OFF)
+  cmake -S "${ROOT}" -B "${san}" "${common[@]}"
+  cmake --build "${san}" -j"${JOBS}"
+  # Leak checking stays off: ITK's and VTK's singletons live until exit by design.
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir "${san}" --output-on-failure -j"${JOBS}"
+  cmake -S "${ROOT}" -B "${fuzz}" "${common[@]}" -DDSCSEG_BUILD_FUZZERS=ON \
+    -DDSCSEG_FUZZ_SECONDS="${DSCSEG_FUZZ_SECONDS:-60}"
+  cmake --build "${fuzz}" -j"${JOBS}" --target ImageReaderFuzzer MeshOperationsFuzzer
+  ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "${fuzz}" --output-on-failure -R '^Fuzz'
+}
+
 run_tests() {
   install_packages
   configure
@@ -66,8 +86,9 @@ run_tests() {
 case "${1:-}" in
   demo) demo ;;
   test) run_tests ;;
+  sanitize) sanitize ;;
   *)
-    echo "usage: bash Utilities/dscseg.sh demo|test" >&2
+    echo "usage: bash Utilities/dscseg.sh demo|test|sanitize" >&2
     exit 2
     ;;
 esac
