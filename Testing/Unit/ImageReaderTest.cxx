@@ -1,13 +1,20 @@
 // Reading volumes: geometry round trips, real scans, and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <vector>
 
 #include <itkImage.h>
 #include <itkImageFileWriter.h>
 #include <itkTIFFImageIOFactory.h>
 
 #include "BadInputFiles.h"
+#include "SyntheticDicom.h"
 #include "TestSupport.h"
 #include "dsc/Error.h"
 #include "dsc/image/VolumeStatistics.h"
@@ -178,4 +185,77 @@ TEST(ImageReader, BadInputsGiveOneLineErrorsNamingTheFile) {
   expectInputError(bad.nanImage, "NaN or infinite");
   expectInputError(bad.infImage, "NaN or infinite");
   expectInputError(bad.noDicomDir, "no DICOM");
+}
+
+namespace {
+
+// Every proper prefix of `file` (every `step`-th length) is refused with an InputError:
+// none reads as a volume, none crashes. Returns the lengths that were read.
+std::vector<std::size_t> prefixesRead(const std::string& file, const std::string& cut, std::size_t step,
+                                      const std::function<std::string()>& readPath = {}) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::vector<std::size_t> read;
+  for (std::size_t n = 0; n < bytes.size(); n += step) {
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, n);
+    try {
+      dsc::readImage(readPath ? readPath() : cut);
+      read.push_back(n);
+    } catch (const dsc::InputError&) {
+    }
+  }
+  return read;
+}
+
+}  // namespace
+
+// Files cut at every length, in every format: refused, never read with whatever memory
+// or the rest of a buffer held.
+TEST(ImageReader, EveryPrefixOfAFileIsRefused) {
+  dsc::PhantomParameters p;
+  p.size = {8, 8, 8};
+  p.noiseVariance = 0.01;
+  const auto v = dsc::generatePhantom(p);
+  dsc::test::TempDir dir;
+  for (const std::string name : {"v.nrrd", "v.mha", "v.nii", "v.nii.gz"}) {
+    dsc::writeVolume(v.image, dir.file(name));
+    const auto read = prefixesRead(dir.file(name), dir.file("cut_" + name), 1);
+    EXPECT_TRUE(read.empty()) << name << ": " << read.size() << " prefixes read, the first of " << read.front()
+                              << " bytes";
+  }
+  // A raw NRRD and an 8-bit TIFF stack written by ITK.
+  std::ofstream(dir.file("raw.nrrd"), std::ios::binary)
+      << dsc::test::nrrd("dimension: 3\nsizes: 4 4 4", dsc::test::rawFloats(std::vector<float>(64, 0.5f)));
+  EXPECT_TRUE(prefixesRead(dir.file("raw.nrrd"), dir.file("cut_raw.nrrd"), 1).empty());
+  using ImageType = itk::Image<unsigned char, 3>;
+  auto image = ImageType::New();
+  ImageType::SizeType size;
+  size.Fill(6);
+  image->SetRegions(size);
+  image->Allocate();
+  for (std::size_t i = 0; i < 216; ++i) image->GetBufferPointer()[i] = static_cast<unsigned char>(i);
+  itk::TIFFImageIOFactory::RegisterOneFactory();
+  auto writer = itk::ImageFileWriter<ImageType>::New();
+  writer->SetInput(image);
+  writer->SetFileName(dir.file("stack.tif"));
+  writer->Update();
+  const auto tiffRead = prefixesRead(dir.file("stack.tif"), dir.file("cut.tif"), 1);
+  EXPECT_TRUE(tiffRead.empty()) << tiffRead.size() << " TIFF prefixes read, the first of " << tiffRead.front();
+}
+
+// One slice of a DICOM series cut at every length: the series is refused.
+TEST(ImageReader, EveryPrefixOfADicomSliceIsRefused) {
+  dsc::test::TempDir dir;
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = "1.2.826.0.1.3680043.2.1125.1";
+  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::string series = dir.file("series");
+  dsc::test::writeSyntheticSeries(series, "s", s);
+  std::vector<std::string> slices;
+  for (const auto& e : std::filesystem::directory_iterator(series)) slices.push_back(e.path().string());
+  std::sort(slices.begin(), slices.end());
+  const std::string whole = dir.file("whole.dcm");
+  std::filesystem::copy_file(slices[1], whole);
+  const auto read = prefixesRead(whole, slices[1], 3, [&] { return series; });
+  EXPECT_TRUE(read.empty()) << read.size() << " prefixes read, the first of " << read.front() << " bytes";
 }

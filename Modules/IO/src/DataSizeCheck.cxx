@@ -86,6 +86,64 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
   if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
 }
 
+// Whether the deflate stream (gzip or zlib wrapper) at `offset` of `file` ends properly:
+// inflate reports Z_STREAM_END only after checking the trailer (CRC-32 and length for
+// gzip, Adler-32 for zlib), so a file cut anywhere, even in its last bytes, fails.
+bool deflateStreamEnds(const std::string& file, std::uint64_t offset) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in.seekg(static_cast<std::streamoff>(offset))) return false;
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 32) != Z_OK) return true;  // zlib itself failed: leave it to the reader
+  std::vector<unsigned char> input(1 << 16), output(1 << 18);
+  int code = Z_OK;
+  while (code == Z_OK) {
+    if (z.avail_in == 0) {
+      in.read(reinterpret_cast<char*>(input.data()), static_cast<std::streamsize>(input.size()));
+      z.avail_in = static_cast<uInt>(in.gcount());
+      z.next_in = input.data();
+      if (z.avail_in == 0) break;  // the file ended inside the stream
+    }
+    z.avail_out = static_cast<uInt>(output.size());
+    z.next_out = output.data();
+    code = inflate(&z, Z_NO_FLUSH);
+    if (code == Z_BUF_ERROR) code = Z_OK;  // no progress possible without more input
+  }
+  inflateEnd(&z);
+  return code == Z_STREAM_END;
+}
+
+[[noreturn]] void cutStream(const std::string& path) {
+  throw InputError(path + ": truncated or corrupt compressed voxel data (the stream does not end properly)");
+}
+
+void checkNrrd(const std::string& path) {
+  const std::string text = readHeaderText(path);
+  const std::vector<HeaderField> fields = nrrdFields(text);
+  const HeaderField* encoding = findField(fields, "encoding");
+  if (!encoding || (encoding->value != "gzip" && encoding->value != "gz")) return;  // raw: ITK checks the size
+  if (findField(fields, "byte skip") || findField(fields, "byteskip") || findField(fields, "line skip") ||
+      findField(fields, "lineskip"))
+    return;
+  const HeaderField* dataFile = findField(fields, "data file");
+  if (!dataFile) dataFile = findField(fields, "datafile");
+  if (dataFile) {
+    const std::string& name = dataFile->value;
+    if (name.empty() || name.find(' ') != std::string::npos || name.find('%') != std::string::npos ||
+        name.rfind("LIST", 0) == 0)
+      return;  // lists and patterns: not checked here
+    const fs::path data = fs::path(path).parent_path() / name;
+    std::error_code ec;
+    if (fs::is_regular_file(data, ec) && !deflateStreamEnds(data.string(), 0)) cutStream(path);
+    return;
+  }
+  // Attached data start after the blank line that ends the header.
+  std::size_t end = text.find("\n\n");
+  const std::size_t crlf = text.find("\n\r\n");
+  if (crlf != std::string::npos && (end == std::string::npos || crlf < end)) end = crlf + 1;
+  if (end == std::string::npos) return;
+  if (!deflateStreamEnds(path, end + 2)) cutStream(path);
+}
+
 void checkMeta(const std::string& path, std::uint64_t expected) {
   const std::vector<HeaderField> fields = metaImageFields(readHeaderText(path));
   const HeaderField* dataField = findField(fields, "ElementDataFile");
@@ -113,6 +171,11 @@ void checkMeta(const std::string& path, std::uint64_t expected) {
   }
   const std::uint64_t need = compressed ? compressedSize : expected;
   if (need > 0 && available < need) truncated(path, available, need);
+  if (compressed) {
+    const bool local = dataFile == "LOCAL" || dataFile == "Local" || dataFile == "local";
+    const std::string file = local ? path : (fs::path(path).parent_path() / dataFile).string();
+    if (!deflateStreamEnds(file, local ? headerEnd : 0)) cutStream(path);
+  }
 }
 
 }  // namespace
@@ -120,6 +183,7 @@ void checkMeta(const std::string& path, std::uint64_t expected) {
 void requireCompleteData(const std::string& path, const std::string& format, std::uint64_t expectedBytes) {
   if (format == "NIfTI") checkNifti(path, expectedBytes);
   if (format == "MetaImage") checkMeta(path, expectedBytes);
+  if (format == "NRRD") checkNrrd(path);
 }
 
 }  // namespace dsc::detail

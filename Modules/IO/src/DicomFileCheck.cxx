@@ -1,9 +1,10 @@
 #include "DicomFileCheck.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <vector>
@@ -150,6 +151,12 @@ std::string dicomStructureProblem(const std::string& path) {
   if (!in) return "";
   char magic[132];
   in.read(magic, sizeof magic);
+  // A file named .dcm too short for the preamble is a slice cut short, not some other
+  // file: GDCM would skip it and the series would lose a slice without a word.
+  std::string lower = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (in.gcount() < 132 && lower == ".dcm")
+    return "truncated: " + std::to_string(in.gcount()) + " bytes, too short for a DICOM file";
   if (in.gcount() < 132 || magic[128] != 'D' || magic[129] != 'I' || magic[130] != 'C' || magic[131] != 'M') return "";
   in.seekg(0);
   const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

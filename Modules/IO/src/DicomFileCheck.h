@@ -8,7 +8,8 @@
 
 namespace dsc::detail {
 
-// "" when `path` is not a DICOM Part 10 file (no "DICM" at byte 128: GDCM decides) or
+// "" when `path` is not a DICOM Part 10 file (no "DICM" at byte 128: GDCM decides; but
+// a ".dcm" file shorter than the 132-byte preamble is reported as truncated) or
 // when every data element, nested items included, fits in the file and native pixel data
 // holds rows x columns x frames x samples x bits allocated; otherwise what is wrong, e.g.
 // "truncated: element (7FE0,0010) needs 131072 bytes, 4200 remain". Reads the file once.

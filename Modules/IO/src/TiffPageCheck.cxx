@@ -21,6 +21,16 @@ std::string describe(const Page& p) {
          (p.samples > 1 ? ", " + std::to_string(p.samples) + " samples" : "");
 }
 
+// Bytes per value of a TIFF field type (unknown types count as one byte).
+std::uint64_t typeSize(std::uint64_t type) {
+  switch (type) {
+    case 3: case 8: return 2;                    // SHORT, SSHORT
+    case 4: case 9: case 11: case 13: return 4;  // LONG, SLONG, FLOAT, IFD
+    case 5: case 10: case 12: case 16: case 17: case 18: return 8;  // RATIONAL, DOUBLE, LONG8, IFD8
+    default: return 1;                           // BYTE, ASCII, SBYTE, UNDEFINED
+  }
+}
+
 }  // namespace
 
 std::string tiffPageProblem(const std::string& path) {
@@ -66,17 +76,42 @@ std::string tiffPageProblem(const std::string& path) {
     const std::uint64_t end = ifd + countBytes + entries * entryBytes + offsetBytes;
     if (end > d.size()) return "truncated: page " + std::to_string(page) + "'s directory runs past the end of the file";
     Page p;
+    // Where the strip (or tile) offsets and byte counts are: {first value, count, type}.
+    struct Array {
+      std::uint64_t at = 0, count = 0, type = 0;
+    } offsets, counts;
     for (std::uint64_t e = 0; e < entries; ++e) {
       const std::uint64_t at = ifd + countBytes + e * entryBytes;
       const std::uint64_t tag = get(at, 2), type = get(at + 2, 2);
+      const std::uint64_t count = get(at + 4, bigTiff ? 8 : 4);
+      // The values are in the entry when they fit, else at an offset stored there.
+      const std::uint64_t inlineAt = at + 4 + (bigTiff ? 8 : 4);
+      const std::uint64_t bytes = count * typeSize(type);
+      const bool outside = bytes > static_cast<std::uint64_t>(offsetBytes);
+      const std::uint64_t valuesAt = outside ? get(inlineAt, offsetBytes) : inlineAt;
+      if (count > d.size() || (outside && (valuesAt > d.size() || bytes > d.size() - valuesAt)))
+        return "truncated: page " + std::to_string(page) + "'s tag " + std::to_string(tag) +
+               " has values beyond the end of the file";
+      if (tag == 273 || tag == 324) offsets = {valuesAt, count, type};
+      if (tag == 279 || tag == 325) counts = {valuesAt, count, type};
       // The first value, stored in the entry (SHORT or LONG; LONG8 in BigTIFF).
-      const std::uint64_t valueAt = at + 4 + (bigTiff ? 8 : 4);
+      const std::uint64_t valueAt = inlineAt;
       const std::uint64_t value = type == 3 ? get(valueAt, 2) : type == 16 ? get(valueAt, 8) : get(valueAt, 4);
       if (tag == 256) p.width = value;
       if (tag == 257) p.height = value;
       if (tag == 258) p.bits = value;  // the first sample's bits (scalar images: the only one)
       if (tag == 277) p.samples = value;
       if (tag == 339) p.format = value;
+    }
+    // Every strip of pixel data must lie in the file: libtiff reads a cut one as zeros.
+    if (offsets.count != counts.count)
+      return "page " + std::to_string(page) + " has " + std::to_string(offsets.count) + " strip offsets and " +
+             std::to_string(counts.count) + " strip sizes";
+    for (std::uint64_t k = 0; k < offsets.count; ++k) {
+      const int ob = static_cast<int>(typeSize(offsets.type)), cb = static_cast<int>(typeSize(counts.type));
+      const std::uint64_t start = get(offsets.at + k * ob, ob), length = get(counts.at + k * cb, cb);
+      if (start > d.size() || length > d.size() - start)
+        return "truncated: page " + std::to_string(page) + "'s pixel data run past the end of the file";
     }
     if (p.bits != 8 && p.bits != 16 && p.bits != 32 && p.bits != 64)
       return "page " + std::to_string(page) + " has " + std::to_string(p.bits) +
