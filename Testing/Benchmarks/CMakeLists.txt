@@ -9,21 +9,21 @@ add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark
 target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
 
-# Issue 5: the FEM-grade pass (only with the optional TetGen component).
+# The FEM-grade pass (only with the optional TetGen component).
 if(DSCSEG_USE_TETGEN)
   add_executable(DSCFemBenchmark FemBenchmark.cxx)
   target_link_libraries(DSCFemBenchmark PRIVATE dscfem dscitk dscsegmentation dscphantom)
   dscseg_warnings(DSCFemBenchmark)
 endif()
 
-# Issue 7, item 3: sub-voxel interface accuracy against voxel surfaces (discrete marching cubes).
+# Sub-voxel interface accuracy against voxel surfaces (discrete marching cubes).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersGeneral)
 add_executable(DSCSurfaceDistanceBenchmark SurfaceDistanceBenchmark.cxx)
 target_link_libraries(DSCSurfaceDistanceBenchmark PRIVATE dscitk dscsegmentation dscphantom dscbaselines
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
 dscseg_warnings(DSCSurfaceDistanceBenchmark)
 
-# Issue 5: CGAL Mesh_3 on the ground-truth label map against DSCSeg (tetrahedra against
+# CGAL Mesh_3 on the ground-truth label map against DSCSeg (tetrahedra against
 # interface accuracy). CGAL is a benchmark-only, optional dependency (Debian: libcgal-dev,
 # header-only); without it this program is skipped.
 find_package(CGAL QUIET)

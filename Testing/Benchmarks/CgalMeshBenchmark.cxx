@@ -1,4 +1,4 @@
-// Issue 5, last figure: CGAL's Mesh_3 (what users run today after a voxel segmentation)
+// CGAL's Mesh_3 (what users run today after a voxel segmentation)
 // on the ground-truth label map of the 100^3 three-phase DSCPhantom, against DSCSeg on
 // the same phantom, by the same measures: tetrahedra, points, dihedral range, time, and
 // interface accuracy (correct voxels; distance of interface vertices to the analytic
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
 
   std::vector<std::string> notes;
-  // DSCSeg at edge 3 (issue 5's size) and at its defaults (the edge from the image: 2 on
+  // DSCSeg at edge 3 (the comparison's size) and at its defaults (the edge from the image: 2 on
   // these sharp phantoms of low noise).
   for (const double edge : {3.0, 0.0})
   for (const auto& [name, image] :

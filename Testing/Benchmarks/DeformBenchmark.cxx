@@ -1,4 +1,4 @@
-// Figures of issue 3: one deform() of every interface vertex by 0.3 edge lengths on a
+// The engine alone: one deform() of every interface vertex by 0.3 edge lengths on a
 // 100^3 box at edge length 3, the mesh quality after each call, and memory per tetrahedron.
 // Usage: DSCDeformBenchmark [calls=5] [edgeLength=3] [size=100]
 #include <chrono>

@@ -1,4 +1,4 @@
-// Figures of issue 5, item "FEM-grade pass": the 100^3 three-phase phantom (noise
+// The FEM-grade pass: the 100^3 three-phase phantom (noise
 // variance 0.01, default segmentation parameters) segmented, then re-meshed by
 // dsc::remeshForFem (TetGen, Modules/FEM); tetrahedra and dihedral range before and after,
 // the pass's time, a check that the interface triangles survived, and the tetrahedra

@@ -1,4 +1,4 @@
-// Figures of issue 4: correct voxels of DSCSeg on DSCPhantom volumes against three voxel
+// Correct voxels of DSCSeg on DSCPhantom volumes against three voxel
 // pipelines (multi-level Otsu, Gaussian smoothing + Otsu, curvature anisotropic diffusion
 // + Otsu) and a Potts model, the time breakdown, and scaling with the volume size.
 // Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size=100]
@@ -94,7 +94,7 @@ void accuracy(int size, double edgeVoxels) {
   }
 }
 
-// Issue 7 over noise seeds: correct voxels of DSCSeg's defaults and of the best Potts
+// Over noise seeds: correct voxels of DSCSeg's defaults and of the best Potts
 // model on the three-phase accuracy phantom at variance 0.05 and 0.1.
 void seeds(int size) {
   std::printf("| seed | variance | DSCSeg %% (wrong voxels) | Potts ICM best %% (wrong voxels, beta) | sampling, edge |\n"

@@ -1,4 +1,4 @@
-// Issue 7, item 3: sub-voxel interface accuracy. On 100^3 three-phase DSCPhantom volumes
+// Sub-voxel interface accuracy. On 100^3 three-phase DSCPhantom volumes
 // (seed 1, noise variance 0.01 and 0.1) the distance of interface points to the analytic
 // phantom's surfaces, for DSCSeg's tetrahedral interfaces and for voxel surfaces
 // (vtkDiscreteMarchingCubes) of the Potts ICM labels (best beta) and of the ground-truth
