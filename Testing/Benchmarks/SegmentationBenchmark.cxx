@@ -147,7 +147,7 @@ void scaling(double edgeVoxels) {
   }
 }
 
-// Issue 5: the same phantom with and without coarsening.
+// Adaptivity: the same phantom with and without coarsening.
 void adaptivity(int size) {
   std::printf("| run | correct %% | tets initial/final | final/initial | dihedral min-max | mean | seconds |\n");
   std::printf("|---|---:|---|---:|---|---:|---:|\n");
@@ -156,7 +156,7 @@ void adaptivity(int size) {
   pp.noiseVariance = 0.01;
   pp.seed = 1;
   const PhantomVolumes ph = generatePhantom(pp);
-  // Issue 5 asks at edge length 3; the defaults take 2 on this sharp, low-noise image.
+  // Measured at edge length 3; the defaults take 2 on this sharp, low-noise image.
   for (double edge : {3.0, 0.0})
   for (int interval : {0, 5}) {
     SegmentationParameters sp;
@@ -176,7 +176,7 @@ void adaptivity(int size) {
 
 }  // namespace
 
-// Issue 7: where DSCSeg's wrong voxels lie against the Potts model's, on the 3-phase
+// Where DSCSeg's wrong voxels lie against the Potts model's, on the 3-phase
 // phantom at variance 0.05: within 2 voxels of two faces of an axis-aligned cuboid
 // (its edges, where the 6-neighbour Potts term, an L1 perimeter, costs nothing extra),
 // or elsewhere.
@@ -281,7 +281,7 @@ void creases(int size) {
   row("Potts ICM", pottsBy, pottsLayer);
 }
 
-// Issue 7: can one setting serve both of its figures? Correct voxels on the accuracy
+// Can one setting serve both the accuracy and the sub-voxel figures? Correct voxels on the accuracy
 // phantom (100^3, three phases, variance 0.05 and 0.1) against the interface vertices'
 // mean distance to the true surfaces on the partial-volume phantom (97^3, supersampling
 // 4, variance 0.1; the min rule of DSCSurfaceDistanceBenchmark), for the default and for

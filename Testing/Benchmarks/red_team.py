@@ -9,6 +9,7 @@ A case passes when it is refused (or handled) with a non-zero status below 128, 
 10 s, leaving nothing; the last line counts the cases that do not.
 """
 import os
+import re
 import shutil
 import signal
 import struct
@@ -45,7 +46,8 @@ def run(args, timeout=60):
 def answer(text):
     """The program's last line (its error, after any progress), the scratch paths shortened."""
     lines = text.strip().splitlines()
-    return lines[-1].replace(work + "/", "") if lines else ""
+    line = lines[-1].replace(work + "/", "") if lines else ""
+    return re.sub(r"(\d{4}_)[0-9.]{20,}(\.dcm)", r"\1...\2", line)  # the scanner's long UIDs
 
 
 def listing(d):

@@ -284,7 +284,7 @@ TEST(Segmentation, FivePhases) {
   EXPECT_TRUE(validateComplex(r.complex).ok());
 }
 
-// Issue 7's sub-voxel figure in small: on a partial-volume phantom under strong noise the
+// The sub-voxel figure in small: on a partial-volume phantom under strong noise the
 // interface fairing brings the interface vertices closer to the analytic surfaces
 // (mean of the nearer phase's |signed distance|; 97^3: 0.254 -> 0.203 mm) and moves the
 // voxel labels by little either way (97^3: +0.10 points, here -0.04); the complex stays valid.
@@ -325,7 +325,7 @@ TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
   EXPECT_NEAR(correctFraction(faired.voxels.labels, ph.labels), correctFraction(raw.voxels.labels, ph.labels), 1e-3);
 }
 
-// Sampling and edge length from the image (issue 7): a sharp image of low noise gets the
+// Sampling and edge length from the image: a sharp image of low noise gets the
 // nearest voxel's value and 2-voxel edges; partial volume or strong noise trilinear
 // sampling and 3 voxels; what the caller sets stays.
 TEST(Segmentation, SamplingAndEdgeLengthFollowTheImage) {

@@ -323,7 +323,7 @@ TEST_F(SlicerCLI, XmlIsWellFormedAndComplete) {
   }
   EXPECT_EQ(indices, (std::set<std::string>{"0", "1"}));
 
-  // The contract of issue 8.
+  // The parameters Slicer reads: input, outputs and their types.
   const XmlParameter* in = find(d, "inputVolume");
   ASSERT_TRUE(in);
   EXPECT_EQ(in->tag, "image");
