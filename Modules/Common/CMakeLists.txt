@@ -1,5 +1,6 @@
 # dsccommon: what every module shares: typed errors, one-line messages, atomic file
-# output (write to a temporary name, rename when complete) and deterministic threads.
+# output (write to a temporary name, rename when complete; a run's files together),
+# deterministic threads and the memory the process may use.
 find_package(Threads REQUIRED)
 add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx)
 target_include_directories(dsccommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
