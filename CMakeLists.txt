@@ -22,7 +22,6 @@ endif()
 
 option(DSCSEG_BUILD_TESTING "Build the GoogleTest suite" ON)
 option(DSCSEG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-option(DSCSEG_PARANOID "Run the full mesh validator inside the engine after every operation (slow)" OFF)
 
 set(DSCSEG_SANITIZE "" CACHE STRING "Sanitizers for the whole tree, e.g. address,undefined (a checking build, not for use)")
 if(DSCSEG_SANITIZE)

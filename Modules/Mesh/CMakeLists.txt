@@ -18,7 +18,4 @@ add_library(dscmesh
 )
 target_include_directories(dscmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dscmesh PUBLIC Eigen3::Eigen dsccommon)
-if(DSCSEG_PARANOID)
-  target_compile_definitions(dscmesh PRIVATE DSC_PARANOID=1)
-endif()
 dscseg_warnings(dscmesh)
