@@ -2,6 +2,14 @@
 # One GoogleTest executable (in bin/), its tests discovered into CTest. Every test sees
 #   DSCSEG_DATA_DIR  the real scans (../shared/data; may be absent: GTEST_SKIP then)
 #   DSCSEG_BIN_DIR   where the project's executables are
+
+# Seconds a test may take: sanitizers slow the engine's tests about five times.
+if(DSCSEG_SANITIZE)
+  set(DSCSEG_TEST_TIMEOUT 1800)
+else()
+  set(DSCSEG_TEST_TIMEOUT 300)
+endif()
+
 function(dscseg_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -10,7 +18,7 @@ function(dscseg_add_gtest name)
     DSCSEG_DATA_DIR="${DSCSEG_DATA_DIR}"
     DSCSEG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   dscseg_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DSCSEG_TEST_TIMEOUT})
 endfunction()
 
 # Test helpers that need ITK (writing synthetic DICOM, the reference Otsu calculator).
