@@ -91,8 +91,26 @@ else()
   message(STATUS "TetGen component: OFF")
 endif()
 
+include(cmake/DSCSegInstall.cmake)
 add_subdirectory(Modules)
 add_subdirectory(CLI)
+
+# What other CMake projects find: find_package(DSCSeg COMPONENTS Mesh ITK ...).
+set(DSCSEG_COMPONENTS Common Image Mesh Phantom Segmentation IO Export ITK Preview)
+if(DSCSEG_USE_TETGEN)
+  list(APPEND DSCSEG_COMPONENTS FEM)
+  # dscfem links TetGen privately; a static dscfem carries that link into the export.
+  set_target_properties(dscseg_tetgen PROPERTIES EXPORT_NAME TetGen)
+  install(TARGETS dscseg_tetgen EXPORT DSCSegTargets)
+endif()
+string(REPLACE ";" " " DSCSEG_ITK_COMPONENTS_TEXT "${DSCSEG_ITK_COMPONENTS}")
+install(EXPORT DSCSegTargets NAMESPACE DSCSeg:: DESTINATION ${DSCSEG_INSTALL_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/DSCSegConfig.cmake.in ${CMAKE_BINARY_DIR}/DSCSegConfig.cmake
+  INSTALL_DESTINATION ${DSCSEG_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/DSCSegConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/DSCSegConfig.cmake ${CMAKE_BINARY_DIR}/DSCSegConfigVersion.cmake
+  DESTINATION ${DSCSEG_INSTALL_CMAKEDIR})
 
 if(DSCSEG_BUILD_TESTING)
   enable_testing()

@@ -9,6 +9,9 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/Support)
 
 add_subdirectory(Unit)
 add_subdirectory(Fuzz)
+if(NOT DSCSEG_SANITIZE)  # an external project cannot link the instrumented libraries plainly
+  add_subdirectory(External)
+endif()
 if(DSCSEG_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()

@@ -3,6 +3,6 @@
 # deterministic threads and the memory the process may use.
 find_package(Threads REQUIRED)
 add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx)
-target_include_directories(dsccommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dsccommon Common)
 target_link_libraries(dsccommon PUBLIC Threads::Threads)
 dscseg_warnings(dsccommon)

@@ -17,7 +17,7 @@ add_library(dscexport
   src/LabelRasterizer.cxx
   src/ColourTable.cxx
 )
-target_include_directories(dscexport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscexport Export)
 target_link_libraries(dscexport
   PUBLIC dscimage dsccommon
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)

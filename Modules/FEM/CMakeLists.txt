@@ -7,6 +7,6 @@ add_library(dscfem
   src/SliverRemoval.cxx
   src/TetMeshQuality.cxx
 )
-target_include_directories(dscfem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscfem FEM)
 target_link_libraries(dscfem PUBLIC dscexport dsccommon PRIVATE dscseg_tetgen)
 dscseg_warnings(dscfem)

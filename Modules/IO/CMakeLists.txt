@@ -14,7 +14,7 @@ add_library(dscio
   src/ImageWriter.cxx
   src/StderrCapture.cxx
 )
-target_include_directories(dscio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscio IO)
 target_include_directories(dscio SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 find_package(ZLIB REQUIRED)  # the decompressed size of .nii.gz files (DataSizeCheck.cxx)
 target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES} ${ITKTIFF_LIBRARIES} ZLIB::ZLIB)

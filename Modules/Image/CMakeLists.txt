@@ -10,6 +10,6 @@ add_library(dscimage
   src/PhaseCount.cxx
   src/PaddingMask.cxx
 )
-target_include_directories(dscimage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscimage Image)
 target_link_libraries(dscimage PUBLIC dsccommon)
 dscseg_warnings(dscimage)

@@ -16,6 +16,6 @@ add_library(dscmesh
   src/Smoothing.cxx
   src/Validator.cxx
 )
-target_include_directories(dscmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscmesh Mesh)
 target_link_libraries(dscmesh PUBLIC Eigen3::Eigen dsccommon)
 dscseg_warnings(dscmesh)

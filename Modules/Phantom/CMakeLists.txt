@@ -8,6 +8,6 @@ add_library(dscphantom
   src/GaussianNoise.cxx
   src/GeneratePhantom.cxx
 )
-target_include_directories(dscphantom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscphantom Phantom)
 target_link_libraries(dscphantom PUBLIC dscimage dsccommon)
 dscseg_warnings(dscphantom)

@@ -3,7 +3,7 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage)
 
 add_library(dscpreview src/Preview.cxx)
-target_include_directories(dscpreview PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscpreview Preview)
 target_link_libraries(dscpreview
   PUBLIC dscexport dscimage dsccommon
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)

@@ -12,6 +12,6 @@ add_library(dscsegmentation
   src/VoxelClasses.cxx
   src/VoxelLabelling.cxx
 )
-target_include_directories(dscsegmentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+dscseg_library(dscsegmentation Segmentation)
 target_link_libraries(dscsegmentation PUBLIC dscmesh dscimage)
 dscseg_warnings(dscsegmentation)

@@ -1,0 +1,19 @@
+# ctest: installs this build into a fresh prefix, then configures, builds and runs one
+# external project against it. -D arguments: BUILD_DIR, SOURCE (the project), WORK (a
+# scratch folder), RUN (the program and its arguments, ;-separated, relative to the
+# project's build folder).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
+endfunction()
+step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix)
+step(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
+step(${CMAKE_COMMAND} --build ${WORK}/build)
+list(GET RUN 0 program)
+list(REMOVE_AT RUN 0)
+step(${WORK}/build/${program} ${RUN})
