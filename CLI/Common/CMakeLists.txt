@@ -2,4 +2,5 @@
 add_library(dsccliutil STATIC CommaList.cxx ErrorReporting.cxx)
 target_include_directories(dsccliutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dsccliutil PUBLIC dsccommon)
+target_compile_definitions(dsccliutil PUBLIC DSCSEG_VERSION="${PROJECT_VERSION}")
 dscseg_warnings(dsccliutil)

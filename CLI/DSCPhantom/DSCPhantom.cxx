@@ -6,6 +6,7 @@
 
 #include "CommaList.h"
 #include "ErrorReporting.h"
+#include "Version.h"
 #include "dsc/Error.h"
 #include "dsc/io/ImageWriter.h"
 #include "dsc/io/OutputPath.h"
@@ -26,7 +27,7 @@ PhantomCommandLine parse(int argc, char** argv) {
   dsc::PhantomParameters& p = out.parameters;
   TCLAP::CmdLine cmd("Synthetic multi-phase phantom with known ground truth (balls, a torus, boxes, a thin slab, "
                      "a ball inside a box; touching shapes form junction lines).",
-                     ' ', "0.1.0");
+                     ' ', dsc::cli::kVersion);
   cmd.setExceptionHandling(false);
   TCLAP::UnlabeledValueArg<std::string> image("image", "Output image (float; .nrrd, .nii, .nii.gz, .mha)", true, "",
                                               "IMAGE", cmd);

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "Version.h"
+
 // The walkthrough as installed (CMake defines it from the install prefix).
 #ifndef DSCSEG_DOCUMENTATION_URL
 #define DSCSEG_DOCUMENTATION_URL "Documentation/Slicer.md"
@@ -312,7 +314,7 @@ std::string moduleDescriptionXml() {
           "'labels', phases ordered darkest first), optionally a label map for the Segment Editor, statistics, "
           "FEM exports and a preview image.",
           "  ");
-  element(os, "version", kDSCSegmentationVersion, "  ");
+  element(os, "version", kVersion, "  ");
   element(os, "documentation-url", DSCSEG_DOCUMENTATION_URL, "  ");
   element(os, "license", "Apache-2.0", "  ");
   element(os, "contributor", "DSCSeg maintainers", "  ");

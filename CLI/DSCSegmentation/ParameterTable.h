@@ -14,9 +14,6 @@
 
 namespace dsc::cli {
 
-// The program version (--version and the XML <version>).
-inline constexpr const char* kDSCSegmentationVersion = "0.1.0";
-
 // The SlicerExecutionModel tag of a parameter (also its TCLAP argument type).
 enum class ParamKind {
   Integer,            // TCLAP::ValueArg<int>

@@ -8,6 +8,7 @@
 
 #include "CommaList.h"
 #include "ErrorReporting.h"
+#include "Version.h"
 #include "FemStage.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
@@ -97,7 +98,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   }
   TCLAP::CmdLine cmd("Multi-phase segmentation of a CT/MRI volume into a labelled tetrahedral mesh "
                      "(Deformable Simplicial Complex, Mumford-Shah). Also a 3D Slicer CLI module (--xml).",
-                     ' ', kDSCSegmentationVersion);
+                     ' ', kVersion);
   cmd.setExceptionHandling(false);
   TableArguments a(cmd);
   try {
