@@ -1,7 +1,11 @@
 // itk::DSCSegmentationImageFilter in an ITK pipeline: outputs, geometry, progress, abort.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <itkCommand.h>
 #include <itkImage.h>
@@ -152,6 +156,30 @@ TEST(ITKFilter, AbortAndBadInputRaiseITKExceptions) {
   auto f2 = itk::DSCSegmentationImageFilter<ImageType>::New();
   f2->SetInput(toItk(raw));
   EXPECT_THROW(f2->Update(), itk::ExceptionObject);
+}
+
+// The filter's defaults are the library's, and a value out of range is refused by the
+// library's check when the filter runs, not clamped to something else in silence.
+TEST(ITKFilter, DefaultsAndChecksAreTheLibrarys) {
+  const dsc::SegmentationParameters defaults;
+  auto filter = itk::DSCSegmentationImageFilter<ImageType>::New();
+  EXPECT_EQ(filter->GetAlpha(), defaults.alpha);
+  EXPECT_EQ(filter->GetNumberOfPhases(), static_cast<unsigned>(defaults.phases));
+  EXPECT_EQ(filter->GetMaximumNumberOfIterations(), static_cast<unsigned>(defaults.maxIterations));
+  EXPECT_EQ(filter->GetInterfaceFairing(), defaults.interfaceFairing);
+  filter->SetInput(toItk(rotatedPhantom().image));
+  for (const auto& [set, fragment] : std::vector<std::pair<std::function<void()>, std::string>>{
+           {[&] { filter->SetAlpha(-1.0); }, "alpha"},
+           {[&] { filter->SetAlpha(0.1); filter->SetNumberOfPhases(1); }, "phases"},
+           {[&] { filter->SetNumberOfPhases(3); filter->SetMemoryLimit(-5.0); }, "memory limit"}}) {
+    set();
+    try {
+      filter->Update();
+      ADD_FAILURE() << "no exception for " << fragment;
+    } catch (const itk::ExceptionObject& e) {
+      EXPECT_NE(std::string(e.GetDescription()).find(fragment), std::string::npos) << e.GetDescription();
+    }
+  }
 }
 
 }  // namespace

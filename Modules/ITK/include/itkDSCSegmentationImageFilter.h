@@ -11,7 +11,6 @@
 // this class only converts at the boundary.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #include <itkImage.h>
@@ -60,31 +59,25 @@ class DSCSegmentationImageFilter : public ProcessObject {
 
   // Number of phases N, 2..255 (intensity model; the probability model uses one input
   // each), or 0: chosen from the image (PhaseCount.h; the mesh object's stats give it).
-  void SetNumberOfPhases(unsigned n) {
-    const unsigned v = n == 0 ? 0u : std::clamp(n, 2u, 255u);
-    if (v != m_NumberOfPhases) {
-      m_NumberOfPhases = v;
-      this->Modified();
-    }
-  }
+  itkSetMacro(NumberOfPhases, unsigned);
   itkGetConstMacro(NumberOfPhases, unsigned);
   // Weight of the interface area in voxel units (see the README on alpha).
-  itkSetClampMacro(Alpha, double, 0.0, 1e6);
+  itkSetMacro(Alpha, double);
   itkGetConstMacro(Alpha, double);
   // Initial lattice edge in mm; 0 = from the image (dsc::defaultEdgeLength: 2 or 3
   // voxel lengths).
-  itkSetClampMacro(EdgeLength, double, 0.0, 1e9);
+  itkSetMacro(EdgeLength, double);
   itkGetConstMacro(EdgeLength, double);
-  itkSetClampMacro(MaximumNumberOfIterations, unsigned, 0, 1000000);
+  itkSetMacro(MaximumNumberOfIterations, unsigned);
   itkGetConstMacro(MaximumNumberOfIterations, unsigned);
   // Worker threads of the segmentation (0 = all cores). The mesh and the label image are
   // the same for every count. (ITK's NumberOfWorkUnits is for region-split filters; this
   // one is global.)
-  itkSetClampMacro(NumberOfThreads, unsigned, 0, static_cast<unsigned>(::dsc::kMaxThreads));
+  itkSetMacro(NumberOfThreads, unsigned);
   itkGetConstMacro(NumberOfThreads, unsigned);
   // Memory the segmentation may reach, in MB (0 = what the machine has free when it
   // starts); a mesh that would outgrow it makes Update() throw instead of exhausting RAM.
-  itkSetClampMacro(MemoryLimit, double, 0.0, 1e9);
+  itkSetMacro(MemoryLimit, double);
   itkGetConstMacro(MemoryLimit, double);
   itkSetMacro(RelabelInterval, unsigned);
   itkGetConstMacro(RelabelInterval, unsigned);
@@ -127,15 +120,18 @@ class DSCSegmentationImageFilter : public ProcessObject {
   void PrintSelf(std::ostream& os, Indent indent) const override;
 
  private:
-  unsigned m_NumberOfPhases = 3;
-  double m_Alpha = 0.1;
-  double m_EdgeLength = 0.0;
-  unsigned m_MaximumNumberOfIterations = 200;
-  unsigned m_NumberOfThreads = 0;
-  double m_MemoryLimit = 0.0;
-  unsigned m_RelabelInterval = 5;
-  bool m_UseOtsuInitialisation = false;
-  bool m_InterfaceFairing = true;
+  // The defaults are the library's (dsc::SegmentationParameters); so are the checks of
+  // the values, made when the filter runs.
+  inline static const ::dsc::SegmentationParameters kDefaults{};
+  unsigned m_NumberOfPhases = static_cast<unsigned>(kDefaults.phases);
+  double m_Alpha = kDefaults.alpha;
+  double m_EdgeLength = kDefaults.edgeLength;
+  unsigned m_MaximumNumberOfIterations = static_cast<unsigned>(kDefaults.maxIterations);
+  unsigned m_NumberOfThreads = static_cast<unsigned>(kDefaults.threads);
+  double m_MemoryLimit = kDefaults.memoryLimitMB;
+  unsigned m_RelabelInterval = static_cast<unsigned>(kDefaults.relabelInterval);
+  bool m_UseOtsuInitialisation = kDefaults.initialisation == ::dsc::Initialisation::Otsu;
+  bool m_InterfaceFairing = kDefaults.interfaceFairing;
   SamplingEnum m_Sampling = SamplingEnum::Auto;
   bool m_UseProbabilityInputs = false;
 };
