@@ -9,7 +9,12 @@ set(DSCSEG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/DSCSeg)
 function(dscseg_library target name)
   add_library(DSCSeg::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
-  target_include_directories(${target} PUBLIC
+  get_target_property(type ${target} TYPE)
+  set(scope PUBLIC)
+  if(type STREQUAL "INTERFACE_LIBRARY")  # header-only (the ITK filter)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(${target} ${scope}
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${DSCSEG_INSTALL_INCLUDEDIR}>)
   install(TARGETS ${target} EXPORT DSCSegTargets

@@ -7,7 +7,7 @@
 #include "FemStage.h"
 #include "InputLoading.h"
 #include "RunControl.h"
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/segmentation/Segmentation.h"
 #include "itkDSCMeshObject.h"
 

@@ -1,7 +1,6 @@
-# dscitk: the ITK face of the segmentation (itk::DSCSegmentationImageFilter, header-only
-# template) and the conversion of results to the input's physical space.
-add_library(dscitk src/PhysicalOutput.cxx)
+# dscitk: the ITK face of the segmentation, itk::DSCSegmentationImageFilter (a
+# header-only template over the library's ITK-free segmentation and physical output).
+add_library(dscitk INTERFACE)
 dscseg_library(dscitk ITK)
-target_include_directories(dscitk SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
-target_link_libraries(dscitk PUBLIC dscsegmentation dscexport ${ITK_LIBRARIES})
-dscseg_warnings(dscitk)
+target_include_directories(dscitk SYSTEM INTERFACE ${ITK_INCLUDE_DIRS})
+target_link_libraries(dscitk INTERFACE dscsegmentation dscexport ${ITK_LIBRARIES})

@@ -5,6 +5,7 @@ add_library(dscsegmentation
   src/MemoryBudget.cxx
   src/ImageModel.cxx
   src/InterfaceForces.cxx
+  src/PhysicalOutput.cxx
   src/PhaseWarnings.cxx
   src/Relabelling.cxx
   src/Segmentation.cxx

@@ -51,7 +51,7 @@
 
 #include "InterfaceDistances.h"
 #include "dsc/export/LabelRasterizer.h"
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/mesh/Geometry.h"
 #include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GeneratePhantom.h"

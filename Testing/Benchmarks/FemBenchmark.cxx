@@ -17,7 +17,7 @@
 #include "LabelledFaces.h"
 #include "dsc/fem/FemRemesh.h"
 #include "dsc/fem/TetMeshQuality.h"
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/Segmentation.h"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/phantom/Phantom.h"
 
 namespace dsc::bench {

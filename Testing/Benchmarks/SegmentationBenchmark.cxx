@@ -30,7 +30,7 @@
 #include "dsc/baselines/OtsuLabels.h"
 #include "dsc/baselines/PottsIcm.h"
 #include "InterfaceDistances.h"
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/mesh/Validator.h"
 #include "dsc/phantom/DefaultPhantom.h"

@@ -38,7 +38,7 @@
 #include "InterfaceDistances.h"
 #include "dsc/baselines/LabelAgreement.h"
 #include "dsc/baselines/PottsIcm.h"
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/Segmentation.h"

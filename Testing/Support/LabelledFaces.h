@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc::support {
 

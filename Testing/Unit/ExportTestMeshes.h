@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "TestSupport.h"
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc::test {
 

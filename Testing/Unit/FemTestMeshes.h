@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "LabelledFaces.h"
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Validator.h"
 

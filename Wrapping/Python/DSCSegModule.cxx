@@ -11,7 +11,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/image/IntensityRescale.h"
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/segmentation/Segmentation.h"
 
 namespace py = pybind11;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc::detail {
 

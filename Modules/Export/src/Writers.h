@@ -8,7 +8,7 @@
 
 #include "ExportPhases.h"
 #include "dsc/export/MeshExport.h"
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc::detail {
 

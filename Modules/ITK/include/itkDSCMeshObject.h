@@ -5,7 +5,7 @@
 #include <itkDataObject.h>
 #include <itkObjectFactory.h>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/segmentation/Segmentation.h"
 

@@ -6,7 +6,7 @@
 
 #include <exception>
 
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 #include "itkDSCSegmentationImageFilter.h"
 
 namespace itk {

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/image/Volume.h"
 
 namespace dsc {

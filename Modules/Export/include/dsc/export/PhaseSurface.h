@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc {
 

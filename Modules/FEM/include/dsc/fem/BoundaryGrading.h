@@ -10,7 +10,7 @@
 // interfaces, the phase volumes and the box are exactly what they were.
 #pragma once
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc {
 

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/fem/BoundaryGrading.h"
 #include "dsc/fem/SliverRemoval.h"
 

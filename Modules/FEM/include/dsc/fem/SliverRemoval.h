@@ -17,7 +17,7 @@
 // phase volumes are exactly those of the input.
 #pragma once
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc {
 

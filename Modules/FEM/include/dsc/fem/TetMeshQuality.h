@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 
 namespace dsc {
 

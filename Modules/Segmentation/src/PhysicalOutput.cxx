@@ -1,4 +1,4 @@
-#include "dsc/itk/PhysicalOutput.h"
+#include "dsc/segmentation/PhysicalOutput.h"
 
 #include "dsc/Error.h"
 

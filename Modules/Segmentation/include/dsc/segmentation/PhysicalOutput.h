@@ -2,7 +2,7 @@
 // and the voxel labels as they leave the segmentation.
 #pragma once
 
-#include "dsc/export/TetMesh.h"
+#include "dsc/TetMesh.h"
 #include "dsc/image/Volume.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/segmentation/VoxelLabelling.h"
