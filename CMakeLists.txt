@@ -29,20 +29,29 @@ if(DSCSEG_SANITIZE)
   add_compile_options(-fsanitize=${DSCSEG_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${DSCSEG_SANITIZE})
 endif()
-# Fuzzing: Debian's ITK headers accept only GCC, so the tree is built with GCC's coverage
-# hooks (trace-pc for edges, trace-cmp for comparisons) and the fuzz targets link clang's
-# libFuzzer runtime (Debian: libclang-rt-14-dev), which implements both hooks.
-option(DSCSEG_BUILD_FUZZERS "Build the libFuzzer targets (GCC with libclang-rt's libFuzzer)" OFF)
+# Fuzzing (Testing/Fuzz). With clang: libFuzzer's own edge coverage; Debian's ITK headers
+# accept only GCC, though, so there only the engine's target builds. With GCC (both
+# targets): GCC's comparison hooks (trace-cmp) feed clang's libFuzzer runtime (Debian:
+# libclang-rt-14-dev), run with -use_value_profile=1; GCC's edge hook (trace-pc) is one
+# that libFuzzer no longer takes.
+option(DSCSEG_BUILD_FUZZERS "Build the libFuzzer targets" OFF)
 if(DSCSEG_BUILD_FUZZERS)
-  file(GLOB DSCSEG_LIBFUZZER_CANDIDATES /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a)
-  list(SORT DSCSEG_LIBFUZZER_CANDIDATES)
-  list(REVERSE DSCSEG_LIBFUZZER_CANDIDATES)
-  list(GET DSCSEG_LIBFUZZER_CANDIDATES 0 DSCSEG_LIBFUZZER)
-  if(NOT DSCSEG_LIBFUZZER OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    message(FATAL_ERROR "DSCSEG_BUILD_FUZZERS needs GCC and libclang_rt.fuzzer (Debian: libclang-rt-14-dev)")
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(DSCSEG_LIBFUZZER -fsanitize=fuzzer)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    file(GLOB DSCSEG_LIBFUZZER_CANDIDATES /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a)
+    list(SORT DSCSEG_LIBFUZZER_CANDIDATES)
+    list(REVERSE DSCSEG_LIBFUZZER_CANDIDATES)
+    list(GET DSCSEG_LIBFUZZER_CANDIDATES 0 DSCSEG_LIBFUZZER)
+    if(NOT DSCSEG_LIBFUZZER)
+      message(FATAL_ERROR "DSCSEG_BUILD_FUZZERS with GCC needs libclang_rt.fuzzer (Debian: libclang-rt-14-dev)")
+    endif()
+    add_compile_options(-fsanitize-coverage=trace-cmp)
+  else()
+    message(FATAL_ERROR "DSCSEG_BUILD_FUZZERS needs GCC or clang")
   endif()
   message(STATUS "Fuzzing runtime: ${DSCSEG_LIBFUZZER}")
-  add_compile_options(-fsanitize-coverage=trace-pc,trace-cmp)
 endif()
 
 include(cmake/DSCSegWarnings.cmake)

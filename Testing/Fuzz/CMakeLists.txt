@@ -14,7 +14,7 @@ foreach(target ImageReaderFuzzer MeshOperationsFuzzer)
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
   if(DSCSEG_BUILD_FUZZERS)
-    add_executable(${target} ${target}.cxx)
+    add_executable(${target} ${target}.cxx FloatCompareHooks.cxx)
     target_link_libraries(${target} PRIVATE ${DSCSEG_LIBFUZZER})  # its main() drives the target
   else()
     add_executable(${target} ${target}.cxx ReplayMain.cxx)
@@ -32,7 +32,7 @@ foreach(target ImageReaderFuzzer MeshOperationsFuzzer)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus/${target})
     file(MAKE_DIRECTORY ${work})
     add_test(NAME Fuzz.${target}
-             COMMAND ${target} -max_total_time=${DSCSEG_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+             COMMAND ${target} -max_total_time=${DSCSEG_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -use_value_profile=1
                      -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${target}- ${work} ${inputs})
     set_tests_properties(Fuzz.${target} PROPERTIES TIMEOUT 900)
   else()
