@@ -6,6 +6,7 @@ add_library(dscio
   src/ImageReader.cxx
   src/HeaderText.cxx
   src/DetachedData.cxx
+  src/NrrdHeaderCheck.cxx
   src/DataSizeCheck.cxx
   src/TiffPageCheck.cxx
   src/DicomSeriesReader.cxx

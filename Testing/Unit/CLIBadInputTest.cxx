@@ -507,3 +507,18 @@ TEST_F(CLIBadInput, AMeshBeyondTheMemoryLimitIsRefusedAtOnce) {
   const CommandResult ok = runCommand(quote(kSegmentation) + " " + run + "--memory-limit 4000");
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
 }
+
+// A NRRD whose header runs into its data (no blank line) or names an unknown field:
+// refused before ITK's NrrdIO, which aborts formatting its complaint about a long line.
+TEST_F(CLIBadInput, NrrdHeadersNrrdIOCannotParseAreRefused) {
+  std::string garbage(1200, '\x8b');
+  for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<char>(0x80 + (i * 37) % 100);
+  const std::string noBlank = dir.file("noblank.nrrd"), unknown = dir.file("unknown.nrrd");
+  std::ofstream(noBlank, std::ios::binary) << "NRRD0004\ntype: float\ndimension: 3\nsizes: 8 8 8\nencoding: gzip\n"
+                                           << garbage << "\n";
+  expectInputError(noBlank, "header line 6 is longer than 1000 characters");
+  std::ofstream(unknown, std::ios::binary) << "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nfrobnicate: 3\n"
+                                              "encoding: raw\n\n"
+                                           << std::string(32, '\0');
+  expectInputError(unknown, "header line 5 is not a NRRD field");
+}

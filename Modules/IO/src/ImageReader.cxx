@@ -15,6 +15,7 @@
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomSeriesReader.h"
+#include "NrrdHeaderCheck.h"
 #include "StderrCapture.h"
 #include "TiffPageCheck.h"
 #include "ItkErrorMessage.h"
@@ -39,6 +40,8 @@ std::string formatName(const itk::ImageIOBase& io) {
 }
 
 LoadedImage readImageFile(const std::string& path) {
+  if (const std::string problem = detail::nrrdHeaderProblem(path); !problem.empty())
+    throw InputError(path + ": " + problem);
   detail::requireSafeDetachedData(path);
   itk::ImageIOBase::Pointer io =
       itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
