@@ -35,6 +35,16 @@ void writeFile(const fs::path& path, const std::uint8_t* data, std::size_t size)
 
 }  // namespace
 
+// The readers send stderr to a capture while ITK runs (StderrCapture.h): sanitizer
+// reports must go to the real stderr, so they get a duplicate of it before any read.
+extern "C" __attribute__((weak)) void __sanitizer_set_report_fd(void* fd);
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (__sanitizer_set_report_fd)
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(::dup(2))));
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   static const char* const kFormats[] = {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", "dicom"};
