@@ -403,6 +403,16 @@ TEST_F(CLIBadInput, MixedOrTruncatedTiffPagesAreRefused) {
   std::filesystem::copy_file(same, cut);
   std::filesystem::resize_file(cut, std::filesystem::file_size(same) - 100);
   expectInputError(cut, "truncated");
+  // A page chain that points back to its first page: refused before ITK's libtiff
+  // follows it (for ever).
+  const std::string looping = dir.file("loop.tif");
+  writeTiff(looping, {{8, 1}, {8, 1}});
+  {
+    std::fstream f(looping, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(8 + 2 + 9 * 12 + 4 + 64 + 2 + 9 * 12);  // page 1's pointer to the next page
+    f.write("\x08\0\0\0", 4);
+  }
+  expectInputError(looping, "repeats an earlier directory");
 }
 
 // Absurd geometry and options: one line each, no crash, no ITK decoration in the message.

@@ -40,7 +40,12 @@ std::string formatName(const itk::ImageIOBase& io) {
 }
 
 LoadedImage readImageFile(const std::string& path) {
+  // Before ITK picks a reader: its probes parse the header already (libtiff follows a
+  // looping or bogus page chain for ever, NrrdIO aborts on a long unparsable line). Both
+  // checks go by the file's magic bytes, not its name.
   if (const std::string problem = detail::nrrdHeaderProblem(path); !problem.empty())
+    throw InputError(path + ": " + problem);
+  if (const std::string problem = detail::tiffPageProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
   detail::requireSafeDetachedData(path);
   itk::ImageIOBase::Pointer io =
@@ -72,11 +77,6 @@ LoadedImage readImageFile(const std::string& path) {
   }
   for (unsigned a = 0; a < 3; ++a) {
     if (io->GetDimensions(a) == 0) throw InputError(path + ": empty image (" + sizeText.str() + ", 0 voxels)");
-  }
-  // Before the component count: ITK reads a 1-bit or packed TIFF as 4-component RGBA.
-  if (out.info.format == "TIFF") {
-    const std::string problem = detail::tiffPageProblem(path);
-    if (!problem.empty()) throw InputError(path + ": " + problem);
   }
   if (io->GetNumberOfComponents() != 1) {
     throw InputError(path + ": pixels have " + std::to_string(io->GetNumberOfComponents()) +

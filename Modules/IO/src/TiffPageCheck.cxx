@@ -121,7 +121,7 @@ std::string tiffPageProblem(const std::string& path) {
       return "page " + std::to_string(page) + " is " + describe(p) + " where page 0 is " + describe(first) +
              " (pages of one volume must be alike)";
     ifd = get(end - offsetBytes, offsetBytes);
-    if (page > 1000000) return "more than a million pages";
+    if (page >= 65536) return "more than 65536 pages";
   }
   return "";
 }
