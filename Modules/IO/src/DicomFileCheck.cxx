@@ -68,6 +68,12 @@ class Walker {
         const bool longForm = vr == "OB" || vr == "OD" || vr == "OF" || vr == "OL" || vr == "OV" || vr == "OW" ||
                               vr == "SQ" || vr == "SV" || vr == "UC" || vr == "UN" || vr == "UR" || vr == "UT" ||
                               vr == "UV";
+        static const std::string kShortForm[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FD", "FL", "IS", "LO",
+                                                 "LT", "PN", "SH", "SL", "SS", "ST", "TM", "UI", "UL", "US"};
+        // An unknown VR: readers disagree on its length field (GDCM takes 32 bits and
+        // allocates whatever the next bytes say), so the file cannot be read one way.
+        if (!longForm && std::find(std::begin(kShortForm), std::end(kShortForm), vr) == std::end(kShortForm))
+          throw Problem{"element " + tagText(tag) + " has an unknown value representation"};
         if (longForm) {
           need(at, 12, tag);
           length = u32(at + 8);
