@@ -233,6 +233,19 @@ case("unknown option", [P, OUT, "--frobnicate"])
 case("--quiet with --returnparameterfile (no Slicer progress)", [P, OUT, "--quiet", "--returnparameterfile", "OUT/r.txt"],
      expect_ok=True, check=lambda o, t: "<filter-" not in t)
 
+# What the reader fuzzer found (Testing/Fuzz/regressions: the first byte picks the format).
+found = os.path.join(ROOT, "Testing", "Fuzz", "regressions", "ImageReaderFuzzer")
+for name, label, suffix in (("nrrd-gzip-without-blank-line", "NRRD without the blank line before its data (NrrdIO aborted)", ".nrrd"),
+                            ("tiff-bogus-page-chain", "TIFF with a bogus page chain (libtiff hung)", ".tif")):
+    case(label, [write(name + suffix, open(os.path.join(found, name), "rb").read()[1:]), OUT, "--info"])
+unknown_vr = path("unknown_vr")
+os.makedirs(unknown_vr)
+slice_bytes = open(os.path.join(found, "dicom-unknown-vr"), "rb").read()[1:]
+for k in (1, 2):
+    with open(os.path.join(unknown_vr, "%04d.dcm" % k), "wb") as f:
+        f.write(slice_bytes)
+case("DICOM element of unknown VR (GDCM allocated 800 MB)", [unknown_vr, OUT, "--info"])
+
 # The Python module: the CLI's checks.
 env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(BIN), "python"))
 for label, expr in (("zeros", "numpy.zeros((10,10,10), numpy.float32)"),
