@@ -34,8 +34,9 @@ std::string nrrdHeaderProblem(const std::string& path) {
   std::size_t at = 0;
   bool dataFileList = false;  // after "data file: LIST" every line names a file
   for (int number = 1; at < text.size(); ++number) {
-    const std::size_t eol = text.find('\n', at);
-    if (eol == std::string::npos) return "";  // the header does not end in the first MB: the reader reports it
+    // The last line may lack its newline (a file cut short): NrrdIO reads it all the same.
+    std::size_t eol = text.find('\n', at);
+    if (eol == std::string::npos) eol = text.size();
     std::string line = text.substr(at, eol - at);
     at = eol + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
