@@ -163,7 +163,19 @@ std::string dicomStructureProblem(const std::string& path) {
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (in.gcount() < 132 && lower == ".dcm")
     return "truncated: " + std::to_string(in.gcount()) + " bytes, too short for a DICOM file";
-  if (in.gcount() < 132 || magic[128] != 'D' || magic[129] != 'I' || magic[130] != 'C' || magic[131] != 'M') return "";
+  if (in.gcount() < 132 || magic[128] != 'D' || magic[129] != 'I' || magic[130] != 'C' || magic[131] != 'M') {
+    // The marker elsewhere near the start: a Part 10 file with bytes inserted or lost,
+    // which GDCM then parses from byte 0 (it allocated gigabytes on such a file).
+    in.clear();
+    in.seekg(0);
+    char head[1024];
+    in.read(head, sizeof head);
+    const std::string start(head, static_cast<std::size_t>(in.gcount()));
+    const std::size_t marker = start.find("DICM");
+    if (marker != std::string::npos && marker != 128 && marker < 1024)
+      return "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)";
+    return "";
+  }
   in.seekg(0);
   const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Walker w(d);
