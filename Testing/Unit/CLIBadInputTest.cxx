@@ -40,6 +40,12 @@ class CLIBadInput : public ::testing::Test {
     EXPECT_NE(r.output.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << r.output;
     EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u) << "output written for " << arguments;
   }
+  // A 12^3 DSCPhantom volume in dir (its labels beside it), for runs that must start.
+  std::string smallPhantom() {
+    const std::string image = dir.file("v.nrrd");
+    EXPECT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+    return image;
+  }
   void expectInputError(const std::string& input, const std::string& problem) {
     expectError(quote(input) + " " + quote(output) + " --info", input + ": ");
     expectError(quote(input) + " " + quote(output) + " --info", problem);
@@ -220,8 +226,7 @@ TEST_F(CLIBadInput, TruncatedDicomSliceIsRefused) {
 // No run replaces its input or one of its own outputs: refused before any work, the
 // input untouched.
 TEST_F(CLIBadInput, OutputsThatWouldReplaceTheInputOrEachOtherAreRefused) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   const auto before = std::filesystem::file_size(image);
   const std::string out = quote(output);
   expectError(quote(image) + " " + out + " --labelmap " + quote(image), "would replace the input");
@@ -267,8 +272,7 @@ TEST_F(CLIBadInput, TruncatedNiftiAndMetaImageAreRefused) {
 // An output that cannot be written after others were: the run fails and leaves none of
 // them, sidecar files included.
 TEST_F(CLIBadInput, AFailedOutputRemovesTheOthers) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   // The exports' sidecars (one .stl per phase, the .xdmf's .h5, the .node's .ele) go too.
   const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --labelmap " +
                                      quote(outDir.file("l.nrrd")) + " --export " + quote(outDir.file("s.stl")) + "," +
@@ -313,8 +317,7 @@ TEST_F(CLIBadInput, AFailedRunLeavesEarlierOutputsAsTheyWere) {
 // An existing output keeps its permission bits when replaced; one its owner made
 // read-only is refused before the run.
 TEST_F(CLIBadInput, ExistingOutputsKeepTheirModeAndReadOnlyOnesAreRefused) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   std::ofstream(output) << "old";
   ASSERT_EQ(::chmod(output.c_str(), 0640), 0);
   ASSERT_EQ(runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) + " --quiet").exitCode, 0);
@@ -334,8 +337,7 @@ TEST_F(CLIBadInput, ExistingOutputsKeepTheirModeAndReadOnlyOnesAreRefused) {
 
 // --quiet silences the Slicer progress that a return-parameter file otherwise implies.
 TEST_F(CLIBadInput, QuietWinsOverTheReturnParameterFilesProgress) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   const CommandResult r = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(output) +
                                      " --quiet --returnparameterfile " + quote(outDir.file("r.txt")));
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -345,8 +347,7 @@ TEST_F(CLIBadInput, QuietWinsOverTheReturnParameterFilesProgress) {
 
 // A legal name too long once the temporary suffix is added fails before the computation.
 TEST_F(CLIBadInput, ANameTooLongForTheTemporaryFileFailsFirst) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   const std::string name = std::string(245, 'n') + ".vtu";  // 249 characters: legal alone
   expectError(quote(image) + " " + quote(outDir.file(name)), "too long");
 }
@@ -417,8 +418,7 @@ TEST_F(CLIBadInput, MixedOrTruncatedTiffPagesAreRefused) {
 
 // Absurd geometry and options: one line each, no crash, no ITK decoration in the message.
 TEST_F(CLIBadInput, AbsurdSpacingsWindowsAndEdgesAreRefusedCleanly) {
-  const std::string image = dir.file("v.nrrd");
-  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 12 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
+  const std::string image = smallPhantom();
   const std::string run = quote(image) + " " + quote(output) + " --quiet ";  // no progress lines
   expectError(run + "--spacing 1e-300,1,1", "voxel spacing must lie in");  // crashed
   expectError(run + "--spacing 1e300,1,1", "voxel spacing must lie in");
