@@ -38,8 +38,6 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     throw ParameterError("the automatic phase count's maximum must be in 2..20");
   if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("alpha must be in [0, 1e6)");
   if (!(p.edgeLength >= 0.0)) throw ParameterError("edge length must be positive");
-  if (!(p.memoryLimitMB >= 0.0 && p.memoryLimitMB <= 1e9))
-    throw ParameterError("memory limit must be in [0, 1e9] MB (0 = what is available)");
   if (p.maxIterations < 0 || p.maxIterations > 1000000)
     throw ParameterError("max iterations must be in 0..1000000");
   if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
