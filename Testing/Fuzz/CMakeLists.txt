@@ -1,7 +1,7 @@
 # Fuzz targets over the image readers and over the DSC engine.
 #  - Always: each target built with ReplayMain.cxx, and CTest runs the seed inputs and
-#    every input that once failed (regressions/) through it. open/ holds findings not
-#    fixed yet (not replayed: they still fail); a fix moves them to regressions/.
+#    every input that once failed (regressions/) through it. A finding becomes a
+#    regression input together with its fix.
 #  - With -DDSCSEG_BUILD_FUZZERS=ON (a tree of its own, .ci/sanitize): libFuzzer
 #    executables, and CTest also fuzzes each for DSCSEG_FUZZ_SECONDS (ctest -R '^Fuzz';
 #    only the fuzz targets are built there: every object carries coverage hooks that

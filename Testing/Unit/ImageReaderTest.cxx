@@ -165,7 +165,8 @@ void expectInputError(const std::string& path, const std::string& fragment) {
     ADD_FAILURE() << path << ": no error";
   } catch (const dsc::InputError& e) {
     const std::string message = e.what();
-    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+    // Named: the path, or for a directory the file in it at fault.
+    EXPECT_TRUE(message.rfind(path + ": ", 0) == 0 || message.rfind(path + "/", 0) == 0) << message;
     EXPECT_NE(message.find(fragment), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
@@ -258,4 +259,25 @@ TEST(ImageReader, EveryPrefixOfADicomSliceIsRefused) {
   std::filesystem::copy_file(slices[1], whole);
   const auto read = prefixesRead(whole, slices[1], 3, [&] { return series; });
   EXPECT_TRUE(read.empty()) << read.size() << " prefixes read, the first of " << read.front() << " bytes";
+}
+
+// A Part 10 slice whose file meta information (group 0002) is missing: GDCM would guess
+// the encoding and abort on it, so the series is refused with the reason.
+TEST(ImageReader, ADicomSliceWithoutFileMetaInformationIsRefused) {
+  dsc::test::TempDir dir;
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = "1.2.826.0.1.3680043.2.1125.2";
+  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::string series = dir.file("series");
+  dsc::test::writeSyntheticSeries(series, "s", s);
+  const std::string slice = std::filesystem::directory_iterator(series)->path().string();
+  std::ifstream in(slice, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  // (0002,0000) UL, the group's length, opens the meta information at byte 132.
+  ASSERT_EQ(bytes.substr(132, 6), std::string("\x02\x00\x00\x00UL", 6));
+  const auto groupLength = static_cast<std::size_t>(static_cast<unsigned char>(bytes[140])) |
+                           static_cast<std::size_t>(static_cast<unsigned char>(bytes[141])) << 8;
+  dsc::test::writeBytes(slice, bytes.substr(0, 132) + bytes.substr(144 + groupLength));
+  expectInputError(series, "no transfer syntax");
 }

@@ -195,6 +195,9 @@ std::string dicomStructureProblem(const std::string& path) {
         while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
       }
     }
+    // Part 10 requires the transfer syntax; without it GDCM guesses the encoding and
+    // asserts (aborting the process) on the first element it cannot parse.
+    if (syntax.empty()) return "no transfer syntax (0002,0010) in the file meta information";
     if (syntax == "1.2.840.10008.1.2.2") return "";  // explicit big endian (retired): GDCM decides
     w.dataset(at, d.size(), syntax != "1.2.840.10008.1.2", 0);
     // An image's file must hold its pixels: a file cut between two elements parses,
