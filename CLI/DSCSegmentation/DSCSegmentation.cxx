@@ -108,7 +108,7 @@ int run(int argc, char** argv) {
     if (!options.returnParameterFile.empty()) outputs.push_back({"--returnparameterfile", options.returnParameterFile});
     dsc::requireDistinctPaths(inputs, outputs);
   }
-  dsc::requireWritableOutput(options.output);
+  if (!options.output.empty()) dsc::requireWritableOutput(options.output);  // also checked by --info
   for (const std::string& e : options.exports) dsc::requireWritableOutput(e);
   if (!options.labelmap.empty()) dsc::requireWritableOutput(options.labelmap);
   if (!options.stats.empty()) dsc::requireWritableOutput(options.stats);

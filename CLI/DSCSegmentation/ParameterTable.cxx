@@ -72,7 +72,7 @@ std::vector<ParameterSpec> buildTable() {
                                    "other mesh extensions choose other formats)",
                                    "output", "model", ".vtu", "OUTPUT.vtu");
   output.index = 1;
-  output.required = true;
+  output.required = false;  // needed but for --info (the parser checks)
   t.push_back(output);
   ParameterSpec labelmap = fileParam("io", K::Image, "outputLabelMap", "labelmap", "Output label map",
                                      "Label map in the input's geometry (uint8, label = phase, 0 = darkest), with a "
@@ -165,7 +165,7 @@ std::vector<ParameterSpec> buildTable() {
                         "OUT.json"));
   t.push_back(fileParam("advanced", K::File, "measurementsFile", "measurements", "Measurements table",
                         "Write the materials measurements (phase volumes and fractions, interface areas, specific "
-                        "surface areas, junction lengths, components) as CSV: quantity,phases,value,unit",
+                        "surface areas, junction lengths, components) as CSV: quantity,phases,names,value,unit",
                         "output", "", ".csv", "OUT.csv"));
   t.push_back(flagged("advanced", K::StringVector, "phaseNames", "phase-names", "Phase names",
                       "Phase names in label order (darkest first), comma-separated", "", "N1,N2,..."));
@@ -289,16 +289,29 @@ std::string slicerLongFlag(const std::string& flag) {
 }
 
 std::vector<std::string> normaliseLongFlags(int argc, const char* const* argv) {
-  std::vector<std::string> out(argv, argv + argc);
-  for (std::size_t i = 1; i < out.size(); ++i) {
-    std::string& a = out[i];
-    if (a.size() < 3 || a.compare(0, 2, "--") != 0) continue;
+  std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(argc) + 1);
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i == 0 || a.size() < 3 || a.compare(0, 2, "--") != 0) {
+      out.push_back(a);
+      continue;
+    }
     const std::size_t eq = a.find('=');
     std::string flag = a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
-    if (flag.find('_') == std::string::npos) continue;
     for (char& c : flag)
       if (c == '_') c = '-';
-    if (findParameter(flag)) a = "--" + flag + (eq == std::string::npos ? "" : a.substr(eq));
+    const ParameterSpec* p = findParameter(flag);
+    if (!p) {
+      out.push_back(a);  // unknown: the parser names it as typed
+    } else if (eq == std::string::npos) {
+      out.push_back("--" + flag);
+    } else if (p->kind == ParamKind::Boolean) {
+      out.push_back("--" + flag + a.substr(eq));  // a switch takes no value: refused as typed
+    } else {
+      out.push_back("--" + flag);  // TCLAP separates a value by a space only
+      out.push_back(a.substr(eq + 1));
+    }
   }
   return out;
 }

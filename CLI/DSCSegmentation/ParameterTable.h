@@ -72,8 +72,9 @@ const ParameterSpec* findParameter(const std::string& flag);
 // The XML <longflag> of a flag: hyphens become underscores.
 std::string slicerLongFlag(const std::string& flag);
 
-// argv with every "--a_b[=v]" that names a table option rewritten to "--a-b[=v]";
-// anything else is left as it was (an unknown option keeps the spelling the user typed).
+// argv with every "--a_b" that names a table option rewritten to "--a-b", and
+// "--a-b=v" split into "--a-b" "v" (TCLAP takes a value after a space only); anything
+// else is left as it was (an unknown option keeps the spelling the user typed).
 std::vector<std::string> normaliseLongFlags(int argc, const char* const* argv);
 
 // The SlicerExecutionModel XML document (starts with "<?xml").

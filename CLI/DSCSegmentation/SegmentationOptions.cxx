@@ -91,9 +91,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   std::vector<std::string> args = normaliseLongFlags(argc, argv);
   // "--phases auto" is the human spelling of Slicer's 0.
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--phases=auto") args[i] = "--phases=0";
     if (args[i] == "--phases" && i + 1 < args.size() && args[i + 1] == "auto") args[i + 1] = "0";
-    if ((args[i] == "--phases" && i + 1 < args.size() && args[i + 1].empty()) || args[i] == "--phases=")
+    if (args[i] == "--phases" && i + 1 < args.size() && args[i + 1].empty())
       throw ParameterError("--phases: give a number of phases N (2..255) or auto");
   }
   TCLAP::CmdLine cmd("Multi-phase segmentation of a CT/MRI volume into a labelled tetrahedral mesh "
@@ -113,6 +112,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.input = a.text("inputVolume");
   o.output = a.text("outputMesh");
   o.info = a.flag("info");
+  if (o.output.empty() && !o.info)
+    throw ParameterError("missing OUTPUT.vtu, the mesh to write (--info alone describes the input; see --help)");
   o.phases = a.integer("phases");
   if ((o.phases < 2 && o.phases != kAutoPhases) || o.phases > 255) {
     throw ParameterError("--phases: N must be 2..255 or auto, got " + std::to_string(o.phases));

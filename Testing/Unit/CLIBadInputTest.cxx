@@ -124,6 +124,8 @@ TEST_F(CLIBadInput, UnwritableOutput) {
 TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --no-such-option", "--no-such-option");
   expectError("", "missing");
+  expectError(quote(dir.file("x.nrrd")), "missing OUTPUT.vtu");
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --quiet=yes", "--quiet=yes");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --rescale cubic", "cubic");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --window 5", "--window");
 }
@@ -149,6 +151,11 @@ TEST(CLI, InfoDescribesAPhantomAndWritesNothing) {
   EXPECT_NE(info.output.find("spacing:    1 1 2 mm"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("otsu:"), std::string::npos) << info.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.vtu")));
+  // Without OUTPUT, and with the values after '=' (the spelling of GNU tools).
+  const CommandResult alone = runCommand(quote(kSegmentation) + " " + quote(image) +
+                                         " --info --phases=4 --rescale=percentile --percentiles=1,99");
+  EXPECT_EQ(alone.exitCode, 0) << alone.output;
+  EXPECT_EQ(alone.output, info.output);
 }
 
 TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
