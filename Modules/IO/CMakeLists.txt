@@ -16,7 +16,7 @@ add_library(dscio
   src/StderrCapture.cxx
 )
 dscseg_library(dscio IO)
-target_include_directories(dscio SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_include_directories(dscio SYSTEM PRIVATE ${ITK_INCLUDE_DIRS} ${ITKGDCM_INCLUDE_DIRS})
 find_package(ZLIB REQUIRED)  # the decompressed size of .nii.gz files (DataSizeCheck.cxx)
-target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES} ${ITKTIFF_LIBRARIES} ZLIB::ZLIB)
+target_link_libraries(dscio PUBLIC dscimage dsccommon PRIVATE ${ITK_LIBRARIES} ${ITKTIFF_LIBRARIES} ${ITKGDCM_LIBRARIES} ZLIB::ZLIB)  # GDCM: the series of a file list (DicomSeriesReader.cxx)
 dscseg_warnings(dscio)

@@ -281,3 +281,35 @@ TEST(ImageReader, ADicomSliceWithoutFileMetaInformationIsRefused) {
   dsc::test::writeBytes(slice, bytes.substr(0, 132) + bytes.substr(144 + groupLength));
   expectInputError(series, "no transfer syntax");
 }
+
+// Datasets without preamble and file meta information (as old scanners wrote them) are
+// read like Part 10 files, and checked like them before GDCM sees them.
+TEST(ImageReader, DicomDatasetsWithoutPreambleAreReadAndChecked) {
+  dsc::test::TempDir dir;
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = "1.2.826.0.1.3680043.2.1125.3";
+  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::string series = dir.file("series");
+  dsc::test::writeSyntheticSeries(series, "s", s);
+  const dsc::LoadedImage whole = dsc::readImage(series);
+  std::vector<std::string> slices;
+  for (const auto& e : std::filesystem::directory_iterator(series)) slices.push_back(e.path().string());
+  std::sort(slices.begin(), slices.end());
+  for (const std::string& slice : slices) {
+    std::ifstream in(slice, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const auto groupLength = static_cast<std::size_t>(static_cast<unsigned char>(bytes[140])) |
+                             static_cast<std::size_t>(static_cast<unsigned char>(bytes[141])) << 8;
+    dsc::test::writeBytes(slice, bytes.substr(144 + groupLength));  // the dataset alone
+  }
+  const dsc::LoadedImage bare = dsc::readImage(series);
+  EXPECT_EQ(bare.volume.geometry.size, whole.volume.geometry.size);
+  EXPECT_EQ(bare.volume.voxels, whole.volume.voxels);
+  // Cut inside its pixel data: refused, not read as if whole.
+  std::ifstream in(slices[1], std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  dsc::test::writeBytes(slices[1], bytes.substr(0, bytes.size() - 100));
+  expectInputError(series, "a dataset without the DICOM preamble: truncated");
+}

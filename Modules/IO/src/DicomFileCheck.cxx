@@ -152,54 +152,13 @@ bool isImageStorage(const std::string& uid) {
 
 }  // namespace
 
-std::string dicomStructureProblem(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  char magic[132];
-  in.read(magic, sizeof magic);
-  // A file named .dcm too short for the preamble is a slice cut short, not some other
-  // file: GDCM would skip it and the series would lose a slice without a word.
-  std::string lower = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (in.gcount() < 132 && lower == ".dcm")
-    return "truncated: " + std::to_string(in.gcount()) + " bytes, too short for a DICOM file";
-  if (in.gcount() < 132 || magic[128] != 'D' || magic[129] != 'I' || magic[130] != 'C' || magic[131] != 'M') {
-    // The marker elsewhere near the start: a Part 10 file with bytes inserted or lost,
-    // which GDCM then parses from byte 0 (it allocated gigabytes on such a file).
-    in.clear();
-    in.seekg(0);
-    char head[1024];
-    in.read(head, sizeof head);
-    const std::string start(head, static_cast<std::size_t>(in.gcount()));
-    const std::size_t marker = start.find("DICM");
-    if (marker != std::string::npos && marker != 128 && marker < 1024)
-      return "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)";
-    return "";
-  }
-  in.seekg(0);
-  const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Walker w(d);
+namespace {
+
+// Walks a dataset from `at` in the encoding of `syntax`; the problem, or "".
+std::string datasetProblem(Walker& w, std::size_t at, std::size_t size, const std::string& syntax,
+                           const std::string& sopClass) {
   try {
-    // File meta information: group 0002, explicit VR little endian.
-    std::size_t at = 132;
-    std::string syntax, sopClass;
-    while (true) {
-      w.need(at, 8, 0x00020000u);
-      if (w.u16(at) != 0x0002) break;
-      const std::size_t before = at;
-      at = w.dataset(at, at + 1, true, 1);  // one element (the loop stops after it)
-      const std::uint32_t tag = (static_cast<std::uint32_t>(w.u16(before)) << 16) | w.u16(before + 2);
-      if (tag == 0x00020010u || tag == 0x00020002u) {
-        std::string& text = tag == 0x00020010u ? syntax : sopClass;
-        text.assign(d.begin() + static_cast<long>(before + 8), d.begin() + static_cast<long>(at));
-        while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
-      }
-    }
-    // Part 10 requires the transfer syntax; without it GDCM guesses the encoding and
-    // asserts (aborting the process) on the first element it cannot parse.
-    if (syntax.empty()) return "no transfer syntax (0002,0010) in the file meta information";
-    if (syntax == "1.2.840.10008.1.2.2") return "";  // explicit big endian (retired): GDCM decides
-    w.dataset(at, d.size(), syntax != "1.2.840.10008.1.2", 0);
+    w.dataset(at, size, syntax != "1.2.840.10008.1.2", 0);
     // An image's file must hold its pixels: a file cut between two elements parses,
     // but lacks them.
     if (w.pixelBytes_ < 0 && (w.rows_ > 0 || isImageStorage(sopClass))) return "truncated: no pixel data";
@@ -213,6 +172,76 @@ std::string dicomStructureProblem(const std::string& path) {
       return "truncated pixel data: " + std::to_string(w.pixelBytes_) + " bytes for " + std::to_string(expected);
   }
   return "";
+}
+
+bool isUpper(unsigned char c) { return c >= 'A' && c <= 'Z'; }
+
+// A dataset without preamble and file meta information (ACR-NEMA style), as GDCM also
+// reads them: its first element is a group length (gggg,0000) of group 0000 or 0008, or
+// an element of group 0008 (identifying information).
+DicomFileCheck checkBareDataset(const std::vector<unsigned char>& d) {
+  DicomFileCheck out;
+  if (d.size() < 8) return out;
+  const unsigned group = d[0] | (d[1] << 8), element = d[2] | (d[3] << 8);
+  if (!(group == 0x0008 || (group == 0x0000 && element == 0x0000))) return out;
+  out.dicom = true;
+  const bool explicitVr = isUpper(d[4]) && isUpper(d[5]);
+  Walker w(d);
+  out.problem = datasetProblem(w, 0, d.size(), explicitVr ? "1.2.840.10008.1.2.1" : "1.2.840.10008.1.2", "");
+  if (!out.problem.empty()) out.problem = "a dataset without the DICOM preamble: " + out.problem;
+  return out;
+}
+
+}  // namespace
+
+DicomFileCheck checkDicomFile(const std::string& path) {
+  DicomFileCheck out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A file named .dcm too short for the preamble is a slice cut short, not some other
+  // file: GDCM would skip it and the series would lose a slice without a word.
+  std::string lower = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (d.size() < 132 && lower == ".dcm")
+    return {true, "truncated: " + std::to_string(d.size()) + " bytes, too short for a DICOM file"};
+  if (d.size() < 132 || d[128] != 'D' || d[129] != 'I' || d[130] != 'C' || d[131] != 'M') {
+    // The marker elsewhere near the start: a Part 10 file with bytes inserted or lost,
+    // which GDCM then parses from byte 0 (it allocated gigabytes on such a file).
+    const std::string start(d.begin(), d.begin() + static_cast<long>(std::min<std::size_t>(d.size(), 1024)));
+    const std::size_t marker = start.find("DICM");
+    if (marker != std::string::npos && marker != 128)
+      return {true, "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)"};
+    return checkBareDataset(d);
+  }
+  out.dicom = true;
+  Walker w(d);
+  std::string syntax, sopClass;
+  std::size_t at = 132;
+  try {
+    // File meta information: group 0002, explicit VR little endian.
+    while (true) {
+      w.need(at, 8, 0x00020000u);
+      if (w.u16(at) != 0x0002) break;
+      const std::size_t before = at;
+      at = w.dataset(at, at + 1, true, 1);  // one element (the loop stops after it)
+      const std::uint32_t tag = (static_cast<std::uint32_t>(w.u16(before)) << 16) | w.u16(before + 2);
+      if (tag == 0x00020010u || tag == 0x00020002u) {
+        std::string& text = tag == 0x00020010u ? syntax : sopClass;
+        text.assign(d.begin() + static_cast<long>(before + 8), d.begin() + static_cast<long>(at));
+        while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
+      }
+    }
+  } catch (const Problem& p) {
+    out.problem = p.text;
+    return out;
+  }
+  // Part 10 requires the transfer syntax; without it GDCM guesses the encoding and
+  // asserts (aborting the process) on the first element it cannot parse.
+  if (syntax.empty()) out.problem = "no transfer syntax (0002,0010) in the file meta information";
+  else if (syntax != "1.2.840.10008.1.2.2")  // explicit big endian (retired): GDCM decides
+    out.problem = datasetProblem(w, at, d.size(), syntax, sopClass);
+  return out;
 }
 
 }  // namespace dsc::detail

@@ -6,8 +6,9 @@
 #include <sstream>
 
 #include <itkGDCMImageIO.h>
-#include <itkGDCMSeriesFileNames.h>
 #include <itkImageSeriesReader.h>
+
+#include <gdcmSerieHelper.h>
 
 #include "DicomFileCheck.h"
 #include "HeaderText.h"
@@ -22,6 +23,37 @@ std::string tag(itk::GDCMImageIO& io, const char* key) {
   std::string value;
   return io.GetValueFromTag(key, value) ? trim(value) : std::string();
 }
+
+// GDCM's grouping of files into series (SeriesInstanceUID refined by the series details
+// ITK's GDCMSeriesFileNames uses) and its slice order, over a list of files rather than
+// a directory scan.
+class FileListSeries : private gdcm::SerieHelper {
+ public:
+  FileListSeries() {
+    SetUseSeriesDetails(true);
+    CreateDefaultUniqueSeriesIdentifier();
+  }
+  void add(const std::string& file) { AddFileName(file); }
+
+  std::vector<std::string> seriesIdentifiers() {
+    std::vector<std::string> ids;
+    for (gdcm::FileList* set = GetFirstSingleSerieUIDFileSet(); set; set = GetNextSingleSerieUIDFileSet())
+      if (!set->empty()) ids.push_back(CreateUniqueSeriesIdentifier(set->front()));
+    return ids;
+  }
+
+  // The files of series `id`, ordered along the slice normal (or by instance number).
+  std::vector<std::string> fileNames(const std::string& id) {
+    std::vector<std::string> names;
+    for (gdcm::FileList* set = GetFirstSingleSerieUIDFileSet(); set; set = GetNextSingleSerieUIDFileSet()) {
+      if (set->empty() || CreateUniqueSeriesIdentifier(set->front()) != id) continue;
+      OrderFileList(set);
+      for (const auto& f : *set) names.push_back(f->filename);
+      break;
+    }
+    return names;
+  }
+};
 
 struct Candidate {
   std::string identifier;  // GDCMSeriesFileNames's series identifier
@@ -106,30 +138,32 @@ std::string listSeries(const std::vector<Candidate>& candidates) {
 }  // namespace
 
 LoadedImage readDicomDirectory(const std::string& dir, const ReadOptions& options) {
-  // Every DICOM file under dir is checked before GDCM scans the folder: GDCM aborts the
-  // process on some truncated files and reads others as if whole.
+  // Every file under dir is checked before GDCM sees it, and GDCM is given only the DICOM
+  // files that pass: it aborts the process on some hostile files, allocates gigabytes for
+  // others, and reads truncated ones as if whole.
+  std::vector<std::string> files;
   std::error_code ec;
   for (auto it = std::filesystem::recursive_directory_iterator(
            dir, std::filesystem::directory_options::skip_permission_denied, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
     std::error_code typeError;
     if (!it->is_regular_file(typeError)) continue;
-    const std::string problem = dicomStructureProblem(it->path().string());
-    if (!problem.empty())
-      throw InputError(it->path().string() + ": " + problem + " (a truncated or corrupt DICOM file: remove it or repair it)");
+    const DicomFileCheck check = checkDicomFile(it->path().string());
+    if (!check.problem.empty())
+      throw InputError(it->path().string() + ": " + check.problem + " (a truncated or corrupt DICOM file: remove it or repair it)");
+    if (check.dicom) files.push_back(it->path().string());
   }
-  auto names = itk::GDCMSeriesFileNames::New();
-  names->SetUseSeriesDetails(true);
-  names->SetRecursive(true);
-  names->SetDirectory(dir);
-  const std::vector<std::string> identifiers = names->GetSeriesUIDs();
+  std::sort(files.begin(), files.end());  // the directory's order is the file system's
+  FileListSeries names;
+  for (const std::string& f : files) names.add(f);
+  const std::vector<std::string> identifiers = names.seriesIdentifiers();
   if (identifiers.empty()) throw InputError(dir + ": directory holds no DICOM series");
 
   std::vector<Candidate> candidates;
   for (const auto& id : identifiers) {
     Candidate c;
     c.identifier = id;
-    c.files = names->GetFileNames(id);
+    c.files = names.fileNames(id);
     if (c.files.empty()) continue;
     auto io = itk::GDCMImageIO::New();
     io->SetFileName(c.files.front());
