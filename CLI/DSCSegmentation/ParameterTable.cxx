@@ -3,6 +3,8 @@
 #include <sstream>
 
 #include "Version.h"
+#include "dsc/segmentation/ParameterRanges.h"
+#include "dsc/segmentation/Segmentation.h"
 
 // The walkthrough as installed (CMake defines it from the install prefix).
 #ifndef DSCSEG_DOCUMENTATION_URL
@@ -14,7 +16,7 @@ namespace dsc::cli {
 namespace {
 
 ParameterSpec flagged(const char* group, ParamKind kind, const char* name, const char* flag, const char* label,
-                      const char* description, const char* defaultValue, const char* hint) {
+                      const std::string& description, const std::string& defaultValue, const char* hint) {
   ParameterSpec p;
   p.group = group;
   p.kind = kind;
@@ -27,7 +29,7 @@ ParameterSpec flagged(const char* group, ParamKind kind, const char* name, const
   return p;
 }
 
-ParameterSpec constrained(ParameterSpec p, const char* minimum, const char* maximum, const char* step) {
+ParameterSpec constrained(ParameterSpec p, const std::string& minimum, const std::string& maximum, const char* step) {
   p.hasConstraints = true;
   p.minimum = minimum;
   p.maximum = maximum;
@@ -96,37 +98,44 @@ std::vector<ParameterSpec> buildTable() {
     t.push_back(p);
   }
 
-  // The segmentation.
-  t.push_back(constrained(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
-                                  "Number of phases N (2..255 on the command line), or 0 (auto on the command "
-                                  "line): chosen from the image, 2 to 6, as the count of distinct modes of its "
-                                  "smoothed histogram",
-                                  "3", "N|auto"),
-                          "0", "20", "1"));
-  t.push_back(constrained(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",
-                                  "Weight of the interface area in voxel units (0..1000 on the command line): "
-                                  "larger values give smoother, simpler interfaces",
-                                  "0.1", "A"),
-                          "0", "10", "0.01"));
-  t.push_back(constrained(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
-                                  "Initial edge length in voxel lengths (cube root of the voxel volume; 0.5..100 on "
-                                  "the command line); 0 = from the image: 2 for a sharp image (no partial volume or "
-                                  "blur) whose noise is low against the contrast between phases, 3 otherwise",
-                                  "0", "F"),
-                          "0", "20", "0.5"));
-  t.push_back(constrained(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
-                                  "Iteration cap (0..100000 on the command line)", "200", "N"),
-                          "0", "5000", "10"));
-  t.push_back(constrained(flagged("segmentation", K::Integer, "threads", "threads", "Threads",
-                                  "Worker threads (0 = all cores; 0..4096 on the command line); the result is the "
-                                  "same for every count",
-                                  "0", "N"),
-                          "0", "256", "1"));
-  t.push_back(constrained(flagged("segmentation", K::Double, "memoryLimit", "memory-limit", "Memory limit (MB)",
-                                  "Memory the run may reach, in MB (0 = what the machine has free when it starts); "
-                                  "a mesh that would need more is refused at once with its estimate",
-                                  "0", "MB"),
-                          "0", "1000000", "100"));
+  // The segmentation: defaults from SegmentationParameters{}, ranges from ParameterRanges.h.
+  const SegmentationParameters defaults;
+  const auto bounded = [](ParameterSpec p, const ParameterRange& r, double minimum, const char* step) {
+    return constrained(std::move(p), numberText(minimum), numberText(r.maximum), step);
+  };
+  t.push_back(bounded(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
+                              "Number of phases N (" + rangeText(ranges::phases) +
+                                  "), or 0 (auto on the command line): chosen from the image, 2 to 6, as the "
+                                  "count of distinct modes of its smoothed histogram",
+                              std::to_string(defaults.phases), "N|auto"),
+                      ranges::phases, 0, "1"));
+  t.push_back(bounded(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",
+                              "Weight of the interface area in voxel units (" + rangeText(ranges::alpha) +
+                                  "): larger values give smoother, simpler interfaces",
+                              numberText(defaults.alpha), "A"),
+                      ranges::alpha, ranges::alpha.minimum, "0.01"));
+  t.push_back(bounded(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
+                              "Initial edge length in voxel lengths (cube root of the voxel volume; " +
+                                  rangeText(ranges::edgeVoxels) +
+                                  "); 0 = from the image: 2 for a sharp image (no partial volume or blur) whose "
+                                  "noise is low against the contrast between phases, 3 otherwise",
+                              numberText(defaults.edgeLength), "F"),
+                      ranges::edgeVoxels, 0, "0.5"));
+  t.push_back(bounded(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
+                              "Iteration cap (" + rangeText(ranges::maxIterations) + ")",
+                              std::to_string(defaults.maxIterations), "N"),
+                      ranges::maxIterations, ranges::maxIterations.minimum, "10"));
+  t.push_back(bounded(flagged("segmentation", K::Integer, "threads", "threads", "Threads",
+                              "Worker threads (0 = all cores; " + rangeText(ranges::threads) +
+                                  "); the result is the same for every count",
+                              std::to_string(defaults.threads), "N"),
+                      ranges::threads, ranges::threads.minimum, "1"));
+  t.push_back(bounded(flagged("segmentation", K::Double, "memoryLimit", "memory-limit", "Memory limit (MB)",
+                              "Memory the run may reach, in MB (0 = what the machine has free when it starts; " +
+                                  rangeText(ranges::memoryLimitMB) +
+                                  "); a mesh that would need more is refused at once with its estimate",
+                              numberText(defaults.memoryLimitMB), "MB"),
+                      ranges::memoryLimitMB, ranges::memoryLimitMB.minimum, "100"));
 
   // Intensity rescaling (advanced).
   t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",
@@ -140,9 +149,11 @@ std::vector<ParameterSpec> buildTable() {
                       "lo,hi"));
 
   // Advanced.
-  t.push_back(constrained(flagged("advanced", K::Integer, "relabelInterval", "relabel-interval", "Relabel interval",
-                                  "Relabel tetrahedra every N iterations, 0 = never", "5", "N"),
-                          "0", "100", "1"));
+  t.push_back(bounded(flagged("advanced", K::Integer, "relabelInterval", "relabel-interval", "Relabel interval",
+                              "Relabel tetrahedra every N iterations, 0 = never (" +
+                                  rangeText(ranges::relabelInterval) + ")",
+                              std::to_string(defaults.relabelInterval), "N"),
+                      ranges::relabelInterval, ranges::relabelInterval.minimum, "1"));
   t.push_back(choice("advanced", "init", "init", "Initialisation",
                      "Initial labels from thresholds: mixture (Gaussian mixture) or otsu (multi-level Otsu)",
                      {"mixture", "otsu"}));

@@ -14,10 +14,19 @@
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/image/PhaseCount.h"
+#include "dsc/segmentation/ParameterRanges.h"
 
 namespace dsc::cli {
 
 namespace {
+
+void requireInRange(const ParameterRange& r, double v, const char* option, const char* note) {
+  if (!inRange(r, v)) {
+    std::ostringstream msg;
+    msg << option << ": must be in " << rangeText(r) << note << ", got " << v;
+    throw ParameterError(msg.str());
+  }
+}
 
 // The TCLAP arguments built from the parameter table, looked up by table name.
 class TableArguments {
@@ -115,9 +124,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (o.output.empty() && !o.info)
     throw ParameterError("missing OUTPUT.vtu, the mesh to write (--info alone describes the input; see --help)");
   o.phases = a.integer("phases");
-  if ((o.phases < 2 && o.phases != kAutoPhases) || o.phases > 255) {
-    throw ParameterError("--phases: N must be 2..255 or auto, got " + std::to_string(o.phases));
-  }
+  if (o.phases != kAutoPhases && !inRange(ranges::phases, o.phases))
+    throw ParameterError("--phases: N must be " + rangeText(ranges::phases) + " or auto, got " + std::to_string(o.phases));
   o.seriesUid = a.text("seriesUid");
   o.rescale.method = parseRescaleMethod(a.text("rescale"));
   if (a.isSet("window")) {
@@ -153,28 +161,23 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     o.spacing = std::array<double, 3>{v[0], v[1], v[2]};
   }
   o.alpha = a.number("alpha");
-  if (!(o.alpha >= 0.0 && o.alpha <= 1e3)) throw ParameterError("--alpha: must be in [0, 1000]");
+  requireInRange(ranges::alpha, o.alpha, "--alpha", "");
   o.edgeLength = a.number("edgeLength");
-  if (a.isSet("edgeLength") && !(o.edgeLength > 0.0 && o.edgeLength < 1e6))
-    throw ParameterError("--edge-length: must be a length in (0, 1e6) mm");
+  if (a.isSet("edgeLength") && !(o.edgeLength > 0.0 && inRange(ranges::edgeLength, o.edgeLength)))
+    throw ParameterError("--edge-length: must be a length in (0, " + numberText(ranges::edgeLength.maximum) + "] mm");
   if (a.isSet("edgeVoxels")) {
     if (a.isSet("edgeLength")) throw ParameterError("--edge-length and --edge-voxels exclude each other");
     o.edgeVoxels = a.number("edgeVoxels");
-    if (!(o.edgeVoxels == 0.0 || (o.edgeVoxels >= 0.5 && o.edgeVoxels <= 100.0)))
-      throw ParameterError("--edge-voxels: must be 0 (from the image) or in [0.5, 100] voxel lengths");
+    if (o.edgeVoxels != 0.0) requireInRange(ranges::edgeVoxels, o.edgeVoxels, "--edge-voxels", " (or 0: from the image)");
   }
   o.threads = a.integer("threads");
-  if (o.threads < 0 || o.threads > kMaxThreads)
-    throw ParameterError("--threads: must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
+  requireInRange(ranges::threads, o.threads, "--threads", " (0 = all cores)");
   o.memoryLimit = a.number("memoryLimit");
-  if (!(o.memoryLimit >= 0.0 && o.memoryLimit <= 1e9))
-    throw ParameterError("--memory-limit: must be in [0, 1e9] MB (0 = what the machine has free)");
+  requireInRange(ranges::memoryLimitMB, o.memoryLimit, "--memory-limit", " (0 = what the machine has free)");
   o.maxIterations = a.integer("maxIterations");
-  if (o.maxIterations < 0 || o.maxIterations > 100000)
-    throw ParameterError("--max-iterations: must be in 0..100000");
+  requireInRange(ranges::maxIterations, o.maxIterations, "--max-iterations", "");
   o.relabelInterval = a.integer("relabelInterval");
-  if (o.relabelInterval < 0 || o.relabelInterval > 100000)
-    throw ParameterError("--relabel-interval: must be in 0..100000");
+  requireInRange(ranges::relabelInterval, o.relabelInterval, "--relabel-interval", " (0 = never)");
   if (a.text("init") == "otsu") o.otsuInit = true;
   else if (a.text("init") != "mixture") throw ParameterError("--init: mixture or otsu, got " + a.text("init"));
   o.fairing = !a.flag("noFairing");

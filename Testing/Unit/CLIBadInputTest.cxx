@@ -431,7 +431,7 @@ TEST_F(CLIBadInput, AbsurdSpacingsWindowsAndEdgesAreRefusedCleanly) {
   expectError(run + "--spacing 1e300,1,1", "voxel spacing must lie in");
   expectError(run + "--spacing 0.001,1,1000", "resample the volume first");
   expectError(run + "--edge-length 1e-9", "edge length too small");
-  expectError(run + "--edge-length 1e9", "(0, 1e6) mm");
+  expectError(run + "--edge-length 1e9", "(0, 1e6] mm");
   expectError(run + "--phases ''", "--phases");
   expectError(run + "--window 5,6", "leaves no voxel inside");
   for (const std::string& args : {run + "--edge-length 1e-9", run + "--spacing 1e300,1,1"}) {

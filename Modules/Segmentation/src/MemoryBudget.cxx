@@ -5,11 +5,13 @@
 
 #include "dsc/Error.h"
 #include "dsc/SystemMemory.h"
+#include "dsc/segmentation/ParameterRanges.h"
 
 namespace dsc {
 
 MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) {
-  if (!(limitMB >= 0.0 && limitMB <= 1e9)) throw ParameterError("memory limit must be in [0, 1e9] MB (0 = what is available)");
+  if (!inRange(ranges::memoryLimitMB, limitMB))
+    throw ParameterError("memory limit must be in " + rangeText(ranges::memoryLimitMB) + " (0 = what is available)");
   MemoryBudget b;
   b.voxels = voxels;
   if (limitMB > 0.0) {

@@ -16,6 +16,7 @@
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/MemoryBudget.h"
+#include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/DataTerm.h"
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/PhaseWarnings.h"
@@ -32,14 +33,20 @@ double since(Clock::time_point t0) {
 }
 
 void validateParameters(const SegmentationParameters& p, const ImageGeometry& g) {
-  if ((p.phases < 2 && p.phases != kAutoPhases) || p.phases > 255)
-    throw ParameterError("phases must be in 2..255 (or automatic for intensities)");
+  const auto require = [](const ParameterRange& r, double v, const char* note) {
+    if (!inRange(r, v)) {
+      std::ostringstream msg;
+      msg << r.name << " must be in " << rangeText(r) << note << ", got " << v;
+      throw ParameterError(msg.str());
+    }
+  };
+  if (p.phases != kAutoPhases) require(ranges::phases, p.phases, " (or automatic for intensities)");
   if (p.phases == kAutoPhases && (p.autoMaxPhases < 2 || p.autoMaxPhases > 20))
     throw ParameterError("the automatic phase count's maximum must be in 2..20");
-  if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("alpha must be in [0, 1e6)");
-  if (!(p.edgeLength >= 0.0)) throw ParameterError("edge length must be positive");
-  if (p.maxIterations < 0 || p.maxIterations > 1000000)
-    throw ParameterError("max iterations must be in 0..1000000");
+  require(ranges::alpha, p.alpha, "");
+  require(ranges::edgeLength, p.edgeLength, " (0 = from the image)");
+  require(ranges::maxIterations, p.maxIterations, "");
+  require(ranges::relabelInterval, p.relabelInterval, " (0 = never)");
   if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
   if (!(p.freezeDisplacement >= 0.0 && p.freezeDisplacement < 1.0))
     throw ParameterError("freeze displacement must be in [0, 1) voxel lengths");

@@ -1,0 +1,33 @@
+#include "dsc/segmentation/ParameterRanges.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace dsc {
+
+bool inRange(const ParameterRange& r, double v) {
+  return v >= r.minimum && v <= r.maximum && (!r.integer || std::floor(v) == v);
+}
+
+std::string numberText(double v) {
+  std::ostringstream os;
+  os << v;
+  std::string t = os.str();  // "1e+06" -> "1e6"
+  const std::size_t e = t.find("e+");
+  if (e != std::string::npos) {
+    std::size_t digits = e + 2;
+    while (digits + 1 < t.size() && t[digits] == '0') ++digits;
+    t = t.substr(0, e + 1) + t.substr(digits);
+  }
+  return t;
+}
+
+std::string rangeText(const ParameterRange& r) {
+  std::ostringstream os;
+  if (r.integer) os << numberText(r.minimum) << ".." << numberText(r.maximum);
+  else os << '[' << numberText(r.minimum) << ", " << numberText(r.maximum) << ']';
+  if (*r.unit) os << ' ' << r.unit;
+  return os.str();
+}
+
+}  // namespace dsc
