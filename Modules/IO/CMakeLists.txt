@@ -7,6 +7,7 @@ add_library(dscio
   src/HeaderText.cxx
   src/DetachedData.cxx
   src/NrrdHeaderCheck.cxx
+  src/MetaImageHeaderCheck.cxx
   src/DataSizeCheck.cxx
   src/TiffPageCheck.cxx
   src/DicomSeriesReader.cxx

@@ -313,3 +313,19 @@ TEST(ImageReader, DicomDatasetsWithoutPreambleAreReadAndChecked) {
   dsc::test::writeBytes(slices[1], bytes.substr(0, bytes.size() - 100));
   expectInputError(series, "a dataset without the DICOM preamble: truncated");
 }
+
+// MetaIO copies a field name, read up to the next '=' across lines, into a fixed buffer:
+// a header line without '=' before binary data is refused before it parses the header.
+TEST(ImageReader, MetaImageHeaderLinesMetaIOCannotParseAreRefused) {
+  dsc::test::TempDir dir;
+  const std::string head = "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n";
+  dsc::test::writeBytes(dir.file("spliced.mha"), head + "ElementDataFile " + std::string(600, '\x7f') + "\n= x\n");
+  expectInputError(dir.file("spliced.mha"), "header line 5 is not a 'Name = Value' field");
+  dsc::test::writeBytes(dir.file("long.mhd"), head + std::string(300, 'N') + " = 1\nElementDataFile = LOCAL\n");
+  expectInputError(dir.file("long.mhd"), "header line 5 has a field name of 300 characters");
+  dsc::test::writeBytes(dir.file("endless.mha"), head);
+  expectInputError(dir.file("endless.mha"), "no ElementDataFile");
+  // A whole header with its data reads.
+  dsc::test::writeBytes(dir.file("good.mha"), head + "ElementDataFile = LOCAL\n" + std::string(8, '\x01'));
+  EXPECT_EQ(dsc::readImage(dir.file("good.mha")).volume.voxels.size(), 8u);
+}

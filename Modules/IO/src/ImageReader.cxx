@@ -15,6 +15,7 @@
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomSeriesReader.h"
+#include "MetaImageHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
 #include "StderrCapture.h"
 #include "TiffPageCheck.h"
@@ -41,9 +42,12 @@ std::string formatName(const itk::ImageIOBase& io) {
 
 LoadedImage readImageFile(const std::string& path) {
   // Before ITK picks a reader: its probes parse the header already (libtiff follows a
-  // looping or bogus page chain for ever, NrrdIO aborts on a long unparsable line). Both
-  // checks go by the file's magic bytes, not its name.
+  // looping or bogus page chain for ever, NrrdIO and MetaIO abort on a long unparsable
+  // line). The NRRD and TIFF checks go by the file's magic bytes, the MetaImage one by
+  // its name (as MetaIO does).
   if (const std::string problem = detail::nrrdHeaderProblem(path); !problem.empty())
+    throw InputError(path + ": " + problem);
+  if (const std::string problem = detail::metaImageHeaderProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
   if (const std::string problem = detail::tiffPageProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);

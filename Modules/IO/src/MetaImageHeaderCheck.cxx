@@ -1,0 +1,46 @@
+#include "MetaImageHeaderCheck.h"
+
+#include <cctype>
+
+#include "HeaderText.h"
+
+namespace dsc::detail {
+
+namespace {
+
+bool endsWithNoCase(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  for (std::size_t i = 0; i < suffix.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string metaImageHeaderProblem(const std::string& path) {
+  if (!endsWithNoCase(path, ".mha") && !endsWithNoCase(path, ".mhd")) return "";
+  const std::string text = readHeaderText(path);
+  if (text.empty()) return "";  // empty or unreadable: the reader says so
+  constexpr std::size_t kMaxLine = 1000, kMaxName = 200;
+  std::size_t at = 0;
+  for (int number = 1; at < text.size(); ++number) {
+    std::size_t eol = text.find('\n', at);
+    if (eol == std::string::npos) eol = text.size();
+    std::string line = text.substr(at, eol - at);
+    at = eol + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty()) continue;
+    const std::string where = "header line " + std::to_string(number);
+    if (line.size() > kMaxLine) return where + " is longer than " + std::to_string(kMaxLine) + " characters";
+    const std::size_t eq = line.find('=');
+    if (eq == std::string::npos) return where + " is not a 'Name = Value' field";
+    const std::string name = trim(line.substr(0, eq));
+    if (name.empty() || name.size() > kMaxName)
+      return where + " has a field name of " + std::to_string(name.size()) + " characters (1 to " +
+             std::to_string(kMaxName) + ")";
+    if (name == "ElementDataFile") return "";  // the last field: the data follow
+  }
+  return "the header has no ElementDataFile field (its last line)";
+}
+
+}  // namespace dsc::detail
