@@ -94,6 +94,7 @@ dscseg_add_gtest(MeshQualityPassTest SOURCES MeshQualityPassTest.cxx LIBS dscmes
 # line Slicer builds, progress tags, return parameters, SIGTERM.
 dscseg_add_gtest(SlicerCLITest SOURCES SlicerCLITest.cxx LIBS dsccommon)
 add_dependencies(SlicerCLITest DSCSegmentation DSCPhantom)
+dscseg_add_gtest(ParameterAgreementTest SOURCES ParameterAgreementTest.cxx LIBS dscsegcli dscitk)
 dscseg_add_gtest(RealDataSegmentationTest SOURCES RealDataSegmentationTest.cxx LIBS dscsegmentation dscio)
 
 # The optional TetGen (AGPL-3.0) component.

@@ -303,6 +303,7 @@ TEST(ImageReader, DicomDatasetsWithoutPreambleAreReadAndChecked) {
                              static_cast<std::size_t>(static_cast<unsigned char>(bytes[141])) << 8;
     dsc::test::writeBytes(slice, bytes.substr(144 + groupLength));  // the dataset alone
   }
+  expectInputError(slices[0], "a single DICOM file; give the directory");
   const dsc::LoadedImage bare = dsc::readImage(series);
   EXPECT_EQ(bare.volume.geometry.size, whole.volume.geometry.size);
   EXPECT_EQ(bare.volume.voxels, whole.volume.voxels);

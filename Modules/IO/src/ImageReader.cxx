@@ -14,6 +14,7 @@
 
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
+#include "DicomFileCheck.h"
 #include "DicomSeriesReader.h"
 #include "MetaImageHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
@@ -51,6 +52,10 @@ LoadedImage readImageFile(const std::string& path) {
     throw InputError(path + ": " + problem);
   if (const std::string problem = detail::tiffPageProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
+  // DICOM by the structure walk, never by GDCM's probe: GDCM's factory is not
+  // registered, as its probe parses any file and allocates what hostile bytes ask for.
+  if (detail::checkDicomFile(path).dicom)
+    throw InputError(path + ": a single DICOM file; give the directory that holds the series");
   detail::requireSafeDetachedData(path);
   itk::ImageIOBase::Pointer io =
       itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
@@ -65,9 +70,6 @@ LoadedImage readImageFile(const std::string& path) {
     io->ReadImageInformation();
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path + ": cannot read the " + out.info.format + " header: " + detail::describe(e));
-  }
-  if (out.info.format == "DICOM") {
-    throw InputError(path + ": a single DICOM file; give the directory that holds the series");
   }
   out.info.pixelType = itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType());
   const unsigned dims = io->GetNumberOfDimensions();

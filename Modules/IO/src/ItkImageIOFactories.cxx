@@ -3,7 +3,6 @@
 #include <cstdarg>
 #include <mutex>
 
-#include <itkGDCMImageIOFactory.h>
 #include <itkMetaImageIOFactory.h>
 #include <itkNiftiImageIOFactory.h>
 #include <itkNrrdImageIOFactory.h>
@@ -31,7 +30,8 @@ void registerImageIOFactories() {
     itk::NiftiImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();
     itk::TIFFImageIOFactory::RegisterOneFactory();
-    itk::GDCMImageIOFactory::RegisterOneFactory();
+    // No GDCM factory: DICOM series are read through GDCMImageIO directly, after the
+    // structure walk (DicomSeriesReader.cxx), and its probe would parse every other file.
   });
 }
 

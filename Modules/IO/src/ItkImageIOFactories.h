@@ -3,8 +3,9 @@
 
 namespace dsc::detail {
 
-// Registers NRRD, NIfTI, MetaImage, TIFF and GDCM once per process (thread-safe), and
-// switches off ITK's warning output (stderr), which would break the one-line errors.
+// Registers NRRD, NIfTI, MetaImage and TIFF once per process (thread-safe; DICOM goes
+// through GDCMImageIO directly), and switches off ITK's warning output (stderr), which
+// would break the one-line errors.
 void registerImageIOFactories();
 
 }  // namespace dsc::detail
