@@ -32,6 +32,9 @@ void requireInRange(const ParameterRange& r, double v, const char* option, const
 class TableArguments {
  public:
   explicit TableArguments(TCLAP::CmdLine& cmd) {
+    // TCLAP remembers an optional positional (OUTPUT) process-wide and refuses every
+    // positional after it, also in the next parse: each parse starts afresh.
+    TCLAP::OptionalUnlabeledTracker::alreadyOptional() = false;
     for (const ParameterSpec& p : parameterTable()) {
       std::string help = p.description;
       if (!p.defaultValue.empty() && p.kind != ParamKind::Boolean) help += " (default " + p.defaultValue + ")";

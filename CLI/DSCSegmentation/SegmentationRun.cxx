@@ -7,6 +7,7 @@
 
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
+#include "dsc/image/ProbabilityMaps.h"
 #include "dsc/io/ImageReader.h"
 #include "itkDSCSegmentationImageFilter.h"
 #include "RunControl.h"
@@ -73,30 +74,18 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
     }
   } else {
     filter->SetUseProbabilityInputs(true);
-    std::vector<float> sums;
-    for (std::size_t k = 0; k < o.probability.size(); ++k) {
-      const LoadedImage map = readImage(o.probability[k]);
-      if (!(map.volume.geometry == input.image.volume.geometry))
-        throw InputError(o.probability[k] + ": probability map does not share the input's geometry");
-      for (float x : map.volume.voxels)
-        if (!(x >= 0.0f && x <= 1.0f))
-          throw InputError(o.probability[k] + ": probability values must lie in [0, 1]");
-      if (sums.empty()) sums.assign(map.volume.voxels.size(), 0.0f);
-      for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += map.volume.voxels[i];
-      filter->SetInput(static_cast<unsigned>(k), detail::toItk(map.volume));
+    std::vector<LoadedImage> maps;
+    for (const std::string& path : o.probability) maps.push_back(readImage(path));
+    std::vector<const FloatVolume*> volumes;
+    for (const LoadedImage& m : maps) volumes.push_back(&m.volume);
+    const ProbabilityMapSummary summary = checkProbabilityMaps(volumes, input.image.volume.geometry, o.probability);
+    if (summary.farFromPartition())
+      std::cerr << "DSCSegmentation: note: the probability maps do not sum to 1 at " << summary.voxelsOffOne << " of "
+                << summary.voxels << " voxels (mean sum " << summary.meanSum << ")" << std::endl;
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      filter->SetInput(static_cast<unsigned>(k), detail::toItk(maps[k].volume));
+      maps[k] = LoadedImage{};  // the filter holds its copy
     }
-    // Maps that are zero everywhere hold no phase; maps far from summing to 1 are
-    // probably not one map per phase (the model still runs: it compares them).
-    double total = 0.0;
-    long off = 0;
-    for (float v : sums) {
-      total += v;
-      off += std::abs(v - 1.0f) > 0.05f ? 1 : 0;
-    }
-    if (!(total > 0.0)) throw InputError(o.probability[0] + ": the probability maps are zero everywhere");
-    if (off > static_cast<long>(sums.size() / 100))
-      std::cerr << "DSCSegmentation: note: the probability maps do not sum to 1 at " << off << " of " << sums.size()
-                << " voxels (mean sum " << total / static_cast<double>(sums.size()) << ")" << std::endl;
   }
   auto observer = ProgressObserver::New();
   observer->SetReporter(progress);

@@ -9,6 +9,7 @@ add_library(dscimage
   src/MixtureThresholds.cxx
   src/PhaseCount.cxx
   src/PaddingMask.cxx
+  src/ProbabilityMaps.cxx
 )
 dscseg_library(dscimage Image)
 target_link_libraries(dscimage PUBLIC dsccommon)

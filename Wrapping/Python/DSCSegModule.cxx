@@ -1,6 +1,8 @@
-// dscseg: the segmentation for Python. A numpy volume in (indexed [k, j, i], as
-// SimpleITK's GetArrayFromImage and nibabel's transposed arrays give it), the labelled
-// mesh in physical LPS coordinates and the label map out.
+// dscseg: the segmentation for Python. A numpy volume (or one probability map per phase)
+// in, indexed [k, j, i] as SimpleITK's GetArrayFromImage and nibabel's transposed arrays
+// give it; the labelled mesh in physical LPS coordinates, the label map, the
+// measurements and the run's statistics out. Defaults and ranges are the library's.
+#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -8,9 +10,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "dsc/Error.h"
+#include "dsc/export/MeshExport.h"
 #include "dsc/image/IntensityRescale.h"
+#include "dsc/image/ProbabilityMaps.h"
+#include "dsc/mesh/Measures.h"
+#include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/segmentation/Segmentation.h"
 
@@ -20,20 +27,26 @@ namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
-py::dict segment(const FloatArray& image, int phases, double alpha, double edgeLength,
-                 int maxIterations, std::array<double, 3> spacing, std::array<double, 3> origin,
-                 std::array<double, 9> direction, bool rescale, bool fairing,
-                 const std::string& sampling, int threads, double memoryLimitMB) {
-  if (image.ndim() != 3) throw py::value_error("image must be a 3-D array indexed [k, j, i]");
+const dsc::SegmentationParameters kDefaults{};
+
+// Raised when the progress callback returns False.
+struct Cancelled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+dsc::FloatVolume volumeOf(const FloatArray& a, const dsc::ImageGeometry& g, const char* what) {
+  if (a.ndim() != 3) throw py::value_error(std::string(what) + " must be a 3-D array indexed [k, j, i]");
   dsc::FloatVolume v;
-  v.geometry.size = {static_cast<int>(image.shape(2)), static_cast<int>(image.shape(1)),
-                     static_cast<int>(image.shape(0))};
-  v.geometry.spacing = spacing;
-  v.geometry.origin = origin;
-  v.geometry.direction = direction;
-  v.voxels.assign(image.data(), image.data() + image.size());
-  if (v.voxels.empty()) throw py::value_error("image is empty");
-  // The CLI's checks and rescaling: finite values, some contrast, min-max onto [0, 1].
+  v.geometry = g;
+  v.geometry.size = {static_cast<int>(a.shape(2)), static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0))};
+  v.voxels.assign(a.data(), a.data() + a.size());
+  if (v.voxels.empty()) throw py::value_error(std::string(what) + " is empty");
+  return v;
+}
+
+// The CLI's checks and rescaling of an intensity image: finite values, some contrast,
+// min-max onto [0, 1].
+void prepareIntensities(dsc::FloatVolume& v, bool rescale) {
   for (float x : v.voxels)
     if (!std::isfinite(x)) throw dsc::InputError("image: NaN or infinite voxels");
   if (rescale) {
@@ -43,6 +56,68 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
     if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
     if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
   }
+}
+
+py::dict measurementsOf(const dsc::Complex& c) {
+  py::dict m;
+  m["volumes"] = dsc::labelVolumes(c);  // mm^3 per label
+  py::list areas;
+  for (const dsc::InterfacePatch& p : dsc::interfaceAreas(c)) areas.append(py::make_tuple(p.a, p.b, p.area));
+  m["interface_areas"] = areas;  // (a, b, mm^2), a < b
+  py::list junctions;
+  for (const dsc::JunctionLine& j : dsc::junctionLengthsByLabels(c)) junctions.append(py::make_tuple(j.labels, j.length));
+  m["junction_lengths"] = junctions;  // (labels meeting, mm)
+  m["junction_length"] = dsc::junctionLength(c);
+  m["components"] = dsc::componentsPerLabel(c);
+  return m;
+}
+
+py::dict statsOf(const dsc::SegmentationStats& s) {
+  py::dict d;
+  d["iterations"] = s.iterations;
+  d["converged"] = s.converged;
+  d["phases"] = s.phases;
+  d["edge_length"] = s.edgeLength;
+  d["sampling"] = s.nearestSampling ? "nearest" : "linear";
+  d["initial_tetrahedra"] = s.initialTetrahedra;
+  d["relabelled"] = s.relabelled;
+  d["energy_external"] = s.energyExternal;
+  d["energy_internal"] = s.energyInternal;
+  d["excluded_voxels"] = s.excludedVoxels;
+  d["seconds_forces"] = s.secondsForces;
+  d["seconds_mesh"] = s.secondsMesh;
+  d["seconds_relabel"] = s.secondsRelabel;
+  d["seconds_labelling"] = s.secondsLabelling;
+  d["warnings"] = s.warnings;
+  return d;
+}
+
+py::dict segment(const py::object& input, int phases, double alpha, double edgeLength, int maxIterations,
+                 std::array<double, 3> spacing, std::array<double, 3> origin, std::array<double, 9> direction,
+                 bool rescale, const std::string& init, bool fairing, const std::string& sampling, int threads,
+                 double memoryLimitMB, const std::optional<py::function>& progress) {
+  dsc::ImageGeometry g;
+  g.spacing = spacing;
+  g.origin = origin;
+  g.direction = direction;
+  // An array: intensities. A list or tuple of arrays: one probability map per phase.
+  const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
+  std::vector<dsc::FloatVolume> maps;
+  dsc::FloatVolume image;
+  if (probabilities) {
+    for (const py::handle& m : input) maps.push_back(volumeOf(m.cast<FloatArray>(), g, "each probability map"));
+    std::vector<const dsc::FloatVolume*> views;
+    for (const dsc::FloatVolume& m : maps) views.push_back(&m);
+    if (maps.empty()) throw dsc::InputError("the probability model needs at least two maps, one per phase");
+    dsc::checkProbabilityMaps(views, maps.front().geometry);
+    if (phases != 0 && phases != kDefaults.phases && static_cast<std::size_t>(phases) != maps.size())
+      throw dsc::ParameterError("one probability map per phase (phases=" + std::to_string(phases) + ", " +
+                                std::to_string(maps.size()) + " maps)");
+    phases = static_cast<int>(maps.size());
+  } else {
+    image = volumeOf(input.cast<FloatArray>(), g, "image");
+    prepareIntensities(image, rescale);
+  }
   dsc::SegmentationParameters p;
   p.phases = phases;
   p.alpha = alpha;
@@ -51,15 +126,43 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   p.interfaceFairing = fairing;
   p.threads = threads;
   p.memoryLimitMB = memoryLimitMB;
+  if (init == "otsu") p.initialisation = dsc::Initialisation::Otsu;
+  else if (init != "mixture") throw py::value_error("init must be mixture or otsu");
   if (sampling == "linear") p.sampling = dsc::Sampling::Linear;
   else if (sampling == "nearest") p.sampling = dsc::Sampling::Nearest;
   else if (sampling != "auto") throw py::value_error("sampling must be auto, linear or nearest");
-  const dsc::ImageGeometry geometry = v.geometry;
+
+  // Ctrl-C (and the callback) are heard at every progress report: the run stops there
+  // and the Python exception is raised once the library has returned.
+  std::optional<py::error_already_set> pending;
+  bool cancelled = false;
+  const dsc::ProgressCallback report = [&](double fraction, const dsc::IterationReport& r) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (progress) {
+        const py::object go = (*progress)(fraction, r.iteration);
+        if (!go.is_none() && !go.cast<bool>()) {
+          cancelled = true;
+          return false;
+        }
+      }
+    } catch (py::error_already_set& e) {
+      pending.emplace(std::move(e));
+      return false;
+    }
+    return true;
+  };
+  const dsc::ImageGeometry geometry = probabilities ? maps.front().geometry : image.geometry;
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
-    r = dsc::segmentIntensity(std::move(v), p);  // no copy: the volume becomes the model's
+    r = probabilities ? dsc::segmentProbabilities(maps, p, report)
+                      : dsc::segmentIntensity(std::move(image), p, report);  // the volume becomes the model's
   }
+  if (pending) throw std::move(*pending);
+  if (cancelled || r.stats.aborted) throw Cancelled("the segmentation was cancelled by the progress callback");
+
   const dsc::TetMesh m = dsc::physicalTetMesh(r.complex, geometry);
   py::array_t<double> points({static_cast<py::ssize_t>(m.points.size()), py::ssize_t(3)});
   py::array_t<int> tets({static_cast<py::ssize_t>(m.tets.size()), py::ssize_t(4)});
@@ -67,7 +170,9 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   std::copy(&m.points[0][0], &m.points[0][0] + 3 * m.points.size(), points.mutable_data());
   std::copy(&m.tets[0][0], &m.tets[0][0] + 4 * m.tets.size(), tets.mutable_data());
   std::copy(m.labels.begin(), m.labels.end(), labels.mutable_data());
-  py::array_t<std::uint8_t> labelmap({image.shape(0), image.shape(1), image.shape(2)});
+  const auto& size = geometry.size;
+  py::array_t<std::uint8_t> labelmap({static_cast<py::ssize_t>(size[2]), static_cast<py::ssize_t>(size[1]),
+                                      static_cast<py::ssize_t>(size[0])});
   std::copy(r.voxels.labels.begin(), r.voxels.labels.end(), labelmap.mutable_data());
   py::dict out;
   out["points"] = points;
@@ -81,32 +186,131 @@ py::dict segment(const FloatArray& image, int phases, double alpha, double edgeL
   out["phases"] = r.stats.phases;
   out["sampling"] = r.stats.nearestSampling ? "nearest" : "linear";
   out["edge_length_used"] = r.stats.edgeLength;
+  out["measurements"] = measurementsOf(r.complex);
+  out["stats"] = statsOf(r.stats);
   return out;
+}
+
+// The TetMesh of a result dict (points, tetrahedra, labels), checked.
+dsc::TetMesh meshOf(const py::dict& result, const std::vector<std::string>& phaseNames) {
+  for (const char* key : {"points", "tetrahedra", "labels"})
+    if (!result.contains(key)) throw py::value_error(std::string("result has no '") + key + "'");
+  const auto points = result["points"].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  const auto tets = result["tetrahedra"].cast<py::array_t<int, py::array::c_style | py::array::forcecast>>();
+  const auto labels = result["labels"].cast<py::array_t<int, py::array::c_style | py::array::forcecast>>();
+  if (points.ndim() != 2 || points.shape(1) != 3) throw py::value_error("points must be an n x 3 array");
+  if (tets.ndim() != 2 || tets.shape(1) != 4) throw py::value_error("tetrahedra must be an m x 4 array");
+  if (labels.ndim() != 1 || labels.shape(0) != tets.shape(0)) throw py::value_error("one label per tetrahedron");
+  dsc::TetMesh m;
+  m.points.resize(static_cast<std::size_t>(points.shape(0)));
+  std::copy(points.data(), points.data() + points.size(), &m.points[0][0]);
+  m.tets.resize(static_cast<std::size_t>(tets.shape(0)));
+  std::copy(tets.data(), tets.data() + tets.size(), &m.tets[0][0]);
+  for (const auto& t : m.tets)
+    for (const int v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= m.points.size()) throw py::value_error("a vertex index out of range");
+  m.labels.assign(labels.data(), labels.data() + labels.size());
+  for (const int l : m.labels)
+    if (l < 0 || l > 255) throw py::value_error("labels must lie in 0..255");
+  for (const std::string& name : phaseNames) m.phases.push_back({name, {1, 1, 1, 1}});
+  return m;
+}
+
+void writeResult(const py::dict& result, const std::string& path, const std::vector<std::string>& phaseNames) {
+  if (!dsc::isSupportedMeshExtension(path))
+    throw py::value_error(path + ": unsupported mesh format (use .vtu, .vtk, .msh, .inp, .mesh, .node, .feb, .xdmf, "
+                                 ".vtp, .stl or .obj)");
+  const dsc::TetMesh m = meshOf(result, phaseNames);
+  py::gil_scoped_release release;
+  dsc::writeMesh(m, path);
+}
+
+py::object toMeshio(const py::dict& result) {
+  const py::module_ meshio = py::module_::import("meshio");
+  py::list cells;
+  cells.append(py::make_tuple("tetra", result["tetrahedra"]));
+  py::dict cellData;
+  py::list labels;
+  labels.append(result["labels"]);
+  cellData["labels"] = labels;
+  return meshio.attr("Mesh")(result["points"], cells, py::arg("cell_data") = cellData);
+}
+
+py::dict rangeDict(const dsc::ParameterRange& r) {
+  py::dict d;
+  d["minimum"] = r.minimum;
+  d["maximum"] = r.maximum;
+  d["integer"] = r.integer;
+  d["unit"] = r.unit;
+  return d;
 }
 
 }  // namespace
 
 PYBIND11_MODULE(dscseg, m) {
   m.doc() = "DSCSeg: multi-phase segmentation of a volume into a labelled tetrahedral mesh";
-  m.def("segment", &segment, py::arg("image"), py::arg("phases") = 3, py::arg("alpha") = 0.1,
-        py::arg("edge_length") = 0.0, py::arg("max_iterations") = 200,
-        py::arg("spacing") = std::array<double, 3>{1, 1, 1},
-        py::arg("origin") = std::array<double, 3>{0, 0, 0},
-        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
-        py::arg("rescale") = true, py::arg("fairing") = true, py::arg("sampling") = "auto",
-        py::arg("threads") = 0, py::arg("memory_limit_mb") = 0.0,
+  const dsc::SegmentationParameters& d = kDefaults;
+  m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
+        py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
+        py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
+        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("rescale") = true,
+        py::arg("init") = d.initialisation == dsc::Initialisation::Otsu ? "otsu" : "mixture",
+        py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = "auto", py::arg("threads") = d.threads,
+        py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
         "Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
-        "image's histogram modes, 2 to 6). Returns a dict:\n"
-        "points (n x 3, LPS mm), tetrahedra (m x 4, positively oriented), labels (m),\n"
-        "labelmap (same shape as image, uint8; 0 = darkest phase), means, iterations,\n"
-        "converged, phases, warnings (a lost phase, or means the noise cannot tell apart),\n"
-        "sampling and edge_length_used (what the defaults became). edge_length 0 =\n"
-        "from the image (2 voxel lengths for a sharp image of low noise, 3 otherwise); fairing = the final\n"
+        "image's histogram modes, 2 to 6), or, given a list of arrays, runs the probability\n"
+        "model on them (one map per phase, values in [0, 1], on one grid; phases = their\n"
+        "number). Returns a dict: points (n x 3, LPS mm), tetrahedra (m x 4, positively\n"
+        "oriented), labels (m), labelmap (same shape as image, uint8; 0 = darkest phase),\n"
+        "means, iterations, converged, phases, warnings (a lost phase, or means the noise\n"
+        "cannot tell apart), sampling and edge_length_used (what the defaults became),\n"
+        "measurements (volumes in mm^3 per label, interface_areas as (a, b, mm^2),\n"
+        "junction_lengths as (labels, mm), junction_length, components per label) and stats.\n"
+        "edge_length 0 = from the image (2 voxel lengths for a sharp image of low noise, 3\n"
+        "otherwise); init = mixture (Gaussian mixture) or otsu; fairing = the final\n"
         "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
-        "images, trilinear for partial-volume ones), linear or nearest; threads = worker threads\n"
-        "(0 = all cores; the result is the same for every count); memory_limit_mb = memory\n"
-        "the run may reach (0 = what the machine has free; a mesh needing more raises\n"
-        "ValueError with its estimate). Raises ValueError on bad input.");
+        "images, trilinear for partial-volume ones), linear or nearest; threads = worker\n"
+        "threads (0 = all cores; the result is the same for every count); memory_limit_mb =\n"
+        "memory the run may reach (0 = what the machine has free; a mesh needing more raises\n"
+        "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
+        "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
+        "too (KeyboardInterrupt). Raises ValueError on bad input.");
+  m.def("write", &writeResult, py::arg("result"), py::arg("path"), py::arg("phase_names") = std::vector<std::string>{},
+        "Writes the mesh of a segment() result to path, in the format its extension names:\n"
+        ".vtu .vtk .msh .inp .mesh .node .feb .xdmf (volume meshes), .vtp .stl .obj\n"
+        "(per-phase surfaces), as the command line's --export does. The file appears whole\n"
+        "or not at all.");
+  m.def("to_meshio", &toMeshio, py::arg("result"),
+        "The mesh of a segment() result as a meshio.Mesh (cells 'tetra', cell data 'labels').");
+  m.def(
+      "defaults",
+      [] {
+        py::dict out;
+        out["phases"] = kDefaults.phases;
+        out["alpha"] = kDefaults.alpha;
+        out["edge_length"] = kDefaults.edgeLength;
+        out["max_iterations"] = kDefaults.maxIterations;
+        out["threads"] = kDefaults.threads;
+        out["memory_limit_mb"] = kDefaults.memoryLimitMB;
+        out["fairing"] = kDefaults.interfaceFairing;
+        return out;
+      },
+      "The library's defaults (SegmentationParameters), as segment() uses them.");
+  m.def(
+      "ranges",
+      [] {
+        py::dict out;
+        out["phases"] = rangeDict(dsc::ranges::phases);
+        out["alpha"] = rangeDict(dsc::ranges::alpha);
+        out["edge_length"] = rangeDict(dsc::ranges::edgeLength);
+        out["max_iterations"] = rangeDict(dsc::ranges::maxIterations);
+        out["threads"] = rangeDict(dsc::ranges::threads);
+        out["memory_limit_mb"] = rangeDict(dsc::ranges::memoryLimitMB);
+        return out;
+      },
+      "The allowed range of each parameter (outside it segment() raises ValueError).");
   py::register_exception<dsc::ParameterError>(m, "ParameterError", PyExc_ValueError);
   py::register_exception<dsc::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<dsc::OutputError>(m, "OutputError", PyExc_OSError);
+  py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
 }

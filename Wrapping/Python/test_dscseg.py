@@ -1,6 +1,13 @@
 """The Python binding end to end on a small generated volume (run by CTest)."""
 import multiprocessing
+import os
+import re
+import signal
+import subprocess
 import sys
+import tempfile
+import threading
+import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -91,8 +98,104 @@ def main():
     auto = dscseg.segment(image, phases=0, spacing=spacing)
     assert auto["phases"] == 3, auto["phases"]
     assert auto["warnings"] == [], auto["warnings"]
+    check_measurements_and_exports(out, box)
+    check_probability_maps(truth, spacing)
+    check_progress_and_interrupt(image, spacing)
+    check_defaults_agree_with_the_command_line()
     print(f"python binding: {len(t)} tetrahedra, {correct * 100:.2f} % correct voxels")
     return 0
+
+
+def check_measurements_and_exports(out, box):
+    m = out["measurements"]
+    assert abs(sum(m["volumes"]) - box.prod()) < 1e-6 * box.prod(), "the phases' volumes fill the box"
+    assert all(area > 0 for _, _, area in m["interface_areas"]), m["interface_areas"]
+    assert {(a, b) for a, b, _ in m["interface_areas"]} >= {(0, 2), (0, 1)}, m["interface_areas"]
+    assert abs(sum(length for _, length in m["junction_lengths"]) - m["junction_length"]) < 1e-9
+    assert m["components"][2] == 1, m["components"]
+    assert out["stats"]["iterations"] == out["iterations"] and out["stats"]["phases"] == 3
+    mesh = dscseg.to_meshio(out)
+    assert len(mesh.cells[0].data) == len(out["tetrahedra"]) and mesh.cells[0].type == "tetra"
+    assert list(mesh.cell_data["labels"][0]) == list(out["labels"])
+    import meshio
+    with tempfile.TemporaryDirectory() as d:
+        dscseg.write(out, os.path.join(d, "m.vtu"), phase_names=["air", "tissue", "bone"])
+        # .vtu as Slicer and ParaView read it (VTK's reader; meshio 5 cannot read appended raw data).
+        import vtk
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(os.path.join(d, "m.vtu"))
+        reader.Update()
+        grid = reader.GetOutput()
+        assert grid.GetNumberOfCells() == len(out["tetrahedra"]), grid.GetNumberOfCells()
+        assert grid.GetCellData().GetArray("labels").GetRange() == (0.0, 2.0)
+        dscseg.write(out, os.path.join(d, "m.msh"))
+        back = meshio.read(os.path.join(d, "m.msh"))
+        assert len(back.cells_dict["tetra"]) == len(out["tetrahedra"])
+        for bad in [os.path.join(d, "m.xyz"), os.path.join(d, "no", "such", "dir", "m.vtu")]:
+            try:
+                dscseg.write(out, bad)
+                raise AssertionError(f"{bad} must be refused")
+            except (ValueError, OSError):
+                pass
+        assert sorted(os.listdir(d)) == ["m.msh", "m.vtu"], os.listdir(d)
+
+
+def check_probability_maps(truth, spacing):
+    maps = [np.where(truth == k, 0.8, 0.1).astype(np.float32) for k in range(3)]
+    out = dscseg.segment(maps, spacing=spacing)
+    assert out["phases"] == 3
+    assert float(np.mean(out["labelmap"] == truth)) > 0.97
+    for bad in [[maps[0]], [maps[0], maps[1][:-1]], [maps[0], np.full_like(maps[1], np.nan)],
+                [np.zeros_like(maps[0]), np.zeros_like(maps[1])], [maps[0] * 2, maps[1]]]:
+        try:
+            dscseg.segment(bad, spacing=spacing)
+            raise AssertionError("bad probability maps must be refused")
+        except ValueError:
+            pass
+
+
+def check_progress_and_interrupt(image, spacing):
+    seen = []
+    dscseg.segment(image, spacing=spacing, progress=lambda f, it: seen.append(f))
+    assert seen and seen == sorted(seen) and 0.0 <= seen[0] and seen[-1] <= 1.0, seen[:5]
+    try:
+        dscseg.segment(image, spacing=spacing, progress=lambda f, it: it < 2)
+        raise AssertionError("a callback returning False stops the run")
+    except dscseg.Cancelled:
+        pass
+    # Ctrl-C in a notebook or a terminal: SIGINT during a run raises KeyboardInterrupt.
+    big = np.tile(image, (2, 2, 2))
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        dscseg.segment(big, max_iterations=100000)
+        raise AssertionError("SIGINT must stop the run")
+    except KeyboardInterrupt:
+        pass
+    finally:
+        timer.cancel()
+
+
+def check_defaults_agree_with_the_command_line():
+    """The Python signature, dscseg.defaults(), the CLI and its Slicer XML: one set of defaults."""
+    signature = dscseg.segment.__doc__.splitlines()[0]
+    declared = dict(re.findall(r"(\w+): \w+ = ([^,)]+)", signature))
+    defaults = dscseg.defaults()
+    for name, value in defaults.items():
+        assert name in declared, (name, signature)
+        assert str(value) == declared[name], (name, value, declared[name])
+    binary = os.environ.get("DSCSEG_BIN")
+    if not binary:
+        return
+    xml = ET.fromstring(subprocess.run([os.path.join(binary, "DSCSegmentation"), "--xml"], check=True,
+                                       capture_output=True, text=True).stdout)
+    flags = {e.findtext("longflag"): e for e in xml.iter() if e.findtext("longflag")}
+    ranges = dscseg.ranges()
+    for py_name, flag in [("phases", "phases"), ("alpha", "alpha"), ("max_iterations", "max_iterations"),
+                          ("threads", "threads"), ("memory_limit_mb", "memory_limit")]:
+        e = flags[flag]
+        assert float(e.findtext("default")) == float(defaults[py_name]), (flag, e.findtext("default"))
+        assert float(e.findtext("constraints/maximum")) == ranges[py_name]["maximum"], flag
 
 
 if __name__ == "__main__":
