@@ -8,6 +8,7 @@ add_library(dscio
   src/DetachedData.cxx
   src/NrrdHeaderCheck.cxx
   src/MetaImageHeaderCheck.cxx
+  src/NiftiHeaderCheck.cxx
   src/DataSizeCheck.cxx
   src/TiffPageCheck.cxx
   src/DicomSeriesReader.cxx

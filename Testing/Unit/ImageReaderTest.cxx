@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -329,4 +330,31 @@ TEST(ImageReader, MetaImageHeaderLinesMetaIOCannotParseAreRefused) {
   // A whole header with its data reads.
   dsc::test::writeBytes(dir.file("good.mha"), head + "ElementDataFile = LOCAL\n" + std::string(8, '\x01'));
   EXPECT_EQ(dsc::readImage(dir.file("good.mha")).volume.voxels.size(), 8u);
+}
+
+// niftilib's orientation (an SVD) never returns on some sform and qform values: headers
+// with denormal, infinite or absurd orientation values are refused before ITK reads them.
+TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
+  dsc::test::TempDir dir;
+  dsc::FloatVolume v;
+  v.geometry.size = {4, 4, 4};
+  v.voxels.resize(64);
+  for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<float>(i % 7);
+  const std::string good = dir.file("good.nii");
+  dsc::writeVolume(v, good);
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const auto patched = [&](const std::string& name, std::size_t at, float value) {
+    std::string b = bytes;
+    b[254] = 1;  // sform_code
+    b[255] = 0;
+    std::memcpy(&b[at], &value, 4);
+    dsc::test::writeBytes(dir.file(name), b);
+    return dir.file(name);
+  };
+  EXPECT_EQ(dsc::readImage(patched("sform.nii", 292, 12.5f)).volume.voxels, v.voxels);  // srow_x[3], an offset
+  expectInputError(patched("denormal.nii", 292, 3.4e-43f), "the sform (srow_x[3]) holds a denormal number");
+  expectInputError(patched("far.nii", 292, 5.8e13f), "the sform (srow_x[3]) holds 5.8e+13, beyond 1e9");
+  expectInputError(patched("nan.nii", 80, std::nanf("")), "the voxel size (pixdim[1]) is not finite");
 }

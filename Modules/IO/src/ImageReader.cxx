@@ -17,6 +17,7 @@
 #include "DicomFileCheck.h"
 #include "DicomSeriesReader.h"
 #include "MetaImageHeaderCheck.h"
+#include "NiftiHeaderCheck.h"
 #include "NrrdHeaderCheck.h"
 #include "StderrCapture.h"
 #include "TiffPageCheck.h"
@@ -44,11 +45,13 @@ std::string formatName(const itk::ImageIOBase& io) {
 LoadedImage readImageFile(const std::string& path) {
   // Before ITK picks a reader: its probes parse the header already (libtiff follows a
   // looping or bogus page chain for ever, NrrdIO and MetaIO abort on a long unparsable
-  // line). The NRRD and TIFF checks go by the file's magic bytes, the MetaImage one by
-  // its name (as MetaIO does).
+  // line, niftilib's orientation never returns on denormals). The NRRD and TIFF checks
+  // go by the file's magic bytes, the MetaImage and NIfTI ones by its name (as ITK does).
   if (const std::string problem = detail::nrrdHeaderProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
   if (const std::string problem = detail::metaImageHeaderProblem(path); !problem.empty())
+    throw InputError(path + ": " + problem);
+  if (const std::string problem = detail::niftiHeaderProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
   if (const std::string problem = detail::tiffPageProblem(path); !problem.empty())
     throw InputError(path + ": " + problem);
