@@ -15,7 +15,7 @@ CoarseningStats coarsen(Complex& c, const CoarseningParameters& p, CoarseningMem
   cp.minQuality = p.minQuality;
   cp.preserveInterface = true;  // internal: u off the interface; interface: the rules below
   cp.flatCosine = 0.0;          // flatness is judged by the mean curvature instead
-  cp.minInterfaceAngle = p.minInterfaceAngle * kPi / 180.0;
+  cp.minInterfaceAngleRadians = p.minInterfaceAngleDegrees * kPi / 180.0;
   static thread_local std::vector<Vertex> nbrs;
   static thread_local std::vector<std::pair<double, Vertex>> candidates;
   for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {

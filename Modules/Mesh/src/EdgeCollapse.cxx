@@ -183,13 +183,13 @@ bool keepsInterface(const Complex& c, Vertex u, Vertex v, const Vec3& at,
       if (n0.isZero()) n0 = n;
       else if (std::abs(n.dot(n0)) < p.flatCosine) return false;
       // The face after the collapse, with u at v's position.
-      if (p.minInterfaceAngle > 0.0 && c.localIndex(t, v) < 0) {
+      if (p.minInterfaceAngleRadians > 0.0 && c.localIndex(t, v) < 0) {
         Vec3 q[3];
         for (int k = 0; k < 3; ++k) {
           const Vertex w(tv[f[k]]);
           q[k] = w == u ? at : c.position(w);
         }
-        if (triangleMinAngle(q[0], q[1], q[2]) < p.minInterfaceAngle) return false;
+        if (triangleMinAngle(q[0], q[1], q[2]) < p.minInterfaceAngleRadians) return false;
       }
     }
   }

@@ -19,7 +19,7 @@ struct CoarseningParameters {
   // Interface vertices with |mean curvature| below this (1 / length, engine units) may
   // go; the paper's 0.03 per voxel is 0.03 / voxelLength here.
   double maxMeanCurvature = 0.03;
-  double minInterfaceAngle = 10.0;  // degrees, every new interface triangle
+  double minInterfaceAngleDegrees = 10.0;  // every new interface triangle
   int candidates = 3;               // shortest edges tried per vertex
 };
 

@@ -17,7 +17,7 @@ struct CollapseParameters {
   double flatCosine = 0.995;
   // With preserveInterface: the smallest angle (radians) allowed in the new interface
   // triangles (0 = no check).
-  double minInterfaceAngle = 0.0;
+  double minInterfaceAngleRadians = 0.0;
 };
 
 // Combinatorial legality: the link condition Lk(u) ∩ Lk(v) = Lk(uv) in the complex
