@@ -10,6 +10,7 @@ add_library(dscsegcli STATIC
   StatsReport.cxx
   MeasurementsReport.cxx
   ParameterTable.cxx
+  HelpText.cxx
   RunControl.cxx
   FemStage.cxx
 )

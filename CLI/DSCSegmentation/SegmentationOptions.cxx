@@ -10,6 +10,7 @@
 #include "ErrorReporting.h"
 #include "Version.h"
 #include "FemStage.h"
+#include "HelpText.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
@@ -19,6 +20,13 @@
 namespace dsc::cli {
 
 namespace {
+
+// --help as HelpText.h writes it (TCLAP's own lists the options unordered, under the
+// program's full path).
+class GroupedHelp : public TCLAP::StdOutput {
+ public:
+  void usage(TCLAP::CmdLineInterface& cmd) override { std::cout << helpText(cmd.getProgramName()); }
+};
 
 void requireInRange(const ParameterRange& r, double v, const char* option, const char* note) {
   if (!inRange(r, v)) {
@@ -111,6 +119,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
                      "(Deformable Simplicial Complex, Mumford-Shah). Also a 3D Slicer CLI module (--xml).",
                      ' ', kVersion);
   cmd.setExceptionHandling(false);
+  GroupedHelp help;
+  cmd.setOutput(&help);
   TableArguments a(cmd);
   try {
     cmd.parse(args);

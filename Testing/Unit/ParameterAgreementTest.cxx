@@ -3,9 +3,12 @@
 // prints, what the Slicer module description offers, and what the ITK filter starts with.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "HelpText.h"
 #include "ParameterTable.h"
 #include "SegmentationOptions.h"
 #include "dsc/Error.h"
@@ -134,4 +137,32 @@ TEST(ParameterAgreement, ItkFilterStartsFromTheLibrarysDefaults) {
   EXPECT_EQ(static_cast<int>(f->GetNumberOfThreads()), kDefaults.threads);
   EXPECT_EQ(f->GetMemoryLimit(), kDefaults.memoryLimitMB);
   EXPECT_EQ(f->GetInterfaceFairing(), kDefaults.interfaceFairing);
+}
+
+TEST(ParameterAgreement, HelpListsEveryOptionOnceInItsGroup) {
+  std::map<std::string, int> seen;
+  for (const dsc::cli::HelpSection& s : dsc::cli::helpSections())
+    for (const std::string& flag : s.flags) {
+      EXPECT_NE(dsc::cli::findParameter(flag), nullptr) << flag << " is not an option";
+      ++seen[flag];
+    }
+  for (const dsc::cli::ParameterSpec& p : dsc::cli::parameterTable()) {
+    if (p.flag.empty()) continue;  // INPUT, OUTPUT
+    EXPECT_EQ(seen[p.flag], 1) << "--" << p.flag << " in " << seen[p.flag] << " help sections";
+  }
+  const std::string text = dsc::cli::helpText("/some/build/path/bin/DSCSegmentation");
+  EXPECT_EQ(text.rfind("Usage: DSCSegmentation INPUT OUTPUT.vtu", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(text.find("/some/build/path"), std::string::npos);
+  std::size_t last = 0;
+  for (const char* title : {"\nInput:", "\nModel:", "\nMesh:", "\nOutputs:", "\nFEM pass:", "\n3D Slicer", "\nExamples:"}) {
+    const std::size_t at = text.find(title);
+    EXPECT_NE(at, std::string::npos) << title;
+    EXPECT_GT(at, last) << title;
+    last = at;
+  }
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  DSCSegmentation", 0) == 0) continue;  // examples may run on
+    EXPECT_LE(line.size(), 80u) << line;
+  }
 }

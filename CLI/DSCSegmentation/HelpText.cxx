@@ -1,0 +1,84 @@
+#include "HelpText.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "ParameterTable.h"
+
+namespace dsc::cli {
+
+namespace {
+
+constexpr std::size_t kWidth = 80, kIndent = 28;
+
+// `text` wrapped at kWidth, every line after the first indented by `indent`.
+std::string wrapped(const std::string& text, std::size_t firstColumn, std::size_t indent = kIndent) {
+  std::istringstream words(text);
+  std::string word, out;
+  std::size_t column = firstColumn;
+  while (words >> word) {
+    if (column + 1 + word.size() > kWidth && column > indent) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    } else if (!out.empty()) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += word.size();
+  }
+  return out;
+}
+
+std::string optionLine(const ParameterSpec& p) {
+  std::string head = "  --" + p.flag;
+  if (p.kind != ParamKind::Boolean && !p.valueHint.empty()) head += " " + p.valueHint;
+  std::string description = p.description;
+  if (!p.defaultValue.empty() && p.kind != ParamKind::Boolean) description += " [" + p.defaultValue + "]";
+  if (head.size() + 1 >= kIndent) return head + "\n" + std::string(kIndent, ' ') + wrapped(description, kIndent) + "\n";
+  return head + std::string(kIndent - head.size(), ' ') + wrapped(description, kIndent) + "\n";
+}
+
+}  // namespace
+
+const std::vector<HelpSection>& helpSections() {
+  static const std::vector<HelpSection> sections = {
+      {"Input", {"info", "series-uid", "spacing", "rescale", "window", "percentiles", "probability"}},
+      {"Model", {"phases", "alpha", "init", "sampling", "no-fairing", "max-iterations", "relabel-interval"}},
+      {"Mesh", {"edge-length", "edge-voxels", "threads", "memory-limit"}},
+      {"Outputs", {"labelmap", "stats", "measurements", "preview", "export", "phase-names", "quiet"}},
+      {"FEM pass", {"fem-quality", "fem-min-dihedral", "fem-radius-edge"}},
+      {"3D Slicer (the module's command line)",
+       {"probability-1", "probability-2", "probability-3", "probability-4", "slicer-progress", "returnparameterfile",
+        "xml"}},
+  };
+  return sections;
+}
+
+std::string helpText(const std::string& program) {
+  const std::string name = std::filesystem::path(program).filename().string();
+  std::ostringstream os;
+  os << "Usage: " << name << " INPUT OUTPUT.vtu [options]\n"
+     << "       " << name << " INPUT --info [options]\n\n"
+     << wrapped("Segments a CT or MRI volume (NRRD, NIfTI, MetaImage, TIFF or a DICOM directory) into phases and "
+                "writes a labelled tetrahedral mesh of the whole image box in the input's physical LPS coordinates "
+                "(mm): a piecewise-constant Mumford-Shah model evolved on a Deformable Simplicial Complex. Values "
+                "follow an option after a space or '='; defaults in brackets.",
+                0, 0)
+     << "\n";
+  for (const HelpSection& s : helpSections()) {
+    os << "\n" << s.title << ":\n";
+    for (const std::string& flag : s.flags)
+      if (const ParameterSpec* p = findParameter(flag)) os << optionLine(*p);
+  }
+  os << "\nOther:\n"
+     << "  --help                    this text\n"
+     << "  --version                 the version\n"
+     << "\nExamples:\n"
+     << "  " << name << " ct.nrrd ct.vtu --phases 3 --labelmap ct_labels.nrrd --preview ct.png\n"
+     << "  " << name << " dicom_dir/ bone.vtu --phases auto --export bone.msh,bone.inp --measurements bone.csv\n"
+     << "  " << name << " ct.nii.gz --info --phases auto\n";
+  return os.str();
+}
+
+}  // namespace dsc::cli
