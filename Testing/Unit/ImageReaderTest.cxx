@@ -281,6 +281,9 @@ TEST(ImageReader, ADicomSliceWithoutFileMetaInformationIsRefused) {
                            static_cast<std::size_t>(static_cast<unsigned char>(bytes[141])) << 8;
   dsc::test::writeBytes(slice, bytes.substr(0, 132) + bytes.substr(144 + groupLength));
   expectInputError(series, "no transfer syntax");
+  // A few bytes appended, too few for an element: GDCM would read them as one and abort.
+  dsc::test::writeBytes(slice, bytes + std::string(5, '\0'));
+  expectInputError(series, "truncated: 5 bytes after element (7FE0,0010), too few for another");
 }
 
 // Datasets without preamble and file meta information (as old scanners wrote them) are

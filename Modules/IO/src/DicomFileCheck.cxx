@@ -50,7 +50,11 @@ class Walker {
     const bool delimited = end == std::string::npos;
     if (delimited) end = d_.size();
     while (at < end) {
-      if (!delimited && depth == 0 && end - at < 8) return end;  // trailing padding bytes
+      if (!delimited && depth == 0 && end - at < 8) {
+        // GDCM reads them as an element and asserts (aborting the process).
+        throw Problem{"truncated: " + std::to_string(end - at) + " bytes after element " + tagText(lastTag_) +
+                      ", too few for another"};
+      }
       need(at, 8, 0);
       const std::uint32_t tag = (static_cast<std::uint32_t>(u16(at)) << 16) | u16(at + 2);
       if (tag == kItemEnd || tag == kSequenceEnd) {
@@ -86,10 +90,12 @@ class Walker {
       if (length == kUndefined) {
         // A sequence of items (or encapsulated pixel data: items of fragments) up to its
         // delimiter; implicit-VR undefined lengths are sequences too.
+        if (depth == 0) lastTag_ = tag;
         at = items(value, explicitVr, depth + 1, tag);
         continue;
       }
       need(value, length, tag);
+      if (depth == 0) lastTag_ = tag;
       if (tag == kPixelData) pixelBytes_ = length;
       if (vr == "SQ") dataset(value, value + length, explicitVr, depth + 1);  // items of defined length
       if (tag == 0x00280010u && length == 2) rows_ = u16(value);
@@ -131,6 +137,7 @@ class Walker {
   }
 
   long rows_ = 0, columns_ = 0, bitsAllocated_ = 0, samples_ = 1, frames_ = 1;
+  std::uint32_t lastTag_ = 0;  // of the dataset's last element so far
   std::int64_t pixelBytes_ = -1;
   bool encapsulated_ = false;
 
