@@ -8,5 +8,5 @@ add_library(dscfem
   src/TetMeshQuality.cxx
 )
 dscseg_library(dscfem FEM)
-target_link_libraries(dscfem PUBLIC dscexport dsccommon PRIVATE dscseg_tetgen)
+target_link_libraries(dscfem PUBLIC dscexport dsccommon PRIVATE dscmesh dscseg_tetgen)  # the engine's geometry and face table
 dscseg_warnings(dscfem)

@@ -6,6 +6,7 @@ add_library(dscmesh
   src/EdgeCollapse.cxx
   src/EdgeRemoval.cxx
   src/EdgeSplit.cxx
+  src/FaceMatching.cxx
   src/Geometry.cxx
   src/InterfaceFairing.cxx
   src/InterfaceFan.cxx

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/mesh/FaceMatching.h"
+#include "dsc/mesh/Geometry.h"
 
 namespace dsc {
 
@@ -18,41 +20,26 @@ namespace {
 
 using Point = std::array<double, 3>;
 using Tetra = std::array<int, 4>;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
-// Local vertices of the face opposite local vertex i, ordered so that the right-hand
-// normal points out of a positively oriented tetrahedron.
-constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+// The engine's edge order of tetDihedralAngles: edge (i, j) with the other corners k, l;
+// its two faces are those opposite k and l.
+constexpr int kEdgeCorners[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
 
-Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Point cross(const Point& a, const Point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 vec(const Point& p) { return {p[0], p[1], p[2]}; }
 double orient(const Point& a, const Point& b, const Point& c, const Point& d) {
-  return dot(sub(b, a), cross(sub(c, a), sub(d, a)));
+  return orient3d(vec(a), vec(b), vec(c), vec(d));
 }
+std::array<double, 6> dihedralAngles(const std::array<Point, 4>& p) {
+  return tetDihedralAngles(vec(p[0]), vec(p[1]), vec(p[2]), vec(p[3]));
+}
+double squaredDistance(const Point& a, const Point& b) { return (vec(a) - vec(b)).squaredNorm(); }
 
-// Smallest and largest dihedral angle (radians) of a positively oriented tetrahedron:
-// the angle at the edge shared by faces i and j is pi minus the angle of their outward
-// normals.
+// Smallest and largest dihedral angle (radians) of a tetrahedron.
 void dihedralRange(const std::array<Point, 4>& p, double& lo, double& hi) {
-  std::array<Point, 4> n;
-  std::array<double, 4> len{};
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Point& a = p[static_cast<std::size_t>(kFace[i][0])];
-    n[i] = cross(sub(p[static_cast<std::size_t>(kFace[i][1])], a), sub(p[static_cast<std::size_t>(kFace[i][2])], a));
-    len[i] = std::sqrt(dot(n[i], n[i]));
-  }
-  lo = kPi;
-  hi = 0.0;
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = i + 1; j < 4; ++j) {
-      const double c = len[i] > 0.0 && len[j] > 0.0 ? dot(n[i], n[j]) / (len[i] * len[j]) : 1.0;
-      const double angle = kPi - std::acos(std::clamp(c, -1.0, 1.0));
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
-    }
+  const std::array<double, 6> a = dihedralAngles(p);
+  const auto [l, h] = std::minmax_element(a.begin(), a.end());
+  lo = *l;
+  hi = *h;
 }
 
 struct FaceKey {
@@ -76,32 +63,21 @@ struct FaceHash {
 using FaceSet = std::unordered_set<FaceKey, FaceHash>;
 
 FaceKey faceOf(const Tetra& t, int i) {
-  return faceKey(t[static_cast<std::size_t>(kFace[i][0])], t[static_cast<std::size_t>(kFace[i][1])],
-                 t[static_cast<std::size_t>(kFace[i][2])]);
+  return faceKey(t[static_cast<std::size_t>(kFaceVertex[i][0])], t[static_cast<std::size_t>(kFaceVertex[i][1])],
+                 t[static_cast<std::size_t>(kFaceVertex[i][2])]);
 }
 
 // Faces used by one tetrahedron or by two of different labels.
 FaceSet constrainedFaces(const TetMesh& m) {
-  struct Use {
-    FaceKey key;
-    int tet;
-  };
-  std::vector<Use> uses;
-  uses.reserve(m.tets.size() * 4);
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int i = 0; i < 4; ++i) uses.push_back({faceOf(m.tets[t], i), static_cast<int>(t)});
-  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
-    return std::tie(x.key.a, x.key.b, x.key.c) < std::tie(y.key.a, y.key.b, y.key.c);
-  });
+  std::vector<std::array<Index, 4>> across;
+  if (!matchFaces(m.tets, m.points.size(), nullptr, across))
+    throw ParameterError("removeSlivers: a face is shared by more than two tetrahedra");
   FaceSet out;
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i + 1;
-    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if (j - i > 2) throw ParameterError("removeSlivers: a face is shared by " + std::to_string(j - i) + " tetrahedra");
-    if (j - i == 1 || m.labels[static_cast<std::size_t>(uses[i].tet)] != m.labels[static_cast<std::size_t>(uses[i + 1].tet)])
-      out.insert(uses[i].key);
-    i = j;
-  }
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const Index n = across[t][static_cast<std::size_t>(i)];
+      if (n == kNoIndex || m.labels[static_cast<std::size_t>(n)] != m.labels[t]) out.insert(faceOf(m.tets[t], i));
+    }
   return out;
 }
 
@@ -110,20 +86,11 @@ FaceSet constrainedFaces(const TetMesh& m) {
 bool isForced(const TetMesh& m, const FaceSet& constrained, std::size_t t, double minAngle) {
   std::array<Point, 4> p;
   for (std::size_t k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.tets[t][k])];
-  std::array<Point, 4> n;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Point& a = p[static_cast<std::size_t>(kFace[i][0])];
-    n[i] = cross(sub(p[static_cast<std::size_t>(kFace[i][1])], a), sub(p[static_cast<std::size_t>(kFace[i][2])], a));
-  }
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double l = std::sqrt(dot(n[static_cast<std::size_t>(i)], n[static_cast<std::size_t>(i)]) *
-                                 dot(n[static_cast<std::size_t>(j)], n[static_cast<std::size_t>(j)]));
-      const double c = l > 0.0 ? dot(n[static_cast<std::size_t>(i)], n[static_cast<std::size_t>(j)]) / l : 1.0;
-      const double angle = kPi - std::acos(std::clamp(c, -1.0, 1.0));
-      if (angle < minAngle && constrained.count(faceOf(m.tets[t], i)) && constrained.count(faceOf(m.tets[t], j)))
-        return true;
-    }
+  const std::array<double, 6> angles = dihedralAngles(p);
+  for (std::size_t e = 0; e < 6; ++e)
+    if (angles[e] < minAngle && constrained.count(faceOf(m.tets[t], kEdgeCorners[e][2])) &&
+        constrained.count(faceOf(m.tets[t], kEdgeCorners[e][3])))
+      return true;
   return false;
 }
 
@@ -171,7 +138,7 @@ class SliverRemover {
     if (!(o > 0.0)) {
       double l2 = 0.0;
       for (std::size_t i = 0; i < 4; ++i)
-        for (std::size_t j = i + 1; j < 4; ++j) l2 += dot(sub(p[i], p[j]), sub(p[i], p[j]));
+        for (std::size_t j = i + 1; j < 4; ++j) l2 += squaredDistance(p[i], p[j]);
       l2 /= 6.0;
       return l2 > 0.0 && std::isfinite(o) ? -1.0 + o / (l2 * std::sqrt(l2)) : -2.0;
     }
@@ -208,8 +175,8 @@ class SliverRemover {
   // The tetrahedron across face i of t, or -1.
   int neighbour(int t, int i) const {
     const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
-    const int a = q[static_cast<std::size_t>(kFace[i][0])], b = q[static_cast<std::size_t>(kFace[i][1])],
-              c = q[static_cast<std::size_t>(kFace[i][2])];
+    const int a = q[static_cast<std::size_t>(kFaceVertex[i][0])], b = q[static_cast<std::size_t>(kFaceVertex[i][1])],
+              c = q[static_cast<std::size_t>(kFaceVertex[i][2])];
     for (const int u : stars_[static_cast<std::size_t>(a)])
       if (u != t && has(u, b) && has(u, c)) return u;
     return -1;
@@ -333,8 +300,8 @@ class SliverRemover {
     for (const int v : m_.tets[static_cast<std::size_t>(u)])
       if (!has(t, v)) b = v;
     // The face as seen from a, outward: counter-clockwise about the direction a -> b.
-    const int x = q[static_cast<std::size_t>(kFace[i][0])], y = q[static_cast<std::size_t>(kFace[i][1])],
-              z = q[static_cast<std::size_t>(kFace[i][2])];
+    const int x = q[static_cast<std::size_t>(kFaceVertex[i][0])], y = q[static_cast<std::size_t>(kFaceVertex[i][1])],
+              z = q[static_cast<std::size_t>(kFaceVertex[i][2])];
     c.kind = Candidate::FaceFlip;
     c.old = {t, u};
     c.fresh = {{a, b, x, y}, {a, b, y, z}, {a, b, z, x}};
@@ -368,7 +335,7 @@ class SliverRemover {
       q[static_cast<std::size_t>(e.second % 4)] = -1;
       shell.push_back(q);
       for (const int v : {k.a, k.b, k.c}) kept.insert(v);
-      size += std::sqrt(dot(sub(pt(k.a), pt(k.b)), sub(pt(k.a), pt(k.b))));
+      size += std::sqrt(squaredDistance(pt(k.a), pt(k.b)));
     }
     // Vertices inside the cavity disappear: only free ones may.
     for (const int t : tets)

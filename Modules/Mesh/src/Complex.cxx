@@ -70,52 +70,9 @@ std::uint8_t Complex::boxMaskOf(const Vec3& p) const {
 }
 
 void Complex::buildAdjacency() {
-  // Faces bucketed by their smallest vertex (a counting sort of 4 bytes per face rather
-  // than a sort of every face's record: on the initial lattice of a big image this was
-  // the run's memory peak), then matched within each bucket.
-  const std::size_t nv = pos_.size();
   if (tv_.size() >= (std::size_t{1} << 30)) throw ParameterError("Complex: more than 2^30 tetrahedra");
-  auto faceKey = [&](Index t, int i) {
-    const auto& f = kFaceVertex[i];
-    return sortedKey(tv_[t][f[0]], tv_[t][f[1]], tv_[t][f[2]]);
-  };
-  std::vector<std::uint32_t> start(nv + 1, 0);
-  for (Index t = 0; t < tetCapacity(); ++t) {
-    if (!talive_[t]) continue;
-    tn_[t] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
-    for (int i = 0; i < 4; ++i) ++start[static_cast<std::size_t>(faceKey(t, i)[0]) + 1];
-  }
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> faces(start[nv]);  // tet * 4 + face
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (Index t = 0; t < tetCapacity(); ++t)
-      if (talive_[t])
-        for (int i = 0; i < 4; ++i)
-          faces[fill[faceKey(t, i)[0]]++] = static_cast<std::uint32_t>(t) * 4u + static_cast<std::uint32_t>(i);
-  }
-  std::vector<FaceRecord> bucket;
-  for (std::size_t v = 0; v < nv; ++v) {
-    bucket.clear();
-    for (std::uint32_t k = start[v]; k < start[v + 1]; ++k) {
-      const Index t = static_cast<Index>(faces[k] / 4u);
-      const int i = static_cast<int>(faces[k] % 4u);
-      bucket.push_back({faceKey(t, i), t, i});
-    }
-    std::sort(bucket.begin(), bucket.end(), [](const FaceRecord& x, const FaceRecord& y) {
-      return x.key < y.key || (x.key == y.key && x.tet < y.tet);
-    });
-    for (std::size_t k = 0; k < bucket.size();) {
-      std::size_t e = k + 1;
-      while (e < bucket.size() && bucket[e].key == bucket[k].key) ++e;
-      if (e - k > 2) throw InternalError("Complex: a face is shared by more than two tetrahedra");
-      if (e - k == 2) {
-        tn_[bucket[k].tet][bucket[k].face] = bucket[k + 1].tet;
-        tn_[bucket[k + 1].tet][bucket[k + 1].face] = bucket[k].tet;
-      }
-      k = e;
-    }
-  }
+  if (!matchFaces(tv_, pos_.size(), &talive_, tn_))
+    throw InternalError("Complex: a face is shared by more than two tetrahedra");
   for (Index t = 0; t < tetCapacity(); ++t)
     if (talive_[t])
       for (Index v : tv_[t]) vtet_[v] = t;

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "dsc/mesh/FaceMatching.h"
 #include "dsc/mesh/Geometry.h"
 #include "dsc/mesh/Handles.h"
 
@@ -39,9 +40,6 @@ inline constexpr std::uint8_t fixedAxes(std::uint8_t boxMask) {
                                    ((boxMask & 0x30) ? 4 : 0));
 }
 
-// Local vertex indices of the face opposite local vertex i, ordered so that the face
-// normal (right-hand rule) points out of a positively oriented tetrahedron.
-inline constexpr int kFaceVertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
 // A new tetrahedron for replaceTets().
 struct TetSpec {
