@@ -360,4 +360,9 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
   expectInputError(patched("denormal.nii", 292, 3.4e-43f), "the sform (srow_x[3]) holds a denormal number");
   expectInputError(patched("far.nii", 292, 5.8e13f), "the sform (srow_x[3]) holds 5.8e+13, beyond 1e9");
   expectInputError(patched("nan.nii", 80, std::nanf("")), "the voxel size (pixdim[1]) is not finite");
+  // niftilib guessed at a header of another size and allocated what its fields said.
+  std::string b = bytes;
+  b[3] = '\xfe';
+  dsc::test::writeBytes(dir.file("size.nii"), b);
+  expectInputError(dir.file("size.nii"), "not a NIfTI or ANALYZE header (its size field is");
 }
