@@ -5,6 +5,7 @@
 #include <tclap/CmdLine.h>
 
 #include "CommaList.h"
+#include "SectionedHelp.h"
 #include "ErrorReporting.h"
 #include "Version.h"
 #include "dsc/Error.h"
@@ -51,6 +52,16 @@ PhantomCommandLine parse(int argc, char** argv) {
   TCLAP::ValueArg<unsigned long long> seed("", "seed", "Noise seed (default 1)", false, 1, "seed", cmd);
   TCLAP::ValueArg<int> supersampling("", "supersampling", "s^3 samples per voxel for intensities (default 1)", false, 1,
                                      "s", cmd);
+  dsc::cli::SectionedHelp help(
+      "IMAGE LABELS [options]",
+      {{"Outputs", {"image", "labels"}},
+       {"Content", {"layout", "phases", "intensities"}},
+       {"Geometry", {"size", "spacing", "origin", "direction"}},
+       {"Imaging", {"blur", "noise-variance", "seed", "supersampling"}}},
+      {"phantom.nrrd truth.nrrd --size 64 --noise-variance 0.01 --blur 0.7",
+       "ct.nii.gz truth.nii.gz --phases 4 --spacing 0.5,0.5,1.25 --origin -16,-16,0",
+       "electrode.nrrd electrode_truth.nrrd --layout electrode --size 128 --noise-variance 0.03 --blur 0.4"});
+  cmd.setOutput(&help);
   try {
     cmd.parse(argc, argv);
   } catch (const TCLAP::ExitException&) {

@@ -138,6 +138,25 @@ TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
 }
 
+// --help as a user reads it: the program as invoked, the options in groups, examples.
+TEST(CLI, HelpIsGroupedAndNamesTheProgram) {
+  const CommandResult phantom = runCommand(quote(kPhantom) + " --help");
+  EXPECT_EQ(phantom.exitCode, 0) << phantom.output;
+  EXPECT_EQ(phantom.output.rfind("Usage: DSCPhantom IMAGE LABELS [options]", 0), 0u) << phantom.output;
+  std::size_t last = 0;
+  for (const char* part : {"\nContent:", "--phases N", "\nGeometry:", "--size", "\nImaging:", "--noise-variance",
+                           "\nExamples:\n  DSCPhantom "}) {
+    const std::size_t at = phantom.output.find(part);
+    EXPECT_NE(at, std::string::npos) << part;
+    EXPECT_GT(at, last) << part;
+    last = at;
+  }
+  const CommandResult segmentation = runCommand(quote(kSegmentation) + " --help");
+  EXPECT_EQ(segmentation.exitCode, 0) << segmentation.output;
+  EXPECT_EQ(segmentation.output.rfind("Usage: DSCSegmentation INPUT OUTPUT.vtu [options]", 0), 0u);
+  EXPECT_NE(segmentation.output.find("\nFEM pass:\n  --fem-quality"), std::string::npos) << segmentation.output;
+}
+
 TEST(CLI, InfoDescribesAPhantomAndWritesNothing) {
   dsc::test::TempDir dir;
   const std::string image = dir.file("phantom.nrrd");

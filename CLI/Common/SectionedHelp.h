@@ -1,0 +1,32 @@
+// --help for a TCLAP command line as a user reads it: the program named as invoked, a
+// synopsis, the options in named sections (in the order given) with their descriptions
+// wrapped at 80 columns, and examples. TCLAP's own lists the options unordered under the
+// program's full path.
+#pragma once
+
+#include <tclap/CmdLine.h>
+
+#include <string>
+#include <vector>
+
+namespace dsc::cli {
+
+struct HelpGroup {
+  std::string title;
+  std::vector<std::string> flags;  // long names without "--"
+};
+
+class SectionedHelp : public TCLAP::StdOutput {
+ public:
+  // `synopsis` follows the program name ("IMAGE LABELS [options]"); each example line
+  // follows it too.
+  SectionedHelp(std::string synopsis, std::vector<HelpGroup> groups, std::vector<std::string> examples);
+  void usage(TCLAP::CmdLineInterface& cmd) override;
+
+ private:
+  std::string synopsis_;
+  std::vector<HelpGroup> groups_;
+  std::vector<std::string> examples_;
+};
+
+}  // namespace dsc::cli
