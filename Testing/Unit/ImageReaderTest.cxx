@@ -366,3 +366,29 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
   dsc::test::writeBytes(dir.file("size.nii"), b);
   expectInputError(dir.file("size.nii"), "not a NIfTI or ANALYZE header (its size field is");
 }
+
+// A few bytes under a header announcing a large volume: refused before ITK allocates it
+// (NrrdIO took 4 GB and 11 s to find a 100-byte file short).
+TEST(ImageReader, NrrdDataShorterThanItsHeaderAnnouncesIsRefusedBeforeAllocating) {
+  dsc::test::TempDir dir;
+  const std::string head = "NRRD0004\ntype: float\ndimension: 3\nsizes: 1000 1000 1000\nendian: little\n";
+  dsc::test::writeBytes(dir.file("raw.nrrd"), head + "encoding: raw\n\n0123456789");
+  expectInputError(dir.file("raw.nrrd"), "truncated: 10 bytes of voxel data where the header announces 4000000000");
+  dsc::test::writeBytes(dir.file("detached.nhdr"), head + "encoding: raw\ndata file: detached.raw\n");
+  dsc::test::writeBytes(dir.file("detached.raw"), std::string(100, '\0'));
+  expectInputError(dir.file("detached.nhdr"), "truncated: 100 bytes");
+  // A complete gzip NRRD of 2x2x2 reads; announced 1000^3, its 32 bytes are refused.
+  const std::string small = dir.file("small.nrrd");
+  dsc::FloatVolume v;
+  v.geometry.size = {2, 2, 2};
+  v.voxels = {0, 1, 2, 3, 4, 5, 6, 7};
+  dsc::writeVolume(v, small);
+  EXPECT_EQ(dsc::readImage(small).volume.voxels, v.voxels);
+  std::ifstream in(small, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t sizes = bytes.find("sizes: 2 2 2");
+  ASSERT_NE(sizes, std::string::npos);
+  bytes.replace(sizes, 12, "sizes: 1000 1000 1000");
+  dsc::test::writeBytes(dir.file("inflated.nrrd"), bytes);
+  expectInputError(dir.file("inflated.nrrd"), "truncated: 32 bytes of voxel data where the header announces 4000000000");
+}

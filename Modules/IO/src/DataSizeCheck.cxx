@@ -89,7 +89,7 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
 // Whether the deflate stream (gzip or zlib wrapper) at `offset` of `file` ends properly:
 // inflate reports Z_STREAM_END only after checking the trailer (CRC-32 and length for
 // gzip, Adler-32 for zlib), so a file cut anywhere, even in its last bytes, fails.
-bool deflateStreamEnds(const std::string& file, std::uint64_t offset) {
+bool deflateStreamEnds(const std::string& file, std::uint64_t offset, std::uint64_t* inflated = nullptr) {
   std::ifstream in(file, std::ios::binary);
   if (!in.seekg(static_cast<std::streamoff>(offset))) return false;
   z_stream z{};
@@ -108,6 +108,7 @@ bool deflateStreamEnds(const std::string& file, std::uint64_t offset) {
     code = inflate(&z, Z_NO_FLUSH);
     if (code == Z_BUF_ERROR) code = Z_OK;  // no progress possible without more input
   }
+  if (inflated) *inflated = static_cast<std::uint64_t>(z.total_out);
   inflateEnd(&z);
   return code == Z_STREAM_END;
 }
@@ -116,14 +117,20 @@ bool deflateStreamEnds(const std::string& file, std::uint64_t offset) {
   throw InputError(path + ": truncated or corrupt compressed voxel data (the stream does not end properly)");
 }
 
-void checkNrrd(const std::string& path) {
+// The voxel data of a raw or gzip NRRD must hold what its header announces: NrrdIO
+// allocates the whole volume before it finds the data short (4 GB for a 100-byte file).
+void checkNrrd(const std::string& path, std::uint64_t expected) {
   const std::string text = readHeaderText(path);
   const std::vector<HeaderField> fields = nrrdFields(text);
   const HeaderField* encoding = findField(fields, "encoding");
-  if (!encoding || (encoding->value != "gzip" && encoding->value != "gz")) return;  // raw: ITK checks the size
+  const bool gzip = encoding && (encoding->value == "gzip" || encoding->value == "gz");
+  const bool raw = encoding && encoding->value == "raw";
+  if (!gzip && !raw) return;  // text encodings: not comparable by size
   if (findField(fields, "byte skip") || findField(fields, "byteskip") || findField(fields, "line skip") ||
       findField(fields, "lineskip"))
     return;
+  std::string file = path;
+  std::uint64_t offset = 0;
   const HeaderField* dataFile = findField(fields, "data file");
   if (!dataFile) dataFile = findField(fields, "datafile");
   if (dataFile) {
@@ -133,15 +140,26 @@ void checkNrrd(const std::string& path) {
       return;  // lists and patterns: not checked here
     const fs::path data = fs::path(path).parent_path() / name;
     std::error_code ec;
-    if (fs::is_regular_file(data, ec) && !deflateStreamEnds(data.string(), 0)) cutStream(path);
+    if (!fs::is_regular_file(data, ec)) return;  // the detached-data check or the reader reports it
+    file = data.string();
+  } else {
+    // Attached data start after the blank line that ends the header.
+    std::size_t end = text.find("\n\n");
+    const std::size_t crlf = text.find("\n\r\n");
+    if (crlf != std::string::npos && (end == std::string::npos || crlf < end)) end = crlf + 1;
+    if (end == std::string::npos) return;
+    offset = end + 2;
+  }
+  if (raw) {
+    std::error_code ec;
+    const std::uint64_t size = fs::file_size(file, ec);
+    if (ec) return;
+    if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
     return;
   }
-  // Attached data start after the blank line that ends the header.
-  std::size_t end = text.find("\n\n");
-  const std::size_t crlf = text.find("\n\r\n");
-  if (crlf != std::string::npos && (end == std::string::npos || crlf < end)) end = crlf + 1;
-  if (end == std::string::npos) return;
-  if (!deflateStreamEnds(path, end + 2)) cutStream(path);
+  std::uint64_t inflated = 0;
+  if (!deflateStreamEnds(file, offset, &inflated)) cutStream(path);
+  if (inflated < expected) truncated(path, inflated, expected);
 }
 
 void checkMeta(const std::string& path, std::uint64_t expected) {
@@ -183,7 +201,7 @@ void checkMeta(const std::string& path, std::uint64_t expected) {
 void requireCompleteData(const std::string& path, const std::string& format, std::uint64_t expectedBytes) {
   if (format == "NIfTI") checkNifti(path, expectedBytes);
   if (format == "MetaImage") checkMeta(path, expectedBytes);
-  if (format == "NRRD") checkNrrd(path);
+  if (format == "NRRD") checkNrrd(path, expectedBytes);
 }
 
 }  // namespace dsc::detail

@@ -13,8 +13,10 @@ namespace dsc::detail {
 // "NIfTI", "MetaImage" or "NRRD"; others pass) holds fewer bytes of voxel data than
 // `expectedBytes` (the uncompressed image size): NIfTI .nii after its vox_offset, .nii.gz
 // decompressed (the stream read once to its end), MetaImage after its header (or its
-// data file), compressed MetaImage against its CompressedDataSize; and when a compressed
-// stream (gzip NRRD, compressed MetaImage) does not end with its checked trailer.
+// data file), compressed MetaImage against its CompressedDataSize, raw NRRD after its
+// header (or in its data file), gzip NRRD decompressed; and when a compressed stream
+// (gzip NRRD, compressed MetaImage) does not end with its checked trailer. ITK's readers
+// allocate the whole volume before they find the data short.
 void requireCompleteData(const std::string& path, const std::string& format, std::uint64_t expectedBytes);
 
 }  // namespace dsc::detail
