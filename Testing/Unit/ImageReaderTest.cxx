@@ -360,6 +360,17 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
   expectInputError(patched("denormal.nii", 292, 3.4e-43f), "the sform (srow_x[3]) holds a denormal number");
   expectInputError(patched("far.nii", 292, 5.8e13f), "the sform (srow_x[3]) holds 5.8e+13, beyond 1e9");
   expectInputError(patched("nan.nii", 80, std::nanf("")), "the voxel size (pixdim[1]) is not finite");
+  // A vox_offset below the header's end (niftilib reads from byte 352 then): the data
+  // are still checked against the size the header announces.
+  {
+    std::string b = bytes;
+    const float tiny = 2.27e-19f;
+    std::memcpy(&b[108], &tiny, 4);
+    const std::int16_t rows = 16000;
+    std::memcpy(&b[44], &rows, 2);
+    dsc::test::writeBytes(dir.file("offset.nii"), b);
+    expectInputError(dir.file("offset.nii"), "truncated");
+  }
   // niftilib guessed at a header of another size and allocated what its fields said.
   std::string b = bytes;
   b[3] = '\xfe';

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -40,7 +41,9 @@ std::uint64_t niftiOffset(const unsigned char* h, std::size_t n) {
       std::uint32_t bits = u32(108, swap);
       float offset;
       std::memcpy(&offset, &bits, 4);
-      return offset > 0.0f ? static_cast<std::uint64_t>(offset) : 352;
+      // niftilib reads a single-file image from byte 352 at the earliest, whatever the
+      // header says (NaN and tiny values included).
+      return offset >= 352.0f && std::isfinite(offset) ? static_cast<std::uint64_t>(offset) : 352;
     }
     if (n >= 540 && u32(0, swap) == 540) {
       std::uint64_t v;
@@ -79,10 +82,16 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
   std::ifstream in(path, std::ios::binary);
   unsigned char header[540] = {};
   in.read(reinterpret_cast<char*>(header), sizeof header);
-  const std::uint64_t offset = niftiOffset(header, static_cast<std::size_t>(in.gcount()));
+  std::uint64_t offset = niftiOffset(header, static_cast<std::size_t>(in.gcount()));
+  if (offset == 0) return;
+  std::string data = path;
+  if (endsWith(path, ".hdr")) {  // a header/image pair: the voxels are in the .img, from its start
+    data = path.substr(0, path.size() - 4) + ".img";
+    offset = 0;
+  }
   std::error_code ec;
-  const std::uint64_t size = fs::file_size(path, ec);
-  if (offset == 0 || ec) return;
+  const std::uint64_t size = fs::file_size(data, ec);
+  if (ec) return;  // the reader reports a missing .img
   if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
 }
 
