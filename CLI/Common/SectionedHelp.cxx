@@ -11,7 +11,9 @@ namespace {
 
 constexpr std::size_t kWidth = 80, kIndent = 28;
 
-std::string wrapped(const std::string& text, std::size_t column, std::size_t indent) {
+}  // namespace
+
+std::string wrapText(const std::string& text, std::size_t column, std::size_t indent) {
   std::istringstream words(text);
   std::string word, out;
   while (words >> word) {
@@ -28,15 +30,13 @@ std::string wrapped(const std::string& text, std::size_t column, std::size_t ind
   return out;
 }
 
-}  // namespace
-
 SectionedHelp::SectionedHelp(std::string synopsis, std::vector<HelpGroup> groups, std::vector<std::string> examples)
     : synopsis_(std::move(synopsis)), groups_(std::move(groups)), examples_(std::move(examples)) {}
 
 void SectionedHelp::usage(TCLAP::CmdLineInterface& cmd) {
   const std::string name = std::filesystem::path(cmd.getProgramName()).filename().string();
   std::ostream& os = std::cout;
-  os << "Usage: " << name << " " << synopsis_ << "\n\n" << wrapped(cmd.getMessage(), 0, 0) << "\n";
+  os << "Usage: " << name << " " << synopsis_ << "\n\n" << wrapText(cmd.getMessage(), 0, 0) << "\n";
   const auto print = [&](const TCLAP::Arg& a) {
     std::string head = "  " + a.longID();
     const std::size_t bracket = head.find(" <");  // "--size <n>" -> "--size n"
@@ -44,7 +44,7 @@ void SectionedHelp::usage(TCLAP::CmdLineInterface& cmd) {
       head = head.substr(0, bracket) + " " + head.substr(bracket + 2, head.size() - bracket - 3);
     if (head.size() + 1 >= kIndent) os << head << "\n" << std::string(kIndent, ' ');
     else os << head << std::string(kIndent - head.size(), ' ');
-    os << wrapped(a.getDescription(), kIndent, kIndent) << "\n";
+    os << wrapText(a.getDescription(), kIndent, kIndent) << "\n";
   };
   std::vector<std::string> listed = {"help", "version", "ignore_rest"};
   for (const HelpGroup& g : groups_) {

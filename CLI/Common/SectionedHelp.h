@@ -11,6 +11,10 @@
 
 namespace dsc::cli {
 
+// `text` wrapped at 80 columns, starting at `column`; every line after the first is
+// indented by `indent`.
+std::string wrapText(const std::string& text, std::size_t column, std::size_t indent);
+
 struct HelpGroup {
   std::string title;
   std::vector<std::string> flags;  // long names without "--"

@@ -4,39 +4,22 @@
 #include <sstream>
 
 #include "ParameterTable.h"
+#include "SectionedHelp.h"
 
 namespace dsc::cli {
 
 namespace {
 
-constexpr std::size_t kWidth = 80, kIndent = 28;
-
-// `text` wrapped at kWidth, every line after the first indented by `indent`.
-std::string wrapped(const std::string& text, std::size_t firstColumn, std::size_t indent = kIndent) {
-  std::istringstream words(text);
-  std::string word, out;
-  std::size_t column = firstColumn;
-  while (words >> word) {
-    if (column + 1 + word.size() > kWidth && column > indent) {
-      out += "\n" + std::string(indent, ' ');
-      column = indent;
-    } else if (!out.empty()) {
-      out += ' ';
-      ++column;
-    }
-    out += word;
-    column += word.size();
-  }
-  return out;
-}
+constexpr std::size_t kIndent = 28;
 
 std::string optionLine(const ParameterSpec& p) {
   std::string head = "  --" + p.flag;
   if (p.kind != ParamKind::Boolean && !p.valueHint.empty()) head += " " + p.valueHint;
   std::string description = p.description;
   if (!p.defaultValue.empty() && p.kind != ParamKind::Boolean) description += " [" + p.defaultValue + "]";
-  if (head.size() + 1 >= kIndent) return head + "\n" + std::string(kIndent, ' ') + wrapped(description, kIndent) + "\n";
-  return head + std::string(kIndent - head.size(), ' ') + wrapped(description, kIndent) + "\n";
+  const std::string text = wrapText(description, kIndent, kIndent) + "\n";
+  if (head.size() + 1 >= kIndent) return head + "\n" + std::string(kIndent, ' ') + text;
+  return head + std::string(kIndent - head.size(), ' ') + text;
 }
 
 }  // namespace
@@ -60,7 +43,7 @@ std::string helpText(const std::string& program) {
   std::ostringstream os;
   os << "Usage: " << name << " INPUT OUTPUT.vtu [options]\n"
      << "       " << name << " INPUT --info [options]\n\n"
-     << wrapped("Segments a CT or MRI volume (NRRD, NIfTI, MetaImage, TIFF or a DICOM directory) into phases and "
+     << wrapText("Segments a CT or MRI volume (NRRD, NIfTI, MetaImage, TIFF or a DICOM directory) into phases and "
                 "writes a labelled tetrahedral mesh of the whole image box in the input's physical LPS coordinates "
                 "(mm): a piecewise-constant Mumford-Shah model evolved on a Deformable Simplicial Complex. Values "
                 "follow an option after a space or '='; defaults in brackets.",
