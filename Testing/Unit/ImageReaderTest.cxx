@@ -191,12 +191,23 @@ TEST(ImageReader, BadInputsGiveOneLineErrorsNamingTheFile) {
 
 namespace {
 
+// A three-slice synthetic series in dir/series; its slices, sorted.
+std::vector<std::string> syntheticSeries(dsc::test::TempDir& dir, const std::string& uid) {
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = uid;
+  s.positions = dsc::test::stackPositions(3, 1.0);
+  dsc::test::writeSyntheticSeries(dir.file("series"), "s", s);
+  std::vector<std::string> slices;
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("series"))) slices.push_back(e.path().string());
+  std::sort(slices.begin(), slices.end());
+  return slices;
+}
+
 // Every proper prefix of `file` (every `step`-th length) is refused with an InputError:
 // none reads as a volume, none crashes. Returns the lengths that were read.
 std::vector<std::size_t> prefixesRead(const std::string& file, const std::string& cut, std::size_t step,
                                       const std::function<std::string()>& readPath = {}) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string bytes = dsc::test::readBytes(file);
   std::vector<std::size_t> read;
   for (std::size_t n = 0; n < bytes.size(); n += step) {
     std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, n);
@@ -248,14 +259,8 @@ TEST(ImageReader, EveryPrefixOfAFileIsRefused) {
 // One slice of a DICOM series cut at every length: the series is refused.
 TEST(ImageReader, EveryPrefixOfADicomSliceIsRefused) {
   dsc::test::TempDir dir;
-  dsc::test::SyntheticSeries s;
-  s.seriesUid = "1.2.826.0.1.3680043.2.1125.1";
-  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::vector<std::string> slices = syntheticSeries(dir, "1.2.826.0.1.3680043.2.1125.1");
   const std::string series = dir.file("series");
-  dsc::test::writeSyntheticSeries(series, "s", s);
-  std::vector<std::string> slices;
-  for (const auto& e : std::filesystem::directory_iterator(series)) slices.push_back(e.path().string());
-  std::sort(slices.begin(), slices.end());
   const std::string whole = dir.file("whole.dcm");
   std::filesystem::copy_file(slices[1], whole);
   const auto read = prefixesRead(whole, slices[1], 3, [&] { return series; });
@@ -266,15 +271,9 @@ TEST(ImageReader, EveryPrefixOfADicomSliceIsRefused) {
 // the encoding and abort on it, so the series is refused with the reason.
 TEST(ImageReader, ADicomSliceWithoutFileMetaInformationIsRefused) {
   dsc::test::TempDir dir;
-  dsc::test::SyntheticSeries s;
-  s.seriesUid = "1.2.826.0.1.3680043.2.1125.2";
-  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::string slice = syntheticSeries(dir, "1.2.826.0.1.3680043.2.1125.2").front();
   const std::string series = dir.file("series");
-  dsc::test::writeSyntheticSeries(series, "s", s);
-  const std::string slice = std::filesystem::directory_iterator(series)->path().string();
-  std::ifstream in(slice, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  const std::string bytes = dsc::test::readBytes(slice);
   // (0002,0000) UL, the group's length, opens the meta information at byte 132.
   ASSERT_EQ(bytes.substr(132, 6), std::string("\x02\x00\x00\x00UL", 6));
   const auto groupLength = static_cast<std::size_t>(static_cast<unsigned char>(bytes[140])) |
@@ -290,19 +289,11 @@ TEST(ImageReader, ADicomSliceWithoutFileMetaInformationIsRefused) {
 // read like Part 10 files, and checked like them before GDCM sees them.
 TEST(ImageReader, DicomDatasetsWithoutPreambleAreReadAndChecked) {
   dsc::test::TempDir dir;
-  dsc::test::SyntheticSeries s;
-  s.seriesUid = "1.2.826.0.1.3680043.2.1125.3";
-  s.positions = dsc::test::stackPositions(3, 1.0);
+  const std::vector<std::string> slices = syntheticSeries(dir, "1.2.826.0.1.3680043.2.1125.3");
   const std::string series = dir.file("series");
-  dsc::test::writeSyntheticSeries(series, "s", s);
   const dsc::LoadedImage whole = dsc::readImage(series);
-  std::vector<std::string> slices;
-  for (const auto& e : std::filesystem::directory_iterator(series)) slices.push_back(e.path().string());
-  std::sort(slices.begin(), slices.end());
   for (const std::string& slice : slices) {
-    std::ifstream in(slice, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
+    const std::string bytes = dsc::test::readBytes(slice);
     const auto groupLength = static_cast<std::size_t>(static_cast<unsigned char>(bytes[140])) |
                              static_cast<std::size_t>(static_cast<unsigned char>(bytes[141])) << 8;
     dsc::test::writeBytes(slice, bytes.substr(144 + groupLength));  // the dataset alone
@@ -312,9 +303,7 @@ TEST(ImageReader, DicomDatasetsWithoutPreambleAreReadAndChecked) {
   EXPECT_EQ(bare.volume.geometry.size, whole.volume.geometry.size);
   EXPECT_EQ(bare.volume.voxels, whole.volume.voxels);
   // Cut inside its pixel data: refused, not read as if whole.
-  std::ifstream in(slices[1], std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  const std::string bytes = dsc::test::readBytes(slices[1]);
   dsc::test::writeBytes(slices[1], bytes.substr(0, bytes.size() - 100));
   expectInputError(series, "a dataset without the DICOM preamble: truncated");
 }
@@ -345,9 +334,7 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
   for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<float>(i % 7);
   const std::string good = dir.file("good.nii");
   dsc::writeVolume(v, good);
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  const std::string bytes = dsc::test::readBytes(good);
   const auto patched = [&](const std::string& name, std::size_t at, float value) {
     std::string b = bytes;
     b[254] = 1;  // sform_code
@@ -395,8 +382,7 @@ TEST(ImageReader, NrrdDataShorterThanItsHeaderAnnouncesIsRefusedBeforeAllocating
   v.voxels = {0, 1, 2, 3, 4, 5, 6, 7};
   dsc::writeVolume(v, small);
   EXPECT_EQ(dsc::readImage(small).volume.voxels, v.voxels);
-  std::ifstream in(small, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes = dsc::test::readBytes(small);
   const std::size_t sizes = bytes.find("sizes: 2 2 2");
   ASSERT_NE(sizes, std::string::npos);
   bytes.replace(sizes, 12, "sizes: 1000 1000 1000");
