@@ -127,7 +127,7 @@ bool deflateStreamEnds(const std::string& file, std::uint64_t offset, std::uint6
 }
 
 // The voxel data of a raw or gzip NRRD must hold what its header announces: NrrdIO
-// allocates the whole volume before it finds the data short (4 GB for a 100-byte file).
+// allocates the whole volume before it finds the data short.
 void checkNrrd(const std::string& path, std::uint64_t expected) {
   const std::string text = readHeaderText(path);
   const std::vector<HeaderField> fields = nrrdFields(text);

@@ -56,8 +56,8 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
           // The voxel itself classed as one of the two (a third class between them is a
           // thin layer of another phase), and two voxels of each class on either side: a
           // layer one voxel thick, or a class boundary next to a step between two other
-          // phases, puts values of a third phase among the transition's (measured: -0.4 on
-          // sharp four- and five-phase phantoms with single neighbours, -0.2 with two).
+          // phases, puts values of a third phase among the transition's and pulls the
+          // mixedness below what the image's sharpness gives.
           if (lo == hi || lo >= K || hi >= K || (c != lo && c != hi)) continue;
           if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
           between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);

@@ -56,8 +56,8 @@ struct FemRemeshParameters {
   // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
   double maxVolume = 0.0;
   // At most this many points added by TetGen ("-S"): a dihedral target it cannot reach
-  // would otherwise make it refine without end (a 24^3 phantom at 25 degrees grew by a
-  // GB every 30 s). 0: 20 times the input's points, at least 100000.
+  // would otherwise make it refine without end, gigabytes within a minute. 0: 20 times
+  // the input's points, at least 100000.
   long maxSteinerPoints = 0;
 };
 

@@ -27,21 +27,19 @@ struct InterfaceFairingParameters {
   // > 0.
   double spatialScale = 1.0;
   // Normal filtering passes. One pass removes the vertex-scale scatter; more passes
-  // reach further and start to flatten curved sheets (measured: 1 best, 10 worse than
-  // none on the segmentation phantoms).
+  // reach further and start to flatten curved sheets.
   int normalIterations = 1;
   int vertexIterations = 5;      // vertex-update sweeps towards the filtered normals
-  double maxDisplacement = 0.5;  // times the edge length: a guard (largest move measured on
-                                 // a 64^3 segmentation: 0.2), >= 0
+  double maxDisplacement = 0.5;  // times the edge length: a guard well above the moves
+                                 // the filtering asks for, >= 0
   DeformParameters deform;       // how the moves are carried out (quality floor, repair)
   // No fairing move takes a tetrahedron below this quality (nor deform.repair.minQuality),
   // and the repairs during the fairing create none below it either; a vertex whose star
   // already holds a tetrahedron below it moves only where the move lifts it above, else
   // it stays (counted in `unfinished`). A finishing step must not flatten tetrahedra
   // whose four vertices are all on the interface, which the final quality pass cannot
-  // mend (measured: one at 170.5 degrees, quality 0.10, on a 2-voxel mesh with the
-  // iterations' floor 0.02; with 0.13 the largest angle there is 167.7 degrees, and the
-  // partial-volume phantom's vertices are 0.2041 mm from the truth against 0.2033).
+  // mend; the iterations' floor is too low for that, a floor this high costs the
+  // interface's accuracy next to nothing.
   // In [0, 1).
   double minQuality = 0.13;
 };
