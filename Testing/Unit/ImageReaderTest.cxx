@@ -357,6 +357,10 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
     std::memcpy(&b[44], &rows, 2);
     dsc::test::writeBytes(dir.file("offset.nii"), b);
     expectInputError(dir.file("offset.nii"), "truncated");
+    const float far = 7e28f;  // beyond the file, and beyond any integer offset
+    std::memcpy(&b[108], &far, 4);
+    dsc::test::writeBytes(dir.file("far.nii"), b);
+    expectInputError(dir.file("far.nii"), "truncated: 0 bytes of voxel data");
   }
   // niftilib guessed at a header of another size and allocated what its fields said.
   std::string b = bytes;

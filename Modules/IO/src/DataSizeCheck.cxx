@@ -43,7 +43,8 @@ std::uint64_t niftiOffset(const unsigned char* h, std::size_t n) {
       std::memcpy(&offset, &bits, 4);
       // niftilib reads a single-file image from byte 352 at the earliest, whatever the
       // header says (NaN and tiny values included).
-      return offset >= 352.0f && std::isfinite(offset) ? static_cast<std::uint64_t>(offset) : 352;
+      if (!(offset >= 352.0f && std::isfinite(offset))) return 352;
+      return offset < 1e18f ? static_cast<std::uint64_t>(offset) : std::uint64_t{1000000000000000000};
     }
     if (n >= 540 && u32(0, swap) == 540) {
       std::uint64_t v;
@@ -76,7 +77,8 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
     gzclose(f);
     if (failed || (code != Z_OK && code != Z_STREAM_END))
       throw InputError(path + ": truncated or corrupt gzip stream after " + std::to_string(total) + " bytes");
-    if (offset > 0 && total < offset + expected) truncated(path, total > offset ? total - offset : 0, expected);
+    if (offset > 0 && (offset > total || total - offset < expected))
+      truncated(path, total > offset ? total - offset : 0, expected);
     return;
   }
   std::ifstream in(path, std::ios::binary);
@@ -92,7 +94,7 @@ void checkNifti(const std::string& path, std::uint64_t expected) {
   std::error_code ec;
   const std::uint64_t size = fs::file_size(data, ec);
   if (ec) return;  // the reader reports a missing .img
-  if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
+  if (offset > size || size - offset < expected) truncated(path, size > offset ? size - offset : 0, expected);
 }
 
 // Whether the deflate stream (gzip or zlib wrapper) at `offset` of `file` ends properly:
@@ -163,7 +165,7 @@ void checkNrrd(const std::string& path, std::uint64_t expected) {
     std::error_code ec;
     const std::uint64_t size = fs::file_size(file, ec);
     if (ec) return;
-    if (size < offset + expected) truncated(path, size > offset ? size - offset : 0, expected);
+    if (offset > size || size - offset < expected) truncated(path, size > offset ? size - offset : 0, expected);
     return;
   }
   std::uint64_t inflated = 0;
