@@ -319,6 +319,9 @@ TEST(ImageReader, MetaImageHeaderLinesMetaIOCannotParseAreRefused) {
   expectInputError(dir.file("long.mhd"), "header line 5 has a field name of 300 characters");
   dsc::test::writeBytes(dir.file("endless.mha"), head);
   expectInputError(dir.file("endless.mha"), "no ElementDataFile");
+  dsc::test::writeBytes(dir.file("dims.mha"), "ObjectType = Image\nNDims = 5555555555555\nDimSize = 2 2 2\n"
+                                               "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
+  expectInputError(dir.file("dims.mha"), "header line 2: NDims must be 1 to 10");
   // A whole header with its data reads.
   dsc::test::writeBytes(dir.file("good.mha"), head + "ElementDataFile = LOCAL\n" + std::string(8, '\x01'));
   EXPECT_EQ(dsc::readImage(dir.file("good.mha")).volume.voxels.size(), 8u);

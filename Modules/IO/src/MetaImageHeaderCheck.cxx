@@ -38,6 +38,12 @@ std::string metaImageHeaderProblem(const std::string& path) {
     if (name.empty() || name.size() > kMaxName)
       return where + " has a field name of " + std::to_string(name.size()) + " characters (1 to " +
              std::to_string(kMaxName) + ")";
+    if (name == "NDims") {  // MetaIO reads that many values for every per-axis field
+      const std::string value = trim(line.substr(eq + 1));
+      if (value.empty() || value.size() > 2 || value.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(value) < 1 || std::stoi(value) > 10)
+        return where + ": NDims must be 1 to 10, not '" + value.substr(0, 40) + "'";
+    }
     if (name == "ElementDataFile") return "";  // the last field: the data follow
   }
   return "the header has no ElementDataFile field (its last line)";
