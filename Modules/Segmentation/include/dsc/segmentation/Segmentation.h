@@ -161,8 +161,9 @@ struct SegmentationResult {
 };
 
 // Intensity model: `rescaled` holds intensities in [0, 1]; labels are ordered by
-// increasing phase mean (0 = darkest). Initialisation: multi-level Otsu on the image,
-// applied to each tetrahedron's mean intensity.
+// increasing phase mean (0 = darkest). Initialisation: the thresholds of
+// SegmentationParameters::initialisation (a Gaussian mixture, or multi-level Otsu) on
+// the smoothed image, applied to each tetrahedron's mean intensity.
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress = {});
 // The same, taking the image over (one copy of the volume less in memory).
