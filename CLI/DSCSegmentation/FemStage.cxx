@@ -4,6 +4,7 @@
 
 #include "SegmentationOptions.h"
 #include "dsc/Error.h"
+#include "dsc/segmentation/ParameterRanges.h"
 
 #ifdef DSCSEG_HAVE_TETGEN
 #include "dsc/fem/FemRemesh.h"
@@ -21,7 +22,10 @@ bool femQualityAvailable() {
 }
 
 #ifdef DSCSEG_HAVE_TETGEN
-static_assert(kFemMaxMinDihedral == kMaxFemMinDihedral, "one bound for the CLI and the FEM module");
+static_assert(ranges::femMinDihedralDegrees.maximum == kMaxFemMinDihedral, "one bound for the CLI and the FEM module");
+static_assert(FemRemeshParameters{}.minDihedralDegrees == kFemDefaultMinDihedral &&
+                  FemRemeshParameters{}.maxRadiusEdgeRatio == kFemDefaultRadiusEdge,
+              "one default for the CLI and the FEM module");
 
 FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   FemRemeshParameters p;

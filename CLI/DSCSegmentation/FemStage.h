@@ -11,9 +11,10 @@ namespace dsc::cli {
 
 struct SegmentationOptions;
 
-// The highest --fem-min-dihedral: dsc::kMaxFemMinDihedral (FemRemesh.h), here for builds
-// without the component too.
-inline constexpr double kFemMaxMinDihedral = 20.0;
+// The defaults of --fem-min-dihedral and --fem-radius-edge: FemRemeshParameters{}'s
+// (FemRemesh.h; FemStage.cxx checks), here for builds without the component too.
+inline constexpr double kFemDefaultMinDihedral = 10.0;
+inline constexpr double kFemDefaultRadiusEdge = 1.5;
 
 // What the pass did, for the statistics and the summary line.
 struct FemPassReport {

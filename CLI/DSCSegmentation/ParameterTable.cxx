@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "FemStage.h"
 #include "Version.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -184,14 +185,17 @@ std::vector<ParameterSpec> buildTable() {
                       "Re-mesh every phase with TetGen to a quality bound, keeping the interface triangles exactly; "
                       "the mesh outputs then hold the FEM mesh (needs a build with the TetGen component)",
                       "false", ""));
-  t.push_back(constrained(flagged("advanced", K::Double, "femMinDihedral", "fem-min-dihedral",
-                                  "FEM minimum dihedral angle", "With the FEM-grade mesh: dihedral angle target in "
-                                  "degrees (TetGen -q, up to 20: higher targets do not finish)", "10", "DEG"),
-                          "1", "20", "1"));
-  t.push_back(constrained(flagged("advanced", K::Double, "femRadiusEdge", "fem-radius-edge",
-                                  "FEM radius-edge ratio", "With the FEM-grade mesh: circumradius / shortest edge "
-                                  "bound (TetGen -q, 1..100)", "1.5", "R"),
-                          "1.1", "4", "0.1"));
+  t.push_back(bounded(flagged("advanced", K::Double, "femMinDihedral", "fem-min-dihedral",
+                              "FEM minimum dihedral angle",
+                              "With the FEM-grade mesh: dihedral angle target (TetGen -q; " +
+                                  rangeText(ranges::femMinDihedralDegrees) + ": higher targets do not finish)",
+                              numberText(kFemDefaultMinDihedral), "DEG"),
+                      ranges::femMinDihedralDegrees, ranges::femMinDihedralDegrees.minimum, "1"));
+  t.push_back(bounded(flagged("advanced", K::Double, "femRadiusEdge", "fem-radius-edge", "FEM radius-edge ratio",
+                              "With the FEM-grade mesh: circumradius / shortest edge bound (TetGen -q; " +
+                                  rangeText(ranges::femRadiusEdge) + ")",
+                              numberText(kFemDefaultRadiusEdge), "R"),
+                      ranges::femRadiusEdge, ranges::femRadiusEdge.minimum, "0.1"));
   t.push_back(fileParam("advanced", K::File, "previewFile", "preview", "Preview image",
                         "Write a quick-look PNG: axial, coronal and sagittal mid-slices with the phase boundaries",
                         "output", "", ".png", "OUT.png"));

@@ -235,10 +235,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.femQuality = a.flag("femQuality");
   o.femMinDihedral = a.number("femMinDihedral");
   o.femRadiusEdge = a.number("femRadiusEdge");
-  if (!(o.femMinDihedral > 0.0 && o.femMinDihedral <= kFemMaxMinDihedral))
-    throw ParameterError("--fem-min-dihedral: must be in (0, 20] degrees (higher targets do not finish)");
-  if (!(o.femRadiusEdge >= 1.0 && o.femRadiusEdge <= 100.0))
-    throw ParameterError("--fem-radius-edge: must be in [1, 100]");
+  requireInRange(ranges::femMinDihedralDegrees, o.femMinDihedral, "--fem-min-dihedral", " (higher targets do not finish)");
+  requireInRange(ranges::femRadiusEdge, o.femRadiusEdge, "--fem-radius-edge", "");
   if (o.femQuality && !femQualityAvailable()) throw ParameterError(kFemUnavailableMessage);
   o.quiet = a.flag("quiet");
   o.returnParameterFile = a.text("returnParameterFile");

@@ -45,11 +45,11 @@ TEST(CLIFemQuality, RemeshesOrRefuses) {
   EXPECT_EQ(runCommand(binDir() + "/DSCSegmentation " + image + " " + mesh + " --fem-quality --fem-min-dihedral 80")
                 .exitCode,
             2);
-  // 25 degrees ran for minutes, growing by a GB every 30 s: refused at once.
+  // A target TetGen cannot reach would make it refine without end: refused at once.
   const auto runaway = runCommand(binDir() + "/DSCSegmentation " + image + " " + mesh +
                                   " --fem-quality --fem-min-dihedral 25");
   EXPECT_EQ(runaway.exitCode, 2) << runaway.output;
-  EXPECT_NE(runaway.output.find("(0, 20] degrees"), std::string::npos) << runaway.output;
+  EXPECT_NE(runaway.output.find("[1, 20] degrees"), std::string::npos) << runaway.output;
 #else
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(r.output,

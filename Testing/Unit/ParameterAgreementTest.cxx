@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "FemStage.h"
 #include "HelpText.h"
 #include "ParameterTable.h"
 #include "SegmentationOptions.h"
@@ -34,7 +35,9 @@ std::vector<Ranged> rangedParameters() {
           {"max-iterations", &r::maxIterations, static_cast<double>(kDefaults.maxIterations)},
           {"relabel-interval", &r::relabelInterval, static_cast<double>(kDefaults.relabelInterval)},
           {"threads", &r::threads, static_cast<double>(kDefaults.threads)},
-          {"memory-limit", &r::memoryLimitMB, kDefaults.memoryLimitMB}};
+          {"memory-limit", &r::memoryLimitMB, kDefaults.memoryLimitMB},
+          {"fem-min-dihedral", &r::femMinDihedralDegrees, dsc::cli::kFemDefaultMinDihedral},
+          {"fem-radius-edge", &r::femRadiusEdge, dsc::cli::kFemDefaultRadiusEdge}};
 }
 
 // The text between <tag> and </tag> in the first element block of the XML that names

@@ -39,6 +39,10 @@ inline constexpr ParameterRange maxIterations{"max iterations", 0, 100000, true,
 inline constexpr ParameterRange relabelInterval{"relabel interval", 0, 100000, true, ""};
 inline constexpr ParameterRange threads{"threads", 0, kMaxThreads, true, ""};
 inline constexpr ParameterRange memoryLimitMB{"memory limit", 0, 1e9, false, "MB"};
+// The FEM pass (FemRemesh.h; the command line checks them also in builds without it):
+// higher dihedral targets do not finish, radius-edge bounds below 1.1 neither.
+inline constexpr ParameterRange femMinDihedralDegrees{"FEM minimum dihedral angle", 1, 20, false, "degrees"};
+inline constexpr ParameterRange femRadiusEdge{"FEM radius-edge ratio", 1.1, 100, false, ""};
 
 }  // namespace ranges
 
