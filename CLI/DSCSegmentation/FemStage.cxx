@@ -22,7 +22,10 @@ bool femQualityAvailable() {
 }
 
 #ifdef DSCSEG_HAVE_TETGEN
-static_assert(ranges::femMinDihedralDegrees.maximum == kMaxFemMinDihedral, "one bound for the CLI and the FEM module");
+static_assert(ranges::femMinDihedralDegrees.minimum == kMinFemMinDihedral &&
+                  ranges::femMinDihedralDegrees.maximum == kMaxFemMinDihedral &&
+                  ranges::femRadiusEdge.minimum == kMinFemRadiusEdge && ranges::femRadiusEdge.maximum == kMaxFemRadiusEdge,
+              "one range for the CLI and the FEM module");
 static_assert(FemRemeshParameters{}.minDihedralDegrees == kFemDefaultMinDihedral &&
                   FemRemeshParameters{}.maxRadiusEdgeRatio == kFemDefaultRadiusEdge,
               "one default for the CLI and the FEM module");

@@ -85,10 +85,10 @@ void checkInput(const TetMesh& mesh) {
 }  // namespace
 
 std::string femRemeshSwitches(const FemRemeshParameters& p) {
-  if (!(p.maxRadiusEdgeRatio >= 1.0 && p.maxRadiusEdgeRatio <= 100.0))
-    throw ParameterError("remeshForFem: the radius-edge ratio bound must be in [1, 100]");
-  if (!(p.minDihedralDegrees > 0.0 && p.minDihedralDegrees <= kMaxFemMinDihedral))
-    throw ParameterError("remeshForFem: the minimum dihedral angle must be in (0, 20] degrees");
+  if (!(p.maxRadiusEdgeRatio >= kMinFemRadiusEdge && p.maxRadiusEdgeRatio <= kMaxFemRadiusEdge))
+    throw ParameterError("remeshForFem: the radius-edge ratio bound must be in [1.1, 100]");
+  if (!(p.minDihedralDegrees >= kMinFemMinDihedral && p.minDihedralDegrees <= kMaxFemMinDihedral))
+    throw ParameterError("remeshForFem: the minimum dihedral angle must be in [1, 20] degrees");
   if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
     throw ParameterError("remeshForFem: the optimisation's dihedral angle bound must be in (90, 180) degrees");
   if (!(p.maxVolume >= 0.0 && std::isfinite(p.maxVolume)))

@@ -27,9 +27,11 @@ struct FemRemeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The highest dihedral target the FEM pass accepts: above it, TetGen's refinement and the
-// sliver pass grow without end or run for minutes even on small meshes.
-constexpr double kMaxFemMinDihedral = 20.0;
+// The dihedral targets the FEM pass accepts: above the highest, TetGen's refinement and
+// the sliver pass grow without end or run for minutes even on small meshes. The
+// radius-edge bounds: below the lowest TetGen's refinement need not terminate.
+constexpr double kMinFemMinDihedral = 1.0, kMaxFemMinDihedral = 20.0;
+constexpr double kMinFemRadiusEdge = 1.1, kMaxFemRadiusEdge = 100.0;
 
 struct FemRemeshParameters {
   // Quality bounds of TetGen's "-q<ratio>/<angle>". TetGen refines until every
@@ -40,7 +42,7 @@ struct FemRemeshParameters {
   // no mesh of the preserved triangles can reach (a wedge between two of them narrower
   // than the bound) stays and is counted as forced (see Documentation/Benchmarks.md).
   double maxRadiusEdgeRatio = 1.5;
-  double minDihedralDegrees = 10.0;  // degrees, in (0, kMaxFemMinDihedral]
+  double minDihedralDegrees = 10.0;  // degrees, in [kMinFemMinDihedral, kMaxFemMinDihedral]
   // TetGen's optimisation (flips, smoothing) works on the tetrahedra with a dihedral
   // angle above this ("-o/<angle>", degrees in (90, 180); TetGen's own default is 165).
   // Most tetrahedra below minDihedralDegrees have their largest angle between 150 and
