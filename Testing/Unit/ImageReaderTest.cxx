@@ -396,3 +396,16 @@ TEST(ImageReader, NrrdDataShorterThanItsHeaderAnnouncesIsRefusedBeforeAllocating
   dsc::test::writeBytes(dir.file("inflated.nrrd"), bytes);
   expectInputError(dir.file("inflated.nrrd"), "truncated: 32 bytes of voxel data where the header announces 4000000000");
 }
+
+// Elements GDCM reads as fixed attributes (the pixel module's counts) must have their
+// standard form, or GDCM asserts; the fuzzer's input for it is replayed as a directory.
+TEST(ImageReader, DicomPixelCountsOfAnotherFormAreRefused) {
+  dsc::test::TempDir dir;
+  const std::string input = dsc::test::readBytes(std::string(DSCSEG_FUZZ_REGRESSIONS_DIR) +
+                                                 "/dicom-samples-per-pixel-wrong-length");
+  ASSERT_GT(input.size(), 1u);
+  std::filesystem::create_directories(dir.file("series"));
+  dsc::test::writeBytes(dir.file("series/0001.dcm"), input.substr(1));
+  dsc::test::writeBytes(dir.file("series/0002.dcm"), input.substr(1));
+  expectInputError(dir.file("series"), "element (0028,0002) must hold one US value, not 2 bytes of VR UL");
+}

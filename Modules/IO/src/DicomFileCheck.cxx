@@ -49,6 +49,8 @@ class Walker {
     if (depth > kMaxDepth) throw Problem{"sequences nested too deep"};
     const bool delimited = end == std::string::npos;
     if (delimited) end = d_.size();
+    std::uint32_t previous = 0;
+    bool first = true;
     while (at < end) {
       if (!delimited && depth == 0 && end - at < 8) {
         // GDCM reads them as an element and asserts (aborting the process).
@@ -60,6 +62,14 @@ class Walker {
       if (tag == kItemEnd || tag == kSequenceEnd) {
         if (!delimited) throw Problem{"a delimiter " + tagText(tag) + " inside an item of defined length"};
         return at + 8;
+      }
+      // The standard orders a dataset's elements by tag; GDCM misreads a file that
+      // does not (a second copy of an element, a group length in the middle).
+      if ((tag >> 16) != 0xFFFEu) {  // items of a sequence repeat their tag
+        if (!first && tag <= previous)
+          throw Problem{"element " + tagText(tag) + " after " + tagText(previous) + ": elements out of order"};
+        first = false;
+        previous = tag;
       }
       std::uint32_t length = 0;
       std::string vr;
@@ -95,6 +105,14 @@ class Walker {
         continue;
       }
       need(value, length, tag);
+      // The image pixel module's counts GDCM reads as one 16-bit value and asserts on
+      // otherwise: samples per pixel, rows, columns, bits allocated/stored, high bit,
+      // pixel representation.
+      if (depth == 0 && (tag == 0x00280002u || tag == 0x00280010u || tag == 0x00280011u ||
+                         (tag >= 0x00280100u && tag <= 0x00280103u)) &&
+          (length != 2 || (explicitVr && vr != "US")))
+        throw Problem{"element " + tagText(tag) + " must hold one US value, not " + std::to_string(length) +
+                      " bytes" + (explicitVr ? " of VR " + vr : std::string())};
       if (depth == 0) lastTag_ = tag;
       if (tag == kPixelData) pixelBytes_ = length;
       if (vr == "SQ") dataset(value, value + length, explicitVr, depth + 1);  // items of defined length
