@@ -322,6 +322,9 @@ TEST(ImageReader, MetaImageHeaderLinesMetaIOCannotParseAreRefused) {
   dsc::test::writeBytes(dir.file("dims.mha"), "ObjectType = Image\nNDims = 5555555555555\nDimSize = 2 2 2\n"
                                                "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
   expectInputError(dir.file("dims.mha"), "header line 2: NDims must be 1 to 10");
+  dsc::test::writeBytes(dir.file("value.mha"), "ObjectType = Ima" + std::string(300, '\xff') + "\n" + head.substr(19) +
+                                                "ElementDataFile = LOCAL\n");
+  expectInputError(dir.file("value.mha"), "header line 1 has a value of 303 characters (at most 250)");
   // A whole header with its data reads.
   dsc::test::writeBytes(dir.file("good.mha"), head + "ElementDataFile = LOCAL\n" + std::string(8, '\x01'));
   EXPECT_EQ(dsc::readImage(dir.file("good.mha")).volume.voxels.size(), 8u);

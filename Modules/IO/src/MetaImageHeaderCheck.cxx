@@ -21,7 +21,8 @@ std::string metaImageHeaderProblem(const std::string& path) {
   if (!endsWithNoCase(path, ".mha") && !endsWithNoCase(path, ".mhd")) return "";
   const std::string text = readHeaderText(path);
   if (text.empty()) return "";  // empty or unreadable: the reader says so
-  constexpr std::size_t kMaxLine = 1000, kMaxName = 200;
+  // MetaIO copies names and string values into buffers of 255 characters.
+  constexpr std::size_t kMaxLine = 1000, kMaxName = 200, kMaxValue = 250;
   std::size_t at = 0;
   for (int number = 1; at < text.size(); ++number) {
     std::size_t eol = text.find('\n', at);
@@ -38,8 +39,11 @@ std::string metaImageHeaderProblem(const std::string& path) {
     if (name.empty() || name.size() > kMaxName)
       return where + " has a field name of " + std::to_string(name.size()) + " characters (1 to " +
              std::to_string(kMaxName) + ")";
+    const std::string value = trim(line.substr(eq + 1));
+    if (value.size() > kMaxValue)
+      return where + " has a value of " + std::to_string(value.size()) + " characters (at most " +
+             std::to_string(kMaxValue) + ")";
     if (name == "NDims") {  // MetaIO reads that many values for every per-axis field
-      const std::string value = trim(line.substr(eq + 1));
       if (value.empty() || value.size() > 2 || value.find_first_not_of("0123456789") != std::string::npos ||
           std::stoi(value) < 1 || std::stoi(value) > 10)
         return where + ": NDims must be 1 to 10, not '" + value.substr(0, 40) + "'";
