@@ -8,19 +8,6 @@ namespace {
 
 constexpr std::size_t kHeaderBytes = 1 << 20;
 
-// The header's lines with their end offsets, calling take(line, end) until it returns false.
-template <class Take>
-void eachLine(const std::string& text, Take&& take) {
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t eol = text.find('\n', at);
-    std::string line = text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
-    at = eol == std::string::npos ? text.size() : eol + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!take(line, at)) return;
-  }
-}
-
 }  // namespace
 
 std::string trim(const std::string& s) {

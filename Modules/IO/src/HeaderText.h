@@ -14,6 +14,20 @@ std::string trim(const std::string& s);
 // The first MB of a file (less when it is shorter; empty when it cannot be read).
 std::string readHeaderText(const std::string& path);
 
+// The text's lines (without their CR LF or LF; the last also without one) with the
+// offset just after each, calling take(line, end) until it returns false.
+template <class Take>
+void eachLine(const std::string& text, Take&& take) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t eol = text.find('\n', at);
+    std::string line = text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
+    at = eol == std::string::npos ? text.size() : eol + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!take(line, at)) return;
+  }
+}
+
 struct HeaderField {
   std::string key, value;  // trimmed
   std::size_t lineEnd = 0; // offset in the text just after the field's line

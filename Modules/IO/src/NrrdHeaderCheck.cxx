@@ -31,28 +31,30 @@ std::string nrrdHeaderProblem(const std::string& path) {
   if (in.gcount() < 4 || std::string(magic, 4) != "NRRD") return "";
   const std::string text = readHeaderText(path);
   constexpr std::size_t kMaxLine = 1000;
-  std::size_t at = 0;
   bool dataFileList = false;  // after "data file: LIST" every line names a file
-  for (int number = 1; at < text.size(); ++number) {
-    // The last line may lack its newline (a file cut short): NrrdIO reads it all the same.
-    std::size_t eol = text.find('\n', at);
-    if (eol == std::string::npos) eol = text.size();
-    std::string line = text.substr(at, eol - at);
-    at = eol + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) return "";  // the blank line ends the header
-    if (number == 1 || line[0] == '#') continue;
+  std::string problem;
+  int number = 0;
+  // The last line may lack its newline (a file cut short): NrrdIO reads it all the same.
+  eachLine(text, [&](const std::string& line, std::size_t) {
+    ++number;
+    if (line.empty()) return false;  // the blank line ends the header
+    if (number == 1 || line[0] == '#') return true;
     const std::string where = "header line " + std::to_string(number);
-    if (line.size() > kMaxLine) return where + " is longer than " + std::to_string(kMaxLine) + " characters";
-    if (dataFileList) continue;
-    if (line.find(":=") != std::string::npos) continue;  // key/value pair
+    if (line.size() > kMaxLine) {
+      problem = where + " is longer than " + std::to_string(kMaxLine) + " characters";
+      return false;
+    }
+    if (dataFileList || line.find(":=") != std::string::npos) return true;  // a file name, a key/value pair
     const std::size_t colon = line.find(": ");
     const std::string key = colon == std::string::npos ? std::string() : line.substr(0, colon);
-    if (!isNrrdField(key))
-      return where + " is not a NRRD field (a missing blank line before the data?)";
+    if (!isNrrdField(key)) {
+      problem = where + " is not a NRRD field (a missing blank line before the data?)";
+      return false;
+    }
     if (key == "data file" || key == "datafile") dataFileList = trim(line.substr(colon + 2)).rfind("LIST", 0) == 0;
-  }
-  return "";
+    return true;
+  });
+  return problem;
 }
 
 }  // namespace dsc::detail
