@@ -18,10 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 [[noreturn]] void truncated(const std::string& path, std::uint64_t have, std::uint64_t need) {
   throw InputError(path + ": truncated: " + std::to_string(have) + " bytes of voxel data where the header announces " +
                    std::to_string(need));

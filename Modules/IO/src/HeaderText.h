@@ -11,6 +11,11 @@ namespace dsc::detail {
 // s without blanks, tabs, CR and LF at either end.
 std::string trim(const std::string& s);
 
+// Whether s ends with suffix (file names: which reader or writer a path asks for).
+inline bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 // The first MB of a file (less when it is shorter; empty when it cannot be read).
 std::string readHeaderText(const std::string& path);
 

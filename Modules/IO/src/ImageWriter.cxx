@@ -4,6 +4,7 @@
 
 #include <itkImageFileWriter.h>
 
+#include "HeaderText.h"
 #include "ItkErrorMessage.h"
 #include "ItkImageIOFactories.h"
 #include "dsc/io/ItkVolumeConversion.h"
@@ -15,10 +16,7 @@ namespace dsc {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
+using detail::endsWith;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

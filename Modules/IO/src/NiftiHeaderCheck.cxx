@@ -7,13 +7,11 @@
 #include <cstring>
 #include <sstream>
 
+#include "HeaderText.h"
+
 namespace dsc::detail {
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 class Header {
  public:
