@@ -55,15 +55,19 @@ class WorkerPool {
       chunks_ = chunks;
       next_.store(0);
       wanted_ = helpers;
-      working_ = helpers;
+      joined_ = 0;
+      open_ = true;
       error_ = nullptr;
       errorChunk_ = chunks;
       ++generation_;
     }
     wake_.notify_all();
     work();
+    // Every chunk is taken: workers that have not joined yet (a wake-up takes a while)
+    // stay out, and only those that did are waited for.
     std::unique_lock<std::mutex> lock(m_);
-    done_.wait(lock, [&] { return working_ == 0; });
+    open_ = false;
+    done_.wait(lock, [&] { return joined_ == 0; });
     body_ = nullptr;
     if (error_) std::rethrow_exception(error_);
   }
@@ -112,10 +116,12 @@ class WorkerPool {
         std::unique_lock<std::mutex> lock(m_);
         wake_.wait(lock, [&] { return generation_ != seen && id < wanted_; });
         seen = generation_;
+        if (!open_) continue;  // woke after the loop's chunks were all taken
+        ++joined_;
       }
       work();
       std::lock_guard<std::mutex> lock(m_);
-      if (--working_ == 0) done_.notify_one();
+      if (--joined_ == 0) done_.notify_one();
     }
   }
 
@@ -126,7 +132,8 @@ class WorkerPool {
   const std::function<void(std::size_t)>* body_ = nullptr;
   std::size_t chunks_ = 0;
   std::atomic<std::size_t> next_{0};
-  int wanted_ = 0, working_ = 0;
+  int wanted_ = 0, joined_ = 0;
+  bool open_ = false;  // chunks may still be untaken: workers may join
   std::uint64_t generation_ = 0;
   std::size_t errorChunk_ = 0;
   std::exception_ptr error_;

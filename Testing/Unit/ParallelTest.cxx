@@ -1,0 +1,61 @@
+// The worker pool: every chunk runs exactly once, whatever the thread count and however
+// quickly loops follow each other (workers that wake late must not take chunks of a
+// loop that has ended, nor be waited for), and the lowest failed chunk's exception
+// reaches the caller.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+#include "dsc/Parallel.h"
+
+namespace {
+
+TEST(Parallel, EveryChunkRunsOnceInLoopsThatFollowQuickly) {
+  for (int threads : {1, 2, 4}) {
+    dsc::withThreads(threads, [&] {
+      std::vector<int> runs(97);
+      for (int loop = 0; loop < 20000; ++loop) {
+        const std::size_t n = 1 + static_cast<std::size_t>(loop) % runs.size();
+        dsc::parallelChunks(n, 1, [&](std::size_t chunk, std::size_t b, std::size_t e) {
+          ASSERT_EQ(b, chunk);
+          ASSERT_EQ(e, chunk + 1);
+          ++runs[chunk];  // each chunk index is run by one thread in a loop
+        });
+        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(runs[i], 1) << "loop " << loop << " chunk " << i;
+        std::fill(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(n), 0);
+      }
+    });
+  }
+}
+
+TEST(Parallel, TheLowestFailedChunksExceptionReachesTheCaller) {
+  dsc::withThreads(2, [] {
+    for (int loop = 0; loop < 200; ++loop) {
+      try {
+        dsc::parallelChunks(64, 1, [](std::size_t chunk, std::size_t, std::size_t) {
+          if (chunk == 0 || chunk == 40) throw std::runtime_error(std::to_string(chunk));
+        });
+        FAIL() << "no exception";
+      } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "0");
+      }
+    }
+    std::atomic<int> sum{0};  // the pool still works after the failures
+    dsc::parallelFor(1000, 7, [&](std::size_t b, std::size_t e) { sum += static_cast<int>(e - b); });
+    EXPECT_EQ(sum.load(), 1000);
+  });
+}
+
+TEST(Parallel, NestedLoopsRunOnTheirCallingThread) {
+  std::atomic<int> inner{0};
+  dsc::withThreads(2, [&] {
+    dsc::parallelFor(8, 1, [&](std::size_t, std::size_t) {
+      dsc::parallelFor(10, 1, [&](std::size_t b, std::size_t e) { inner += static_cast<int>(e - b); });
+    });
+  });
+  EXPECT_EQ(inner.load(), 80);
+}
+
+}  // namespace
