@@ -4,6 +4,7 @@ add_library(dscio
   src/ItkImageIOFactories.cxx
   src/ItkErrorMessage.cxx
   src/ImageReader.cxx
+  src/ChildProcessRead.cxx
   src/HeaderText.cxx
   src/DetachedData.cxx
   src/NrrdHeaderCheck.cxx

@@ -66,7 +66,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     writeFile(dir / "image.raw", data + 1, size - 1);
   }
   try {
-    const dsc::LoadedImage image = dsc::readImage(input.string());
+    dsc::ReadOptions inProcess;  // a crash must reach the fuzzer
+    inProcess.isolation = dsc::ReadOptions::Isolation::InProcess;
+    const dsc::LoadedImage image = dsc::readImage(input.string(), inProcess);
     const dsc::FloatVolume& v = image.volume;
     if (v.voxels.size() != v.geometry.voxelCount() || v.voxels.empty()) std::abort();
     for (const float x : v.voxels)

@@ -37,6 +37,8 @@ dscseg_add_gtest(OtsuTest SOURCES OtsuTest.cxx LIBS dscimage dscphantom dscseg_i
 dscseg_add_gtest(ImageWriterTest SOURCES ImageWriterTest.cxx LIBS dscio dscphantom)
 dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx SyntheticDicom.cxx LIBS dscio dscphantom dscseg_itk_for_tests)
 target_compile_definitions(ImageReaderTest PRIVATE DSCSEG_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/ImageReaderFuzzer")
+dscseg_add_gtest(ChildProcessReadTest SOURCES ChildProcessReadTest.cxx LIBS dscio)
+target_include_directories(ChildProcessReadTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
 dscseg_add_gtest(DicomSeriesTest SOURCES DicomSeriesTest.cxx SyntheticDicom.cxx LIBS dscio dscseg_itk_for_tests)
 dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests dscio)
 add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)

@@ -12,6 +12,7 @@
 #include <itkImageFileReader.h>
 #include <itkImageIOFactory.h>
 
+#include "ChildProcessRead.h"
 #include "DataSizeCheck.h"
 #include "DetachedData.h"
 #include "DicomFileCheck.h"
@@ -114,9 +115,7 @@ LoadedImage readImageFile(const std::string& path) {
   return out;
 }
 
-}  // namespace
-
-LoadedImage readImage(const std::string& path, const ReadOptions& options) {
+LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
   detail::registerImageIOFactories();
   if (options.spacing) {
     for (const double s : *options.spacing) {
@@ -156,6 +155,14 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     out.info.notes.push_back("spacing overridden by the user");
   }
   return out;
+}
+
+}  // namespace
+
+LoadedImage readImage(const std::string& path, const ReadOptions& options) {
+  if (options.isolation == ReadOptions::Isolation::InProcess) return readImageHere(path, options);
+  return detail::readInChildProcess([&] { return readImageHere(path, options); }, path,
+                                    detail::defaultChildLimits());
 }
 
 }  // namespace dsc

@@ -20,6 +20,13 @@ struct ReadOptions {
   // Replaces the spacing the file states (mm, each > 0); needed for TIFF, whose z
   // spacing ITK reads as 1.
   std::optional<std::array<double, 3>> spacing;
+  // Where the third-party readers run. ChildProcess (the default): in a forked child
+  // under limits of memory (what the machine has free) and CPU time (600 s), so that a
+  // reader that crashes, loops or allocates without bound on a file no check knows yet
+  // ends in an InputError, not in the caller's death. InProcess: in the caller (what a
+  // fuzzer needs, to see the crash).
+  enum class Isolation { ChildProcess, InProcess };
+  Isolation isolation = Isolation::ChildProcess;
 };
 
 struct DicomSeriesSummary {
@@ -51,7 +58,8 @@ struct LoadedImage {
 // format, unreadable or truncated data, an image that is not 3-D (or has a single
 // slice), multi-component pixels, an empty image, NaN or infinite voxels, a directory
 // without DICOM, an unknown series UID, a series with uneven slice gaps, duplicate
-// positions, varying orientation or gantry tilt; ParameterError for a bad spacing.
+// positions, varying orientation or gantry tilt, and for a reader that crashed or ran
+// out of its limits (options.isolation); ParameterError for a bad spacing.
 LoadedImage readImage(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace dsc
