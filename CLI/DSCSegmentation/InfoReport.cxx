@@ -32,6 +32,7 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
   for (const auto& note : info.notes) os << "note:       " << note << "\n";
   if (input.padding.found)
     os << "padding:    " << input.padding.voxels << " voxels at " << input.padding.value
+       << (input.padding.declared ? " (the series' PixelPaddingValue)" : "")
        << " (the next value is " << input.padding.nextValue << "): outside the model\n";
   os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
      << input.window.high << "] -> [0, 1]\n";

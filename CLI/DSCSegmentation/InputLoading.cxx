@@ -10,7 +10,11 @@ LoadedInput loadInput(const SegmentationOptions& options) {
   read.seriesUid = options.seriesUid;
   read.spacing = options.spacing;
   in.image = readImage(options.input, read);
-  if (options.probability.empty()) in.padding = detectPadding(in.image.volume);
+  if (options.probability.empty()) {
+    PaddingParameters padding;
+    padding.declared = in.image.info.declaredPadding;
+    in.padding = detectPadding(in.image.volume, padding);
+  }
   try {
     if (in.padding.found) {  // the window of the voxels inside the model
       FloatVolume inside = in.image.volume;

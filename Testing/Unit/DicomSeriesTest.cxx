@@ -4,6 +4,7 @@
 #include "SyntheticDicom.h"
 #include "TestSupport.h"
 #include "dsc/Error.h"
+#include "dsc/image/PaddingMask.h"
 #include "dsc/io/ImageReader.h"
 
 namespace {
@@ -96,3 +97,56 @@ TEST(DicomSeries, RefusesASingleSlice) {
   const std::string message = errorOf(dir.path().string());
   EXPECT_NE(message.find("single slice"), std::string::npos) << message;
 }
+
+namespace {
+
+// A CT series that declares its padding (PixelPaddingValue): the reader passes it on in
+// HU, and the padding mask takes exactly the voxels that hold it, even where a value so
+// close to air that no heuristic would call it padding.
+TEST(DicomSeries, PassesOnThePixelPaddingValueInTheVolumesUnits) {
+  dsc::test::TempDir dir;
+  dsc::test::SyntheticSeries s = series(kUidA, 5, 2.0);
+  s.paddingValue = -1001;  // just below air: the heuristic needs -1024
+  s.paddedColumns = 2;
+  dsc::test::writeSyntheticSeries(dir.path().string(), "p", s);
+  const dsc::LoadedImage image = dsc::readImage(dir.path().string());
+  ASSERT_TRUE(image.info.declaredPadding.has_value());
+  EXPECT_NEAR((*image.info.declaredPadding)[0], -1001.5, 1e-9);
+  EXPECT_NEAR((*image.info.declaredPadding)[1], -1000.5, 1e-9);
+
+  dsc::PaddingParameters p;
+  EXPECT_FALSE(dsc::detectPadding(image.volume, p).found);
+  p.declared = image.info.declaredPadding;
+  const dsc::PaddingMask mask = dsc::detectPadding(image.volume, p);
+  ASSERT_TRUE(mask.found);
+  EXPECT_TRUE(mask.declared);
+  EXPECT_EQ(mask.voxels, 2L * s.rows * 5);
+  EXPECT_FLOAT_EQ(static_cast<float>(mask.value), -1001.0f);
+  const dsc::ImageGeometry& g = image.volume.geometry;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i)
+        EXPECT_EQ(mask.padded[image.volume.linearIndex(i, j, k)], i < 2 ? 1 : 0) << i << " " << j << " " << k;
+}
+
+TEST(DicomSeries, ANegativeStoredPaddingValueStaysNegative) {
+  dsc::test::TempDir dir;
+  dsc::test::SyntheticSeries s = series(kUidA, 3, 2.0);
+  s.paddingValue = -3024;  // stored as -2000 (signed pixels)
+  s.paddedColumns = 3;
+  dsc::test::writeSyntheticSeries(dir.path().string(), "q", s);
+  const dsc::LoadedImage image = dsc::readImage(dir.path().string());
+  ASSERT_TRUE(image.info.declaredPadding.has_value());
+  EXPECT_NEAR((*image.info.declaredPadding)[0], -3024.5, 1e-9);
+  dsc::PaddingParameters p;
+  p.declared = image.info.declaredPadding;
+  EXPECT_EQ(dsc::detectPadding(image.volume, p).voxels, 3L * s.rows * 3);
+}
+
+TEST(DicomSeries, DeclaresNoPaddingWhereTheSeriesHasNone) {
+  dsc::test::TempDir dir;
+  dsc::test::writeSyntheticSeries(dir.path().string(), "n", series(kUidA, 4, 2.0));
+  EXPECT_FALSE(dsc::readImage(dir.path().string()).info.declaredPadding.has_value());
+}
+
+}  // namespace

@@ -38,7 +38,8 @@ void writeSyntheticSeries(const std::string& directory, const std::string& prefi
       for (int i = 0; i < s.columns; ++i) {
         ImageType::IndexType idx{{i, j, 0}};
         // GDCMImageIO applies the inverse of the rescale tags on write: pass real values.
-        image->SetPixel(idx, static_cast<short>(syntheticValue(i, j, static_cast<int>(k))));
+        const bool padded = s.paddingValue && i < s.paddedColumns;
+        image->SetPixel(idx, static_cast<short>(padded ? *s.paddingValue : syntheticValue(i, j, static_cast<int>(k))));
       }
     }
     auto& dict = image->GetMetaDataDictionary();
@@ -60,6 +61,7 @@ void writeSyntheticSeries(const std::string& directory, const std::string& prefi
     set("0020|0037", "1\\0\\0\\0\\1\\0");
     set("0028|1052", intercept.str());
     set("0028|1053", "1");
+    if (s.paddingValue) set("0028|0120", std::to_string(static_cast<int>(*s.paddingValue - s.rescaleIntercept)));
     auto io = itk::GDCMImageIO::New();
     io->KeepOriginalUIDOn();
     auto writer = itk::ImageFileWriter<ImageType>::New();

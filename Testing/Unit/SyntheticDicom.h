@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,13 +17,17 @@ struct SyntheticSeries {
   double pixelSpacing = 0.5;                // mm, rows and columns
   std::vector<std::array<double, 3>> positions;  // ImagePositionPatient per slice
   double rescaleIntercept = -1024.0;        // stored value = HU - intercept
+  // PixelPaddingValue (HU; written as its stored value) and the columns that hold it.
+  std::optional<int> paddingValue;
+  int paddedColumns = 0;
 };
 
 // Evenly spaced positions (0, 0, z0 + k * dz).
 std::vector<std::array<double, 3>> stackPositions(int slices, double dz, double z0 = 0.0);
 
 // Writes one file per slice into `directory` (created if needed), file names prefixed
-// by `prefix`. Voxel value (HU) at (i, j, slice k) = 10 * k + i - 500.
+// by `prefix`. Voxel value (HU) at (i, j, slice k) = 10 * k + i - 500, or the padding
+// value in the first paddedColumns columns.
 void writeSyntheticSeries(const std::string& directory, const std::string& prefix, const SyntheticSeries& series);
 
 // The value writeSyntheticSeries stores at (i, j, k).

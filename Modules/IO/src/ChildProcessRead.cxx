@@ -147,6 +147,9 @@ void sendImage(int fd, const LoadedImage& image) {
   for (const auto& s : info.allSeries) e.put(s);
   e.put(static_cast<std::uint64_t>(info.notes.size()));
   for (const auto& n : info.notes) e.put(n);
+  e.put(static_cast<std::uint8_t>(info.declaredPadding.has_value()));
+  if (info.declaredPadding)
+    for (double v : *info.declaredPadding) e.put(v);
   e.put(static_cast<std::uint64_t>(image.volume.voxels.size()));
   if (!writeAll(fd, e.bytes().data(), e.bytes().size()) ||
       !writeAll(fd, reinterpret_cast<const char*>(image.volume.voxels.data()),
@@ -224,6 +227,11 @@ LoadedImage receive(int fd, const std::string& what, const ChildLimits& limits) 
   info.series = d.getSeries();
   for (auto n = d.get<std::uint64_t>(); n > 0; --n) info.allSeries.push_back(d.getSeries());
   for (auto n = d.get<std::uint64_t>(); n > 0; --n) info.notes.push_back(d.getString());
+  if (d.get<std::uint8_t>() != 0) {
+    std::array<double, 2> range{};
+    for (double& v : range) v = d.get<double>();
+    info.declaredPadding = range;
+  }
   const auto count = d.get<std::uint64_t>();
   const std::size_t start = d.offset(head.data());
   if (count > (total - start) / sizeof(float) || (total - start) != count * sizeof(float))

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <filesystem>
 #include <sstream>
 
@@ -54,6 +56,32 @@ class FileListSeries : private gdcm::SerieHelper {
     return names;
   }
 };
+
+// PixelPaddingValue (0028,0120), and PixelPaddingRangeLimit (0028,0121) if present, as
+// the voxel values they become once GDCM has applied the rescale. The tags are stored
+// values (US or SS after PixelRepresentation); an implicit-VR file may give a signed
+// value as its unsigned bit pattern.
+std::optional<std::array<double, 2>> declaredPadding(itk::GDCMImageIO& io) {
+  auto stored = [&](const char* key, double& value) {
+    const std::string text = tag(io, key);
+    if (text.empty()) return false;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || !std::isfinite(v) || v < -32768.0 || v > 65535.0) return false;
+    value = v;
+    if (tag(io, "0028|0103") == "1" && value > 32767.0) value -= 65536.0;
+    return true;
+  };
+  double first = 0.0;
+  if (!stored("0028|0120", first)) return std::nullopt;
+  double last = first;
+  if (!stored("0028|0121", last)) last = first;
+  const double slope = io.GetRescaleSlope(), intercept = io.GetRescaleIntercept();
+  double lo = std::min(first, last) * slope + intercept, hi = std::max(first, last) * slope + intercept;
+  if (lo > hi) std::swap(lo, hi);  // a negative slope
+  const double half = 0.5 * std::abs(slope);
+  return std::array<double, 2>{lo - half, hi + half};
+}
 
 struct Candidate {
   std::string identifier;  // GDCMSeriesFileNames's series identifier
@@ -230,6 +258,7 @@ LoadedImage readDicomDirectory(const std::string& dir, const ReadOptions& option
     out.info.notes.push_back(note.str());
   }
   for (const auto& c : candidates) out.info.allSeries.push_back(c.summary);
+  out.info.declaredPadding = declaredPadding(*io);
   return out;
 }
 

@@ -45,6 +45,10 @@ struct ImageInfo {
   DicomSeriesSummary series;
   std::vector<DicomSeriesSummary> allSeries;
   std::vector<std::string> notes;  // remarks for the user, e.g. "spacing overridden"
+  // DICOM only: the padding the series declares (PixelPaddingValue, up to
+  // PixelPaddingRangeLimit), in the volume's units (rescale applied), widened by half a
+  // stored step. Absent when the series declares none.
+  std::optional<std::array<double, 2>> declaredPadding;
 };
 
 struct LoadedImage {

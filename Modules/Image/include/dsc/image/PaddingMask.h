@@ -6,7 +6,9 @@
 // phase of a noise-free image (a constant standing apart too) from being taken for it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dsc/image/Volume.h"
@@ -14,6 +16,10 @@
 namespace dsc {
 
 struct PaddingParameters {
+  // What the file declares (DICOM's PixelPaddingValue, with PixelPaddingRangeLimit a
+  // range), in the volume's units: the voxels within [lo, hi] are the padding, whatever
+  // their value. Where none holds it, the padding is looked for as below.
+  std::optional<std::array<double, 2>> declared;
   double belowValue = -1024.0;  // the minimum is padding only when it lies below this,
   double minFraction = 0.005;   // this share of voxels holds it
   double minGap = 0.05;         // and the next value lies this fraction of the range above it
@@ -21,7 +27,8 @@ struct PaddingParameters {
 
 struct PaddingMask {
   bool found = false;
-  double value = 0.0;                // the padding value, in the volume's units
+  bool declared = false;             // found from PaddingParameters::declared
+  double value = 0.0;                // the padding value (declared: the lowest), volume units
   double nextValue = 0.0;            // the lowest value that is not padding
   long voxels = 0;                   // how many voxels hold it
   std::vector<std::uint8_t> padded;  // found: one byte per voxel, 1 = padding; else empty
