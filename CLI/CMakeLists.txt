@@ -2,3 +2,4 @@
 add_subdirectory(Common)
 add_subdirectory(DSCPhantom)
 add_subdirectory(DSCSegmentation)
+add_subdirectory(DSCBatch)

@@ -133,6 +133,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
 
   o.input = a.text("inputVolume");
   o.output = a.text("outputMesh");
+  // TCLAP fills the optional OUTPUT with an unknown option when none is given (--info).
+  if (o.output.rfind("--", 0) == 0) throw ParameterError("unknown option " + o.output + " (see --help)");
   o.info = a.flag("info");
   if (o.output.empty() && !o.info)
     throw ParameterError("missing OUTPUT.vtu, the mesh to write (--info alone describes the input; see --help)");

@@ -14,6 +14,7 @@ add_library(dscio
   src/TiffPageCheck.cxx
   src/DicomSeriesReader.cxx
   src/DicomFileCheck.cxx
+  src/DicomInventory.cxx
   src/OutputPath.cxx
   src/ImageWriter.cxx
   src/StderrCapture.cxx

@@ -128,6 +128,8 @@ TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --quiet=yes", "--quiet=yes");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --rescale cubic", "cubic");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --window 5", "--window");
+  // Without OUTPUT (--info), an unknown option must not pass for the mesh's name.
+  expectError(quote(dir.file("x.nrrd")) + " --info --no-such-option", "unknown option --no-such-option");
 }
 
 TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {

@@ -28,9 +28,15 @@ std::string tagText(std::uint32_t tag) {
   return b;
 }
 
+bool isIdentity(std::uint32_t tag) {
+  return std::find(DicomFileCheck::kIdentity, DicomFileCheck::kIdentity + DicomFileCheck::kIdentityCount, tag) !=
+         DicomFileCheck::kIdentity + DicomFileCheck::kIdentityCount;
+}
+
 class Walker {
  public:
-  explicit Walker(const std::vector<unsigned char>& d) : d_(d) {}
+  explicit Walker(const std::vector<unsigned char>& d, std::map<std::uint32_t, std::string>* values = nullptr)
+      : d_(d), values_(values) {}
 
   std::uint16_t u16(std::size_t at) const { return static_cast<std::uint16_t>(d_[at] | (d_[at + 1] << 8)); }
   std::uint32_t u32(std::size_t at) const {
@@ -114,6 +120,16 @@ class Walker {
         throw Problem{"element " + tagText(tag) + " must hold one US value, not " + std::to_string(length) +
                       " bytes" + (explicitVr ? " of VR " + vr : std::string())};
       if (depth == 0) lastTag_ = tag;
+      if (depth == 0 && values_ && isIdentity(tag) && length <= 1024) {
+        std::string text;
+        if ((tag == 0x00280010u || tag == 0x00280011u) && length == 2) {
+          text = std::to_string(u16(value));
+        } else {
+          text.assign(d_.begin() + static_cast<long>(value), d_.begin() + static_cast<long>(value + length));
+          while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
+        }
+        (*values_)[tag] = text;
+      }
       if (tag == kPixelData) pixelBytes_ = length;
       if (vr == "SQ") dataset(value, value + length, explicitVr, depth + 1);  // items of defined length
       if (tag == 0x00280010u && length == 2) rows_ = u16(value);
@@ -161,6 +177,7 @@ class Walker {
 
  private:
   const std::vector<unsigned char>& d_;
+  std::map<std::uint32_t, std::string>* values_;
 };
 
 // The storage classes of images (CR, DX, CT, MR, US, SC, XA, NM, PET and their enhanced
@@ -211,13 +228,30 @@ DicomFileCheck checkBareDataset(const std::vector<unsigned char>& d) {
   if (!(group == 0x0008 || (group == 0x0000 && element == 0x0000))) return out;
   out.dicom = true;
   const bool explicitVr = isUpper(d[4]) && isUpper(d[5]);
-  Walker w(d);
+  Walker w(d, &out.values);
   out.problem = datasetProblem(w, 0, d.size(), explicitVr ? "1.2.840.10008.1.2.1" : "1.2.840.10008.1.2", "");
   if (!out.problem.empty()) out.problem = "a dataset without the DICOM preamble: " + out.problem;
   return out;
 }
 
 }  // namespace
+
+const std::uint32_t DicomFileCheck::kIdentity[] = {
+    0x00080008u,  // ImageType
+    0x00080060u,  // Modality
+    0x0008103Eu,  // SeriesDescription
+    0x00100020u,  // PatientID
+    0x00180050u,  // SliceThickness
+    0x0020000Du,  // StudyInstanceUID
+    0x0020000Eu,  // SeriesInstanceUID
+    0x00200013u,  // InstanceNumber
+    0x00200032u,  // ImagePositionPatient
+    0x00200037u,  // ImageOrientationPatient
+    0x00280010u,  // Rows
+    0x00280011u,  // Columns
+    0x00280030u,  // PixelSpacing
+};
+const std::size_t DicomFileCheck::kIdentityCount = sizeof kIdentity / sizeof kIdentity[0];
 
 DicomFileCheck checkDicomFile(const std::string& path) {
   DicomFileCheck out;
@@ -229,18 +263,18 @@ DicomFileCheck checkDicomFile(const std::string& path) {
   std::string lower = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (d.size() < 132 && lower == ".dcm")
-    return {true, "truncated: " + std::to_string(d.size()) + " bytes, too short for a DICOM file"};
+    return {true, "truncated: " + std::to_string(d.size()) + " bytes, too short for a DICOM file", {}};
   if (d.size() < 132 || d[128] != 'D' || d[129] != 'I' || d[130] != 'C' || d[131] != 'M') {
     // The marker elsewhere near the start: a Part 10 file with bytes inserted or lost,
     // which GDCM then parses from byte 0 (it allocated gigabytes on such a file).
     const std::string start(d.begin(), d.begin() + static_cast<long>(std::min<std::size_t>(d.size(), 1024)));
     const std::size_t marker = start.find("DICM");
     if (marker != std::string::npos && marker != 128)
-      return {true, "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)"};
+      return {true, "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)", {}};
     return checkBareDataset(d);
   }
   out.dicom = true;
-  Walker w(d);
+  Walker w(d, &out.values);
   std::string syntax, sopClass;
   std::size_t at = 132;
   try {

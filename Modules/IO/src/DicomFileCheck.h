@@ -4,6 +4,8 @@
 // data elements stops at the first one that runs past the end of the file.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
 
 namespace dsc::detail {
@@ -17,6 +19,12 @@ struct DicomFileCheck {
   // pixel data holds rows x columns x frames x samples x bits allocated; otherwise what
   // is wrong, e.g. "truncated: element (7FE0,0010) needs 131072 bytes, 4200 remain".
   std::string problem;
+  // The identifying elements of the main dataset that the walk met before any problem
+  // (DicomFileCheck::kIdentity), as text: trailing spaces and NULs removed, US values
+  // in decimal, at most 1024 characters.
+  std::map<std::uint32_t, std::string> values;
+  static const std::uint32_t kIdentity[];
+  static const std::size_t kIdentityCount;
 };
 
 // Reads the file once.

@@ -1,0 +1,133 @@
+#include "BatchCases.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+#include "dsc/Error.h"
+
+namespace dsc::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Peak memory of a run, MB: about 60 bytes per voxel (image, data term, lattice and the
+// iterations' arrays, measured on the phantom at 256^3) and 200 MB of program.
+std::uint64_t estimateFromVoxels(std::uint64_t voxels) { return (voxels * 60) / (1u << 20) + 200; }
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+fs::path canonicalOrAbsolute(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? fs::absolute(p) : c;
+}
+
+bool inside(const fs::path& child, const fs::path& parent) {
+  const fs::path c = canonicalOrAbsolute(child), p = canonicalOrAbsolute(parent);
+  auto ci = c.begin();
+  for (auto pi = p.begin(); pi != p.end(); ++pi, ++ci)
+    if (ci == c.end() || *ci != *pi) return false;
+  return true;
+}
+
+void addSeries(const std::string& root, const fs::path& out, const DicomInventoryParameters& p,
+               std::vector<BatchCase>& cases) {
+  if (inside(out, root))
+    throw InputError(out.string() + ": the output folder lies inside the input folder " + root +
+                     "; write the outputs elsewhere");
+  for (DicomSeriesRecord& s : inventoryDicomTree(root, p)) {
+    BatchCase c;
+    c.dicom = true;
+    c.segment = s.segment;
+    c.reason = s.reason;
+    c.outputDir = (out / safeName(s.patientId, "unknown-patient") / safeName(s.studyUid, "unknown-study") /
+                   safeName(s.seriesUid, "unknown-series"))
+                      .string();
+    c.estimateMB = estimateFromVoxels(static_cast<std::uint64_t>(std::max(0, s.rows)) *
+                                      static_cast<std::uint64_t>(std::max(0, s.columns)) * s.files.size());
+    c.series = std::move(s);
+    cases.push_back(std::move(c));
+  }
+}
+
+}  // namespace
+
+std::string BatchCase::sizeText() const {
+  if (!dicom) return "";
+  return std::to_string(series.columns) + "x" + std::to_string(series.rows) + "x" + std::to_string(series.files.size());
+}
+
+std::string BatchCase::spacingText() const {
+  if (!dicom || series.pixelSpacing[0] <= 0.0) return "";
+  std::ostringstream s;
+  s << series.pixelSpacing[1] << "x" << series.pixelSpacing[0] << "x" << series.sliceGap;
+  return s.str();
+}
+
+std::string safeName(const std::string& text, const std::string& fallback) {
+  std::string out;
+  for (unsigned char c : text) {
+    const bool keep = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+                      c == '-' || c == '_';
+    out.push_back(keep ? static_cast<char>(c) : '_');
+    if (out.size() == 64) break;
+  }
+  if (out.empty() || out == "." || out == "..") return fallback;
+  return out;
+}
+
+std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
+                                    const DicomInventoryParameters& p) {
+  std::error_code ec;
+  const fs::path out(outputDir);
+  std::vector<BatchCase> cases;
+  if (fs::is_directory(input, ec)) {
+    addSeries(input, out, p, cases);
+    return cases;
+  }
+  if (!fs::is_regular_file(input, ec)) throw InputError(input + ": no such file or directory");
+  std::ifstream list(input);
+  if (!list) throw InputError(input + ": cannot be read");
+  const fs::path base = fs::path(input).parent_path();
+  std::map<std::string, int> stems;
+  std::string line;
+  for (int number = 1; std::getline(list, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    if (const auto comma = line.find(','); comma != std::string::npos) line.erase(comma);
+    line = trimmed(line);
+    if (line.size() >= 2 && line.front() == '"' && line.back() == '"') line = line.substr(1, line.size() - 2);
+    if (line.empty()) continue;
+    fs::path entry(line);
+    if (entry.is_relative()) entry = base / entry;
+    const std::string where = input + ":" + std::to_string(number);
+    if (fs::is_directory(entry, ec)) {
+      addSeries(entry.string(), out, p, cases);
+    } else if (fs::is_regular_file(entry, ec)) {
+      BatchCase c;
+      c.volume = entry.string();
+      std::string stem = entry.filename().string();
+      for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd", ".tif", ".tiff"})
+        if (stem.size() > std::string(ext).size() && stem.compare(stem.size() - std::string(ext).size(), std::string::npos, ext) == 0) {
+          stem.erase(stem.size() - std::string(ext).size());
+          break;
+        }
+      std::string name = safeName(stem, "volume");
+      if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
+      c.outputDir = (out / "volumes" / name).string();
+      c.estimateMB = estimateFromVoxels(static_cast<std::uint64_t>(fs::file_size(entry, ec)) / 2);
+      cases.push_back(std::move(c));
+    } else {
+      throw InputError(where + ": " + entry.string() + ": no such file or directory");
+    }
+  }
+  return cases;
+}
+
+}  // namespace dsc::batch

@@ -1,0 +1,42 @@
+// The cases of a batch: every DICOM series below a folder (or below each folder of a
+// list file), and every volume file a list names; each with its output folder and a
+// decision (segment it, or skip it and why).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dsc/io/DicomInventory.h"
+
+namespace dsc::batch {
+
+struct BatchCase {
+  bool dicom = false;
+  DicomSeriesRecord series;  // dicom: the series (files, identity, decision)
+  std::string volume;        // else: the volume file
+  std::string outputDir;     // OUTPUT_DIR/<PatientID>/<StudyInstanceUID>/<SeriesInstanceUID>, or
+                             // OUTPUT_DIR/volumes/<file stem>
+  bool segment = true;
+  std::string reason;        // why not, one sentence
+  std::uint64_t estimateMB = 0;  // expected peak memory of its run
+
+  std::string key() const { return dicom ? series.seriesUid : volume; }
+  // "256x256x35" for a series, "" for a volume (its size is known once read).
+  std::string sizeText() const;
+  std::string spacingText() const;
+};
+
+// A path component every file system takes: letters, digits, '.', '-', '_' kept, any
+// other byte '_', at most 64 characters, never "", "." or "..".
+std::string safeName(const std::string& text, const std::string& fallback);
+
+// INPUT is a folder (searched for DICOM series) or a text file of paths, one per line
+// (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
+// folder or a volume file. Throws InputError for a missing input, an unreadable list
+// entry, or an output folder inside an input folder (outputs must not be written
+// into the input tree).
+std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
+                                    const DicomInventoryParameters& p);
+
+}  // namespace dsc::batch

@@ -1,0 +1,204 @@
+// DSCBatch on a folder tree as a PACS export gives it: one series to segment, a
+// localizer, a derived series, a series too short, one with a truncated slice, one the
+// reader refuses (uneven gaps), and a file that is not DICOM. Checks the summary, the
+// case folders and markers, resuming, --retry-failed, --force, --list-only, and the
+// refusals (an output inside the input, an unknown segmentation option).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "SyntheticDicom.h"
+#include "TestSupport.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dsc::test::CommandResult;
+using dsc::test::runCommand;
+
+const std::string kBatch = dsc::test::binDir() + "/DSCBatch";
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+dsc::test::SyntheticSeries series(const std::string& uid, int slices, const std::string& description) {
+  dsc::test::SyntheticSeries s;
+  s.seriesUid = uid;
+  s.description = description;
+  s.columns = 16;
+  s.rows = 16;
+  s.positions = dsc::test::stackPositions(slices, 2.0);
+  return s;
+}
+
+// The fields of one CSV line (RFC 4180 quoting; no field of these tests spans lines).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+// summary.csv as rows of (series -> column -> value).
+std::map<std::string, std::map<std::string, std::string>> summary(const fs::path& out) {
+  std::ifstream in(out / "summary.csv");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = fields(line);
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = fields(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < header.size() && k < f.size(); ++k) row[header[k]] = f[k];
+    rows[row["series"]] = row;
+  }
+  return rows;
+}
+
+class DSCBatch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string tree = input.path().string();
+    dsc::test::writeSyntheticSeries(tree + "/p1/ct", "s", series(kGood, 12, "body"));
+    auto loc = series("1.2.826.0.1.3680043.2.1125.8.2", 3, "scout");
+    loc.imageType = "ORIGINAL\\PRIMARY\\LOCALIZER";
+    dsc::test::writeSyntheticSeries(tree + "/p1/loc", "l", loc);
+    auto derived = series("1.2.826.0.1.3680043.2.1125.8.3", 12, "mip");
+    derived.imageType = "DERIVED\\SECONDARY\\MIP";
+    dsc::test::writeSyntheticSeries(tree + "/p1/mip", "d", derived);
+    dsc::test::writeSyntheticSeries(tree + "/p2/short", "t", series("1.2.826.0.1.3680043.2.1125.8.4", 2, "two"));
+    dsc::test::writeSyntheticSeries(tree + "/p2/cut", "c", series(kCut, 6, "cut"));
+    const std::string victim = tree + "/p2/cut/c3.dcm";
+    const std::string bytes = dsc::test::readBytes(victim);
+    dsc::test::writeBytes(victim, bytes.substr(0, bytes.size() - 100));
+    auto uneven = series(kUneven, 5, "uneven");
+    uneven.positions = {{0, 0, 0}, {0, 0, 2}, {0, 0, 4}, {0, 0, 9}, {0, 0, 11}};
+    dsc::test::writeSyntheticSeries(tree + "/p2/uneven", "u", uneven);
+    dsc::test::writeBytes(tree + "/p2/notes.txt", "not an image\n");
+  }
+  CommandResult batch(const std::string& options) {
+    return runCommand(quote(kBatch) + " " + quote(input.path().string()) + " " + quote(out.string()) +
+                      " --quiet --phases 2 " + options);
+  }
+  fs::path caseDir(const std::string& uid) const {
+    return out / "unknown-patient" / "1.2.826.0.1.3680043.2.1125.99.1" / uid;
+  }
+
+  const std::string kGood = "1.2.826.0.1.3680043.2.1125.8.1";
+  const std::string kCut = "1.2.826.0.1.3680043.2.1125.8.5";
+  const std::string kUneven = "1.2.826.0.1.3680043.2.1125.8.6";
+  dsc::test::TempDir input, output;
+  fs::path out = output.path() / "meshes";
+};
+
+TEST_F(DSCBatch, SegmentsSkipsAndReportsEverySeries) {
+  const CommandResult r = batch("--jobs 2");  // the two cases to run, at once
+  EXPECT_EQ(r.exitCode, 1) << r.output;       // one of them failed
+  EXPECT_NE(r.output.find("DSCBatch: error: 1 of 6 cases failed"), std::string::npos) << r.output;
+  auto rows = summary(out);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[kGood]["status"], "done");
+  EXPECT_EQ(rows[kGood]["phases"], "2");
+  EXPECT_EQ(rows[kGood]["size"], "16x16x12");
+  EXPECT_GT(std::stol(rows[kGood]["tetrahedra"]), 0);
+  EXPECT_EQ(rows["1.2.826.0.1.3680043.2.1125.8.2"]["status"], "skipped");
+  EXPECT_NE(rows["1.2.826.0.1.3680043.2.1125.8.2"]["reason"].find("localizer"), std::string::npos);
+  EXPECT_NE(rows["1.2.826.0.1.3680043.2.1125.8.3"]["reason"].find("derived"), std::string::npos);
+  EXPECT_NE(rows["1.2.826.0.1.3680043.2.1125.8.4"]["reason"].find("fewer than the 3"), std::string::npos)
+      << rows["1.2.826.0.1.3680043.2.1125.8.4"]["reason"];
+  EXPECT_NE(rows[kCut]["reason"].find("unreadable file c3.dcm: truncated"), std::string::npos);
+  EXPECT_EQ(rows[kUneven]["status"], "failed");
+  EXPECT_NE(rows[kUneven]["reason"].find("gap"), std::string::npos) << rows[kUneven]["reason"];
+
+  for (const char* f : {"mesh.vtu", "labels.nrrd", "labels.ctbl", "stats.json", "measurements.csv", "preview.png",
+                        "run.txt", "case.log", ".dscbatch-done"})
+    EXPECT_TRUE(fs::is_regular_file(caseDir(kGood) / f)) << f;
+  EXPECT_TRUE(fs::is_regular_file(caseDir(kUneven) / ".dscbatch-failed"));
+  EXPECT_FALSE(fs::exists(caseDir(kUneven) / "mesh.vtu"));
+  EXPECT_FALSE(fs::exists(out / ".dscbatch"));
+  EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
+  EXPECT_EQ(dsc::test::readBytes((input.path() / "p2/notes.txt").string()), "not an image\n");  // input untouched
+
+  // A rerun resumes: nothing runs again, the failed case stays failed.
+  const auto goodLog = fs::last_write_time(caseDir(kGood) / "case.log");
+  const auto failedLog = fs::last_write_time(caseDir(kUneven) / "case.log");
+  EXPECT_EQ(batch("").exitCode, 1);
+  EXPECT_EQ(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
+  EXPECT_EQ(fs::last_write_time(caseDir(kUneven) / "case.log"), failedLog);
+  EXPECT_EQ(summary(out)[kGood]["status"], "done");
+
+  // --retry-failed runs the failed case again; --force every case.
+  EXPECT_EQ(batch("--retry-failed").exitCode, 1);
+  EXPECT_NE(fs::last_write_time(caseDir(kUneven) / "case.log"), failedLog);
+  EXPECT_EQ(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
+  EXPECT_EQ(batch("--force --only " + kGood).exitCode, 0);
+  EXPECT_NE(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
+}
+
+TEST_F(DSCBatch, ListOnlyWritesTheInventoryAndRunsNothing) {
+  const CommandResult r = batch("--list-only");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  const std::string inventory = dsc::test::readBytes((out / "inventory.csv").string());
+  EXPECT_EQ(std::count(inventory.begin(), inventory.end(), '\n'), 7);  // header + 6 series
+  EXPECT_NE(inventory.find(kGood), std::string::npos);
+  EXPECT_NE(inventory.find(",segment,"), std::string::npos);
+  EXPECT_NE(inventory.find(",skip,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(caseDir(kGood)));
+}
+
+TEST_F(DSCBatch, RefusesAnOutputInsideTheInputAndUnknownOptions) {
+  const fs::path inside = input.path() / "p1" / "out";
+  CommandResult r = runCommand(quote(kBatch) + " " + quote(input.path().string()) + " " + quote(inside.string()));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("lies inside the input folder"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(inside));
+
+  r = batch("--frobnicate");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown option --frobnicate"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  r = batch("--stats s.json");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {
+  dsc::test::TempDir in, outRoot;
+  const std::string phantom = dsc::test::binDir() + "/DSCPhantom";
+  ASSERT_EQ(runCommand(quote(phantom) + " --size 16 " + quote(in.file("knee.nrrd")) + " " + quote(in.file("t.nrrd")))
+                .exitCode,
+            0);
+  dsc::test::writeBytes(in.file("cases.csv"), "# path,comment\nknee.nrrd,first\n\n");
+  const fs::path out = outRoot.path() / "o";
+  CommandResult r = runCommand(quote(kBatch) + " " + quote(in.file("cases.csv")) + " " + quote(out.string()) +
+                               " --quiet --phases 3");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out / "volumes" / "knee" / "mesh.vtu"));
+  EXPECT_TRUE(fs::is_regular_file(out / "volumes" / "knee" / ".dscbatch-done"));
+  const std::string table = dsc::test::readBytes((out / "summary.csv").string());
+  EXPECT_NE(table.find(",done,"), std::string::npos) << table;
+
+  dsc::test::writeBytes(in.file("bad.txt"), "knee.nrrd\nmissing.nrrd\n");
+  r = runCommand(quote(kBatch) + " " + quote(in.file("bad.txt")) + " " + quote((outRoot.path() / "p").string()));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("bad.txt:2: "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(outRoot.path() / "p"));
+}
+
+}  // namespace
