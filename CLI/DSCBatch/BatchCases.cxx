@@ -7,15 +7,14 @@
 #include <system_error>
 
 #include "dsc/Error.h"
+#include "dsc/segmentation/RunEstimate.h"
 
 namespace dsc::batch {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Peak memory of a run, MB: about 60 bytes per voxel (image, data term, lattice and the
-// iterations' arrays, measured on the phantom at 256^3) and 200 MB of program.
-std::uint64_t estimateFromVoxels(std::uint64_t voxels) { return (voxels * 60) / (1u << 20) + 200; }
+std::uint64_t estimateFromVoxels(std::uint64_t voxels) { return estimateRun(voxels).peakMB; }
 
 std::string trimmed(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");

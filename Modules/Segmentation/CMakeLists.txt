@@ -3,6 +3,7 @@ add_library(dscsegmentation
   src/DataTerm.cxx
   src/InitialComplex.cxx
   src/MemoryBudget.cxx
+  src/RunEstimate.cxx
   src/ParameterRanges.cxx
   src/ImageModel.cxx
   src/InterfaceForces.cxx
