@@ -14,7 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::uint64_t estimateFromVoxels(std::uint64_t voxels) { return estimateRun(voxels).peakMB; }
+void setEstimate(BatchCase& c, std::uint64_t voxels) {
+  const RunEstimate e = estimateRun(voxels);
+  c.estimateMB = e.peakMB;
+  c.estimateMinutes = static_cast<std::uint64_t>(e.seconds / 60.0) + 1;
+}
 
 std::string trimmed(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -49,8 +53,8 @@ void addSeries(const std::string& root, const fs::path& out, const DicomInventor
     c.outputDir = (out / safeName(s.patientId, "unknown-patient") / safeName(s.studyUid, "unknown-study") /
                    safeName(s.seriesUid, "unknown-series"))
                       .string();
-    c.estimateMB = estimateFromVoxels(static_cast<std::uint64_t>(std::max(0, s.rows)) *
-                                      static_cast<std::uint64_t>(std::max(0, s.columns)) * s.files.size());
+    setEstimate(c, static_cast<std::uint64_t>(std::max(0, s.rows)) * static_cast<std::uint64_t>(std::max(0, s.columns)) *
+                       s.files.size());
     c.series = std::move(s);
     cases.push_back(std::move(c));
   }
@@ -120,7 +124,7 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
       std::string name = safeName(stem, "volume");
       if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
       c.outputDir = (out / "volumes" / name).string();
-      c.estimateMB = estimateFromVoxels(static_cast<std::uint64_t>(fs::file_size(entry, ec)) / 2);
+      setEstimate(c, static_cast<std::uint64_t>(fs::file_size(entry, ec)) / 2);
       cases.push_back(std::move(c));
     } else {
       throw InputError(where + ": " + entry.string() + ": no such file or directory");

@@ -19,7 +19,8 @@ struct BatchCase {
                              // OUTPUT_DIR/volumes/<file stem>
   bool segment = true;
   std::string reason;        // why not, one sentence
-  std::uint64_t estimateMB = 0;  // expected peak memory of its run
+  std::uint64_t estimateMB = 0;       // peak memory of its run, an upper bound (RunEstimate.h)
+  std::uint64_t estimateMinutes = 1;  // its run time on 2 cores, rounded up
 
   std::string key() const { return dicom ? series.seriesUid : volume; }
   // "256x256x35" for a series, "" for a volume (its size is known once read).

@@ -87,14 +87,15 @@ void writeSummary(const std::string& outputDir, const std::vector<BatchCase>& ca
 
 void writeInventory(const std::string& outputDir, const std::vector<BatchCase>& cases) {
   std::ostringstream c;
-  c << "case,patient,study,series,description,modality,size,spacing_mm,files,decision,reason,estimate_mb,output\n";
+  c << "case,patient,study,series,description,modality,size,spacing_mm,files,decision,reason,estimate_mb,"
+       "estimate_minutes,output\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const BatchCase& k = cases[i];
     c << i + 1 << ',' << csv(patient(k)) << ',' << csv(study(k)) << ',' << csv(series(k)) << ','
       << csv(k.dicom ? k.series.description : "") << ',' << csv(k.dicom ? k.series.modality : "") << ','
       << k.sizeText() << ',' << k.spacingText() << ',' << (k.dicom ? k.series.files.size() : 1) << ','
       << (k.segment ? "segment" : "skip") << ',' << csv(k.reason) << ',' << k.estimateMB << ','
-      << csv(k.outputDir) << '\n';
+      << k.estimateMinutes << ',' << csv(k.outputDir) << '\n';
   }
   writeAtomically(fs::path(outputDir) / "inventory.csv", c.str());
 }

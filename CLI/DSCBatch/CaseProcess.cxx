@@ -147,6 +147,9 @@ CaseResult CaseProcess::finish(int status, long maxrssKB, bool interrupted) cons
   }
   r.status = CaseResult::Status::Failed;
   r.reason = errorOfLog(log);
+  // The reader names the staging folder of links: name the series' own folder.
+  if (!stage_.empty() && r.reason.rfind(stage_, 0) == 0)
+    r.reason = fs::path(case_.series.files.front()).parent_path().string() + r.reason.substr(stage_.size());
   if (r.reason.empty())
     r.reason = WIFSIGNALED(status) ? "the run ended by signal " + std::to_string(WTERMSIG(status))
                                    : "the run ended with exit status " + std::to_string(WEXITSTATUS(status));

@@ -42,6 +42,7 @@ dscseg_add_gtest(ChildProcessReadTest SOURCES ChildProcessReadTest.cxx LIBS dsci
 target_include_directories(ChildProcessReadTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
 dscseg_add_gtest(DSCBatchTest SOURCES DSCBatchTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests)
 add_dependencies(DSCBatchTest DSCBatch DSCSegmentation)
+target_compile_definitions(DSCBatchTest PRIVATE DSCSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dscseg_add_gtest(DicomSeriesTest SOURCES DicomSeriesTest.cxx SyntheticDicom.cxx LIBS dscio dscseg_itk_for_tests)
 dscseg_add_gtest(CLIBadInputTest SOURCES CLIBadInputTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests dscio)
 add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)

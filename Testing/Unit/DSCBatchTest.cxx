@@ -178,6 +178,31 @@ TEST_F(DSCBatch, RefusesAnOutputInsideTheInputAndUnknownOptions) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The Snakemake workflow over the same tree: the same cases segmented, skipped and
+// failed as by DSCBatch itself, and the same meshes.
+TEST_F(DSCBatch, TheSnakemakeWorkflowGivesWhatTheBatchGives) {
+  if (runCommand("snakemake --version").exitCode != 0) GTEST_SKIP() << "snakemake is not installed";
+  ASSERT_EQ(batch("").exitCode, 1);
+  const auto direct = summary(out);
+  const fs::path viaSnakemake = output.path() / "snake";
+  const std::string snakefile = std::string(DSCSEG_SOURCE_DIR) + "/Utilities/Snakemake/Snakefile";
+  const CommandResult r = runCommand(
+      "snakemake --quiet -s " + quote(snakefile) + " --cores 2 --directory " + quote(output.path().string()) +
+      " --config input=" + quote(input.path().string()) + " output=" + quote(viaSnakemake.string()) +
+      " dscbatch=" + quote(kBatch) + " options=--phases=2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto rows = summary(viaSnakemake);
+  ASSERT_EQ(rows.size(), direct.size());
+  for (const auto& [uid, row] : direct) {
+    EXPECT_EQ(rows[uid]["status"], row.at("status")) << uid;
+    EXPECT_EQ(rows[uid]["reason"], row.at("reason")) << uid;
+    EXPECT_EQ(rows[uid]["tetrahedra"], row.at("tetrahedra")) << uid;
+  }
+  const fs::path rel = fs::relative(caseDir(kGood), out);
+  EXPECT_EQ(dsc::test::readBytes((viaSnakemake / rel / "mesh.vtu").string()),
+            dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+}
+
 TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {
   dsc::test::TempDir in, outRoot;
   const std::string phantom = dsc::test::binDir() + "/DSCPhantom";
