@@ -77,6 +77,7 @@ sanitize() {
 }
 
 run_tests() {
+  PACKAGES+=(snakemake slurm-wlm munge)  # the cluster path's tests (DSCBatchTest)
   install_packages
   configure
   cmake --build "${BUILD}" -j"${JOBS}"

@@ -5,6 +5,8 @@
 // refusals (an output inside the input, an unknown segmentation option).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -201,6 +203,49 @@ TEST_F(DSCBatch, TheSnakemakeWorkflowGivesWhatTheBatchGives) {
   const fs::path rel = fs::relative(caseDir(kGood), out);
   EXPECT_EQ(dsc::test::readBytes((viaSnakemake / rel / "mesh.vtu").string()),
             dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+}
+
+// The same workflow submitted to a single-node SLURM cluster that the test starts
+// (Utilities/slurm-local.sh): every case passes through sbatch, the outputs are the
+// local run's. Needs root, snakemake, slurm-wlm and munge.
+TEST_F(DSCBatch, TheSnakemakeWorkflowRunsOnSlurm) {
+  if (::getuid() != 0) GTEST_SKIP() << "starting a SLURM cluster needs root";
+  if (runCommand("snakemake --version && command -v sbatch slurmctld munged").exitCode != 0)
+    GTEST_SKIP() << "snakemake, slurm-wlm or munge is not installed";
+  const std::string source = DSCSEG_SOURCE_DIR;
+  const std::string cluster = (output.path() / "slurm").string();
+  const std::string env = "DSCSEG_SLURM_DIR=" + quote(cluster) + " ";
+  const CommandResult up = runCommand(env + "bash " + quote(source + "/Utilities/slurm-local.sh") + " start");
+  if (up.exitCode != 0) GTEST_SKIP() << "no SLURM cluster could be started here: " << up.output;
+  struct Stop {
+    std::string command;
+    ~Stop() { runCommand(command); }
+  } stop{env + "bash " + quote(source + "/Utilities/slurm-local.sh") + " stop"};
+
+  ASSERT_EQ(batch("").exitCode, 1);
+  const auto direct = summary(out);
+  const fs::path viaSlurm = output.path() / "slurm-out";
+  const CommandResult r = runCommand(
+      "SLURM_CONF=" + quote(cluster + "/slurm.conf") + " USER=root snakemake --quiet -s " +
+      quote(source + "/Utilities/Snakemake/Snakefile") + " --profile " + quote(source + "/Utilities/Snakemake/slurm") +
+      " --directory " + quote(output.path().string()) + " --config input=" + quote(input.path().string()) +
+      " output=" + quote(viaSlurm.string()) + " dscbatch=" + quote(kBatch) + " options=--phases=2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto rows = summary(viaSlurm);
+  ASSERT_EQ(rows.size(), direct.size());
+  for (const auto& [uid, row] : direct) {
+    EXPECT_EQ(rows[uid]["status"], row.at("status")) << uid;
+    EXPECT_EQ(rows[uid]["tetrahedra"], row.at("tetrahedra")) << uid;
+  }
+  const fs::path rel = fs::relative(caseDir(kGood), out);
+  EXPECT_EQ(dsc::test::readBytes((viaSlurm / rel / "mesh.vtu").string()),
+            dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+  // The cluster's accounting: the two cases to run went through sbatch and completed.
+  const std::string jobs = dsc::test::readBytes(cluster + "/jobs.txt");
+  std::size_t cases = 0;
+  for (std::size_t at = 0; (at = jobs.find("Name=snakejob_case_", at)) != std::string::npos; ++at) ++cases;
+  EXPECT_EQ(cases, 2u) << jobs;
+  EXPECT_EQ(jobs.find("JobState=FAILED"), std::string::npos) << jobs;
 }
 
 TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {

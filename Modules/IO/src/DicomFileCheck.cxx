@@ -28,6 +28,17 @@ std::string tagText(std::uint32_t tag) {
   return b;
 }
 
+// The VR an element must have where GDCM reads it as a fixed attribute, or nullptr.
+const char* standardVr(std::uint32_t tag) {
+  switch (tag) {
+    case 0x0020000Du: case 0x0020000Eu: return "UI";        // Study/SeriesInstanceUID
+    case 0x00200011u: case 0x00200013u: return "IS";        // SeriesNumber, InstanceNumber
+    case 0x00200032u: case 0x00200037u: return "DS";        // ImagePosition/OrientationPatient
+    case 0x00180050u: case 0x00280030u: return "DS";        // SliceThickness, PixelSpacing
+    default: return nullptr;
+  }
+}
+
 bool isIdentity(std::uint32_t tag) {
   return std::find(DicomFileCheck::kIdentity, DicomFileCheck::kIdentity + DicomFileCheck::kIdentityCount, tag) !=
          DicomFileCheck::kIdentity + DicomFileCheck::kIdentityCount;
@@ -119,6 +130,13 @@ class Walker {
           (length != 2 || (explicitVr && vr != "US")))
         throw Problem{"element " + tagText(tag) + " must hold one US value, not " + std::to_string(length) +
                       " bytes" + (explicitVr ? " of VR " + vr : std::string())};
+      // The elements GDCM sorts a series by (and its series identifier reads) are read as
+      // attributes of their standard VR; GDCM asserts on another (InstanceNumber as AS).
+      if (depth == 0 && explicitVr) {
+        const char* want = standardVr(tag);
+        if (want && vr != want)
+          throw Problem{"element " + tagText(tag) + " has VR " + vr + ", not " + want};
+      }
       if (depth == 0) lastTag_ = tag;
       if (depth == 0 && values_ && isIdentity(tag) && length <= 1024) {
         std::string text;
