@@ -97,6 +97,21 @@ class DSCBatch : public ::testing::Test {
     return runCommand(quote(kBatch) + " " + quote(input.path().string()) + " " + quote(out.string()) +
                       " --quiet --phases 2 " + options);
   }
+  // Another run's outputs (in `other`) against DSCBatch's own (in `out`): the same
+  // statuses, reasons and tetrahedra, and the same mesh.
+  void expectTheSameRun(const fs::path& other) const {
+    const auto direct = summary(out);
+    auto rows = summary(other);
+    ASSERT_EQ(rows.size(), direct.size());
+    for (const auto& [uid, row] : direct) {
+      EXPECT_EQ(rows[uid]["status"], row.at("status")) << uid;
+      EXPECT_EQ(rows[uid]["reason"], row.at("reason")) << uid;
+      EXPECT_EQ(rows[uid]["tetrahedra"], row.at("tetrahedra")) << uid;
+    }
+    const fs::path rel = fs::relative(caseDir(kGood), out);
+    EXPECT_EQ(dsc::test::readBytes((other / rel / "mesh.vtu").string()),
+              dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+  }
   fs::path caseDir(const std::string& uid) const {
     return out / "unknown-patient" / "1.2.826.0.1.3680043.2.1125.99.1" / uid;
   }
@@ -185,7 +200,6 @@ TEST_F(DSCBatch, RefusesAnOutputInsideTheInputAndUnknownOptions) {
 TEST_F(DSCBatch, TheSnakemakeWorkflowGivesWhatTheBatchGives) {
   if (runCommand("snakemake --version").exitCode != 0) GTEST_SKIP() << "snakemake is not installed";
   ASSERT_EQ(batch("").exitCode, 1);
-  const auto direct = summary(out);
   const fs::path viaSnakemake = output.path() / "snake";
   const std::string snakefile = std::string(DSCSEG_SOURCE_DIR) + "/Utilities/Snakemake/Snakefile";
   const CommandResult r = runCommand(
@@ -193,16 +207,7 @@ TEST_F(DSCBatch, TheSnakemakeWorkflowGivesWhatTheBatchGives) {
       " --config input=" + quote(input.path().string()) + " output=" + quote(viaSnakemake.string()) +
       " dscbatch=" + quote(kBatch) + " options=--phases=2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  auto rows = summary(viaSnakemake);
-  ASSERT_EQ(rows.size(), direct.size());
-  for (const auto& [uid, row] : direct) {
-    EXPECT_EQ(rows[uid]["status"], row.at("status")) << uid;
-    EXPECT_EQ(rows[uid]["reason"], row.at("reason")) << uid;
-    EXPECT_EQ(rows[uid]["tetrahedra"], row.at("tetrahedra")) << uid;
-  }
-  const fs::path rel = fs::relative(caseDir(kGood), out);
-  EXPECT_EQ(dsc::test::readBytes((viaSnakemake / rel / "mesh.vtu").string()),
-            dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+  expectTheSameRun(viaSnakemake);
 }
 
 // The same workflow submitted to a single-node SLURM cluster that the test starts
@@ -223,7 +228,6 @@ TEST_F(DSCBatch, TheSnakemakeWorkflowRunsOnSlurm) {
   } stop{env + "bash " + quote(source + "/Utilities/slurm-local.sh") + " stop"};
 
   ASSERT_EQ(batch("").exitCode, 1);
-  const auto direct = summary(out);
   const fs::path viaSlurm = output.path() / "slurm-out";
   const CommandResult r = runCommand(
       "SLURM_CONF=" + quote(cluster + "/slurm.conf") + " USER=root snakemake --quiet -s " +
@@ -231,15 +235,7 @@ TEST_F(DSCBatch, TheSnakemakeWorkflowRunsOnSlurm) {
       " --directory " + quote(output.path().string()) + " --config input=" + quote(input.path().string()) +
       " output=" + quote(viaSlurm.string()) + " dscbatch=" + quote(kBatch) + " options=--phases=2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  auto rows = summary(viaSlurm);
-  ASSERT_EQ(rows.size(), direct.size());
-  for (const auto& [uid, row] : direct) {
-    EXPECT_EQ(rows[uid]["status"], row.at("status")) << uid;
-    EXPECT_EQ(rows[uid]["tetrahedra"], row.at("tetrahedra")) << uid;
-  }
-  const fs::path rel = fs::relative(caseDir(kGood), out);
-  EXPECT_EQ(dsc::test::readBytes((viaSlurm / rel / "mesh.vtu").string()),
-            dsc::test::readBytes((out / rel / "mesh.vtu").string()));
+  expectTheSameRun(viaSlurm);
   // The cluster's accounting: the two cases to run went through sbatch and completed.
   const std::string jobs = dsc::test::readBytes(cluster + "/jobs.txt");
   std::size_t cases = 0;

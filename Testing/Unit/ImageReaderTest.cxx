@@ -400,29 +400,28 @@ TEST(ImageReader, NrrdDataShorterThanItsHeaderAnnouncesIsRefusedBeforeAllocating
   expectInputError(dir.file("inflated.nrrd"), "truncated: 32 bytes of voxel data where the header announces 4000000000");
 }
 
-// The elements GDCM orders a series by must have their standard VR: an InstanceNumber of
-// VR AS made its ordering assert (a finding that the child-process reader had turned
-// into "the reader crashed" already).
-TEST(ImageReader, DicomOrderingElementsOfAnotherVrAreRefused) {
+// A DICOM finding of the fuzzer replayed as it ran it (its bytes after the first as two
+// slices of one series): refused with `message`.
+void expectRegressionSeriesRefused(const std::string& name, const std::string& message) {
   dsc::test::TempDir dir;
-  const std::string input = dsc::test::readBytes(std::string(DSCSEG_FUZZ_REGRESSIONS_DIR) +
-                                                 "/dicom-instance-number-of-vr-as");
+  const std::string input = dsc::test::readBytes(std::string(DSCSEG_FUZZ_REGRESSIONS_DIR) + "/" + name);
   ASSERT_GT(input.size(), 1u);
   std::filesystem::create_directories(dir.file("series"));
   dsc::test::writeBytes(dir.file("series/0001.dcm"), input.substr(1));
   dsc::test::writeBytes(dir.file("series/0002.dcm"), input.substr(1));
-  expectInputError(dir.file("series"), "element (0020,0013) has VR AS, not IS");
+  expectInputError(dir.file("series"), message);
+}
+
+// The elements GDCM orders a series by must have their standard VR: an InstanceNumber of
+// VR AS made its ordering assert (a finding that the child-process reader had turned
+// into "the reader crashed" already).
+TEST(ImageReader, DicomOrderingElementsOfAnotherVrAreRefused) {
+  expectRegressionSeriesRefused("dicom-instance-number-of-vr-as", "element (0020,0013) has VR AS, not IS");
 }
 
 // Elements GDCM reads as fixed attributes (the pixel module's counts) must have their
 // standard form, or GDCM asserts; the fuzzer's input for it is replayed as a directory.
 TEST(ImageReader, DicomPixelCountsOfAnotherFormAreRefused) {
-  dsc::test::TempDir dir;
-  const std::string input = dsc::test::readBytes(std::string(DSCSEG_FUZZ_REGRESSIONS_DIR) +
-                                                 "/dicom-samples-per-pixel-wrong-length");
-  ASSERT_GT(input.size(), 1u);
-  std::filesystem::create_directories(dir.file("series"));
-  dsc::test::writeBytes(dir.file("series/0001.dcm"), input.substr(1));
-  dsc::test::writeBytes(dir.file("series/0002.dcm"), input.substr(1));
-  expectInputError(dir.file("series"), "element (0028,0002) must hold one US value, not 2 bytes of VR UL");
+  expectRegressionSeriesRefused("dicom-samples-per-pixel-wrong-length",
+                                "element (0028,0002) must hold one US value, not 2 bytes of VR UL");
 }
