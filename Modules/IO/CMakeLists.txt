@@ -15,6 +15,7 @@ add_library(dscio
   src/DicomSeriesReader.cxx
   src/DicomFileCheck.cxx
   src/DicomInventory.cxx
+  src/SliceStack.cxx
   src/OutputPath.cxx
   src/ImageWriter.cxx
   src/StderrCapture.cxx

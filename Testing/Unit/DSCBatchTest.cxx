@@ -1,13 +1,19 @@
-// DSCBatch on a folder tree as a PACS export gives it: one series to segment, a
-// localizer, a derived series, a series too short, one with a truncated slice, one the
-// reader refuses (uneven gaps), and a file that is not DICOM. Checks the summary, the
-// case folders and markers, resuming, --retry-failed, --force, --list-only, and the
-// refusals (an output inside the input, an unknown segmentation option).
+// DSCBatch on a folder tree as a PACS export gives it: two patients, three studies; one
+// series to segment, one whose segmentation fails (no contrast), a localizer, a derived
+// series, a series too short, one with a truncated slice, one with uneven gaps, and a
+// file that is not DICOM. Checks the summary, the case folders and markers, resuming
+// (also after a kill), --retry-failed, --force, --list-only, the Snakemake workflow
+// (locally and on SLURM), and the refusals (an output inside the input, an unknown
+// segmentation option).
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <map>
 #include <string>
@@ -26,10 +32,16 @@ const std::string kBatch = dsc::test::binDir() + "/DSCBatch";
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-dsc::test::SyntheticSeries series(const std::string& uid, int slices, const std::string& description) {
+const std::string kStudyA = "1.2.826.0.1.3680043.2.1125.99.1";
+const std::string kStudyB = "1.2.826.0.1.3680043.2.1125.99.2";
+
+dsc::test::SyntheticSeries series(const std::string& uid, int slices, const std::string& description,
+                                  const std::string& patient = "P1", const std::string& study = kStudyA) {
   dsc::test::SyntheticSeries s;
   s.seriesUid = uid;
   s.description = description;
+  s.patientId = patient;
+  s.studyUid = study;
   s.columns = 16;
   s.rows = 16;
   s.positions = dsc::test::stackPositions(slices, 2.0);
@@ -83,14 +95,18 @@ class DSCBatch : public ::testing::Test {
     auto derived = series("1.2.826.0.1.3680043.2.1125.8.3", 12, "mip");
     derived.imageType = "DERIVED\\SECONDARY\\MIP";
     dsc::test::writeSyntheticSeries(tree + "/p1/mip", "d", derived);
-    dsc::test::writeSyntheticSeries(tree + "/p2/short", "t", series("1.2.826.0.1.3680043.2.1125.8.4", 2, "two"));
-    dsc::test::writeSyntheticSeries(tree + "/p2/cut", "c", series(kCut, 6, "cut"));
+    dsc::test::writeSyntheticSeries(tree + "/p2/short", "t", series("1.2.826.0.1.3680043.2.1125.8.4", 2, "two", "P2"));
+    dsc::test::writeSyntheticSeries(tree + "/p2/cut", "c", series(kCut, 6, "cut", "P2"));
     const std::string victim = tree + "/p2/cut/c3.dcm";
     const std::string bytes = dsc::test::readBytes(victim);
     dsc::test::writeBytes(victim, bytes.substr(0, bytes.size() - 100));
-    auto uneven = series(kUneven, 5, "uneven");
+    auto uneven = series(kUneven, 5, "uneven", "P2", kStudyB);
     uneven.positions = {{0, 0, 0}, {0, 0, 2}, {0, 0, 4}, {0, 0, 9}, {0, 0, 11}};
     dsc::test::writeSyntheticSeries(tree + "/p2/uneven", "u", uneven);
+    auto flat = series(kFlat, 6, "flat", "P2", kStudyB);  // every voxel one value
+    flat.paddingValue = -700;
+    flat.paddedColumns = flat.columns;
+    dsc::test::writeSyntheticSeries(tree + "/p2/deep/er/flat", "f", flat);
     dsc::test::writeBytes(tree + "/p2/notes.txt", "not an image\n");
   }
   CommandResult batch(const std::string& options) {
@@ -112,13 +128,15 @@ class DSCBatch : public ::testing::Test {
     EXPECT_EQ(dsc::test::readBytes((other / rel / "mesh.vtu").string()),
               dsc::test::readBytes((out / rel / "mesh.vtu").string()));
   }
-  fs::path caseDir(const std::string& uid) const {
-    return out / "unknown-patient" / "1.2.826.0.1.3680043.2.1125.99.1" / uid;
+  fs::path caseDir(const std::string& uid, const std::string& patient = "P1",
+                   const std::string& study = kStudyA) const {
+    return out / patient / study / uid;
   }
 
   const std::string kGood = "1.2.826.0.1.3680043.2.1125.8.1";
   const std::string kCut = "1.2.826.0.1.3680043.2.1125.8.5";
   const std::string kUneven = "1.2.826.0.1.3680043.2.1125.8.6";
+  const std::string kFlat = "1.2.826.0.1.3680043.2.1125.8.7";
   dsc::test::TempDir input, output;
   fs::path out = output.path() / "meshes";
 };
@@ -126,9 +144,9 @@ class DSCBatch : public ::testing::Test {
 TEST_F(DSCBatch, SegmentsSkipsAndReportsEverySeries) {
   const CommandResult r = batch("--jobs 2");  // the two cases to run, at once
   EXPECT_EQ(r.exitCode, 1) << r.output;       // one of them failed
-  EXPECT_NE(r.output.find("DSCBatch: error: 1 of 6 cases failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("DSCBatch: error: 1 of 7 cases failed"), std::string::npos) << r.output;
   auto rows = summary(out);
-  ASSERT_EQ(rows.size(), 6u);
+  ASSERT_EQ(rows.size(), 7u);
   EXPECT_EQ(rows[kGood]["status"], "done");
   EXPECT_EQ(rows[kGood]["phases"], "2");
   EXPECT_EQ(rows[kGood]["size"], "16x16x12");
@@ -139,29 +157,35 @@ TEST_F(DSCBatch, SegmentsSkipsAndReportsEverySeries) {
   EXPECT_NE(rows["1.2.826.0.1.3680043.2.1125.8.4"]["reason"].find("fewer than the 3"), std::string::npos)
       << rows["1.2.826.0.1.3680043.2.1125.8.4"]["reason"];
   EXPECT_NE(rows[kCut]["reason"].find("unreadable file c3.dcm: truncated"), std::string::npos);
-  EXPECT_EQ(rows[kUneven]["status"], "failed");
-  EXPECT_NE(rows[kUneven]["reason"].find("gap"), std::string::npos) << rows[kUneven]["reason"];
+  EXPECT_EQ(rows[kUneven]["status"], "skipped");
+  EXPECT_NE(rows[kUneven]["reason"].find("uneven slice gaps (2 to 5 mm"), std::string::npos) << rows[kUneven]["reason"];
+  EXPECT_EQ(rows[kFlat]["status"], "failed");
+  EXPECT_NE(rows[kFlat]["reason"].find("no contrast"), std::string::npos) << rows[kFlat]["reason"];
+  EXPECT_EQ(rows[kFlat]["patient"], "P2");
+  EXPECT_EQ(rows[kFlat]["study"], kStudyB);
 
   for (const char* f : {"mesh.vtu", "labels.nrrd", "labels.ctbl", "stats.json", "measurements.csv", "preview.png",
                         "run.txt", "case.log", ".dscbatch-done"})
     EXPECT_TRUE(fs::is_regular_file(caseDir(kGood) / f)) << f;
-  EXPECT_TRUE(fs::is_regular_file(caseDir(kUneven) / ".dscbatch-failed"));
-  EXPECT_FALSE(fs::exists(caseDir(kUneven) / "mesh.vtu"));
+  const fs::path flatDir = caseDir(kFlat, "P2", kStudyB);
+  EXPECT_TRUE(fs::is_regular_file(flatDir / ".dscbatch-failed"));
+  EXPECT_FALSE(fs::exists(flatDir / "mesh.vtu"));
+  EXPECT_FALSE(fs::exists(caseDir(kUneven, "P2", kStudyB)));  // skipped: no folder
   EXPECT_FALSE(fs::exists(out / ".dscbatch"));
   EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
   EXPECT_EQ(dsc::test::readBytes((input.path() / "p2/notes.txt").string()), "not an image\n");  // input untouched
 
   // A rerun resumes: nothing runs again, the failed case stays failed.
   const auto goodLog = fs::last_write_time(caseDir(kGood) / "case.log");
-  const auto failedLog = fs::last_write_time(caseDir(kUneven) / "case.log");
+  const auto failedLog = fs::last_write_time(flatDir / "case.log");
   EXPECT_EQ(batch("").exitCode, 1);
   EXPECT_EQ(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
-  EXPECT_EQ(fs::last_write_time(caseDir(kUneven) / "case.log"), failedLog);
+  EXPECT_EQ(fs::last_write_time(flatDir / "case.log"), failedLog);
   EXPECT_EQ(summary(out)[kGood]["status"], "done");
 
   // --retry-failed runs the failed case again; --force every case.
   EXPECT_EQ(batch("--retry-failed").exitCode, 1);
-  EXPECT_NE(fs::last_write_time(caseDir(kUneven) / "case.log"), failedLog);
+  EXPECT_NE(fs::last_write_time(flatDir / "case.log"), failedLog);
   EXPECT_EQ(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
   EXPECT_EQ(batch("--force --only " + kGood).exitCode, 0);
   EXPECT_NE(fs::last_write_time(caseDir(kGood) / "case.log"), goodLog);
@@ -171,7 +195,7 @@ TEST_F(DSCBatch, ListOnlyWritesTheInventoryAndRunsNothing) {
   const CommandResult r = batch("--list-only");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   const std::string inventory = dsc::test::readBytes((out / "inventory.csv").string());
-  EXPECT_EQ(std::count(inventory.begin(), inventory.end(), '\n'), 7);  // header + 6 series
+  EXPECT_EQ(std::count(inventory.begin(), inventory.end(), '\n'), 8);  // header + 7 series
   EXPECT_NE(inventory.find(kGood), std::string::npos);
   EXPECT_NE(inventory.find(",segment,"), std::string::npos);
   EXPECT_NE(inventory.find(",skip,"), std::string::npos);
@@ -236,12 +260,63 @@ TEST_F(DSCBatch, TheSnakemakeWorkflowRunsOnSlurm) {
       " output=" + quote(viaSlurm.string()) + " dscbatch=" + quote(kBatch) + " options=--phases=2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   expectTheSameRun(viaSlurm);
-  // The cluster's accounting: the two cases to run went through sbatch and completed.
+  // The cluster's accounting: the two cases to run went through sbatch (the failed
+  // segmentation is a result, not a failed job).
   const std::string jobs = dsc::test::readBytes(cluster + "/jobs.txt");
   std::size_t cases = 0;
   for (std::size_t at = 0; (at = jobs.find("Name=snakejob_case_", at)) != std::string::npos; ++at) ++cases;
   EXPECT_EQ(cases, 2u) << jobs;
   EXPECT_EQ(jobs.find("JobState=FAILED"), std::string::npos) << jobs;
+}
+
+// A batch killed (SIGTERM) after its first case finishes, then run again: the cases
+// done before are not run again, the rest are, and all end done.
+TEST(DSCBatchResume, AKilledBatchFinishesTheRestOnly) {
+  dsc::test::TempDir in, outRoot;
+  std::vector<std::string> uids;
+  for (int k = 0; k < 6; ++k) {
+    uids.push_back("1.2.826.0.1.3680043.2.1125.9." + std::to_string(k + 1));
+    auto s = series(uids.back(), 16, "s" + std::to_string(k));
+    s.columns = s.rows = 32;
+    dsc::test::writeSyntheticSeries(in.file("s" + std::to_string(k)), "x", s);
+  }
+  const fs::path out = outRoot.path() / "o";
+  auto dir = [&](const std::string& uid) { return out / "P1" / kStudyA / uid; };
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(kBatch.c_str(), kBatch.c_str(), in.path().c_str(), out.c_str(), "--quiet", "--phases", "2",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  auto doneCount = [&] {
+    int n = 0;
+    for (const std::string& uid : uids) n += fs::exists(dir(uid) / ".dscbatch-done");
+    return n;
+  };
+  for (int wait = 0; wait < 12000 && doneCount() == 0; ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const int doneBefore = doneCount();
+  ASSERT_GE(doneBefore, 1);
+  if (doneBefore == 6) GTEST_SKIP() << "the batch finished before the kill reached it";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM) << status;
+  std::map<std::string, fs::file_time_type> logs;
+  for (const std::string& uid : uids)
+    if (fs::exists(dir(uid) / ".dscbatch-done")) logs[uid] = fs::last_write_time(dir(uid) / "case.log");
+  for (const std::string& uid : uids) {  // nothing half-written where the kill came
+    if (!logs.count(uid)) {
+      EXPECT_FALSE(fs::exists(dir(uid) / "mesh.vtu")) << uid;
+    }
+  }
+
+  const CommandResult r = runCommand(quote(kBatch) + " " + quote(in.path().string()) + " " + quote(out.string()) +
+                                     " --phases 2");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("6 cases, " + std::to_string(6 - doneBefore) + " to run"), std::string::npos) << r.output;
+  EXPECT_EQ(doneCount(), 6);
+  for (const auto& [uid, time] : logs) EXPECT_EQ(fs::last_write_time(dir(uid) / "case.log"), time) << uid;
 }
 
 TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {

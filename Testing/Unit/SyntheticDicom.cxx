@@ -53,7 +53,8 @@ void writeSyntheticSeries(const std::string& directory, const std::string& prefi
     set("0008|0008", s.imageType);
     set("0008|103e", s.description);
     set("0010|0010", "Phantom^Synthetic");
-    set("0020|000d", "1.2.826.0.1.3680043.2.1125.99.1");
+    set("0020|000d", s.studyUid);
+    if (!s.patientId.empty()) set("0010|0020", s.patientId);
     set("0020|000e", s.seriesUid);
     set("0008|0018", sop.str());
     set("0020|0013", instance.str());

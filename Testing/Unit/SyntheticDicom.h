@@ -12,6 +12,8 @@ struct SyntheticSeries {
   std::string seriesUid;
   std::string description = "synthetic";
   std::string imageType = "ORIGINAL\\PRIMARY\\AXIAL";
+  std::string patientId;  // (0010,0020), not written when empty
+  std::string studyUid = "1.2.826.0.1.3680043.2.1125.99.1";
   int columns = 8;
   int rows = 6;
   double pixelSpacing = 0.5;                // mm, rows and columns

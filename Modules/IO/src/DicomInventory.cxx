@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "DicomFileCheck.h"
+#include "SliceStack.h"
 #include "dsc/Error.h"
 
 namespace dsc {
@@ -43,24 +44,29 @@ struct Slice {
   }
 };
 
-// The median gap between consecutive slice positions along the normal of the first
-// slice's orientation (0 if positions or orientation are missing).
-double medianGap(const std::vector<const Slice*>& slices) {
-  const std::vector<double> o = numbers(slices.front()->value(0x00200037u));
-  if (o.size() != 6) return 0.0;
-  const double n[3] = {o[1] * o[5] - o[2] * o[4], o[2] * o[3] - o[0] * o[5], o[0] * o[4] - o[1] * o[3]};
-  std::vector<double> along;
+// The slices' poses from their tags, sorted along the normal, with the median gap
+// between neighbours; false where a slice lacks its position or orientation (then the
+// reader decides).
+bool slicePoses(const std::vector<const Slice*>& slices, std::vector<detail::SlicePose>& poses, double& medianGap) {
+  poses.clear();
   for (const Slice* s : slices) {
-    const std::vector<double> p = numbers(s->value(0x00200032u));
-    if (p.size() != 3) return 0.0;
-    along.push_back(p[0] * n[0] + p[1] * n[1] + p[2] * n[2]);
+    const std::vector<double> p = numbers(s->value(0x00200032u)), o = numbers(s->value(0x00200037u));
+    if (p.size() != 3 || o.size() != 6) return false;
+    poses.push_back({{p[0], p[1], p[2]}, {o[0], o[1], o[2]}, {o[3], o[4], o[5]}});
   }
-  std::sort(along.begin(), along.end());
+  const auto& r = poses.front().row;
+  const auto& c = poses.front().column;
+  const double n[3] = {r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
+  auto along = [&](const detail::SlicePose& s) { return s.position[0] * n[0] + s.position[1] * n[1] + s.position[2] * n[2]; };
+  std::sort(poses.begin(), poses.end(), [&](const auto& a, const auto& b) { return along(a) < along(b); });
   std::vector<double> gaps;
-  for (std::size_t i = 1; i < along.size(); ++i) gaps.push_back(along[i] - along[i - 1]);
-  if (gaps.empty()) return 0.0;
-  std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
-  return gaps[gaps.size() / 2];
+  for (std::size_t i = 1; i < poses.size(); ++i) gaps.push_back(along(poses[i]) - along(poses[i - 1]));
+  medianGap = 0.0;
+  if (!gaps.empty()) {
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
+    medianGap = gaps[gaps.size() / 2];
+  }
+  return true;
 }
 
 }  // namespace
@@ -107,7 +113,8 @@ std::vector<DicomSeriesRecord> inventoryDicomTree(const std::string& root, const
     r.columns = std::atoi(first.value(0x00280011u).c_str());
     const std::vector<double> ps = numbers(first.value(0x00280030u));
     if (ps.size() == 2) r.pixelSpacing = {ps[0], ps[1]};
-    r.sliceGap = medianGap(group);
+    std::vector<detail::SlicePose> poses;
+    const bool posed = slicePoses(group, poses, r.sliceGap);
 
     auto skip = [&](const std::string& why) {
       if (r.segment) {
@@ -125,6 +132,8 @@ std::vector<DicomSeriesRecord> inventoryDicomTree(const std::string& root, const
     for (const Slice* s : group)
       if (s->value(0x00280010u) != first.value(0x00280010u) || s->value(0x00280011u) != first.value(0x00280011u))
         skip("its slices differ in size");
+    if (posed && r.segment)
+      if (const std::string problem = detail::sliceStackProblem(poses); !problem.empty()) skip(problem);
     if (group.size() < p.minSlices)
       skip(std::to_string(group.size()) + (group.size() == 1 ? " slice" : " slices") + ", fewer than the " +
            std::to_string(p.minSlices) + " a volume needs");

@@ -14,6 +14,7 @@
 
 #include "DicomFileCheck.h"
 #include "HeaderText.h"
+#include "SliceStack.h"
 #include "ItkErrorMessage.h"
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
@@ -109,50 +110,18 @@ SlicePlacement placement(const std::string& file) {
 
 // Refuses series whose slices are not an evenly spaced stack along the slice normal.
 void checkSliceStack(const std::string& dir, const std::vector<std::string>& files) {
-  std::vector<SlicePlacement> slices;
-  for (const auto& f : files) slices.push_back(placement(f));
-  const auto& d0 = slices.front().direction;
-  itk::Vector<double, 3> rowAxis, colAxis;
-  for (unsigned r = 0; r < 3; ++r) {
-    rowAxis[r] = d0(r, 0);
-    colAxis[r] = d0(r, 1);
-  }
-  const itk::Vector<double, 3> normal = itk::CrossProduct(rowAxis, colAxis);
-  for (const auto& s : slices) {
+  std::vector<SlicePose> poses;
+  for (const auto& f : files) {
+    const SlicePlacement p = placement(f);
+    SlicePose pose;
     for (unsigned r = 0; r < 3; ++r) {
-      for (unsigned c = 0; c < 2; ++c) {
-        if (std::abs(s.direction(r, c) - d0(r, c)) > 1e-4) {
-          throw InputError(dir + ": the slices of the series have different orientations");
-        }
-      }
+      pose.position[r] = p.position[r];
+      pose.row[r] = p.direction(r, 0);
+      pose.column[r] = p.direction(r, 1);
     }
+    poses.push_back(pose);
   }
-  std::vector<double> gaps;
-  for (std::size_t i = 1; i < slices.size(); ++i) {
-    const itk::Vector<double, 3> step = slices[i].position - slices[i - 1].position;
-    const double along = step * normal;
-    const double across = (step - normal * along).GetNorm();
-    if (std::abs(along) < 1e-3) {
-      throw InputError(dir + ": two slices share one position (several stacks or echoes in one series?)");
-    }
-    if (across > std::max(1e-3, 0.01 * std::abs(along))) {
-      std::ostringstream msg;
-      msg << dir << ": slice positions are offset across the slice plane by " << across << " mm per slice"
-          << " (gantry tilt or sheared stack); resample the series first";
-      throw InputError(msg.str());
-    }
-    gaps.push_back(along);
-  }
-  const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
-  if (*lo * *hi < 0.0) throw InputError(dir + ": slice positions are not monotonic along the slice normal");
-  const double mean = (slices.back().position - slices.front().position) * normal / static_cast<double>(gaps.size());
-  const double tolerance = std::max(1e-3, 0.01 * std::abs(mean));
-  if (std::abs(*lo - mean) > tolerance || std::abs(*hi - mean) > tolerance) {
-    std::ostringstream msg;
-    msg << dir << ": uneven slice gaps (" << std::abs(*lo) << " to " << std::abs(*hi)
-        << " mm; missing slices?); a regular grid is needed";
-    throw InputError(msg.str());
-  }
+  if (const std::string problem = sliceStackProblem(poses); !problem.empty()) throw InputError(dir + ": " + problem);
 }
 
 std::string listSeries(const std::vector<Candidate>& candidates) {
