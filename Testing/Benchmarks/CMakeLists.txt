@@ -36,3 +36,12 @@ if(CGAL_FOUND)
 else()
   message(STATUS "Benchmarks: CGAL not found, DSCCgalMeshBenchmark skipped (Debian: apt-get install libcgal-dev)")
 endif()
+
+# DSCBatch on 20 small DICOM series: --jobs 1 against --jobs 2, and a stopped, resumed
+# batch. Writes the series with the tests' DICOM writer (ITK's GDCMImageIO).
+add_executable(DSCBatchBenchmark BatchBenchmark.cxx ${PROJECT_SOURCE_DIR}/Testing/Unit/SyntheticDicom.cxx)
+target_include_directories(DSCBatchBenchmark PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Unit)
+target_include_directories(DSCBatchBenchmark SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(DSCBatchBenchmark PRIVATE dscphantom ${ITK_LIBRARIES})
+add_dependencies(DSCBatchBenchmark DSCBatch DSCSegmentation)
+dscseg_warnings(DSCBatchBenchmark)

@@ -39,7 +39,10 @@ void writeSyntheticSeries(const std::string& directory, const std::string& prefi
         ImageType::IndexType idx{{i, j, 0}};
         // GDCMImageIO applies the inverse of the rescale tags on write: pass real values.
         const bool padded = s.paddingValue && i < s.paddedColumns;
-        image->SetPixel(idx, static_cast<short>(padded ? *s.paddingValue : syntheticValue(i, j, static_cast<int>(k))));
+        const int slice = static_cast<int>(k);
+        image->SetPixel(idx, padded    ? static_cast<short>(*s.paddingValue)
+                             : s.value ? s.value(i, j, slice)
+                                       : static_cast<short>(syntheticValue(i, j, slice)));
       }
     }
     auto& dict = image->GetMetaDataDictionary();

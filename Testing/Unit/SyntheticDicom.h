@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct SyntheticSeries {
   double pixelSpacing = 0.5;                // mm, rows and columns
   std::vector<std::array<double, 3>> positions;  // ImagePositionPatient per slice
   double rescaleIntercept = -1024.0;        // stored value = HU - intercept
+  // Voxel values (HU) if set, instead of the ramp below.
+  std::function<short(int i, int j, int k)> value;
   // PixelPaddingValue (HU; written as its stored value) and the columns that hold it.
   std::optional<int> paddingValue;
   int paddedColumns = 0;
