@@ -5,7 +5,7 @@
 #   bash Utilities/slurm-local.sh stop    stop them
 #   bash Utilities/slurm-local.sh env     print the export line clients need (SLURM_CONF)
 # Everything lives in ${DSCSEG_SLURM_DIR:-/tmp/dscseg-slurm}; nothing outside it changes
-# but munge's run directory. Job completions are logged to jobs.txt there (the
+# but munge's run directory (a munged that was running already is left alone). Job completions are logged to jobs.txt there (the
 # cluster's accounting, without a database).
 set -euo pipefail
 
@@ -51,6 +51,7 @@ CONF
   chown munge:munge /run/munge 2>/dev/null || true
   if ! pgrep -x munged >/dev/null; then
     su -s /bin/sh munge -c "munged" 2>/dev/null || munged --force
+    pgrep -x munged > "${DIR}/munged.pid"  # ours: stop stops it
   fi
   SLURM_CONF="${CONF}" slurmctld -f "${CONF}"
   SLURM_CONF="${CONF}" slurmd -f "${CONF}"
@@ -68,10 +69,10 @@ CONF
 stop() {
   [ -f "${CONF}" ] || { log "not running"; return; }
   SLURM_CONF="${CONF}" scontrol shutdown 2>/dev/null || true
-  for f in slurmd slurmctld; do
+  for f in slurmd slurmctld munged; do
     [ -f "${DIR}/${f}.pid" ] && kill "$(cat "${DIR}/${f}.pid")" 2>/dev/null || true
   done
-  log "stopped (munged left running)"
+  log "stopped"
 }
 
 case "${1:-}" in
