@@ -51,8 +51,13 @@ CONF
   chown munge:munge /run/munge 2>/dev/null || true
   if ! pgrep -x munged >/dev/null; then
     su -s /bin/sh munge -c "munged" 2>/dev/null || munged --force
-    pgrep -x munged > "${DIR}/munged.pid"  # ours: stop stops it
+    cat /run/munge/munged.pid > "${DIR}/munged.pid" 2>/dev/null || true  # ours: stop stops it
   fi
+  for _ in $(seq 1 20); do
+    [ -S /run/munge/munge.socket.2 ] && break
+    sleep 0.5
+  done
+  [ -S /run/munge/munge.socket.2 ] || { echo "slurm-local.sh: error: munged did not start" >&2; exit 1; }
   SLURM_CONF="${CONF}" slurmctld -f "${CONF}"
   SLURM_CONF="${CONF}" slurmd -f "${CONF}"
   for _ in $(seq 1 30); do
