@@ -30,10 +30,13 @@ std::string cancelMessage(int s) {
   return std::string("cancelled (") + signalName(s) + "); no output written";
 }
 
+std::atomic<bool> g_watchdogRunning{false};
+
 void watchdog(std::chrono::milliseconds grace) {
   using Clock = std::chrono::steady_clock;
   Clock::time_point seen{};
   bool armed = false;
+  g_watchdogRunning.store(true);
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
     const int s = g_signal.load();
@@ -65,7 +68,11 @@ void installCancellation(std::chrono::milliseconds grace) {
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);  // the terminal closed: as a cancel, no partial outputs
+  // Wait until the watchdog runs: the image is read in a forked child next, and a thread
+  // still starting (allocating its stack and caches) when the process forks can leave the
+  // child an allocator lock that nobody will release.
   std::thread(watchdog, grace).detach();
+  while (!g_watchdogRunning.load()) std::this_thread::yield();
 }
 
 int cancelSignal() { return g_signal.load(); }
