@@ -1,11 +1,13 @@
 #include "RunControl.h"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <mutex>
 #include <thread>
 
 namespace dsc::cli {
@@ -86,11 +88,30 @@ void throwIfCancelled() {
 OutputWriting::OutputWriting() { ++g_writing; }
 OutputWriting::~OutputWriting() { --g_writing; }
 
+namespace {
+
+// The image is read in a forked child while the heartbeat runs. Around fork() the
+// heartbeat is held outside its emission (where it formats and writes, allocating and
+// holding stdout's lock), so the child inherits no lock that another thread held.
+std::mutex* g_heartbeatMutex = nullptr;
+
+void registerForkQuiet() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ::pthread_atfork([] { if (g_heartbeatMutex) g_heartbeatMutex->lock(); },
+                     [] { if (g_heartbeatMutex) g_heartbeatMutex->unlock(); },
+                     [] { if (g_heartbeatMutex) g_heartbeatMutex->unlock(); });
+  });
+}
+
+}  // namespace
+
 ProgressReporter::ProgressReporter(Mode mode) : mode_(mode), t0_(std::chrono::steady_clock::now()) {}
 
 ProgressReporter::~ProgressReporter() { stopHeartbeat(); }
 
 void ProgressReporter::stopHeartbeat() {
+  if (g_heartbeatMutex == &mutex_) g_heartbeatMutex = nullptr;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -100,6 +121,7 @@ void ProgressReporter::stopHeartbeat() {
 }
 
 void ProgressReporter::heartbeat() {
+  heartbeatRunning_.store(true);
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stop_.wait_for(lock, std::chrono::milliseconds(250), [&] { return stopping_; }))
     if (std::chrono::steady_clock::now() - lastEmit_ >= std::chrono::seconds(1) && lastOverall_ >= 0.0)
@@ -116,7 +138,13 @@ void ProgressReporter::start(const std::string& comment) {
               name_.c_str(), c.c_str());
   std::fflush(stdout);
   emit(0.0, 0.0);
-  if (!heartbeat_.joinable()) heartbeat_ = std::thread([this] { heartbeat(); });
+  if (!heartbeat_.joinable()) {
+    registerForkQuiet();
+    heartbeat_ = std::thread([this] { heartbeat(); });
+    // Started through (stack, caches), so that a fork from here on finds it idle.
+    while (!heartbeatRunning_.load()) std::this_thread::yield();
+    g_heartbeatMutex = &mutex_;
+  }
 }
 
 void ProgressReporter::stage(double begin, double end, bool showHuman) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
@@ -88,6 +89,7 @@ class ProgressReporter {
   std::condition_variable stop_;
   bool stopping_ = false;
   std::thread heartbeat_;
+  std::atomic<bool> heartbeatRunning_{false};
 };
 
 }  // namespace dsc::cli
