@@ -19,6 +19,11 @@ start() {
   [ "$(id -u)" -eq 0 ] || { echo "slurm-local.sh: error: needs root" >&2; exit 1; }
   command -v slurmctld >/dev/null && command -v munged >/dev/null ||
     { echo "slurm-local.sh: error: install slurm-wlm and munge first" >&2; exit 1; }
+  # Another controller on this host would take the jobs (and the ports): refuse.
+  if pgrep -x slurmctld >/dev/null || pgrep -x slurmd >/dev/null; then
+    echo "slurm-local.sh: error: a slurmctld or slurmd runs on this machine already" >&2
+    exit 1
+  fi
   mkdir -p "${DIR}/state" "${DIR}/spool" "${DIR}/log"
   local cpus mem
   cpus="$(nproc)"
