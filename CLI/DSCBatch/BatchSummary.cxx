@@ -1,13 +1,10 @@
 #include "BatchSummary.h"
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
-#include "dsc/Error.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc::batch {
 namespace {
@@ -36,19 +33,6 @@ std::string json(const std::string& s) {
     }
   }
   return out + "\"";
-}
-
-void writeAtomically(const fs::path& target, const std::string& text) {
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw OutputError(temp.string() + ": cannot be written");
-  }
-  std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) throw OutputError(target.string() + ": cannot be written (" + ec.message() + ")");
 }
 
 std::string patient(const BatchCase& c) { return c.dicom ? c.series.patientId : ""; }
@@ -81,8 +65,8 @@ void writeSummary(const std::string& outputDir, const std::vector<BatchCase>& ca
       << ", \"output\": " << json(k.outputDir) << "}" << (i + 1 < cases.size() ? "," : "") << "\n";
   }
   j << "]\n";
-  writeAtomically(fs::path(outputDir) / "summary.csv", c.str());
-  writeAtomically(fs::path(outputDir) / "summary.json", j.str());
+  writeFileAtomically((fs::path(outputDir) / "summary.csv").string(), [&](std::ostream& out) { out << c.str(); });
+  writeFileAtomically((fs::path(outputDir) / "summary.json").string(), [&](std::ostream& out) { out << j.str(); });
 }
 
 void writeInventory(const std::string& outputDir, const std::vector<BatchCase>& cases) {
@@ -97,7 +81,7 @@ void writeInventory(const std::string& outputDir, const std::vector<BatchCase>& 
       << (k.segment ? "segment" : "skip") << ',' << csv(k.reason) << ',' << k.estimateMB << ','
       << k.estimateMinutes << ',' << csv(k.outputDir) << '\n';
   }
-  writeAtomically(fs::path(outputDir) / "inventory.csv", c.str());
+  writeFileAtomically((fs::path(outputDir) / "inventory.csv").string(), [&](std::ostream& out) { out << c.str(); });
 }
 
 }  // namespace dsc::batch

@@ -1,5 +1,5 @@
 # DSCBatch: batches of DICOM series and volumes, one DSCSegmentation process per case.
-add_executable(DSCBatch DSCBatch.cxx BatchCases.cxx CaseProcess.cxx CaseResult.cxx BatchSummary.cxx)
+add_executable(DSCBatch DSCBatch.cxx BatchCases.cxx CaseProcess.cxx CaseResult.cxx BatchSummary.cxx SegmentationProcess.cxx)
 target_link_libraries(DSCBatch PRIVATE dscio dscsegmentation dsccliutil)
 add_dependencies(DSCBatch DSCSegmentation)  # it runs the cases
 dscseg_warnings(DSCBatch)

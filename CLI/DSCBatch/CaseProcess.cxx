@@ -1,35 +1,21 @@
 #include "CaseProcess.h"
 
-#include <fcntl.h>
-#include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
 
+#include "SegmentationProcess.h"
 #include "dsc/Error.h"
 
 namespace dsc::batch {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The last "DSCSegmentation: error: ..." line of the log, without its prefix.
-std::string errorOfLog(const std::string& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  const std::string prefix = "DSCSegmentation: error: ";
-  while (std::getline(in, line))
-    if (line.rfind(prefix, 0) == 0) last = line.substr(prefix.size());
-  return last;
-}
 
 std::map<std::string, std::string> returnParameters(const std::string& path) {
   std::map<std::string, std::string> kv;
@@ -71,13 +57,14 @@ CaseProcess::CaseProcess(const BatchCase& c, const CaseCommand& command) : case_
     }
     input = stage_;
   }
-  std::vector<std::string> args = {command.segmentation, input, (dir / "mesh.vtu").string(),
-                                   "--labelmap", (dir / "labels.nrrd").string(),
-                                   "--stats", (dir / "stats.json").string(),
-                                   "--measurements", (dir / "measurements.csv").string(),
-                                   "--preview", (dir / "preview.png").string(),
-                                   "--returnparameterfile", (dir / "run.txt").string(), "--quiet"};
-  expected_ = {args[2], args[4], args[6], args[8], args[10], args[12]};
+  const std::string mesh = (dir / "mesh.vtu").string(), labels = (dir / "labels.nrrd").string(),
+                    measurements = (dir / "measurements.csv").string(), preview = (dir / "preview.png").string();
+  stats_ = (dir / "stats.json").string();
+  run_ = (dir / "run.txt").string();
+  std::vector<std::string> args = {command.segmentation, input, mesh, "--labelmap", labels, "--stats", stats_,
+                                   "--measurements", measurements, "--preview", preview,
+                                   "--returnparameterfile", run_, "--quiet"};
+  expected_ = {mesh, labels, stats_, measurements, preview, run_};
   if (c.dicom) {
     args.push_back("--series-uid");
     args.push_back(c.series.seriesUid);
@@ -93,28 +80,8 @@ CaseProcess::CaseProcess(const BatchCase& c, const CaseCommand& command) : case_
     args.push_back(list);
   }
   args.insert(args.end(), command.options.begin(), command.options.end());
-
-  const std::string log = (dir / "case.log").string();
-  const int logFd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (logFd < 0) throw OutputError(log + ": cannot be written (" + std::strerror(errno) + ")");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   start_ = std::chrono::steady_clock::now();
-  pid_ = ::fork();
-  if (pid_ < 0) {
-    ::close(logFd);
-    throw OutputError(c.outputDir + ": cannot start the case's process (" + std::strerror(errno) + ")");
-  }
-  if (pid_ == 0) {
-    ::dup2(logFd, 1);
-    ::dup2(logFd, 2);
-    ::execv(argv[0], argv.data());
-    const std::string msg = std::string("DSCSegmentation: error: cannot run ") + argv[0] + ": " + std::strerror(errno) + "\n";
-    (void)!::write(2, msg.data(), msg.size());
-    ::_exit(127);
-  }
-  ::close(logFd);
+  pid_ = startLogged(std::move(args), (dir / "case.log").string());
 }
 
 CaseResult CaseProcess::finish(int status, long maxrssKB, bool interrupted) const {
@@ -131,13 +98,13 @@ CaseResult CaseProcess::finish(int status, long maxrssKB, bool interrupted) cons
         r.reason = "the run ended without writing " + fs::path(f).filename().string();
         return r;
       }
-    const auto rp = returnParameters(expected_[5]);  // run.txt
+    const auto rp = returnParameters(run_);
     r.status = CaseResult::Status::Done;
     r.volumesMM3 = rp.count("phaseVolumes") ? rp.at("phaseVolumes") : "";
     for (char& ch : r.volumesMM3)
       if (ch == ',') ch = ';';
     r.phases = r.volumesMM3.empty() ? 0 : 1 + static_cast<int>(std::count(r.volumesMM3.begin(), r.volumesMM3.end(), ';'));
-    r.tetrahedra = finalTetrahedra(expected_[2]);
+    r.tetrahedra = finalTetrahedra(stats_);
     return r;
   }
   if (interrupted) {
@@ -146,7 +113,7 @@ CaseResult CaseProcess::finish(int status, long maxrssKB, bool interrupted) cons
     return r;
   }
   r.status = CaseResult::Status::Failed;
-  r.reason = errorOfLog(log);
+  r.reason = lastErrorOfLog(log);
   // The reader names the staging folder of links: name the series' own folder.
   if (!stage_.empty() && r.reason.rfind(stage_, 0) == 0)
     r.reason = fs::path(case_.series.files.front()).parent_path().string() + r.reason.substr(stage_.size());

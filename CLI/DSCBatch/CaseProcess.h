@@ -35,6 +35,7 @@ class CaseProcess {
  private:
   const BatchCase& case_;
   std::string stage_;
+  std::string stats_, run_;            // the --stats and --returnparameterfile files
   std::vector<std::string> expected_;  // outputs that must exist after success
   pid_t pid_ = -1;
   std::chrono::steady_clock::time_point start_;

@@ -1,25 +1,18 @@
 #include "CaseResult.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <system_error>
 
-#include "dsc/Error.h"
+#include "dsc/OneLine.h"
+#include "dsc/StagedFile.h"
 
 namespace dsc::batch {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
 
 }  // namespace
 
@@ -35,18 +28,11 @@ const char* statusName(CaseResult::Status s) {
 
 void writeMarker(const std::string& caseDir, const CaseResult& r) {
   const bool done = r.status == CaseResult::Status::Done;
-  const fs::path target = fs::path(caseDir) / (done ? kDoneMarker : kFailedMarker);
-  const fs::path temp = fs::path(caseDir) / (std::string(".dscbatch-tmp-") + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp);
+  writeFileAtomically((fs::path(caseDir) / (done ? kDoneMarker : kFailedMarker)).string(), [&](std::ostream& out) {
     out << "reason=" << oneLine(r.reason) << "\nphases=" << r.phases << "\nvolumes_mm3=" << r.volumesMM3
         << "\ntetrahedra=" << r.tetrahedra << "\nseconds=" << r.seconds << "\npeak_mb=" << r.peakMB << "\n";
-    out.flush();
-    if (!out) throw OutputError(temp.string() + ": cannot write the case's marker");
-  }
+  });
   std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) throw OutputError(target.string() + ": cannot write the case's marker (" + ec.message() + ")");
   fs::remove(fs::path(caseDir) / (done ? kFailedMarker : kDoneMarker), ec);
 }
 

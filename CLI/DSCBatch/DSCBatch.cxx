@@ -14,7 +14,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -28,11 +27,13 @@
 #include "BatchSummary.h"
 #include "CaseProcess.h"
 #include "CaseResult.h"
+#include "SegmentationProcess.h"
 #include "CommaList.h"
 #include "ErrorReporting.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/SystemMemory.h"
+#include "dsc/io/ImageWriter.h"
 
 namespace {
 
@@ -192,50 +193,20 @@ void checkSegmentationOptions(const std::string& exe, const std::vector<std::str
       fs::remove_all(dir, e);
     }
   } remove{workDir};
-  const std::string probe = (fs::path(workDir) / "options-check.nhdr").string();
-  const std::string raw = (fs::path(workDir) / "options-check.raw").string();
-  {
-    std::ofstream h(probe);
-    h << "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 4 4\nspacings: 1 1 1\nencoding: raw\nendian: little\n"
-         "data file: options-check.raw\n";
-    std::ofstream d(raw, std::ios::binary);
-    for (int k = 0; k < 64; ++k) {
-      const float v = static_cast<float>(k % 4);
-      d.write(reinterpret_cast<const char*>(&v), sizeof v);
-    }
-  }
+  const std::string probe = (fs::path(workDir) / "options-check.nrrd").string();
+  dsc::FloatVolume volume;
+  volume.geometry.size = {4, 4, 4};
+  for (int k = 0; k < 64; ++k) volume.voxels.push_back(static_cast<float>(k % 4));
+  dsc::writeVolume(volume, probe);
   const std::string log = (fs::path(workDir) / "options-check.log").string();
   std::vector<std::string> args = {exe, probe, "--info"};
   args.insert(args.end(), options.begin(), options.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw dsc::InputError(std::string("cannot start DSCSegmentation: ") + std::strerror(errno));
-  if (pid == 0) {
-    FILE* f = std::fopen(log.c_str(), "w");
-    if (f) {
-      ::dup2(fileno(f), 1);
-      ::dup2(fileno(f), 2);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = startLogged(std::move(args), log);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  std::error_code ec;
-  fs::remove(probe, ec);
-  fs::remove(raw, ec);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    fs::remove(log, ec);
-    return;
-  }
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (line.rfind("DSCSegmentation: error: ", 0) == 0) last = line.substr(24);
-  fs::remove(log, ec);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  const std::string last = lastErrorOfLog(log);
   throw dsc::ParameterError("segmentation options: " + (last.empty() ? "refused by DSCSegmentation" : last));
 }
 

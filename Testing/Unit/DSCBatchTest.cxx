@@ -217,6 +217,14 @@ TEST_F(DSCBatch, RefusesAnOutputInsideTheInputAndUnknownOptions) {
   r = batch("--stats s.json");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_FALSE(fs::exists(out));
+
+  for (const char* bad : {"--jobs 0", "--jobs 257", "--min-slices x", "--memory-limit -5", "--export-formats png",
+                          "--only"}) {
+    r = batch(bad);
+    EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("DSCBatch: error: ", 0), 0u) << bad << ": " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
 }
 
 // The Snakemake workflow over the same tree: the same cases segmented, skipped and
