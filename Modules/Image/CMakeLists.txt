@@ -4,6 +4,7 @@ add_library(dscimage
   src/IntensityRescale.cxx
   src/IntensityHistogram.cxx
   src/OtsuThresholds.cxx
+  src/SeparableFilter.cxx
   src/GaussianBlur.cxx
   src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx

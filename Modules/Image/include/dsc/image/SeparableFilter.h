@@ -1,0 +1,25 @@
+// One-axis convolutions of a volume's voxel array, the building block of the Gaussian
+// smoothing and of Gaussian derivatives (the structure tensor's gradient).
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace dsc {
+
+// A normalised Gaussian of standard deviation sigmaVoxels (> 0), taps for the offsets
+// -r..r with r = max(1, ceil(3 sigma)).
+std::vector<double> gaussianKernel(double sigmaVoxels);
+
+// The derivative of that Gaussian, scaled so that it returns the exact slope of a linear
+// ramp (sum of t * w_t = 1): a derivative per voxel length.
+std::vector<double> gaussianDerivativeKernel(double sigmaVoxels);
+
+// out[v] = sum_t taps[t] * in[v + (t - r) e_axis] along `axis` (0 = x, the fastest), edge
+// voxels replicated beyond the border. `in` and `out` hold size[0]*size[1]*size[2] values
+// and must not alias. Slices run in parallel; the result does not depend on the thread
+// count.
+void convolveAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& size, int axis,
+                  const std::vector<double>& taps);
+
+}  // namespace dsc
