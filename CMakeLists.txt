@@ -105,7 +105,7 @@ add_subdirectory(Modules)
 add_subdirectory(CLI)
 
 # What other CMake projects find: find_package(DSCSeg COMPONENTS Mesh ITK ...).
-set(DSCSEG_COMPONENTS Common Image Mesh Phantom Segmentation IO Export ITK Preview)
+set(DSCSEG_COMPONENTS Common Image Orientation Mesh Phantom Segmentation IO Export ITK Preview)
 if(DSCSEG_USE_TETGEN)
   list(APPEND DSCSEG_COMPONENTS FEM)
   # dscfem links TetGen privately; a static dscfem carries that link into the export.

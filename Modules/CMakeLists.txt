@@ -3,6 +3,7 @@
 add_subdirectory(Common)
 add_subdirectory(Image)
 add_subdirectory(Phantom)
+add_subdirectory(Orientation)
 add_subdirectory(Mesh)
 add_subdirectory(Segmentation)
 add_subdirectory(IO)

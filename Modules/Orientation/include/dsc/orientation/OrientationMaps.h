@@ -1,0 +1,88 @@
+// Probability maps of fibre orientation: one map per fibre direction (and one for the
+// matrix, when asked), summing to 1 in every voxel, for the segmentation's probability
+// model. Fibres of one grey value in bundles of different directions become phases.
+//
+// The membership of a voxel with structure tensor S (StructureTensor.h) to direction u_k:
+//   d_k = u_k^T S u_k / trace S            in [0, 1]; 0 along the fibres
+//   P_k = exp(-(d_k - min_j d_j) / T) / sum_j exp(-(d_j - min_j d_j) / T)
+// with the temperature T. An isotropic neighbourhood (resin, noise) has d_k = 1/3 for
+// every k and shares its membership evenly; a voxel without any gradient gets 1/K each.
+// With a matrix phase of probability M (below), the fibre maps are (1 - M) P_k.
+//
+// The matrix (resin) phase:
+//   Intensity   from the grey value g smoothed at matrixScaleMm: the resin is darker.
+//               M = 1 / (1 + exp((g - t) / w)) with t the two-class Otsu threshold of g
+//               and w = (mean above t - mean below t) / 8.
+//   Anisotropy  from the weakness of the orientation: M = lambda_1 / lambda_2 (the two
+//               smallest eigenvalues of S), 1 where there is no preferred direction.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dsc/image/Volume.h"
+
+namespace dsc {
+
+enum class MatrixPhase { None, Intensity, Anisotropy };
+
+enum class OrientationMembership {
+  Direction,  // on the voxel's own fibre direction v: d_k = a (1 - (u_k . v)^2)
+  Tensor,     // on the tensor's energy along u_k: d_k = u_k^T S u_k / trace S
+};
+
+struct OrientationParameters {
+  // The fibre directions, unit or not, either sign, in physical (LPS) coordinates. Empty:
+  // `classes` directions are found from the data (below).
+  std::vector<std::array<double, 3>> directions;
+  // K, 1..9, when `directions` is empty. The directions found: the K strongest peaks
+  // (at least 25 degrees apart) of the histogram of the voxels' fibre directions
+  // weighted by their anisotropy, refined by k-means on the tensors (each voxel to the
+  // direction of least d_k, each direction the smallest eigenvector of its voxels'
+  // summed S / trace S), and sorted by their angle in the plane of the image's first two
+  // axes counted from -22.5 degrees (a 0/45/90/-45 lay-up comes in that order).
+  int classes = 0;
+  double sigmaMm = 0.0;      // gradient scale; 0: one voxel length (the smallest spacing)
+  double rhoMm = 0.0;        // integration scale, above the fibre spacing; 0: four voxel lengths
+  OrientationMembership membership = OrientationMembership::Direction;
+  double temperature = 0.05; // T of the membership, > 0; smaller is harder
+  int kmeansRounds = 10;     // refinement rounds of found directions, 0..100
+  MatrixPhase matrix = MatrixPhase::None;
+  double matrixScaleMm = 0.0;  // Intensity: smoothing of the grey value; 0: rhoMm / 2
+};
+
+// Throws ParameterError with a one-line message naming the first invalid field (no
+// directions and no classes, classes outside 1..9, a zero or non-finite direction, two
+// directions less than 1 degree apart, scales or temperature not > 0, rounds outside
+// 0..100).
+void validate(const OrientationParameters& parameters);
+
+struct OrientationMaps {
+  // The matrix map first (when asked), then one per direction; the image's geometry.
+  std::vector<FloatVolume> maps;
+  std::vector<std::array<double, 3>> directions;  // unit, LPS, one per fibre map
+  int matrixMap = -1;                             // index of the matrix map, or -1
+  std::vector<double> fractions;                  // share of voxels whose largest map is each
+  double sigmaMm = 0.0, rhoMm = 0.0;              // the scales used
+};
+
+// The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
+// for an empty image, a non-finite voxel or an image without gradient (constant), and
+// InputError when the data hold fewer distinct directions than `classes` asks (naming
+// how many were found). Deterministic for any thread count.
+OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters);
+
+// The LPS direction at `degrees` in the plane of the image's first two axes, from the
+// first toward the second: cos(a) D e_i + sin(a) D e_j.
+std::array<double, 3> inPlaneDirection(double degrees, const ImageGeometry& geometry);
+
+// The angle in degrees between two axes (directions of either sign), in [0, 90].
+double axialAngleDegrees(const std::array<double, 3>& a, const std::array<double, 3>& b);
+
+// A direction as text: "angle A deg in the i-j plane" when it lies within 1 degree of
+// that plane of the image's first two axes (A from the first toward the second, in
+// (-90, 90]), else its LPS components.
+std::string describeDirection(const std::array<double, 3>& lps, const ImageGeometry& geometry);
+
+}  // namespace dsc

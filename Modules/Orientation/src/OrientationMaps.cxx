@@ -1,0 +1,418 @@
+#include "dsc/orientation/OrientationMaps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
+
+#include "dsc/Error.h"
+#include "dsc/Parallel.h"
+#include "dsc/image/GaussianBlur.h"
+#include "dsc/image/OtsuThresholds.h"
+#include "dsc/orientation/StructureTensor.h"
+
+namespace dsc {
+
+namespace {
+
+using Dir = std::array<double, 3>;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+constexpr std::size_t kGrain = 1 << 16;
+constexpr int kMaxClasses = 9;
+
+double dot(const Dir& a, const Dir& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Dir& a) { return std::sqrt(dot(a, a)); }
+
+Dir normalised(const Dir& a) {
+  const double l = norm(a);
+  return {a[0] / l, a[1] / l, a[2] / l};
+}
+
+// One sign per axis: the first clearly non-zero component positive.
+Dir canonicalSign(Dir a) {
+  for (const double c : a)
+    if (std::abs(c) > 1e-9) {
+      if (c < 0.0)
+        for (double& x : a) x = -x;
+      break;
+    }
+  return a;
+}
+
+// Image axes <-> LPS: the direction matrix is row-major with the axes as columns.
+Dir axesToLps(const Dir& u, const std::array<double, 9>& d) {
+  Dir out{};
+  for (std::size_t r = 0; r < 3; ++r) out[r] = d[r * 3] * u[0] + d[r * 3 + 1] * u[1] + d[r * 3 + 2] * u[2];
+  return out;
+}
+Dir lpsToAxes(const Dir& u, const std::array<double, 9>& d) {
+  Dir out{};
+  for (std::size_t c = 0; c < 3; ++c) out[c] = d[c] * u[0] + d[3 + c] * u[1] + d[6 + c] * u[2];
+  return out;
+}
+
+double trace(const SymmetricTensor& s) { return static_cast<double>(s[0]) + s[1] + s[2]; }
+
+Dir smallestEigenvector(const std::array<double, 6>& s) {
+  SymmetricTensor f;
+  for (std::size_t i = 0; i < 6; ++i) f[i] = static_cast<float>(s[i]);
+  return tensorEigen(f).smallest;
+}
+
+// The histogram of fibre directions: the hemisphere z >= 0 in bins of 5 x 5 degrees
+// (polar angle x azimuth).
+constexpr int kPolarBins = 18, kAzimuthBins = 72, kBins = kPolarBins * kAzimuthBins;
+
+int directionBin(Dir u) {
+  if (u[2] < 0.0)
+    for (double& x : u) x = -x;
+  const double polar = std::acos(std::clamp(u[2], -1.0, 1.0)) / kDegree;          // [0, 90]
+  const double azimuth = (std::atan2(u[1], u[0]) + kPi) / kDegree;                 // [0, 360]
+  const int p = std::min(kPolarBins - 1, static_cast<int>(polar / 5.0));
+  const int a = std::min(kAzimuthBins - 1, static_cast<int>(azimuth / 5.0));
+  return p * kAzimuthBins + a;
+}
+
+Dir binCentre(int bin) {
+  const double polar = (bin / kAzimuthBins + 0.5) * 5.0 * kDegree;
+  const double azimuth = (bin % kAzimuthBins + 0.5) * 5.0 * kDegree - kPi;
+  return {std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar)};
+}
+
+// The K strongest peaks of the weighted histogram, measured as the weight within 12
+// degrees of each bin (seam-free on the sphere of axes), at least 25 degrees apart.
+std::vector<Dir> histogramPeaks(const std::vector<double>& histogram, int k, int& found) {
+  std::vector<Dir> centres(kBins);
+  for (int b = 0; b < kBins; ++b) centres[static_cast<std::size_t>(b)] = binCentre(b);
+  const double near = std::cos(12.0 * kDegree), apart = std::cos(25.0 * kDegree);
+  std::vector<double> density(kBins, 0.0);
+  for (int b = 0; b < kBins; ++b)
+    for (int c = 0; c < kBins; ++c)
+      if (histogram[static_cast<std::size_t>(c)] > 0.0 &&
+          std::abs(dot(centres[static_cast<std::size_t>(b)], centres[static_cast<std::size_t>(c)])) >= near)
+        density[static_cast<std::size_t>(b)] += histogram[static_cast<std::size_t>(c)];
+  std::vector<Dir> peaks;
+  double first = 0.0;
+  found = 0;
+  for (int i = 0; i < k; ++i) {
+    int best = -1;
+    for (int b = 0; b < kBins; ++b) {
+      bool free = true;
+      for (const Dir& p : peaks) free = free && std::abs(dot(p, centres[static_cast<std::size_t>(b)])) < apart;
+      if (free && (best < 0 || density[static_cast<std::size_t>(b)] > density[static_cast<std::size_t>(best)])) best = b;
+    }
+    if (best < 0) break;
+    const double d = density[static_cast<std::size_t>(best)];
+    if (i == 0) first = d;
+    if (!(d > 0.05 * first) || !(d > 0.0)) break;  // a stray bin, not a population of fibres
+    peaks.push_back(centres[static_cast<std::size_t>(best)]);
+    ++found;
+  }
+  return peaks;
+}
+
+// The means of the two classes of a volume's grey values: Otsu's threshold, refined to
+// the midpoint of the class means (Ridler-Calvard).
+std::pair<double, double> twoClassMeans(const FloatVolume& volume) {
+  const float lo = *std::min_element(volume.voxels.begin(), volume.voxels.end());
+  const float hi = *std::max_element(volume.voxels.begin(), volume.voxels.end());
+  const double range = hi > lo ? static_cast<double>(hi) - lo : 1.0;
+  FloatVolume unit = volume;
+  for (float& v : unit.voxels) v = static_cast<float>((v - lo) / range);
+  double t = lo + range * otsuThresholds(unit, 2).at(0);
+  double meanLo = t, meanHi = t;
+  for (int round = 0; round < 50; ++round) {
+    double sumLo = 0.0, sumHi = 0.0;
+    std::size_t nLo = 0, nHi = 0;
+    for (const float v : volume.voxels) {
+      if (v <= t) {
+        sumLo += v;
+        ++nLo;
+      } else {
+        sumHi += v;
+        ++nHi;
+      }
+    }
+    meanLo = nLo ? sumLo / static_cast<double>(nLo) : t;
+    meanHi = nHi ? sumHi / static_cast<double>(nHi) : t;
+    const double next = 0.5 * (meanLo + meanHi);
+    if (std::abs(next - t) < 1e-6 * range) break;
+    t = next;
+  }
+  return {meanLo, meanHi};
+}
+
+std::string countText(int n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+void validate(const OrientationParameters& p) {
+  if (p.directions.empty()) {
+    if (p.classes < 1 || p.classes > kMaxClasses)
+      throw ParameterError("orientation: give the fibre directions, or a number of directions to find in 1.." +
+                           std::to_string(kMaxClasses) + " (got " + std::to_string(p.classes) + ")");
+  } else {
+    if (p.directions.size() > static_cast<std::size_t>(kMaxClasses))
+      throw ParameterError("orientation: at most " + std::to_string(kMaxClasses) + " directions");
+    for (std::size_t i = 0; i < p.directions.size(); ++i) {
+      const Dir& d = p.directions[i];
+      if (!(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])) || !(norm(d) > 1e-12))
+        throw ParameterError("orientation: direction " + std::to_string(i + 1) + " is zero or not finite");
+      for (std::size_t j = 0; j < i; ++j)
+        if (axialAngleDegrees(d, p.directions[j]) < 1.0)
+          throw ParameterError("orientation: directions " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
+                               " are less than 1 degree apart");
+    }
+  }
+  if (!(std::isfinite(p.sigmaMm) && p.sigmaMm >= 0.0)) throw ParameterError("orientation: sigma must be > 0 mm (0: one voxel)");
+  if (!(std::isfinite(p.rhoMm) && p.rhoMm >= 0.0)) throw ParameterError("orientation: rho must be > 0 mm (0: four voxels)");
+  if (!(std::isfinite(p.temperature) && p.temperature > 0.0 && p.temperature <= 10.0))
+    throw ParameterError("orientation: the temperature must be in (0, 10]");
+  if (p.kmeansRounds < 0 || p.kmeansRounds > 100) throw ParameterError("orientation: k-means rounds must be 0..100");
+  if (!(std::isfinite(p.matrixScaleMm) && p.matrixScaleMm >= 0.0))
+    throw ParameterError("orientation: the matrix scale must be >= 0 mm");
+}
+
+Dir inPlaneDirection(double degrees, const ImageGeometry& geometry) {
+  const double a = degrees * kDegree;
+  return axesToLps({std::cos(a), std::sin(a), 0.0}, geometry.direction);
+}
+
+double axialAngleDegrees(const Dir& a, const Dir& b) {
+  const double c = std::abs(dot(a, b)) / (norm(a) * norm(b));
+  return std::acos(std::clamp(c, 0.0, 1.0)) / kDegree;
+}
+
+std::string describeDirection(const Dir& lps, const ImageGeometry& geometry) {
+  const Dir u = normalised(lpsToAxes(lps, geometry.direction));
+  char text[96];
+  if (std::abs(u[2]) < std::sin(1.0 * kDegree)) {
+    double angle = std::atan2(u[1], u[0]) / kDegree;
+    if (angle <= -90.0) angle += 180.0;
+    if (angle > 90.0) angle -= 180.0;
+    std::snprintf(text, sizeof text, "%.1f deg in the i-j plane", angle);
+  } else {
+    const Dir v = canonicalSign(normalised(lps));
+    std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f) LPS", v[0], v[1], v[2]);
+  }
+  return text;
+}
+
+OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& p) {
+  validate(p);
+  const ImageGeometry& geometry = image.geometry;
+  const std::size_t n = geometry.voxelCount();
+  if (n == 0 || image.voxels.size() != n) throw InputError("orientation: the image is empty");
+  float lo = image.voxels[0], hi = image.voxels[0];
+  for (const float v : image.voxels) {
+    if (!std::isfinite(v)) throw InputError("orientation: the image has a non-finite voxel");
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(hi > lo)) throw InputError("orientation: the image is constant: there is no orientation to find");
+
+  const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
+  OrientationMaps out;
+  out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
+  out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 4.0 * voxel;
+  const StructureTensorField field = structureTensor(image, out.sigmaMm, out.rhoMm);
+  const auto& tensors = field.tensors;
+
+  double maxTrace = 0.0;
+  for (const SymmetricTensor& s : tensors) maxTrace = std::max(maxTrace, trace(s));
+  const double noGradient = 1e-12 * maxTrace;
+  if (!(maxTrace > 0.0)) throw InputError("orientation: the image has no gradient: there is no orientation to find");
+
+  // The matrix probability per voxel.
+  std::vector<float> matrix;
+  if (p.matrix == MatrixPhase::Intensity) {
+    const double scale = p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * out.rhoMm;
+    FloatVolume g = gaussianBlur(image, scale);
+    const double range = static_cast<double>(hi) - lo;
+    // The resin's grey level from the image itself (the darker of its two classes) and
+    // the fibre-rich level from the smoothed image (the brighter of its two); the
+    // threshold is their midpoint, where a blurred resin layer's edge lies. The smoothed
+    // image's own darker class would put it too high: a thin resin layer never reaches
+    // its level once blurred.
+    const auto [rawLo, rawHi] = twoClassMeans(image);
+    const auto [smoothLo, smoothHi] = twoClassMeans(g);
+    (void)rawHi;
+    (void)smoothLo;
+    const double meanLo = rawLo, meanHi = std::max(smoothHi, rawLo);
+    const double t = 0.5 * (meanLo + meanHi);
+    const double w = std::max((meanHi - meanLo) / 8.0, 1e-9 * range);
+    matrix.resize(n);
+    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) matrix[v] = static_cast<float>(1.0 / (1.0 + std::exp((g.voxels[v] - t) / w)));
+    });
+  } else if (p.matrix == MatrixPhase::Anisotropy) {
+    matrix.resize(n);
+    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) {
+        const TensorEigen eig = tensorEigen(tensors[v]);
+        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
+        matrix[v] = l2 > noGradient ? static_cast<float>(std::clamp(l1 / l2, 0.0, 1.0)) : 1.0f;
+      }
+    });
+  }
+  const auto fibreWeight = [&](std::size_t v) { return matrix.empty() ? 1.0 : 1.0 - static_cast<double>(matrix[v]); };
+
+  // The directions on the image's axes.
+  std::vector<Dir> axes;
+  if (!p.directions.empty()) {
+    for (const Dir& d : p.directions) axes.push_back(normalised(lpsToAxes(normalised(d), geometry.direction)));
+  } else {
+    const std::size_t chunks = chunkCount(n, kGrain);
+    std::vector<std::vector<double>> partial(chunks);
+    parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
+      std::vector<double>& h = partial[chunk];
+      h.assign(kBins, 0.0);
+      for (std::size_t v = b; v < e; ++v) {
+        if (!(trace(tensors[v]) > noGradient)) continue;
+        const TensorEigen eig = tensorEigen(tensors[v]);
+        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
+        if (!(l2 > 0.0)) continue;
+        h[static_cast<std::size_t>(directionBin(eig.smallest))] += (1.0 - std::min(1.0, l1 / l2)) * fibreWeight(v);
+      }
+    });
+    std::vector<double> histogram(kBins, 0.0);
+    for (const auto& h : partial)
+      for (int b = 0; b < kBins; ++b) histogram[static_cast<std::size_t>(b)] += h[static_cast<std::size_t>(b)];
+    int found = 0;
+    axes = histogramPeaks(histogram, p.classes, found);
+    if (found < p.classes)
+      throw InputError("orientation: the image holds " + countText(found, "distinct fibre direction", "distinct fibre directions") +
+                       ", not the " + std::to_string(p.classes) + " asked for");
+    // k-means on the tensors.
+    const std::size_t k = axes.size();
+    for (int round = 0; round < p.kmeansRounds; ++round) {
+      std::vector<std::vector<double>> sums(chunks);
+      parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
+        std::vector<double>& s = sums[chunk];
+        s.assign(k * 7, 0.0);  // six entries and the weight per class
+        for (std::size_t v = b; v < e; ++v) {
+          const double tr = trace(tensors[v]);
+          if (!(tr > noGradient)) continue;
+          const double w = fibreWeight(v);
+          if (!(w > 0.0)) continue;
+          std::size_t best = 0;
+          const Dir own = p.membership == OrientationMembership::Direction ? tensorEigen(tensors[v]).smallest : Dir{};
+          const auto costOf = [&](std::size_t c) {
+            if (p.membership == OrientationMembership::Direction) {
+              const double cosine = dot(own, axes[c]);
+              return 1.0 - cosine * cosine;
+            }
+            return directionalEnergy(tensors[v], axes[c]);
+          };
+          double bestCost = costOf(0);
+          for (std::size_t c = 1; c < k; ++c) {
+            const double cost = costOf(c);
+            if (cost < bestCost) {
+              bestCost = cost;
+              best = c;
+            }
+          }
+          const double scale = w / tr;
+          for (std::size_t i = 0; i < 6; ++i) s[best * 7 + i] += scale * tensors[v][i];
+          s[best * 7 + 6] += w;
+        }
+      });
+      std::vector<double> total(k * 7, 0.0);
+      for (const auto& s : sums)
+        for (std::size_t i = 0; i < total.size(); ++i) total[i] += s[i];
+      double change = 0.0;
+      for (std::size_t c = 0; c < k; ++c) {
+        if (!(total[c * 7 + 6] > 0.0)) continue;  // an empty class keeps its direction
+        std::array<double, 6> m{};
+        for (std::size_t i = 0; i < 6; ++i) m[i] = total[c * 7 + i];
+        const Dir u = smallestEigenvector(m);
+        change = std::max(change, axialAngleDegrees(u, axes[c]));
+        axes[c] = u;
+      }
+      if (change < 1e-3) break;
+    }
+    for (std::size_t a = 0; a < k; ++a)
+      for (std::size_t b = 0; b < a; ++b)
+        if (axialAngleDegrees(axes[a], axes[b]) < 10.0)
+          throw InputError("orientation: the image holds fewer distinct fibre directions than the " +
+                           std::to_string(p.classes) + " asked for (two found directions merged)");
+    // A stable order: by the angle in the plane of the first two axes, counted from -22.5
+    // degrees so that no usual lay-up angle sits on the seam (0, 45, 90, -45 in that
+    // order), then by tilt.
+    const auto key = [](const Dir& a) {
+      double angle = std::atan2(a[1], a[0]) / kDegree;
+      while (angle < -22.5) angle += 180.0;
+      while (angle >= 157.5) angle -= 180.0;
+      return angle;
+    };
+    for (Dir& u : axes) u = canonicalSign(u);
+    std::sort(axes.begin(), axes.end(), [&](const Dir& a, const Dir& b) {
+      const double ka = key(a), kb = key(b);
+      if (std::abs(ka - kb) > 1e-9) return ka < kb;
+      return std::abs(a[2]) < std::abs(b[2]);
+    });
+  }
+
+  // The maps.
+  const std::size_t k = axes.size();
+  const std::size_t offset = matrix.empty() ? 0 : 1;
+  out.matrixMap = matrix.empty() ? -1 : 0;
+  out.maps.resize(k + offset);
+  for (FloatVolume& m : out.maps) {
+    m.geometry = geometry;
+    m.voxels.resize(n);
+  }
+  const double temperature = p.temperature;
+  parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+    std::array<double, kMaxClasses> cost{}, weight{};
+    for (std::size_t v = b; v < e; ++v) {
+      const double tr = trace(tensors[v]);
+      const double fibre = fibreWeight(v);
+      if (offset) out.maps[0].voxels[v] = matrix[v];
+      if (!(tr > noGradient)) {
+        for (std::size_t c = 0; c < k; ++c) out.maps[c + offset].voxels[v] = static_cast<float>(fibre / static_cast<double>(k));
+        continue;
+      }
+      double least = 1.0;
+      if (p.membership == OrientationMembership::Direction) {
+        const TensorEigen eig = tensorEigen(tensors[v]);
+        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
+        const double anisotropy = l2 > 0.0 ? 1.0 - std::min(1.0, l1 / l2) : 0.0;
+        for (std::size_t c = 0; c < k; ++c) {
+          const double cosine = dot(eig.smallest, axes[c]);
+          cost[c] = anisotropy * (1.0 - cosine * cosine);
+          least = std::min(least, cost[c]);
+        }
+      } else {
+        for (std::size_t c = 0; c < k; ++c) {
+          cost[c] = directionalEnergy(tensors[v], axes[c]) / tr;
+          least = std::min(least, cost[c]);
+        }
+      }
+      double sum = 0.0;
+      for (std::size_t c = 0; c < k; ++c) sum += weight[c] = std::exp(-(cost[c] - least) / temperature);
+      for (std::size_t c = 0; c < k; ++c)
+        out.maps[c + offset].voxels[v] = static_cast<float>(fibre * weight[c] / sum);
+    }
+  });
+  for (const Dir& u : axes) out.directions.push_back(canonicalSign(normalised(axesToLps(u, geometry.direction))));
+
+  std::vector<std::size_t> count(out.maps.size(), 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < out.maps.size(); ++c)
+      if (out.maps[c].voxels[v] > out.maps[best].voxels[v]) best = c;
+    ++count[best];
+  }
+  for (const std::size_t c : count) out.fractions.push_back(static_cast<double>(c) / static_cast<double>(n));
+  return out;
+}
+
+}  // namespace dsc

@@ -1,0 +1,245 @@
+// The orientation filter: fibre directions recovered from synthetic fibres and from the
+// laminate phantom, maps that partition 1, degenerate input and bad parameters refused,
+// the same maps for any thread count.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "dsc/Error.h"
+#include "dsc/Parallel.h"
+#include "dsc/orientation/OrientationMaps.h"
+#include "dsc/orientation/StructureTensor.h"
+#include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/phantom/LaminatePhantom.h"
+
+namespace {
+
+using dsc::FloatVolume;
+using Dir = std::array<double, 3>;
+constexpr double kPi = 3.14159265358979323846;
+
+Dir unit(Dir d) {
+  const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  return {d[0] / l, d[1] / l, d[2] / l};
+}
+
+// Parallel straight fibres of radius 1.5 along `axis` on a square pattern of pitch 5,
+// with a little noise: grey 0.8 in a fibre, 0.2 between.
+FloatVolume straightFibres(int n, const Dir& axis, double noise = 0.02) {
+  FloatVolume v;
+  v.geometry.size = {n, n, n};
+  v.voxels.resize(v.geometry.voxelCount());
+  const Dir a = unit(axis);
+  // Two directions across the fibres.
+  Dir helper = std::abs(a[0]) < 0.9 ? Dir{1, 0, 0} : Dir{0, 1, 0};
+  Dir u{a[1] * helper[2] - a[2] * helper[1], a[2] * helper[0] - a[0] * helper[2], a[0] * helper[1] - a[1] * helper[0]};
+  u = unit(u);
+  const Dir w{a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0]};
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss(0.0, noise);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double s = u[0] * i + u[1] * j + u[2] * k, t = w[0] * i + w[1] * j + w[2] * k;
+        const double ds = s - 5.0 * std::round(s / 5.0), dt = t - 5.0 * std::round(t / 5.0);
+        v.at(i, j, k) = static_cast<float>((ds * ds + dt * dt < 2.25 ? 0.8 : 0.2) + gauss(rng));
+      }
+  return v;
+}
+
+double sumOfMapsDeviation(const dsc::OrientationMaps& m) {
+  double worst = 0.0;
+  for (std::size_t v = 0; v < m.maps[0].voxels.size(); ++v) {
+    double s = 0.0;
+    for (const FloatVolume& map : m.maps) {
+      EXPECT_GE(map.voxels[v], 0.0f);
+      EXPECT_LE(map.voxels[v], 1.0f);
+      s += map.voxels[v];
+    }
+    worst = std::max(worst, std::abs(s - 1.0));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Orientation, StraightFibresDirectionWithinThreeDegrees) {
+  for (const Dir& axis : {Dir{1, 0, 0}, Dir{0.5, 0.8, 0.3}, Dir{-0.2, 0.4, 1.0}}) {
+    const FloatVolume v = straightFibres(40, axis);
+    dsc::OrientationParameters p;
+    p.classes = 1;
+    const dsc::OrientationMaps m = dsc::orientationProbabilityMaps(v, p);
+    ASSERT_EQ(m.directions.size(), 1u);
+    EXPECT_LT(dsc::axialAngleDegrees(m.directions[0], axis), 3.0) << axis[0] << "," << axis[1] << "," << axis[2];
+    // Per voxel, in the fibres' interior: the tensor's own direction.
+    const dsc::StructureTensorField f = dsc::structureTensor(v, 1.0, 4.0);
+    const dsc::TensorEigen e = dsc::tensorEigen(f.tensors[v.linearIndex(20, 20, 20)]);
+    EXPECT_LT(dsc::axialAngleDegrees(e.smallest, axis), 3.0);
+  }
+}
+
+TEST(Orientation, DirectionsFoundInTheLaminateAreItsPlies) {
+  dsc::PhantomParameters pp;
+  pp.layout = dsc::PhantomLayout::Laminate;
+  pp.phases = 5;
+  pp.size = {64, 64, 64};
+  pp.noiseVariance = 0.01;
+  const dsc::PhantomVolumes ph = dsc::generatePhantom(pp);
+  dsc::OrientationParameters p;
+  p.classes = 4;
+  p.matrix = dsc::MatrixPhase::Intensity;
+  const dsc::OrientationMaps m = dsc::orientationProbabilityMaps(ph.image, p);
+  ASSERT_EQ(m.maps.size(), 5u);
+  EXPECT_EQ(m.matrixMap, 0);
+  ASSERT_EQ(m.directions.size(), 4u);
+  for (const double angle : dsc::kLaminatePlyAngles) {
+    const Dir ply = dsc::inPlaneDirection(angle, ph.image.geometry);
+    double nearest = 90.0;
+    for (const Dir& d : m.directions) nearest = std::min(nearest, dsc::axialAngleDegrees(d, ply));
+    EXPECT_LT(nearest, 3.0) << "ply at " << angle << " degrees";
+  }
+  EXPECT_LT(sumOfMapsDeviation(m), 1e-5);
+  // The arg-max of the maps is mostly the right ply: the directions come sorted as the
+  // plies are labelled, 0, 45, 90, -45.
+  const int plyOfMap[5] = {0, 1, 2, 3, 4};
+  long right = 0;
+  for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < m.maps.size(); ++k)
+      if (m.maps[k].voxels[v] > m.maps[best].voxels[v]) best = k;
+    right += plyOfMap[best] == ph.labels.voxels[v];
+  }
+  EXPECT_GT(static_cast<double>(right) / static_cast<double>(ph.labels.voxels.size()), 0.9);
+}
+
+TEST(Orientation, MapsSumToOneWithEveryMatrixRule) {
+  const FloatVolume v = straightFibres(24, {0, 1, 0}, 0.05);
+  for (const dsc::MatrixPhase matrix : {dsc::MatrixPhase::None, dsc::MatrixPhase::Intensity, dsc::MatrixPhase::Anisotropy})
+    for (const dsc::OrientationMembership membership :
+         {dsc::OrientationMembership::Direction, dsc::OrientationMembership::Tensor}) {
+      dsc::OrientationParameters p;
+      p.directions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      p.matrix = matrix;
+      p.membership = membership;
+      const dsc::OrientationMaps m = dsc::orientationProbabilityMaps(v, p);
+      EXPECT_EQ(m.maps.size(), matrix == dsc::MatrixPhase::None ? 3u : 4u);
+      EXPECT_LT(sumOfMapsDeviation(m), 1e-5);
+    }
+}
+
+TEST(Orientation, IsotropicNoiseSharesTheMembership) {
+  FloatVolume v;
+  v.geometry.size = {24, 24, 24};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gauss(0.5, 0.1);
+  for (std::size_t i = 0; i < v.geometry.voxelCount(); ++i) v.voxels.push_back(static_cast<float>(gauss(rng)));
+  dsc::OrientationParameters p;
+  p.directions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const dsc::OrientationMaps m = dsc::orientationProbabilityMaps(v, p);
+  for (const FloatVolume& map : m.maps) {
+    double mean = 0.0;
+    for (const float x : map.voxels) mean += x;
+    mean /= static_cast<double>(map.voxels.size());
+    EXPECT_NEAR(mean, 1.0 / 3.0, 0.1);
+  }
+  // Noise is claimed by no direction with the confidence that fibres are.
+  const auto meanLargest = [](const dsc::OrientationMaps& maps) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < maps.maps[0].voxels.size(); ++i)
+      sum += std::max({maps.maps[0].voxels[i], maps.maps[1].voxels[i], maps.maps[2].voxels[i]});
+    return sum / static_cast<double>(maps.maps[0].voxels.size());
+  };
+  const double noise = meanLargest(m);
+  const double fibres = meanLargest(dsc::orientationProbabilityMaps(straightFibres(24, {0, 0, 1}), p));
+  EXPECT_LT(noise, 0.8);
+  EXPECT_GT(fibres, 0.95);
+  EXPECT_GT(fibres - noise, 0.2);
+}
+
+TEST(Orientation, DegenerateInputGetsAClearError) {
+  FloatVolume constant;
+  constant.geometry.size = {10, 10, 10};
+  constant.voxels.assign(1000, 0.5f);
+  dsc::OrientationParameters p;
+  p.classes = 2;
+  try {
+    dsc::orientationProbabilityMaps(constant, p);
+    FAIL() << "a constant image was accepted";
+  } catch (const dsc::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("constant"), std::string::npos) << e.what();
+  }
+  FloatVolume empty;
+  EXPECT_THROW(dsc::orientationProbabilityMaps(empty, p), dsc::InputError);
+  FloatVolume nan = straightFibres(12, {1, 0, 0});
+  nan.voxels[5] = std::nanf("");
+  EXPECT_THROW(dsc::orientationProbabilityMaps(nan, p), dsc::InputError);
+  // One fibre direction present, three asked for.
+  const FloatVolume one = straightFibres(32, {1, 0, 0});
+  p.classes = 3;
+  try {
+    dsc::orientationProbabilityMaps(one, p);
+    FAIL() << "three directions found in fibres of one";
+  } catch (const dsc::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("distinct fibre direction"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Orientation, BadParametersAreRefused) {
+  const auto refused = [](const dsc::OrientationParameters& p) {
+    EXPECT_THROW(dsc::validate(p), dsc::ParameterError);
+  };
+  dsc::OrientationParameters p;
+  refused(p);  // neither directions nor classes
+  p.classes = 10;
+  refused(p);
+  p.classes = 2;
+  dsc::validate(p);
+  p.sigmaMm = -1;
+  refused(p);
+  p.sigmaMm = 0;
+  p.rhoMm = std::nan("");
+  refused(p);
+  p.rhoMm = 0;
+  p.temperature = 0;
+  refused(p);
+  p.temperature = 0.05;
+  p.kmeansRounds = 101;
+  refused(p);
+  p.kmeansRounds = 10;
+  p.directions = {{0, 0, 0}};
+  refused(p);
+  p.directions = {{1, 0, 0}, {-1, 0.001, 0}};  // the same axis
+  refused(p);
+  p.directions = {{1, 0, 0}, {0, 1, 0}};
+  dsc::validate(p);
+}
+
+TEST(Orientation, IdenticalForAnyThreadCount) {
+  dsc::PhantomParameters pp;
+  pp.layout = dsc::PhantomLayout::Laminate;
+  pp.phases = 5;
+  pp.size = {48, 40, 48};
+  pp.noiseVariance = 0.01;
+  const FloatVolume v = dsc::generatePhantom(pp).image;
+  dsc::OrientationParameters p;
+  p.classes = 4;
+  p.matrix = dsc::MatrixPhase::Intensity;
+  std::vector<dsc::OrientationMaps> runs;
+  for (const int threads : {1, 2, 4})
+    dsc::withThreads(threads, [&] { runs.push_back(dsc::orientationProbabilityMaps(v, p)); });
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    ASSERT_EQ(runs[r].maps.size(), runs[0].maps.size());
+    for (std::size_t k = 0; k < runs[0].maps.size(); ++k) EXPECT_EQ(runs[r].maps[k].voxels, runs[0].maps[k].voxels);
+    EXPECT_EQ(runs[r].directions, runs[0].directions);
+  }
+}
+
+TEST(Orientation, InPlaneAnglesFollowTheImageAxes) {
+  dsc::ImageGeometry g;
+  g.direction = {0, -1, 0, 1, 0, 0, 0, 0, 1};  // the first axis along LPS y, the second along -x
+  const Dir zero = dsc::inPlaneDirection(0.0, g), ninety = dsc::inPlaneDirection(90.0, g);
+  EXPECT_NEAR(zero[1], 1.0, 1e-12);
+  EXPECT_NEAR(ninety[0], -1.0, 1e-12);
+  EXPECT_EQ(dsc::describeDirection(dsc::inPlaneDirection(45.0, g), g), "45.0 deg in the i-j plane");
+}
