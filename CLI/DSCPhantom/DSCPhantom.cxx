@@ -35,15 +35,17 @@ PhantomCommandLine parse(int argc, char** argv) {
   TCLAP::UnlabeledValueArg<std::string> labels("labels", "Output ground-truth labels (uint8)", true, "", "LABELS", cmd);
   TCLAP::ValueArg<std::string> layout("", "layout",
                                       "shapes (default): seven shapes meeting in junction lines, N phases; electrode: "
-                                      "pores, particles and a thin bright network coating them (3 phases)",
-                                      false, "shapes", "shapes|electrode", cmd);
+                                      "pores, particles and a thin bright network coating them (3 phases); laminate: "
+                                      "plies of fibres at 0, 45, 90 and -45 degrees and resin (5 phases; intensities: "
+                                      "resin, fibre)",
+                                      false, "shapes", "shapes|electrode|laminate", cmd);
   TCLAP::ValueArg<std::string> size("", "size", "Voxels: n or nx,ny,nz (default 100)", false, "100", "n|nx,ny,nz", cmd);
-  TCLAP::ValueArg<int> phases("", "phases", "Number of phases N, 2..8 (default 3)", false, 3, "N", cmd);
+  TCLAP::ValueArg<int> phases("", "phases", "Number of phases N, 2..8 (default 3; the laminate: 5)", false, 3, "N", cmd);
   TCLAP::ValueArg<std::string> spacing("", "spacing", "Voxel spacing in mm (default 1,1,1)", false, "1,1,1", "sx,sy,sz", cmd);
   TCLAP::ValueArg<std::string> origin("", "origin", "LPS mm of voxel (0,0,0) (default 0,0,0)", false, "0,0,0", "x,y,z", cmd);
   TCLAP::ValueArg<std::string> direction("", "direction", "Orthonormal direction matrix, 9 values row by row", false,
                                          "1,0,0,0,1,0,0,0,1", "d11,...,d33", cmd);
-  TCLAP::ValueArg<std::string> intensities("", "intensities", "N increasing phase intensities in [0,1] (default k/(N-1))",
+  TCLAP::ValueArg<std::string> intensities("", "intensities", "N increasing phase intensities in [0,1] (default k/(N-1); the laminate: resin,fibre, default 0.3,0.7)",
                                            false, "", "i0,...", cmd);
   TCLAP::ValueArg<double> blur("", "blur", "Gaussian point spread, standard deviation in mm (default 0)", false, 0.0,
                                "sigma", cmd);
@@ -60,7 +62,8 @@ PhantomCommandLine parse(int argc, char** argv) {
        {"Imaging", {"blur", "noise-variance", "seed", "supersampling"}}},
       {"phantom.nrrd truth.nrrd --size 64 --noise-variance 0.01 --blur 0.7",
        "ct.nii.gz truth.nii.gz --phases 4 --spacing 0.5,0.5,1.25 --origin -16,-16,0",
-       "electrode.nrrd electrode_truth.nrrd --layout electrode --size 128 --noise-variance 0.03 --blur 0.4"});
+       "electrode.nrrd electrode_truth.nrrd --layout electrode --size 128 --noise-variance 0.03 --blur 0.4",
+       "laminate.nrrd laminate_truth.nrrd --layout laminate --size 128 --noise-variance 0.01 --supersampling 2"});
   cmd.setOutput(&help);
   try {
     cmd.parse(argc, argv);
@@ -80,8 +83,9 @@ PhantomCommandLine parse(int argc, char** argv) {
     p.size[static_cast<std::size_t>(a)] = static_cast<int>(v);
   }
   if (layout.getValue() == "electrode") p.layout = dsc::PhantomLayout::Electrode;
-  else if (layout.getValue() != "shapes") throw dsc::ParameterError("--layout: shapes or electrode");
-  p.phases = phases.getValue();
+  else if (layout.getValue() == "laminate") p.layout = dsc::PhantomLayout::Laminate;
+  else if (layout.getValue() != "shapes") throw dsc::ParameterError("--layout: shapes, electrode or laminate");
+  p.phases = phases.isSet() || p.layout != dsc::PhantomLayout::Laminate ? phases.getValue() : 5;
   const auto s = parseDoubles(spacing.getValue(), 3, "--spacing");
   const auto o = parseDoubles(origin.getValue(), 3, "--origin");
   const auto d = parseDoubles(direction.getValue(), 9, "--direction");
@@ -114,7 +118,9 @@ int run(int argc, char** argv) {
   dsc::writeVolume(v.labels, cl.labelPath);
   const auto& p = cl.parameters;
   std::cout << "DSCPhantom: wrote " << cl.imagePath << " and " << cl.labelPath << " ("
-            << (p.layout == dsc::PhantomLayout::Electrode ? "electrode, " : "") << p.size[0] << "x" << p.size[1]
+            << (p.layout == dsc::PhantomLayout::Electrode  ? "electrode, "
+                : p.layout == dsc::PhantomLayout::Laminate ? "laminate, "
+                                                           : "") << p.size[0] << "x" << p.size[1]
             << "x" << p.size[2] << ", " << p.phases << " phases, blur " << p.blurSigma << " mm, noise variance "
             << p.noiseVariance << ", seed " << p.seed << ")" << std::endl;
   return 0;

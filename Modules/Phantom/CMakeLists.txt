@@ -5,6 +5,7 @@ add_library(dscphantom
   src/PhantomParameters.cxx
   src/DefaultPhantom.cxx
   src/ElectrodePhantom.cxx
+  src/LaminatePhantom.cxx
   src/GaussianNoise.cxx
   src/GeneratePhantom.cxx
 )

@@ -271,3 +271,49 @@ TEST(Phantom, ElectrodeHasThinNetworkAndItsVolumeShares) {
   p.phases = 4;
   EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
 }
+
+// The laminate: four plies of about a quarter each, thin resin layers and pockets, fibres
+// of one grey value filling about half of a ply, resin of another; the same layout for
+// any noise seed; 5 phases and two intensities only.
+TEST(Phantom, LaminateHasFourPliesOfFibresInResin) {
+  dsc::PhantomParameters p;
+  p.layout = dsc::PhantomLayout::Laminate;
+  p.phases = 5;
+  p.size = {64, 64, 64};
+  const dsc::PhantomVolumes v = dsc::generatePhantom(p);
+  std::array<double, 5> count{};
+  double fibre = 0.0, inPly = 0.0;
+  for (std::size_t i = 0; i < v.labels.voxels.size(); ++i) {
+    const auto l = v.labels.voxels[i];
+    count[l] += 1.0;
+    const float g = v.image.voxels[i];
+    EXPECT_TRUE(g == 0.3f || g == 0.7f) << g;
+    if (l == 0) {
+      EXPECT_EQ(g, 0.3f);
+    } else {
+      inPly += 1.0;
+      fibre += g == 0.7f;
+    }
+  }
+  const double n = static_cast<double>(v.labels.voxels.size());
+  EXPECT_GT(count[0] / n, 0.1);  // three layers of 3 voxels in 64, and the pockets
+  EXPECT_LT(count[0] / n, 0.25);
+  for (int k = 1; k <= 4; ++k) EXPECT_NEAR(count[static_cast<std::size_t>(k)] / n, 0.21, 0.04) << "ply " << k;
+  EXPECT_NEAR(fibre / inPly, 0.5, 0.08);
+  // Along a 0-degree ply's fibres (the first axis) the grey value does not change.
+  int changes = 0;
+  for (int i = 1; i < 64; ++i) changes += v.image.at(i, 20, 4) != v.image.at(i - 1, 20, 4);
+  EXPECT_EQ(v.labels.at(10, 20, 4), 1);
+  EXPECT_EQ(changes, 0);
+  p.seed = 3;
+  p.noiseVariance = 0.01;
+  EXPECT_EQ(dsc::generatePhantom(p).labels.voxels, v.labels.voxels);
+  p.phases = 4;
+  EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
+  p.phases = 5;
+  p.intensities = {0.1, 0.5, 0.9};
+  EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
+  p.intensities = {0.1, 0.9};
+  EXPECT_NO_THROW(dsc::generatePhantom(p));
+  EXPECT_THROW(dsc::makePhantom(p), dsc::ParameterError);
+}

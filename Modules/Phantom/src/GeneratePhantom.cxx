@@ -8,6 +8,7 @@
 #include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/ElectrodePhantom.h"
 #include "dsc/phantom/GaussianNoise.h"
+#include "dsc/phantom/LaminatePhantom.h"
 
 namespace dsc {
 
@@ -77,14 +78,17 @@ PhantomVolumes rasterizePhantom(const Phantom& phantom, const ImageGeometry& geo
 }
 
 Phantom makePhantom(const PhantomParameters& parameters) {
+  if (parameters.layout == PhantomLayout::Laminate)
+    throw ParameterError("the laminate phantom is not made of shapes (its labels are plies, not grey values)");
   return parameters.layout == PhantomLayout::Electrode ? makeElectrodePhantom(parameters)
                                                        : makeDefaultPhantom(parameters);
 }
 
 PhantomVolumes generatePhantom(const PhantomParameters& parameters) {
-  const Phantom phantom = makePhantom(parameters);  // validates
-  PhantomVolumes out = rasterizePhantom(phantom, phantomGeometry(parameters), phaseIntensities(parameters),
-                                        parameters.supersampling);
+  PhantomVolumes out = parameters.layout == PhantomLayout::Laminate
+                           ? rasterizeLaminate(parameters)  // validates
+                           : rasterizePhantom(makePhantom(parameters), phantomGeometry(parameters),
+                                              phaseIntensities(parameters), parameters.supersampling);
   if (parameters.blurSigma > 0.0) out.image = gaussianBlur(out.image, parameters.blurSigma);
   addGaussianNoise(out.image, parameters.noiseVariance, parameters.seed);
   return out;

@@ -19,8 +19,12 @@ void validate(const PhantomParameters& p) {
   }
   if (p.layout == PhantomLayout::Electrode && p.phases != 3)
     throw ParameterError("the electrode phantom has 3 phases (pores, particles, network)");
+  if (p.layout == PhantomLayout::Laminate && p.phases != 5)
+    throw ParameterError("the laminate phantom has 5 phases (resin and plies of four fibre directions)");
+  if (p.layout == PhantomLayout::Laminate && !p.intensities.empty() && p.intensities.size() != 2)
+    throw ParameterError("the laminate phantom takes two intensities: resin, fibre");
   if (!p.intensities.empty()) {
-    if (static_cast<int>(p.intensities.size()) != p.phases) {
+    if (p.layout != PhantomLayout::Laminate && static_cast<int>(p.intensities.size()) != p.phases) {
       throw ParameterError("give one intensity per phase (" + std::to_string(p.phases) + ")");
     }
     for (std::size_t k = 0; k < p.intensities.size(); ++k) {
@@ -42,6 +46,7 @@ void validate(const PhantomParameters& p) {
 std::vector<double> phaseIntensities(const PhantomParameters& p) {
   if (!p.intensities.empty()) return p.intensities;
   if (p.layout == PhantomLayout::Electrode) return {0.15, 0.55, 0.85};
+  if (p.layout == PhantomLayout::Laminate) return {0.3, 0.7};
   std::vector<double> v;
   for (int k = 0; k < p.phases; ++k) v.push_back(static_cast<double>(k) / (p.phases - 1));
   return v;

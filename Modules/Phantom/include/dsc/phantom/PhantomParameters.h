@@ -13,6 +13,7 @@ namespace dsc {
 enum class PhantomLayout {
   Shapes,     // seven shapes with junction lines, N phases (DefaultPhantom.h)
   Electrode,  // packed particles coated by a thin bright network in pores (ElectrodePhantom.h)
+  Laminate,   // plies of fibres at 0, 45, 90, -45 degrees and resin, 5 phases (LaminatePhantom.h)
 };
 
 struct PhantomParameters {
@@ -23,6 +24,7 @@ struct PhantomParameters {
   std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major, orthonormal
   int phases = 3;                   // N, 2..8 (the electrode: 3); label k = k-th darkest phase
   // N strictly increasing values in [0,1]; empty: k/(N-1), for the electrode 0.15/0.55/0.85.
+  // The laminate: two values, resin and fibre (default 0.3/0.7).
   std::vector<double> intensities;
   double blurSigma = 0.0;           // mm, standard deviation of a Gaussian point spread; 0 = none
   double noiseVariance = 0.0;       // variance of additive Gaussian noise (then clipped to [0,1])
