@@ -23,6 +23,7 @@
 #include "dsc/image/PhaseCount.h"
 #include "dsc/Error.h"
 #include "dsc/OutputTransaction.h"
+#include "OrientationStage.h"
 #include "dsc/StagedFile.h"
 #include "dsc/export/ColourTable.h"
 #include "dsc/export/MeshExport.h"
@@ -81,6 +82,10 @@ int run(int argc, char** argv) {
   const ParsedCommandLine parsed = parseSegmentationOptions(argc, argv);
   if (parsed.exitNow) return 0;
   SegmentationOptions options = parsed.options;
+  const std::vector<std::string> mapPaths =
+      options.probabilityOutput.empty() || options.info
+          ? std::vector<std::string>{}
+          : probabilityOutputPaths(options.probabilityOutput, orientationPhaseCount(options));
   // Every output is checked before any work, so a bad path fails at once.
   if (!options.info) {
     if (!dsc::isSupportedMeshExtension(options.output))
@@ -106,6 +111,7 @@ int run(int argc, char** argv) {
     if (!options.measurements.empty()) outputs.push_back({"--measurements", options.measurements});
     if (!options.preview.empty()) outputs.push_back({"--preview", options.preview});
     if (!options.returnParameterFile.empty()) outputs.push_back({"--returnparameterfile", options.returnParameterFile});
+    for (const std::string& m : mapPaths) outputs.push_back({"--probability-output", m});
     dsc::requireDistinctPaths(inputs, outputs);
   }
   if (!options.output.empty()) dsc::requireWritableOutput(options.output);  // also checked by --info
@@ -115,6 +121,10 @@ int run(int argc, char** argv) {
   if (!options.measurements.empty()) dsc::requireWritableOutput(options.measurements);
   if (!options.preview.empty()) dsc::requireWritableOutput(options.preview);
   if (!options.returnParameterFile.empty()) dsc::requireWritableOutput(options.returnParameterFile);
+  for (const std::string& m : mapPaths) {
+    dsc::requireWritableOutput(m);
+    if (!dsc::isSupportedVolumeExtension(m)) throw dsc::OutputError(m + ": unsupported volume format");
+  }
 
   installCancellation();
   ProgressReporter progress(options.slicerProgress ? ProgressReporter::Mode::Slicer
@@ -147,8 +157,15 @@ int run(int argc, char** argv) {
     options.edgeLength = options.edgeVoxels * std::cbrt(s[0] * s[1] * s[2]);
   }
 
-  progress.stage(0.05, options.femQuality ? 0.8 : 0.9, true);
-  SegmentationOutput out = runSegmentation(options, input, &progress);
+  dsc::OrientationMaps orientation;
+  if (options.orientation()) {
+    progress.stage(0.05, 0.1, false);
+    orientation = makeOrientationMaps(options, input.rescaled);
+    throwIfCancelled();
+  }
+  progress.stage(options.orientation() ? 0.1 : 0.05, options.femQuality ? 0.8 : 0.9, true);
+  SegmentationOutput out =
+      runSegmentation(options, input, &progress, options.orientation() ? &orientation.maps : nullptr);
   if (options.phases == dsc::kAutoPhases) options.phases = out.stats.phases;
   out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
   if (options.femQuality) {  // the mesh outputs use the FEM mesh; the label map stays
@@ -165,7 +182,7 @@ int run(int argc, char** argv) {
   const std::size_t total = 1 + options.exports.size() + (options.labelmap.empty() ? 0 : 2) +
                             (options.stats.empty() ? 0 : 1) + (options.measurements.empty() ? 0 : 1) +
                             (options.preview.empty() ? 0 : 1) +
-                            (options.returnParameterFile.empty() ? 0 : 1);
+                            (options.returnParameterFile.empty() ? 0 : 1) + mapPaths.size();
   std::size_t done = 0;
   auto step = [&] {
     progress.stageProgress(static_cast<double>(++done) / static_cast<double>(total));
@@ -198,6 +215,10 @@ int run(int argc, char** argv) {
   }
   if (!options.returnParameterFile.empty()) {
     writeReturnParameters(options.returnParameterFile, input, options, out);
+    step();
+  }
+  for (std::size_t k = 0; k < mapPaths.size(); ++k) {
+    dsc::writeVolume(orientation.maps[k], mapPaths[k]);
     step();
   }
   transaction.commit();

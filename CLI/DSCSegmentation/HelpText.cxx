@@ -28,12 +28,14 @@ const std::vector<HelpSection>& helpSections() {
   static const std::vector<HelpSection> sections = {
       {"Input", {"info", "series-uid", "spacing", "rescale", "window", "percentiles", "probability"}},
       {"Model", {"phases", "alpha", "init", "sampling", "no-fairing", "max-iterations", "relabel-interval"}},
+      {"Fibre orientation",
+       {"orientation", "orientation-directions", "orientation-scales", "matrix-phase", "probability-output"}},
       {"Mesh", {"edge-length", "edge-voxels", "threads", "memory-limit"}},
       {"Outputs", {"labelmap", "stats", "measurements", "preview", "export", "phase-names", "quiet"}},
       {"FEM pass", {"fem-quality", "fem-min-dihedral", "fem-radius-edge"}},
       {"3D Slicer (the module's command line)",
-       {"probability-1", "probability-2", "probability-3", "probability-4", "slicer-progress", "returnparameterfile",
-        "xml"}},
+       {"probability-1", "probability-2", "probability-3", "probability-4", "probability-5", "probability-6",
+        "slicer-progress", "returnparameterfile", "xml"}},
   };
   return sections;
 }
@@ -60,7 +62,8 @@ std::string helpText(const std::string& program) {
      << "\nExamples:\n"
      << "  " << name << " ct.nrrd ct.vtu --phases 3 --labelmap ct_labels.nrrd --preview ct.png\n"
      << "  " << name << " dicom_dir/ bone.vtu --phases auto --export bone.msh,bone.inp --measurements bone.csv\n"
-     << "  " << name << " ct.nii.gz --info --phases auto\n";
+     << "  " << name << " ct.nii.gz --info --phases auto\n"
+     << "  " << name << " composite.tif plies.vtu --orientation 4 --matrix-phase intensity --spacing 1,1,1\n";
   return os.str();
 }
 

@@ -83,7 +83,7 @@ std::vector<ParameterSpec> buildTable() {
                                      "output", "label", "", "OUT.nrrd");
   labelmap.reference = "inputVolume";
   t.push_back(labelmap);
-  for (int k = 1; k <= 4; ++k) {
+  for (int k = 1; k <= kProbabilitySlots; ++k) {
     const std::string n = std::to_string(k);
     ParameterSpec p;
     p.group = "io";
@@ -137,6 +137,34 @@ std::vector<ParameterSpec> buildTable() {
                                   "); a mesh that would need more is refused at once with its estimate",
                               numberText(defaults.memoryLimitMB), "MB"),
                       ranges::memoryLimitMB, ranges::memoryLimitMB.minimum, "100"));
+
+  // Orientation-filter probability maps.
+  t.push_back(constrained(flagged("orientation", K::Integer, "orientationClasses", "orientation",
+                                  "Fibre directions to find",
+                                  "Segment by fibre orientation: find K fibre directions (1..9) in the image "
+                                  "(structure tensor) and segment one phase per direction (plus the matrix "
+                                  "phase); 0 = off",
+                                  "0", "K"),
+                          "0", "9", "1"));
+  t.push_back(flagged("orientation", K::StringVector, "orientationDirections", "orientation-directions",
+                      "Fibre directions",
+                      "Segment by fibre orientation along these directions instead of finding them: angles in "
+                      "degrees in the plane of the image's first two axes (0,45,90,-45) or LPS vectors x:y:z",
+                      "", "D1,D2,..."));
+  t.push_back(flagged("orientation", K::DoubleVector, "orientationScales", "orientation-scales",
+                      "Orientation scales (mm)",
+                      "sigma,rho of the structure tensor in mm: the gradient scale (about the noise) and the "
+                      "integration scale (above the fibre spacing); default 1 and 4 voxel lengths",
+                      "", "sigma,rho"));
+  t.push_back(choice("orientation", "matrixPhase", "matrix-phase", "Matrix phase",
+                     "A phase for the matrix (resin) besides the fibre directions: none, intensity (darker than "
+                     "the fibres) or anisotropy (no preferred direction); it is label 0",
+                     {"none", "intensity", "anisotropy"}));
+  t.push_back(flagged("orientation", K::String, "probabilityOutput", "probability-output",
+                      "Probability maps output prefix",
+                      "Also write the orientation probability maps, PREFIX1.nrrd, PREFIX2.nrrd, ... in label "
+                      "order (PREFIX.nii.gz or .mha choose the format)",
+                      "", "PREFIX"));
 
   // Intensity rescaling (advanced).
   t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",
@@ -267,6 +295,8 @@ const std::vector<ParameterGroup>& parameterGroups() {
       {"io", "Input/output", "The volume to segment, the mesh and the optional label map and probability maps",
        false},
       {"segmentation", "Segmentation", "The Mumford-Shah model on the Deformable Simplicial Complex", false},
+      {"orientation", "Fibre orientation",
+       "Probability maps of fibre directions (structure tensor) as the phases, for fibre composites", true},
       {"intensity", "Intensity rescaling", "How input intensities are mapped to [0,1] before the segmentation", true},
       {"advanced", "Advanced", "Relabelling, initialisation and further outputs", true},
   };

@@ -62,6 +62,9 @@ struct ReturnParameterSpec {
   std::string name, label, description;
 };
 
+// How many --probability-k slots the table has (Slicer's map inputs).
+inline constexpr int kProbabilitySlots = 6;
+
 const std::vector<ParameterGroup>& parameterGroups();
 const std::vector<ParameterSpec>& parameterTable();
 const std::vector<ReturnParameterSpec>& returnParameterTable();

@@ -11,6 +11,7 @@
 #include "Version.h"
 #include "FemStage.h"
 #include "HelpText.h"
+#include "OrientationStage.h"
 #include "ParameterTable.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
@@ -95,6 +96,47 @@ class TableArguments {
   std::vector<std::unique_ptr<TCLAP::Arg>> args_;
   std::map<std::string, TCLAP::Arg*> byName_;
 };
+
+// The orientation-filter options: checked here, against the library's own rules, so that
+// a bad value is refused before the input is read.
+void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
+  o.orientationClasses = a.integer("orientationClasses");
+  if (o.orientationClasses < 0 || o.orientationClasses > 9)
+    throw ParameterError("--orientation: K must be 1..9 (0 = off), got " + std::to_string(o.orientationClasses));
+  if (a.isSet("orientationDirections")) {
+    if (o.orientationClasses > 0) throw ParameterError("--orientation and --orientation-directions exclude each other");
+    o.orientationDirections = splitList(a.text("orientationDirections"), "--orientation-directions");
+  }
+  // Slicer passes every parameter with its default: only other values need an orientation.
+  const bool any = (a.isSet("orientationScales") && !a.text("orientationScales").empty()) ||
+                   a.text("matrixPhase") != "none" || !a.text("probabilityOutput").empty();
+  if (!o.orientation()) {
+    if (any) throw ParameterError("--orientation-scales, --matrix-phase and --probability-output need --orientation K or "
+                                  "--orientation-directions");
+    return;
+  }
+  if (!o.probability.empty()) throw ParameterError("--orientation makes the probability maps: --probability excludes it");
+  if (a.isSet("orientationScales") && !a.text("orientationScales").empty()) {
+    const auto v = parseDoubles(a.text("orientationScales"), 2, "--orientation-scales");
+    if (!(v[0] > 0.0 && v[1] > 0.0 && v[0] < 1e4 && v[1] < 1e4))
+      throw ParameterError("--orientation-scales: sigma and rho must be lengths in mm, > 0");
+    o.orientationSigma = v[0];
+    o.orientationRho = v[1];
+  }
+  o.matrixPhase = a.text("matrixPhase");
+  o.probabilityOutput = a.text("probabilityOutput");
+  if (a.isSet("probabilityOutput") && o.probabilityOutput.empty())
+    throw ParameterError("--probability-output: give a file prefix");
+  // The directions and the rest by the library's rules (identity axes: only their angles matter).
+  const OrientationParameters op = orientationParameters(o, ImageGeometry{});
+  const int phases = orientationPhaseCount(o);
+  if (a.isSet("phases") && o.phases != phases)
+    throw ParameterError("--phases: the orientation maps give " + std::to_string(phases) + " phases (" +
+                         std::to_string(op.directions.empty() ? op.classes : static_cast<int>(op.directions.size())) +
+                         " directions" + (op.matrix == MatrixPhase::None ? "" : " and the matrix") + "), not " +
+                         std::to_string(o.phases));
+  o.phases = phases;
+}
 
 }  // namespace
 
@@ -199,9 +241,9 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.sampling = a.text("sampling");
   if (o.sampling != "auto" && o.sampling != "linear" && o.sampling != "nearest")
     throw ParameterError("--sampling: auto, linear or nearest, got " + o.sampling);
-  std::vector<std::string> slots;  // --probability-1..4 (the Slicer form), in order, no gaps
+  std::vector<std::string> slots;  // --probability-1..6 (the Slicer form), in order, no gaps
   int gap = 0;
-  for (int k = 1; k <= 4; ++k) {
+  for (int k = 1; k <= kProbabilitySlots; ++k) {
     const bool given =
         a.isSet("probabilityMap" + std::to_string(k)) && !a.text("probabilityMap" + std::to_string(k)).empty();
     if (!given) {
@@ -214,7 +256,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     slots.push_back(a.text("probabilityMap" + std::to_string(k)));
   }
   if (a.isSet("probability") && !slots.empty())
-    throw ParameterError("--probability and --probability-1..4 exclude each other");
+    throw ParameterError("--probability and --probability-1..6 exclude each other");
   if (a.isSet("probability") || !slots.empty()) {
     o.probability = slots.empty() ? splitList(a.text("probability"), "--probability") : slots;
     if (o.probability.size() < 2) throw ParameterError("--probability: give at least two maps");
@@ -223,6 +265,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
                            std::to_string(o.probability.size()) + " maps)");
     o.phases = static_cast<int>(o.probability.size());
   }
+  parseOrientationOptions(a, o);
   o.labelmap = a.text("outputLabelMap");
   o.stats = a.text("statsFile");
   o.measurements = a.text("measurementsFile");

@@ -33,7 +33,14 @@ struct SegmentationOptions {
   bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)
   std::string sampling = "auto";  // --sampling auto|linear|nearest (intensity model)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
-                                         // (--probability list or --probability-1..4)
+                                         // (--probability list or --probability-1..6)
+  // Orientation-filter maps (OrientationStage.h) instead of the intensity model.
+  int orientationClasses = 0;                      // --orientation K: directions to find
+  std::vector<std::string> orientationDirections;  // --orientation-directions: angles or x:y:z
+  double orientationSigma = 0.0, orientationRho = 0.0;  // --orientation-scales, mm (0 = default)
+  std::string matrixPhase = "none";                // --matrix-phase none|intensity|anisotropy
+  std::string probabilityOutput;                   // --probability-output PREFIX
+  bool orientation() const { return orientationClasses > 0 || !orientationDirections.empty(); }
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)
   std::string stats;            // optional JSON statistics
   std::string measurements;     // optional CSV of the materials measurements

@@ -46,7 +46,7 @@ class ProgressObserver : public itk::Command {
 }  // namespace
 
 SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInput& input,
-                                   ProgressReporter* progress) {
+                                   ProgressReporter* progress, const std::vector<FloatVolume>* computedMaps) {
   using Filter = itk::DSCSegmentationImageFilter<FloatImage>;
   auto filter = Filter::New();
   filter->SetNumberOfPhases(static_cast<unsigned>(o.phases));
@@ -62,7 +62,11 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
                       : o.sampling == "nearest" ? Filter::SamplingEnum::Nearest
                                                 : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
-  if (o.probability.empty()) {
+  if (computedMaps) {
+    filter->SetUseProbabilityInputs(true);
+    for (std::size_t k = 0; k < computedMaps->size(); ++k)
+      filter->SetInput(static_cast<unsigned>(k), detail::toItk((*computedMaps)[k]));
+  } else if (o.probability.empty()) {
     filter->SetInput(detail::toItk(input.rescaled));
     if (input.padding.found) {  // 0 = padding, outside the model
       LabelVolume inside;

@@ -24,10 +24,10 @@ struct SegmentationOutput {
 };
 
 // Runs the model chosen by the options (intensity, or the probability maps they name,
-// which must share the input's grid and lie in [0, 1]). Reports the filter's progress
-// as the current stage of `progress` (may be null). Throws Cancelled when a cancel signal
-// stopped the filter.
+// which must share the input's grid and lie in [0, 1], or the maps made in this run,
+// `computedMaps`, when not null). Reports the filter's progress as the current stage of
+// `progress` (may be null). Throws Cancelled when a cancel signal stopped the filter.
 SegmentationOutput runSegmentation(const SegmentationOptions& options, const LoadedInput& input,
-                                   ProgressReporter* progress);
+                                   ProgressReporter* progress, const std::vector<FloatVolume>* computedMaps = nullptr);
 
 }  // namespace dsc::cli

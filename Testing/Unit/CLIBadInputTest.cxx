@@ -132,6 +132,32 @@ TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
   expectError(quote(dir.file("x.nrrd")) + " --info --no-such-option", "unknown option --no-such-option");
 }
 
+TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
+  const std::string run = quote(dir.file("x.nrrd")) + " " + quote(output) + " ";
+  expectError(run + "--orientation 10", "--orientation: K must be 1..9");
+  expectError(run + "--orientation -1", "--orientation");
+  expectError(run + "--orientation 2 --orientation-directions 0,90", "exclude each other");
+  expectError(run + "--orientation 2 --matrix-phase resin", "resin");
+  expectError(run + "--orientation 2 --orientation-scales 0,4", "--orientation-scales");
+  expectError(run + "--orientation 2 --orientation-scales 1", "--orientation-scales");
+  expectError(run + "--orientation-directions 0,0.5", "less than 1 degree apart");
+  expectError(run + "--orientation-directions 1:0", "neither an angle");
+  expectError(run + "--orientation-directions 0:0:0,90", "zero");
+  expectError(run + "--orientation-directions abc", "neither an angle");
+  expectError(run + "--matrix-phase intensity", "need --orientation");
+  expectError(run + "--probability-output " + quote(outDir.file("p")), "need --orientation");
+  expectError(run + "--orientation 2 --matrix-phase intensity --phases 2", "give 3 phases");
+  expectError(run + "--orientation 2 --probability " + quote(dir.file("a.nrrd")) + "," + quote(dir.file("b.nrrd")),
+              "excludes it");
+  // Plies of four directions, nine asked for: the run says so and writes nothing.
+  const std::string image = dir.file("laminate.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --layout laminate --size 32 --noise-variance 0.01 " + quote(image) + " " +
+                       quote(dir.file("t.nrrd"))).exitCode,
+            0);
+  expectError(quote(image) + " " + quote(output) + " --orientation 9 --probability-output " + quote(outDir.file("p")),
+              "distinct fibre directions, not the 9 asked for");
+}
+
 TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
   const CommandResult r = runCommand(quote(kPhantom) + " --phases 9 " + quote(outDir.file("i.nrrd")) + " " +
                                      quote(outDir.file("l.nrrd")));

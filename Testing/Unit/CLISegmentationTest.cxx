@@ -3,6 +3,7 @@
 // colour table, the statistics and the measurements table out.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -94,6 +95,37 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
     EXPECT_EQ(check.output.find("not positively oriented"), std::string::npos) << check.output;
     EXPECT_EQ(check.output.find("more than two"), std::string::npos) << check.output;
   }
+}
+
+// Fibre orientation as the phases: the laminate phantom, in a rotated frame, segmented
+// along the ply directions given as angles in the image's plane; the maps written by
+// --probability-output partition 1 and the plies come out where they are.
+TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("laminate.nrrd"), truth = dir.file("truth.nrrd");
+  const auto made = runCommand(quote(kPhantom) + " --layout laminate --size 64 --noise-variance 0.01 " +
+                               "--direction 0,1,0,-1,0,0,0,0,1 " + quote(image) + " " + quote(truth));
+  ASSERT_EQ(made.exitCode, 0) << made.output;
+  const std::string mesh = dir.file("plies.vtu"), labels = dir.file("plies.nrrd");
+  const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) +
+                              " --orientation-directions 0,45,90,-45 --matrix-phase intensity --labelmap " +
+                              quote(labels) + " --probability-output " + quote(dir.file("p")) + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::vector<dsc::LoadedImage> maps;
+  for (int k = 1; k <= 5; ++k) maps.push_back(dsc::readImage(dir.file("p" + std::to_string(k) + ".nrrd")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("p6.nrrd")));
+  const dsc::LoadedImage gt = dsc::readImage(truth), lab = dsc::readImage(labels);
+  double worst = 0.0;
+  for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) {
+    double sum = 0.0;
+    for (const auto& m : maps) sum += m.volume.voxels[v];
+    worst = std::max(worst, std::abs(sum - 1.0));
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_EQ(maps[0].volume.geometry.direction, gt.volume.geometry.direction);
+  long ok = 0;
+  for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) ok += lab.volume.voxels[v] == gt.volume.voxels[v];
+  EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.9);
 }
 
 // A 24^3 phantom of low noise (sharp), segmented with `options`; returns --stats' JSON.
