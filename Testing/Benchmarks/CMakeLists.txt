@@ -5,8 +5,10 @@ target_link_libraries(DSCDeformBenchmark PRIVATE dscmesh)
 dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
 
-add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx HardCasesBenchmark.cxx)
-target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscbaselines)
+add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx HardCasesBenchmark.cxx
+  FibresBenchmark.cxx)
+target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscorientation
+  dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)
 
 # The FEM-grade pass (only with the optional TetGen component).

@@ -4,6 +4,7 @@
 // Usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size=100]
 //        DSCSegmentationBenchmark speed [cases] [threads] [trace] (SpeedBenchmark.h)
 //        DSCSegmentationBenchmark hard [cases] [size] (HardCasesBenchmark.h)
+//        DSCSegmentationBenchmark fibres [cases] [threads] (FibresBenchmark.h)
 //        [edge voxels for accuracy and scaling, 0 = from the image]
 // (tradeoff: fixed sizes; tradeoff and seeds are not part of "all")
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "BenchmarkSupport.h"
+#include "FibresBenchmark.h"
 #include "HardCasesBenchmark.h"
 #include "PercentCorrect.h"
 #include "SpeedBenchmark.h"
@@ -334,6 +336,7 @@ int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "all";
   if (what == "speed") return bench::speedBenchmark(argc, argv);
   if (what == "hard") return bench::hardCasesBenchmark(argc, argv);
+  if (what == "fibres") return bench::fibresBenchmark(argc, argv);
   const int size = argc > 2 ? std::atoi(argv[2]) : 100;
   if (size < 16 || size > 512) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 16..512\n");

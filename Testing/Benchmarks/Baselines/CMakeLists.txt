@@ -13,6 +13,7 @@ add_library(dscbaselines
   src/GaussianOtsuLabels.cxx
   src/CurvatureDiffusionOtsuLabels.cxx
   src/PottsIcm.cxx
+  src/PottsOnMaps.cxx
   src/LabelOrder.cxx
   src/LabelAgreement.cxx
 )

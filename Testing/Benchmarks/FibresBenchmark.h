@@ -1,0 +1,18 @@
+// DSCSegmentationBenchmark fibres [cases] [threads]
+//   cases  comma-separated: laminate, weave (default both)
+//          laminate  DSCPhantom's laminate (LaminatePhantom.h), 128^3, noise variance
+//                    0.01, supersampling 2: four ply directions (0, 45, 90, -45 degrees)
+//                    and resin
+//          weave     ../shared/data/puma/small_weave.tif against small_weave_tag.tif
+//                    (resin/void and two tow directions), read with 1 mm voxels
+// Prints, per case: the orientation filter's time and the directions it found, then the
+// arg-max of its probability maps, the best Potts model on the maps and DSCSeg on the
+// maps (defaults), each with its correct voxels, time and the pieces per phase (6- or
+// face-connected components: speckle shows as many).
+#pragma once
+
+namespace dsc::bench {
+
+int fibresBenchmark(int argc, char** argv);
+
+}  // namespace dsc::bench
