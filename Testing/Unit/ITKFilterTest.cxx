@@ -1,4 +1,5 @@
-// itk::DSCSegmentationImageFilter in an ITK pipeline: outputs, geometry, progress, abort.
+// itk::DSCSegmentationImageFilter in an ITK pipeline: outputs, geometry, progress, abort;
+// itk::OrientationProbabilityImageFilter in front of it.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -12,7 +13,9 @@
 
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/phantom/LaminatePhantom.h"
 #include "itkDSCSegmentationImageFilter.h"
+#include "itkOrientationProbabilityImageFilter.h"
 
 namespace {
 
@@ -183,3 +186,66 @@ TEST(ITKFilter, DefaultsAndChecksAreTheLibrarys) {
 }
 
 }  // namespace
+
+// The orientation filter in front of the segmentation filter: the laminate's plies, given
+// as angles in the image plane of a rotated input, come out as phases; the maps sum to 1
+// and share the input's geometry; K directions found from the data; a constant image is
+// an ITK exception.
+TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
+  dsc::PhantomParameters p;
+  p.layout = dsc::PhantomLayout::Laminate;
+  p.phases = 5;
+  p.size = {64, 64, 64};
+  p.spacing = {0.5, 0.5, 0.5};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  p.direction = {c, -s, 0, s, c, 0, 0, 0, 1};
+  p.noiseVariance = 0.01;
+  const dsc::PhantomVolumes ph = dsc::generatePhantom(p);
+  const ImageType::Pointer image = toItk(ph.image);
+
+  using Orientation = itk::OrientationProbabilityImageFilter<ImageType>;
+  auto orientation = Orientation::New();
+  orientation->SetInput(image);
+  for (const double angle : {0.0, 45.0, 90.0, -45.0}) orientation->AddInPlaneDirection(angle);
+  orientation->SetMatrixPhase(Orientation::MatrixPhaseEnum::Intensity);
+  ASSERT_EQ(orientation->GetNumberOfMaps(), 5u);
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  auto filter = Filter::New();
+  filter->SetUseProbabilityInputs(true);
+  for (unsigned k = 0; k < 5; ++k) filter->SetInput(k, orientation->GetOutput(k));
+  filter->Update();
+
+  const ImageType* first = orientation->GetOutput(0);
+  EXPECT_EQ(first->GetDirection(), image->GetDirection());
+  EXPECT_EQ(first->GetSpacing(), image->GetSpacing());
+  const std::size_t n = ph.image.voxels.size();
+  double worst = 0.0;
+  for (std::size_t v = 0; v < n; ++v) {
+    double sum = 0.0;
+    for (unsigned k = 0; k < 5; ++k) sum += orientation->GetOutput(k)->GetBufferPointer()[v];
+    worst = std::max(worst, std::abs(sum - 1.0));
+  }
+  EXPECT_LT(worst, 1e-5);
+  const unsigned char* labels = filter->GetLabelOutput()->GetBufferPointer();
+  long ok = 0;
+  for (std::size_t v = 0; v < n; ++v) ok += labels[v] == ph.labels.voxels[v];
+  EXPECT_GT(static_cast<double>(ok) / static_cast<double>(n), 0.9);
+
+  auto found = Orientation::New();
+  found->SetInput(image);
+  found->SetNumberOfDirections(4);
+  found->SetNumberOfThreads(2);
+  found->Update();
+  ASSERT_EQ(found->GetDirections().size(), 4u);
+  dsc::ImageGeometry g = ph.image.geometry;
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_LT(dsc::axialAngleDegrees(found->GetDirections()[k], dsc::inPlaneDirection(dsc::kLaminatePlyAngles[k], g)), 3.0)
+        << k;
+
+  dsc::FloatVolume flat = ph.image;
+  std::fill(flat.voxels.begin(), flat.voxels.end(), 0.5f);
+  auto constant = Orientation::New();
+  constant->SetInput(toItk(flat));
+  constant->SetNumberOfDirections(2);
+  EXPECT_THROW(constant->Update(), itk::ExceptionObject);
+}

@@ -8,28 +8,9 @@
 
 #include "dsc/segmentation/PhysicalOutput.h"
 #include "itkDSCSegmentationImageFilter.h"
+#include "itkDSCVolumeConversion.h"
 
 namespace itk {
-
-namespace dsc_detail {
-
-template <typename TImage>
-::dsc::FloatVolume toFloatVolume(const TImage& image) {
-  ::dsc::FloatVolume v;
-  const auto region = image.GetLargestPossibleRegion();
-  for (unsigned a = 0; a < 3; ++a) {
-    v.geometry.size[a] = static_cast<int>(region.GetSize()[a]);
-    v.geometry.spacing[a] = image.GetSpacing()[a];
-    v.geometry.origin[a] = image.GetOrigin()[a];
-    for (unsigned b = 0; b < 3; ++b) v.geometry.direction[a * 3 + b] = image.GetDirection()(a, b);
-  }
-  v.voxels.reserve(v.geometry.voxelCount());
-  for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it)
-    v.voxels.push_back(static_cast<float>(it.Get()));
-  return v;
-}
-
-}  // namespace dsc_detail
 
 template <typename TInputImage>
 DSCSegmentationImageFilter<TInputImage>::DSCSegmentationImageFilter() {
