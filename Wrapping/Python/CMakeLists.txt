@@ -1,5 +1,5 @@
 pybind11_add_module(dscseg NO_EXTRAS DSCSegModule.cxx)  # no LTO: keeps the build quiet and quick
-target_link_libraries(dscseg PRIVATE dscsegmentation dscexport)  # no ITK: numpy in, arrays and files out
+target_link_libraries(dscseg PRIVATE dscsegmentation dscorientation dscexport)  # no ITK: numpy in, arrays and files out
 set_target_properties(dscseg PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 dscseg_warnings(dscseg)
 # Where Debian's python3 looks, for /usr and for /usr/local alike.

@@ -17,6 +17,8 @@
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/image/ProbabilityMaps.h"
 #include "dsc/mesh/Measures.h"
+#include "dsc/orientation/OrientationMaps.h"
+#include "dsc/Parallel.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -245,6 +247,47 @@ py::dict rangeDict(const dsc::ParameterRange& r) {
   return d;
 }
 
+// The orientation-filter maps of a grey image (OrientationMaps.h), for segment().
+py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<double, 3>>& directions,
+                         const std::vector<double>& angles, int classes, double sigma, double rho,
+                         const std::string& matrix, double temperature, std::array<double, 3> spacing,
+                         std::array<double, 3> origin, std::array<double, 9> direction, int threads) {
+  dsc::ImageGeometry g;
+  g.spacing = spacing;
+  g.origin = origin;
+  g.direction = direction;
+  const dsc::FloatVolume v = volumeOf(image, g, "image");
+  dsc::OrientationParameters p;
+  p.directions = directions;
+  for (const double a : angles) p.directions.push_back(dsc::inPlaneDirection(a, v.geometry));
+  if (!p.directions.empty() && classes != 0)
+    throw dsc::ParameterError("give directions or angles, or a number of classes to find, not both");
+  p.classes = classes;
+  p.sigmaMm = sigma;
+  p.rhoMm = rho;
+  p.temperature = temperature;
+  if (matrix == "intensity") p.matrix = dsc::MatrixPhase::Intensity;
+  else if (matrix == "anisotropy") p.matrix = dsc::MatrixPhase::Anisotropy;
+  else if (matrix != "none") throw dsc::ParameterError("matrix: none, intensity or anisotropy, got " + matrix);
+  dsc::OrientationMaps maps;
+  dsc::withThreads(threads, [&] { maps = dsc::orientationProbabilityMaps(v, p); });
+  py::list arrays;
+  const std::vector<py::ssize_t> shape{image.shape(0), image.shape(1), image.shape(2)};
+  for (const dsc::FloatVolume& m : maps.maps) {
+    py::array_t<float> a(shape);
+    std::copy(m.voxels.begin(), m.voxels.end(), a.mutable_data());
+    arrays.append(a);
+  }
+  py::dict out;
+  out["maps"] = arrays;
+  out["directions"] = maps.directions;
+  out["matrix_map"] = maps.matrixMap;
+  out["fractions"] = maps.fractions;
+  out["sigma"] = maps.sigmaMm;
+  out["rho"] = maps.rhoMm;
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(dscseg, m) {
@@ -275,6 +318,21 @@ PYBIND11_MODULE(dscseg, m) {
         "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
         "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
         "too (KeyboardInterrupt). Raises ValueError on bad input.");
+  m.def("orientation_maps", &orientationMaps, py::arg("image"),
+        py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
+        py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0, py::arg("matrix") = "none",
+        py::arg("temperature") = dsc::OrientationParameters{}.temperature,
+        py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
+        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("threads") = 0,
+        "Fibre-orientation probability maps of a grey image (numpy, indexed [k, j, i]) by the\n"
+        "structure tensor: one map per fibre direction, given as LPS vectors (directions) or as\n"
+        "angles in degrees in the plane of the image's first two axes (angles), or `classes`\n"
+        "directions found from the data; matrix = none, intensity or anisotropy adds a matrix\n"
+        "(resin) map first. sigma and rho: the gradient and integration scales in mm (0 = one\n"
+        "and four voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in\n"
+        "every voxel; pass it to segment()), directions (LPS unit vectors, one per fibre map),\n"
+        "matrix_map (0 or -1), fractions (share of voxels whose largest map is each), sigma,\n"
+        "rho. Raises ValueError on bad input (a constant image, fewer directions than asked).");
   m.def("write", &writeResult, py::arg("result"), py::arg("path"), py::arg("phase_names") = std::vector<std::string>{},
         "Writes the mesh of a segment() result to path, in the format its extension names:\n"
         ".vtu .vtk .msh .inp .mesh .node .feb .xdmf (volume meshes), .vtp .stl .obj\n"

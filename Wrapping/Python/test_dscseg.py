@@ -100,6 +100,7 @@ def main():
     assert auto["warnings"] == [], auto["warnings"]
     check_measurements_and_exports(out, box)
     check_probability_maps(truth, spacing)
+    check_orientation_maps()
     check_progress_and_interrupt(image, spacing)
     check_defaults_agree_with_the_command_line()
     print(f"python binding: {len(t)} tetrahedra, {correct * 100:.2f} % correct voxels")
@@ -152,6 +153,40 @@ def check_probability_maps(truth, spacing):
             raise AssertionError("bad probability maps must be refused")
         except ValueError:
             pass
+
+
+def check_orientation_maps():
+    """Two fibre bundles of one grey value, along i and along j: their maps, then the phases."""
+    n = 40
+    k, j, i = np.mgrid[0:n, 0:n, 0:n]
+    along_i = ((j % 5 - 2) ** 2 + (k % 5 - 2) ** 2) <= 2  # fibres along the first axis
+    along_j = ((i % 5 - 2) ** 2 + (k % 5 - 2) ** 2) <= 2
+    truth = (k >= n // 2).astype(np.uint8)  # bundle 0 below, bundle 1 above
+    rng = np.random.default_rng(5)
+    image = (np.where(truth == 0, along_i, along_j) * 0.6 + 0.2 + rng.normal(0, 0.05, truth.shape)).astype(np.float32)
+    found = dscseg.orientation_maps(image, classes=2, threads=2)
+    assert len(found["maps"]) == 2 and found["matrix_map"] == -1
+    assert np.allclose(sum(found["maps"]), 1.0, atol=1e-5), "the maps partition 1"
+    axes = sorted(int(np.argmax(np.abs(d))) for d in found["directions"])
+    assert axes == [0, 1], found["directions"]
+    given = dscseg.orientation_maps(image, angles=[0, 90], threads=1)
+    assert np.array_equal(dscseg.orientation_maps(image, angles=[0, 90], threads=2)["maps"][1], given["maps"][1])
+    out = dscseg.segment(given["maps"])
+    assert out["phases"] == 2
+    correct = float(np.mean(out["labelmap"] == truth))
+    assert correct > 0.9, f"bundles: {correct:.3f} correct"
+    for kwargs in [{"classes": 0}, {"classes": 10}, {"angles": [0, 0.5]}, {"classes": 2, "angles": [0, 90]},
+                   {"classes": 2, "matrix": "resin"}, {"classes": 2, "sigma": -1.0}]:
+        try:
+            dscseg.orientation_maps(image, **kwargs)
+            raise AssertionError(f"bad orientation parameters must be refused ({kwargs})")
+        except ValueError:
+            pass
+    try:
+        dscseg.orientation_maps(np.full((12, 12, 12), 0.5, np.float32), classes=2)
+        raise AssertionError("a constant image has no orientation")
+    except ValueError:
+        pass
 
 
 def check_progress_and_interrupt(image, spacing):
