@@ -230,6 +230,21 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   const double noGradient = 1e-12 * maxTrace;
   if (!(maxTrace > 0.0)) throw InputError("orientation: the image has no gradient: there is no orientation to find");
 
+  // Per voxel, once: the fibre direction (the smallest eigenvector) and the ratio of the
+  // two smallest eigenvalues, 1 where there is no gradient (no preferred direction).
+  std::vector<std::array<float, 4>> own(n);
+  parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) {
+      const TensorEigen eig = tensorEigen(tensors[v]);
+      const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
+      const double ratio = l2 > noGradient ? std::clamp(l1 / l2, 0.0, 1.0) : 1.0;
+      own[v] = {static_cast<float>(eig.smallest[0]), static_cast<float>(eig.smallest[1]),
+                static_cast<float>(eig.smallest[2]), static_cast<float>(ratio)};
+    }
+  });
+  const auto ownDirection = [&](std::size_t v) -> Dir { return {own[v][0], own[v][1], own[v][2]}; };
+  const auto anisotropy = [&](std::size_t v) { return 1.0 - static_cast<double>(own[v][3]); };
+
   // The matrix probability per voxel.
   std::vector<float> matrix;
   if (p.matrix == MatrixPhase::Intensity) {
@@ -254,13 +269,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     });
   } else if (p.matrix == MatrixPhase::Anisotropy) {
     matrix.resize(n);
-    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) {
-        const TensorEigen eig = tensorEigen(tensors[v]);
-        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
-        matrix[v] = l2 > noGradient ? static_cast<float>(std::clamp(l1 / l2, 0.0, 1.0)) : 1.0f;
-      }
-    });
+    for (std::size_t v = 0; v < n; ++v) matrix[v] = own[v][3];
   }
   const auto fibreWeight = [&](std::size_t v) { return matrix.empty() ? 1.0 : 1.0 - static_cast<double>(matrix[v]); };
 
@@ -275,11 +284,8 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
       std::vector<double>& h = partial[chunk];
       h.assign(kBins, 0.0);
       for (std::size_t v = b; v < e; ++v) {
-        if (!(trace(tensors[v]) > noGradient)) continue;
-        const TensorEigen eig = tensorEigen(tensors[v]);
-        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
-        if (!(l2 > 0.0)) continue;
-        h[static_cast<std::size_t>(directionBin(eig.smallest))] += (1.0 - std::min(1.0, l1 / l2)) * fibreWeight(v);
+        if (!(trace(tensors[v]) > noGradient) || !(anisotropy(v) > 0.0)) continue;
+        h[static_cast<std::size_t>(directionBin(ownDirection(v)))] += anisotropy(v) * fibreWeight(v);
       }
     });
     std::vector<double> histogram(kBins, 0.0);
@@ -303,10 +309,10 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
           const double w = fibreWeight(v);
           if (!(w > 0.0)) continue;
           std::size_t best = 0;
-          const Dir own = p.membership == OrientationMembership::Direction ? tensorEigen(tensors[v]).smallest : Dir{};
+          const Dir u = ownDirection(v);
           const auto costOf = [&](std::size_t c) {
             if (p.membership == OrientationMembership::Direction) {
-              const double cosine = dot(own, axes[c]);
+              const double cosine = dot(u, axes[c]);
               return 1.0 - cosine * cosine;
             }
             return directionalEnergy(tensors[v], axes[c]);
@@ -382,12 +388,11 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
       }
       double least = 1.0;
       if (p.membership == OrientationMembership::Direction) {
-        const TensorEigen eig = tensorEigen(tensors[v]);
-        const double l1 = std::max(0.0, eig.values[0]), l2 = eig.values[1];
-        const double anisotropy = l2 > 0.0 ? 1.0 - std::min(1.0, l1 / l2) : 0.0;
+        const Dir u = ownDirection(v);
+        const double a = anisotropy(v);
         for (std::size_t c = 0; c < k; ++c) {
-          const double cosine = dot(eig.smallest, axes[c]);
-          cost[c] = anisotropy * (1.0 - cosine * cosine);
+          const double cosine = dot(u, axes[c]);
+          cost[c] = a * (1.0 - cosine * cosine);
           least = std::min(least, cost[c]);
         }
       } else {

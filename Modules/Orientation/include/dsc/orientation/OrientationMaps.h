@@ -70,7 +70,9 @@ struct OrientationMaps {
 // The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
 // for an empty image, a non-finite voxel or an image without gradient (constant), and
 // InputError when the data hold fewer distinct directions than `classes` asks (naming
-// how many were found). Deterministic for any thread count.
+// how many were found). Deterministic for any thread count. Memory while it runs: about
+// 44 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
+// (tensors and each voxel's direction) plus 4 per map.
 OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters);
 
 // The LPS direction at `degrees` in the plane of the image's first two axes, from the
