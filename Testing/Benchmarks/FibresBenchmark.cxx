@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchmarkSupport.h"
 #include "PercentCorrect.h"
 #include "dsc/Parallel.h"
 #include "dsc/baselines/PottsOnMaps.h"
@@ -160,6 +161,22 @@ int fibresBenchmark(int argc, char** argv) {
       op.classes = 4;
       op.matrix = MatrixPhase::Intensity;
       runCase("laminate", ph.image, ph.labels, op);
+    }
+    if (cases.find("filter512") != std::string::npos) {  // the maps alone, at a user's size
+      PhantomParameters pp;
+      pp.layout = PhantomLayout::Laminate;
+      pp.phases = 5;
+      pp.size = {512, 512, 512};
+      pp.noiseVariance = 0.01;
+      const FloatVolume image = generatePhantom(pp).image;
+      const long before = peakRssKb();
+      OrientationParameters op;
+      op.classes = 4;
+      op.matrix = MatrixPhase::Intensity;
+      const auto t0 = Clock::now();
+      const OrientationMaps om = orientationProbabilityMaps(image, op);
+      std::printf("laminate 512^3: orientation maps in %.1f s, peak %.0f MB (%.0f MB before), %zu maps\n",
+                  secondsSince(t0), peakRssKb() / 1024.0, before / 1024.0, om.maps.size());
     }
     if (cases.find("weave") != std::string::npos) {
       const std::string dir = "../shared/data/puma/";

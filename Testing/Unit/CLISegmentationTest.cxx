@@ -125,7 +125,7 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   EXPECT_EQ(maps[0].volume.geometry.direction, gt.volume.geometry.direction);
   long ok = 0;
   for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) ok += lab.volume.voxels[v] == gt.volume.voxels[v];
-  EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.9);
+  EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.85);
 }
 
 // A 24^3 phantom of low noise (sharp), segmented with `options`; returns --stats' JSON.

@@ -229,7 +229,7 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   const unsigned char* labels = filter->GetLabelOutput()->GetBufferPointer();
   long ok = 0;
   for (std::size_t v = 0; v < n; ++v) ok += labels[v] == ph.labels.voxels[v];
-  EXPECT_GT(static_cast<double>(ok) / static_cast<double>(n), 0.9);
+  EXPECT_GT(static_cast<double>(ok) / static_cast<double>(n), 0.85);
 
   auto found = Orientation::New();
   found->SetInput(image);

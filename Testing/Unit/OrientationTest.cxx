@@ -110,7 +110,7 @@ TEST(Orientation, DirectionsFoundInTheLaminateAreItsPlies) {
       if (m.maps[k].voxels[v] > m.maps[best].voxels[v]) best = k;
     right += plyOfMap[best] == ph.labels.voxels[v];
   }
-  EXPECT_GT(static_cast<double>(right) / static_cast<double>(ph.labels.voxels.size()), 0.9);
+  EXPECT_GT(static_cast<double>(right) / static_cast<double>(ph.labels.voxels.size()), 0.85);
 }
 
 TEST(Orientation, MapsSumToOneWithEveryMatrixRule) {

@@ -60,14 +60,18 @@ struct Layout {
     const double pitch = kPitch * voxel, radius = kRadius * voxel;
     const double s = -std::sin(angle) * q[0] + std::cos(angle) * q[1];  // across the fibres, in the ply
     const double t = q[2] - k * (ply + kGap * voxel);                    // up from the ply's bottom
-    const double rowPitch = pitch * std::sqrt(3.0) / 2.0;
-    const long row = static_cast<long>(std::floor(t / rowPitch));
-    for (long n = row - 1; n <= row + 1; ++n) {
+    // Rows from face to face of the ply: the first and the last touch its faces, so a
+    // ply's extent is the envelope of its fibres.
+    const long rows = std::max(2L, std::lround((ply - 2.0 * radius) / (pitch * std::sqrt(3.0) / 2.0)) + 1);
+    const double rowPitch = (ply - 2.0 * radius) / static_cast<double>(rows - 1);
+    const long row = static_cast<long>(std::floor((t - radius) / rowPitch + 0.5));
+    for (long n = std::max(0L, row - 1); n <= std::min(rows - 1, row + 1); ++n) {
       const double shift = (n % 2 != 0) ? 0.5 * pitch : 0.0;
       const long col = static_cast<long>(std::floor((s - shift) / pitch));
+      const bool face = n == 0 || n == rows - 1;  // no vertical jitter: the rows stay inside
       for (long m = col - 1; m <= col + 1; ++m) {
         const double cs = (static_cast<double>(m) + 0.5) * pitch + shift + 0.12 * pitch * jitter(m, n, k, 0);
-        const double ct = (static_cast<double>(n) + 0.5) * rowPitch + 0.12 * pitch * jitter(m, n, k, 1);
+        const double ct = radius + static_cast<double>(n) * rowPitch + (face ? 0.0 : 0.12 * pitch * jitter(m, n, k, 1));
         if ((s - cs) * (s - cs) + (t - ct) * (t - ct) < radius * radius) return true;
       }
     }

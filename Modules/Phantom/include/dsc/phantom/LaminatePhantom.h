@@ -3,7 +3,8 @@
 // the plane of the first two axes (from the first toward the second), separated by
 // resin layers three voxel lengths thick, with a few resin pockets inside the plies.
 // Fibres are cylinders of radius 1.5 voxel lengths on a hexagonal pattern of pitch 4
-// (a fibre volume fraction of about 0.5 in a ply), slightly jittered. All fibres have one
+// (a fibre volume fraction of about 0.5 in a ply), slightly jittered, with the first and
+// the last row touching the ply's faces: a ply is the envelope of its fibres. All fibres have one
 // grey value, all resin another, so only orientation tells the plies apart.
 //
 // Labels (the ground truth, per voxel centre): 0 resin (layers and pockets), 1..4 the
