@@ -12,6 +12,7 @@
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/image/GaussianBlur.h"
+#include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/orientation/StructureTensor.h"
 
@@ -122,9 +123,7 @@ std::pair<double, double> twoClassMeans(const FloatVolume& volume) {
   const float lo = *std::min_element(volume.voxels.begin(), volume.voxels.end());
   const float hi = *std::max_element(volume.voxels.begin(), volume.voxels.end());
   const double range = hi > lo ? static_cast<double>(hi) - lo : 1.0;
-  FloatVolume unit = volume;
-  for (float& v : unit.voxels) v = static_cast<float>((v - lo) / range);
-  double t = lo + range * otsuThresholds(unit, 2).at(0);
+  double t = otsuThresholds(computeHistogram(volume, 256, lo, lo + range), 2).at(0);
   double meanLo = t, meanHi = t;
   for (int round = 0; round < 50; ++round) {
     double sumLo = 0.0, sumHi = 0.0;
@@ -222,7 +221,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   OrientationMaps out;
   out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
   out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 4.0 * voxel;
-  const StructureTensorField field = structureTensor(image, out.sigmaMm, out.rhoMm);
+  StructureTensorField field = structureTensor(image, out.sigmaMm, out.rhoMm);
   const auto& tensors = field.tensors;
 
   double maxTrace = 0.0;
@@ -366,7 +365,8 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     });
   }
 
-  // The maps.
+  // The maps. The direction membership needs only each voxel's direction from here on.
+  if (p.membership == OrientationMembership::Direction) field = StructureTensorField{};
   const std::size_t k = axes.size();
   const std::size_t offset = matrix.empty() ? 0 : 1;
   out.matrixMap = matrix.empty() ? -1 : 0;
@@ -379,15 +379,10 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     std::array<double, kMaxClasses> cost{}, weight{};
     for (std::size_t v = b; v < e; ++v) {
-      const double tr = trace(tensors[v]);
       const double fibre = fibreWeight(v);
       if (offset) out.maps[0].voxels[v] = matrix[v];
-      if (!(tr > noGradient)) {
-        for (std::size_t c = 0; c < k; ++c) out.maps[c + offset].voxels[v] = static_cast<float>(fibre / static_cast<double>(k));
-        continue;
-      }
       double least = 1.0;
-      if (p.membership == OrientationMembership::Direction) {
+      if (p.membership == OrientationMembership::Direction) {  // no gradient: a = 0, all equal
         const Dir u = ownDirection(v);
         const double a = anisotropy(v);
         for (std::size_t c = 0; c < k; ++c) {
@@ -396,6 +391,12 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
           least = std::min(least, cost[c]);
         }
       } else {
+        const double tr = trace(tensors[v]);
+        if (!(tr > noGradient)) {
+          for (std::size_t c = 0; c < k; ++c)
+            out.maps[c + offset].voxels[v] = static_cast<float>(fibre / static_cast<double>(k));
+          continue;
+        }
         for (std::size_t c = 0; c < k; ++c) {
           cost[c] = directionalEnergy(tensors[v], axes[c]) / tr;
           least = std::min(least, cost[c]);

@@ -71,7 +71,7 @@ struct OrientationMaps {
 // for an empty image, a non-finite voxel or an image without gradient (constant), and
 // InputError when the data hold fewer distinct directions than `classes` asks (naming
 // how many were found). Deterministic for any thread count. Memory while it runs: about
-// 44 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
+// 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
 // (tensors and each voxel's direction) plus 4 per map.
 OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters);
 

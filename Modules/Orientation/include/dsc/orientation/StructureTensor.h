@@ -26,7 +26,7 @@ struct StructureTensorField {
 // are replicated beyond the border. Throws ParameterError unless 0 < sigma and
 // 0 < rho (finite), InputError for an empty image. Threads: the voxel passes run in
 // parallel and the result does not depend on their number.
-// Memory: 44 bytes per voxel beside the image while it runs, 24 in the result.
+// Memory: about 48 bytes per voxel beside the image while it runs, 24 in the result.
 StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, double rhoMm);
 
 // Eigenvalues (ascending) and the unit eigenvector of the smallest one, by Eigen's
