@@ -13,6 +13,7 @@
 #include "dsc/Error.h"
 #include "dsc/mesh/FaceMatching.h"
 #include "dsc/mesh/Geometry.h"
+#include "dsc/mesh/RingTriangulation.h"
 
 namespace dsc {
 
@@ -251,35 +252,26 @@ class SliverRemover {
     if (ring.size() != m) return c;
     for (std::size_t i = 0; i < m; ++i)  // every face around the edge free (one label: yes)
       if (constrained_.count(faceKey(a, b, ring[i]))) return c;
-    // Klincsek's programme: best[i][j], the best worst quality of the polygon ring[i..j].
-    const auto tri = [&](std::size_t i, std::size_t k, std::size_t j) {
-      const int x = ring[i], y = ring[k], z = ring[j];
-      return std::min(qualityOf({pt(x), pt(y), pt(z), pt(b)}), qualityOf({pt(y), pt(x), pt(z), pt(a)}));
-    };
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<std::vector<double>> best(m, std::vector<double>(m, inf));
-    std::vector<std::vector<std::size_t>> arg(m, std::vector<std::size_t>(m, 0));
-    for (std::size_t len = 2; len < m; ++len)
-      for (std::size_t i = 0; i + len < m; ++i) {
-        const std::size_t j = i + len;
-        best[i][j] = -inf;
-        for (std::size_t k = i + 1; k < j; ++k) {
-          const double w = std::min({best[i][k], best[k][j], tri(i, k, j)});
-          if (w > best[i][j]) {
-            best[i][j] = w;
-            arg[i][j] = k;
-          }
-        }
-      }
-    if (!(best[0][m - 1] > 0.0)) return c;
+    // The engine's programme over the ring polygon, under this pass's quality.
+    RingTriangulation& rt = ringScratch_;
+    triangulateRing(
+        static_cast<int>(m) - 1,
+        [&](int i, int k, int j) {
+          const int x = ring[static_cast<std::size_t>(i)], y = ring[static_cast<std::size_t>(k)],
+                    z = ring[static_cast<std::size_t>(j)];
+          return std::min(qualityOf({pt(x), pt(y), pt(z), pt(b)}), qualityOf({pt(y), pt(x), pt(z), pt(a)}));
+        },
+        rt);
+    const double worst = rt.best[0][m - 1];
+    if (!(worst > 0.0)) return c;
     c.kind = Candidate::EdgeRemoval;
-    c.worst = best[0][m - 1];
+    c.worst = worst;
     std::vector<std::pair<std::size_t, std::size_t>> todo{{0, m - 1}};
     while (!todo.empty()) {
       const auto [i, j] = todo.back();
       todo.pop_back();
       if (j < i + 2) continue;
-      const std::size_t k = arg[i][j];
+      const std::size_t k = static_cast<std::size_t>(rt.split[i][j]);
       c.fresh.push_back({ring[i], ring[k], ring[j], b});
       c.fresh.push_back({ring[k], ring[i], ring[j], a});
       todo.push_back({i, k});
@@ -528,6 +520,7 @@ class SliverRemover {
 
   TetMesh& m_;
   SliverRemovalParameters p_;
+  mutable RingTriangulation ringScratch_;  // edge removal's programme
   FaceSet constrained_;
   std::vector<char> alive_;
   std::vector<std::vector<int>> stars_;
@@ -561,8 +554,9 @@ SliverRemovalStats removeSlivers(TetMesh& mesh, const SliverRemovalParameters& p
     throw ParameterError("removeSlivers: the minimum dihedral angle must be in (0, 70) degrees");
   if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
     throw ParameterError("removeSlivers: the maximum dihedral angle must be in (90, 180) degrees");
-  if (p.maxPasses < 0 || p.maxRing < 3 || !(p.targetMargin >= 1.0 && p.targetMargin <= 2.0))
-    throw ParameterError("removeSlivers: maxPasses >= 0, maxRing >= 3 and targetMargin in [1, 2] needed");
+  if (p.maxPasses < 0 || p.maxRing < 3 || p.maxRing >= kMaxRingPolygon ||
+      !(p.targetMargin >= 1.0 && p.targetMargin <= 2.0))
+    throw ParameterError("removeSlivers: maxPasses >= 0, maxRing in 3..12 and targetMargin in [1, 2] needed");
   if (mesh.labels.size() != mesh.tets.size()) throw ParameterError("removeSlivers: one label per tetrahedron needed");
   const double minAngle = p.minDihedralDegrees * kDegree;
   const double before = minDihedralDegrees(mesh, nullptr, minAngle, false);

@@ -2,28 +2,27 @@
 
 #include <algorithm>
 
+#include "dsc/mesh/RingTriangulation.h"
+
 namespace dsc {
 
 namespace {
 
-constexpr int kMaxRing = 12;
+constexpr int kMaxRing = kMaxRingPolygon - 1;
 
-// The dynamic programme over sub-polygons r[i..j] (Klincsek): best[i][j] is the best
-// worst quality of the tetrahedra built on a triangulation of r[i..j], split[i][j] the
-// apex k of the triangle on the chord (i, j). The ring is stored rotated and closed
-// (r[m] = r[0]); a ring of two labels is split by the chord (0, cut) into one polygon
-// per label, so each label keeps its region and the (flat) interface its plane.
+// The ring is stored rotated and closed (r[m] = r[0]) for the dynamic programme
+// (RingTriangulation.h); a ring of two labels is split by the chord (0, cut) into one
+// polygon per label, so each label keeps its region and the (flat) interface its plane.
 struct RemovalPlan {
   int m = 0;
   int cut = 0;  // 0: one label, polygon 0..m-1; else polygons 0..cut and cut..m
-  double best[kMaxRing + 1][kMaxRing + 1];
-  int split[kMaxRing + 1][kMaxRing + 1];
+  RingTriangulation t;
   double worstOld = 1.0;
   Label label = 0, otherLabel = 0;
   std::vector<Vertex> r;  // rotated ring, m + 1 entries
   double quality() const {
-    if (cut == 0) return best[0][m - 1];
-    return std::min(best[0][cut], best[cut][m]);
+    if (cut == 0) return t.best[0][m - 1];
+    return std::min(t.best[0][cut], t.best[cut][m]);
   }
 };
 
@@ -63,30 +62,19 @@ bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalPara
   const Vec3& pa = c.position(a);
   const Vec3& pb = c.position(b);
   auto pos = [&](int i) -> const Vec3& { return c.position(plan.r[i]); };
-  const int last = changes == 2 ? m : m - 1;
-  for (int len = 2; len <= last; ++len)
-    for (int i = 0; i + len <= last; ++i) {
-      const int j = i + len;
-      plan.best[i][j] = -2.0;
-      plan.split[i][j] = -1;
-      for (int k = i + 1; k < j; ++k) {
-        double q = std::min(tetQuality(pa, pos(i), pos(k), pos(j)),
-                            tetQuality(pb, pos(i), pos(j), pos(k)));
-        if (k > i + 1) q = std::min(q, plan.best[i][k]);
-        if (j > k + 1) q = std::min(q, plan.best[k][j]);
-        if (q > plan.best[i][j]) {
-          plan.best[i][j] = q;
-          plan.split[i][j] = k;
-        }
-      }
-    }
+  triangulateRing(
+      changes == 2 ? m : m - 1,
+      [&](int i, int k, int j) {
+        return std::min(tetQuality(pa, pos(i), pos(k), pos(j)), tetQuality(pb, pos(i), pos(j), pos(k)));
+      },
+      plan.t);
   return true;
 }
 
 void emitTriangulation(const RemovalPlan& plan, int i, int j, Label label, Vertex a, Vertex b,
                        std::vector<TetSpec>& out) {
   if (j - i < 2) return;
-  const int k = plan.split[i][j];
+  const int k = plan.t.split[i][j];
   const auto& r = plan.r;
   out.push_back({{a.idx(), r[i].idx(), r[k].idx(), r[j].idx()}, label});
   out.push_back({{b.idx(), r[i].idx(), r[j].idx(), r[k].idx()}, label});

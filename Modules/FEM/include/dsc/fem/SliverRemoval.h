@@ -6,7 +6,8 @@
 // the tetrahedra whose dihedral angles miss the bounds by operations that keep every
 // constrained triangle as it is, with the same labels on both sides:
 //   - edge removal (3-2 flip and its generalisation, Shewchuk's optimal triangulation
-//     of the edge's ring) of edges inside one phase (no constrained face around them);
+//     of the edge's ring, by the engine's RingTriangulation.h) of edges inside one phase
+//     (no constrained face around them);
 //   - the 2-3 flip of a face inside one phase;
 //   - re-coning a cavity from one point: a face-connected set of tetrahedra of one
 //     label whose inner faces are not constrained is replaced by the tetrahedra joining
@@ -31,7 +32,7 @@ struct SliverRemovalParameters {
   // bounds, so that the bound is met with some room (1.1: 11 degrees where possible).
   double targetMargin = 1.1;
   int maxPasses = 8;                  // sweeps over the bad tetrahedra
-  int maxRing = 10;                   // largest edge ring edge removal tries
+  int maxRing = 10;                   // largest edge ring edge removal tries, 3..12
   bool insertSteinerPoints = true;    // false: flips and smoothing only
 };
 
