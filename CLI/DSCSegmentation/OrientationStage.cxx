@@ -40,6 +40,7 @@ OrientationParameters orientationParameters(const SegmentationOptions& o, const 
   }
   p.sigmaMm = o.orientationSigma;
   p.rhoMm = o.orientationRho;
+  p.memoryLimitMB = o.memoryLimit;
   if (o.matrixPhase == "intensity") p.matrix = MatrixPhase::Intensity;
   else if (o.matrixPhase == "anisotropy") p.matrix = MatrixPhase::Anisotropy;
   else if (o.matrixPhase != "none") throw ParameterError("--matrix-phase: none, intensity or anisotropy, got " + o.matrixPhase);

@@ -156,6 +156,7 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
             0);
   expectError(quote(image) + " " + quote(output) + " --orientation 9 --probability-output " + quote(outDir.file("p")),
               "distinct fibre directions, not the 9 asked for");
+  expectError(quote(image) + " " + quote(output) + " --orientation 4 --memory-limit 20", "more than the");
 }
 
 TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {

@@ -185,6 +185,22 @@ TEST(Orientation, DegenerateInputGetsAClearError) {
   }
 }
 
+TEST(Orientation, MapsThatWouldNotFitAreRefusedAtOnce) {
+  const FloatVolume v = straightFibres(24, {1, 0, 0});
+  dsc::OrientationParameters p;
+  p.classes = 1;
+  p.memoryLimitMB = 0.1;  // less than the 40 MB the estimate starts from
+  try {
+    dsc::orientationProbabilityMaps(v, p);
+    FAIL() << "maps over the memory limit were made";
+  } catch (const dsc::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory limit"), std::string::npos) << e.what();
+  }
+  p.memoryLimitMB = 1000;
+  EXPECT_NO_THROW(dsc::orientationProbabilityMaps(v, p));
+  EXPECT_GE(dsc::orientationMemoryBytes(512ull * 512 * 512, 5, dsc::OrientationMembership::Direction), 6.0e9);
+}
+
 TEST(Orientation, BadParametersAreRefused) {
   const auto refused = [](const dsc::OrientationParameters& p) {
     EXPECT_THROW(dsc::validate(p), dsc::ParameterError);
@@ -207,6 +223,9 @@ TEST(Orientation, BadParametersAreRefused) {
   p.kmeansRounds = 101;
   refused(p);
   p.kmeansRounds = 10;
+  p.memoryLimitMB = -1;
+  refused(p);
+  p.memoryLimitMB = 0;
   p.directions = {{0, 0, 0}};
   refused(p);
   p.directions = {{1, 0, 0}, {-1, 0.001, 0}};  // the same axis

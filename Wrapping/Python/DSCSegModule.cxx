@@ -251,7 +251,8 @@ py::dict rangeDict(const dsc::ParameterRange& r) {
 py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<double, 3>>& directions,
                          const std::vector<double>& angles, int classes, double sigma, double rho,
                          const std::string& matrix, double temperature, std::array<double, 3> spacing,
-                         std::array<double, 3> origin, std::array<double, 9> direction, int threads) {
+                         std::array<double, 3> origin, std::array<double, 9> direction, int threads,
+                         double memoryLimitMB) {
   dsc::ImageGeometry g;
   g.spacing = spacing;
   g.origin = origin;
@@ -266,6 +267,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   p.sigmaMm = sigma;
   p.rhoMm = rho;
   p.temperature = temperature;
+  p.memoryLimitMB = memoryLimitMB;
   if (matrix == "intensity") p.matrix = dsc::MatrixPhase::Intensity;
   else if (matrix == "anisotropy") p.matrix = dsc::MatrixPhase::Anisotropy;
   else if (matrix != "none") throw dsc::ParameterError("matrix: none, intensity or anisotropy, got " + matrix);
@@ -324,6 +326,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("temperature") = dsc::OrientationParameters{}.temperature,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("threads") = 0,
+        py::arg("memory_limit_mb") = 0.0,
         "Fibre-orientation probability maps of a grey image (numpy, indexed [k, j, i]) by the\n"
         "structure tensor: one map per fibre direction, given as LPS vectors (directions) or as\n"
         "angles in degrees in the plane of the image's first two axes (angles), or `classes`\n"
@@ -332,7 +335,9 @@ PYBIND11_MODULE(dscseg, m) {
         "and four voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in\n"
         "every voxel; pass it to segment()), directions (LPS unit vectors, one per fibre map),\n"
         "matrix_map (0 or -1), fractions (share of voxels whose largest map is each), sigma,\n"
-        "rho. Raises ValueError on bad input (a constant image, fewer directions than asked).");
+        "rho. memory_limit_mb: what the maps may take (0 = what the machine has free; more is\n"
+        "refused at once). Raises ValueError on bad input (a constant image, fewer directions\n"
+        "than asked) or parameters.");
   m.def("write", &writeResult, py::arg("result"), py::arg("path"), py::arg("phase_names") = std::vector<std::string>{},
         "Writes the mesh of a segment() result to path, in the format its extension names:\n"
         ".vtu .vtk .msh .inp .mesh .node .feb .xdmf (volume meshes), .vtp .stl .obj\n"

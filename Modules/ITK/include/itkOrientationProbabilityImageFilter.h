@@ -62,6 +62,10 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   // Worker threads (0 = all cores); the maps are the same for every count.
   itkSetMacro(NumberOfThreads, unsigned);
   itkGetConstMacro(NumberOfThreads, unsigned);
+  // Memory the maps may take in MB (0 = what the machine has free); more makes Update()
+  // throw at once.
+  itkSetMacro(MemoryLimit, double);
+  itkGetConstMacro(MemoryLimit, double);
 
   // The number of maps: directions (given or to find) plus the matrix.
   unsigned GetNumberOfMaps() const;
@@ -91,6 +95,7 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   double m_Temperature = ::dsc::OrientationParameters{}.temperature;
   MatrixPhaseEnum m_MatrixPhase = MatrixPhaseEnum::None;
   unsigned m_NumberOfThreads = 0;
+  double m_MemoryLimit = 0.0;
   std::vector<double> m_Fractions;
 };
 

@@ -106,6 +106,7 @@ void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
   p.rhoMm = m_Rho;
   p.temperature = m_Temperature;
   p.matrix = m_MatrixPhase;
+  p.memoryLimitMB = m_MemoryLimit;
   ::dsc::OrientationMaps maps;
   try {
     const ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInput());
@@ -131,7 +132,8 @@ void OrientationProbabilityImageFilter<TInputImage>::PrintSelf(std::ostream& os,
          : m_MatrixPhase == MatrixPhaseEnum::Anisotropy ? "Anisotropy"
                                                         : "None")
      << "\n"
-     << indent << "NumberOfThreads: " << m_NumberOfThreads << " (0 = all cores)\n";
+     << indent << "NumberOfThreads: " << m_NumberOfThreads << " (0 = all cores)\n"
+     << indent << "MemoryLimit: " << m_MemoryLimit << " MB (0 = what is free)\n";
 }
 
 }  // namespace itk

@@ -11,6 +11,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/SystemMemory.h"
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/OtsuThresholds.h"
@@ -177,6 +178,17 @@ void validate(const OrientationParameters& p) {
   if (p.kmeansRounds < 0 || p.kmeansRounds > 100) throw ParameterError("orientation: k-means rounds must be 0..100");
   if (!(std::isfinite(p.matrixScaleMm) && p.matrixScaleMm >= 0.0))
     throw ParameterError("orientation: the matrix scale must be >= 0 mm");
+  if (!(std::isfinite(p.memoryLimitMB) && p.memoryLimitMB >= 0.0))
+    throw ParameterError("orientation: the memory limit must be >= 0 MB (0: what is available)");
+}
+
+double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembership membership) {
+  // Tensor field 24 + gradients 12 + a product, its smoothing and scratch 12; then the
+  // directions 16, the matrix and its smoothed grey value 8 and the maps, beside the
+  // tensors when the membership reads them.
+  const double building = 48.0;
+  const double mapping = 16.0 + 8.0 + 4.0 * maps + (membership == OrientationMembership::Tensor ? 24.0 : 0.0);
+  return 40e6 + static_cast<double>(voxels) * std::max(building, mapping);
 }
 
 Dir inPlaneDirection(double degrees, const ImageGeometry& geometry) {
@@ -217,6 +229,19 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   }
   if (!(hi > lo)) throw InputError("orientation: the image is constant: there is no orientation to find");
 
+  {  // refused at once, not by the kernel half-way
+    const int maps = static_cast<int>(p.directions.empty() ? static_cast<std::size_t>(p.classes) : p.directions.size()) +
+                     (p.matrix == MatrixPhase::None ? 0 : 1);
+    const double need = orientationMemoryBytes(n, maps, p.membership);
+    const double limit = p.memoryLimitMB > 0.0 ? p.memoryLimitMB * 1e6 : static_cast<double>(availableMemoryBytes());
+    if (limit > 0.0 && need > limit) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "orientation: the maps of %zu voxels would need about %.1f GB, more than the %.1f GB %s", n,
+                    need / 1e9, limit / 1e9, p.memoryLimitMB > 0.0 ? "of the memory limit" : "available");
+      throw ParameterError(text);
+    }
+  }
   const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
   OrientationMaps out;
   out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;

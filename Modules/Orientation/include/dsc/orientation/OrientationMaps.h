@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -50,12 +51,19 @@ struct OrientationParameters {
   int kmeansRounds = 10;     // refinement rounds of found directions, 0..100
   MatrixPhase matrix = MatrixPhase::None;
   double matrixScaleMm = 0.0;  // Intensity: smoothing of the grey value; 0: rhoMm / 2
+  // Memory the maps may take, in MB (1e6 bytes); 0: what the machine (and the process's
+  // cgroup) has available. Maps that would need more are refused at once.
+  double memoryLimitMB = 0.0;
 };
+
+// The memory orientationProbabilityMaps takes beside its input, in bytes: an upper bound
+// of its peak (the tensor field and its scratch, or the directions and the maps).
+double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembership membership);
 
 // Throws ParameterError with a one-line message naming the first invalid field (no
 // directions and no classes, classes outside 1..9, a zero or non-finite direction, two
 // directions less than 1 degree apart, scales or temperature not > 0, rounds outside
-// 0..100).
+// 0..100, a negative or non-finite memory limit).
 void validate(const OrientationParameters& parameters);
 
 struct OrientationMaps {
@@ -70,7 +78,8 @@ struct OrientationMaps {
 // The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
 // for an empty image, a non-finite voxel or an image without gradient (constant), and
 // InputError when the data hold fewer distinct directions than `classes` asks (naming
-// how many were found). Deterministic for any thread count. Memory while it runs: about
+// how many were found), ParameterError when the maps would need more memory than the
+// limit (naming both). Deterministic for any thread count. Memory while it runs: about
 // 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
 // (tensors and each voxel's direction) plus 4 per map.
 OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters);
