@@ -171,6 +171,14 @@ TEST(Orientation, DegenerateInputGetsAClearError) {
   }
   FloatVolume empty;
   EXPECT_THROW(dsc::orientationProbabilityMaps(empty, p), dsc::InputError);
+  FloatVolume slice = straightFibres(24, {1, 0, 0});
+  slice.geometry.size = {24, 24 * 24, 1};  // the same voxels as one slice
+  try {
+    dsc::orientationProbabilityMaps(slice, p);
+    FAIL() << "a slice was accepted";
+  } catch (const dsc::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("along axis 3"), std::string::npos) << e.what();
+  }
   FloatVolume nan = straightFibres(12, {1, 0, 0});
   nan.voxels[5] = std::nanf("");
   EXPECT_THROW(dsc::orientationProbabilityMaps(nan, p), dsc::InputError);

@@ -221,6 +221,11 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   const ImageGeometry& geometry = image.geometry;
   const std::size_t n = geometry.voxelCount();
   if (n == 0 || image.voxels.size() != n) throw InputError("orientation: the image is empty");
+  for (int a = 0; a < 3; ++a)  // a slice has no gradient across it: every voxel would point that way
+    if (geometry.size[static_cast<std::size_t>(a)] < 4)
+      throw InputError("orientation: the image has " + std::to_string(geometry.size[static_cast<std::size_t>(a)]) +
+                       " voxel(s) along axis " + std::to_string(a + 1) +
+                       "; the structure tensor needs a volume, at least 4 voxels along every axis");
   float lo = image.voxels[0], hi = image.voxels[0];
   for (const float v : image.voxels) {
     if (!std::isfinite(v)) throw InputError("orientation: the image has a non-finite voxel");

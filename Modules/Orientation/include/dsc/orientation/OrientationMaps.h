@@ -76,7 +76,8 @@ struct OrientationMaps {
 };
 
 // The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
-// for an empty image, a non-finite voxel or an image without gradient (constant), and
+// for an empty image, one of fewer than 4 voxels along an axis (a slice), a non-finite
+// voxel or an image without gradient (constant), and
 // InputError when the data hold fewer distinct directions than `classes` asks (naming
 // how many were found), ParameterError when the maps would need more memory than the
 // limit (naming both). Deterministic for any thread count. Memory while it runs: about
