@@ -306,7 +306,7 @@ void tradeoff() {
     double alpha, edgeVoxels;  // edge 0: from the image
   };
   const Setting settings[] = {{"defaults (sampling and edge from the image)", Sampling::Auto, 0.1, 0.0},
-                              {"linear, edge 3 (the defaults before)", Sampling::Linear, 0.1, 3.0},
+                              {"linear, edge 3", Sampling::Linear, 0.1, 3.0},
                               {"linear, alpha 0.07", Sampling::Linear, 0.07, 3.0},
                               {"linear, alpha 0.07, edge 2", Sampling::Linear, 0.07, 2.0},
                               {"linear, edge 2", Sampling::Linear, 0.1, 2.0},
