@@ -76,8 +76,9 @@ const char* const kUsage =
     "\n"
     "Segmentation options (--phases, --alpha, --edge-length, --init, --fem-quality, ...)\n"
     "are passed to every case as given; see DSCSegmentation --help. The outputs are\n"
-    "DSCBatch's: --labelmap, --stats, --measurements, --preview, --export, --info and\n"
-    "--returnparameterfile are refused.\n"
+    "DSCBatch's: --labelmap, --stats, --measurements, --preview, --export, --info,\n"
+    "--probability-output and --returnparameterfile are refused, and so are probability\n"
+    "maps (--probability: they belong to one volume; --orientation makes them per case).\n"
     "\n"
     "Examples:\n"
     "  DSCBatch /data/pacs-export /data/meshes --jobs 2 --phases 3\n"
@@ -132,9 +133,19 @@ Options parse(int argc, char** argv) {
     (i == 0 ? o.input : o.output) = args[i];
   }
   if (o.output.empty()) throw dsc::ParameterError("give INPUT and OUTPUT_DIR first (see --help)");
+  // Slicer's spelling (--max_iterations) names the same option as the human one.
+  const auto dashed = [](std::string f) {
+    std::replace(f.begin(), f.end(), '_', '-');
+    return f;
+  };
   static const std::set<std::string> refused = {"--labelmap", "--stats", "--measurements", "--preview", "--export",
                                                 "--info", "--returnparameterfile", "--series-uid", "--quiet",
-                                                "--progress", "--slicer-progress", "--xml"};
+                                                "--progress", "--slicer-progress", "--xml", "--probability-output"};
+  // Maps made for one volume are no input for every case (the orientation maps are made
+  // per case with --orientation).
+  static const std::set<std::string> perVolume = {"--probability",   "--probability-1", "--probability-2",
+                                                  "--probability-3", "--probability-4", "--probability-5",
+                                                  "--probability-6"};
   for (; i < args.size(); ++i) {
     std::string flag = args[i], value;
     const bool hasInline = flag.rfind("--", 0) == 0 && flag.find('=') != std::string::npos;
@@ -162,7 +173,10 @@ Options parse(int argc, char** argv) {
     else if (flag == "--retry-failed") o.retryFailed = true;
     else if (flag == "--list-only") o.listOnly = true;
     else if (flag == "--quiet") o.quiet = true;
-    else if (refused.count(flag)) throw dsc::ParameterError(flag + ": DSCBatch writes each case's outputs itself (see --help)");
+    else if (refused.count(dashed(flag)))
+      throw dsc::ParameterError(flag + ": DSCBatch writes each case's outputs itself (see --help)");
+    else if (perVolume.count(dashed(flag)))
+      throw dsc::ParameterError(flag + ": probability maps belong to one volume, not to every case of a batch");
     else if (flag.rfind("-", 0) != 0) throw dsc::ParameterError("unexpected argument '" + args[i] + "' (INPUT and OUTPUT_DIR come first)");
     else {
       o.segmentation.push_back(args[i]);  // with its value, if one follows

@@ -96,13 +96,20 @@ void runCase(const char* name, const FloatVolume& image, const LabelVolume& trut
   std::printf("%s: %dx%dx%d voxels, orientation maps in %.2f s (sigma %.2f, rho %.2f mm); directions:", name,
               image.geometry.size[0], image.geometry.size[1], image.geometry.size[2], filterSeconds, om.sigmaMm, om.rhoMm);
   for (const auto& d : om.directions) std::printf(" [%s]", describeDirection(d, image.geometry).c_str());
-  std::printf("\n\n| case | method | correct %% | pieces per phase | s |\n|---|---|---:|---|---:|\n");
+  std::printf("\n\n");
   std::fflush(stdout);
 
   t0 = Clock::now();
   const LabelVolume argmax = baselines::argmaxLabels(om.maps);
   const double argmaxSeconds = secondsSince(t0) + filterSeconds;
   const LabelVolume truth = matchedTruth(truthIn, argmax, phases, om.matrixMap == 0 ? 1 : 0);
+  if (om.matrixMap == 0) {  // how much of the error is resin against fibre
+    long ok = 0;
+    for (std::size_t v = 0; v < truth.voxels.size(); ++v) ok += (argmax.voxels[v] == 0) == (truth.voxels[v] == 0);
+    std::printf("%s: resin against fibre right at %.2f %% of the voxels (arg-max)\n\n", name,
+                100.0 * static_cast<double>(ok) / static_cast<double>(truth.voxels.size()));
+  }
+  std::printf("| case | method | correct %% | pieces per phase | s |\n|---|---|---:|---|---:|\n");
   std::printf("| %s | arg-max of the maps | %.2f | %s | %.1f |\n", name, percentCorrect(argmax.voxels, truth),
               joined(voxelPieces(argmax, phases)).c_str(), argmaxSeconds);
   std::fflush(stdout);

@@ -7,7 +7,8 @@
 //                    (resin/void and two tow directions), read with 1 mm voxels
 //          filter512 the maps alone of a 512^3 laminate: time and peak memory (not in
 //                    the default)
-// Prints, per case: the orientation filter's time and the directions it found, then the
+// Prints, per case: the orientation filter's time and the directions it found, how often
+// the arg-max tells resin from fibre right (with a matrix phase), then the
 // arg-max of its probability maps, the best Potts model on the maps and DSCSeg on the
 // maps (defaults), each with its correct voxels, time and the pieces per phase (6- or
 // face-connected components: speckle shows as many).

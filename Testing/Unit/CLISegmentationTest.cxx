@@ -108,8 +108,9 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   ASSERT_EQ(made.exitCode, 0) << made.output;
   const std::string mesh = dir.file("plies.vtu"), labels = dir.file("plies.nrrd");
   const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) +
-                              " --orientation-directions 0,45,90,-45 --matrix-phase intensity --labelmap " +
-                              quote(labels) + " --probability-output " + quote(dir.file("p")) + " --quiet");
+                              // Slicer's spelling of the flags, as the module passes them.
+                              " --orientation_directions 0,45,90,-45 --matrix_phase intensity --labelmap " +
+                              quote(labels) + " --probability_output " + quote(dir.file("p")) + " --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   std::vector<dsc::LoadedImage> maps;
   for (int k = 1; k <= 5; ++k) maps.push_back(dsc::readImage(dir.file("p" + std::to_string(k) + ".nrrd")));

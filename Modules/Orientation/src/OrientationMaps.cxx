@@ -285,11 +285,8 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     // threshold is their midpoint, where a blurred resin layer's edge lies. The smoothed
     // image's own darker class would put it too high: a thin resin layer never reaches
     // its level once blurred.
-    const auto [rawLo, rawHi] = twoClassMeans(image);
-    const auto [smoothLo, smoothHi] = twoClassMeans(g);
-    (void)rawHi;
-    (void)smoothLo;
-    const double meanLo = rawLo, meanHi = std::max(smoothHi, rawLo);
+    const double meanLo = twoClassMeans(image).first;
+    const double meanHi = std::max(twoClassMeans(g).second, meanLo);
     const double t = 0.5 * (meanLo + meanHi);
     const double w = std::max((meanHi - meanLo) / 8.0, 1e-9 * range);
     matrix.resize(n);
