@@ -151,6 +151,139 @@ std::string countText(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+
+// Per voxel, what the directions are found and the memberships measured from: the fibre
+// direction (the smallest eigenvector) and, last, the ratio of the two smallest
+// eigenvalues (1 where there is no gradient: no preferred direction).
+using VoxelDirection = std::array<float, 4>;
+Dir directionOf(const VoxelDirection& d) { return {d[0], d[1], d[2]}; }
+double anisotropyOf(const VoxelDirection& d) { return 1.0 - static_cast<double>(d[3]); }
+double fibreWeightOf(const std::vector<float>& matrix, std::size_t v) {
+  return matrix.empty() ? 1.0 : 1.0 - static_cast<double>(matrix[v]);
+}
+
+// The matrix probability per voxel (empty without a matrix phase); `range` is the image's.
+std::vector<float> matrixProbability(const FloatVolume& image, double range, const std::vector<VoxelDirection>& own,
+                                     const OrientationParameters& p, double rhoMm) {
+  const std::size_t n = image.voxels.size();
+  std::vector<float> matrix;
+  if (p.matrix == MatrixPhase::Intensity) {
+    const double scale = p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * rhoMm;
+    const FloatVolume g = gaussianBlur(image, scale);
+    // The resin's grey level from the image itself (the darker of its two classes) and
+    // the fibre-rich level from the smoothed image (the brighter of its two); the
+    // threshold is their midpoint, where a blurred resin layer's edge lies. The smoothed
+    // image's own darker class would put it too high: a thin resin layer never reaches
+    // its level once blurred.
+    const double meanLo = twoClassMeans(image).first;
+    const double meanHi = std::max(twoClassMeans(g).second, meanLo);
+    const double t = 0.5 * (meanLo + meanHi);
+    const double w = std::max((meanHi - meanLo) / 8.0, 1e-9 * range);
+    matrix.resize(n);
+    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) matrix[v] = static_cast<float>(1.0 / (1.0 + std::exp((g.voxels[v] - t) / w)));
+    });
+  } else if (p.matrix == MatrixPhase::Anisotropy) {
+    matrix.resize(n);
+    for (std::size_t v = 0; v < n; ++v) matrix[v] = own[v][3];
+  }
+  return matrix;
+}
+
+// p.classes directions found from the data (OrientationParameters::classes), on the
+// image's axes, in their stable order. InputError when the data hold fewer.
+std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, const std::vector<VoxelDirection>& own,
+                                const std::vector<float>& matrix, double noGradient, const OrientationParameters& p) {
+  const std::size_t n = tensors.size();
+  const std::size_t chunks = chunkCount(n, kGrain);
+  std::vector<std::vector<double>> partial(chunks);
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
+    std::vector<double>& h = partial[chunk];
+    h.assign(kBins, 0.0);
+    for (std::size_t v = b; v < e; ++v) {
+      const double a = anisotropyOf(own[v]);  // > 0 only where there is a gradient
+      if (!(a > 0.0)) continue;
+      h[static_cast<std::size_t>(directionBin(directionOf(own[v])))] += a * fibreWeightOf(matrix, v);
+    }
+  });
+  std::vector<double> histogram(kBins, 0.0);
+  for (const auto& h : partial)
+    for (int b = 0; b < kBins; ++b) histogram[static_cast<std::size_t>(b)] += h[static_cast<std::size_t>(b)];
+  int found = 0;
+  std::vector<Dir> axes = histogramPeaks(histogram, p.classes, found);
+  if (found < p.classes)
+    throw InputError("orientation: the image holds " + countText(found, "distinct fibre direction", "distinct fibre directions") +
+                     ", not the " + std::to_string(p.classes) + " asked for");
+  // k-means on the tensors.
+  const std::size_t k = axes.size();
+  for (int round = 0; round < p.kmeansRounds; ++round) {
+    std::vector<std::vector<double>> sums(chunks);
+    parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
+      std::vector<double>& s = sums[chunk];
+      s.assign(k * 7, 0.0);  // six entries and the weight per class
+      for (std::size_t v = b; v < e; ++v) {
+        const double tr = trace(tensors[v]);
+        if (!(tr > noGradient)) continue;
+        const double w = fibreWeightOf(matrix, v);
+        if (!(w > 0.0)) continue;
+        std::size_t best = 0;
+        const Dir u = directionOf(own[v]);
+        const auto costOf = [&](std::size_t c) {
+          if (p.membership == OrientationMembership::Direction) {
+            const double cosine = dot(u, axes[c]);
+            return 1.0 - cosine * cosine;
+          }
+          return directionalEnergy(tensors[v], axes[c]);
+        };
+        double bestCost = costOf(0);
+        for (std::size_t c = 1; c < k; ++c) {
+          const double cost = costOf(c);
+          if (cost < bestCost) {
+            bestCost = cost;
+            best = c;
+          }
+        }
+        const double scale = w / tr;
+        for (std::size_t i = 0; i < 6; ++i) s[best * 7 + i] += scale * tensors[v][i];
+        s[best * 7 + 6] += w;
+      }
+    });
+    std::vector<double> total(k * 7, 0.0);
+    for (const auto& s : sums)
+      for (std::size_t i = 0; i < total.size(); ++i) total[i] += s[i];
+    double change = 0.0;
+    for (std::size_t c = 0; c < k; ++c) {
+      if (!(total[c * 7 + 6] > 0.0)) continue;  // an empty class keeps its direction
+      std::array<double, 6> m{};
+      for (std::size_t i = 0; i < 6; ++i) m[i] = total[c * 7 + i];
+      const Dir u = smallestEigenvector(m);
+      change = std::max(change, axialAngleDegrees(u, axes[c]));
+      axes[c] = u;
+    }
+    if (change < 1e-3) break;
+  }
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (axialAngleDegrees(axes[a], axes[b]) < 10.0)
+        throw InputError("orientation: the image holds fewer distinct fibre directions than the " +
+                         std::to_string(p.classes) + " asked for (two found directions merged)");
+  // A stable order: by the angle in the plane of the first two axes, counted from -22.5
+  // degrees so that no usual lay-up angle sits on the seam (0, 45, 90, -45 in that
+  // order), then by tilt.
+  const auto key = [](const Dir& a) {
+    double angle = std::atan2(a[1], a[0]) / kDegree;
+    while (angle < -22.5) angle += 180.0;
+    while (angle >= 157.5) angle -= 180.0;
+    return angle;
+  };
+  for (Dir& u : axes) u = canonicalSign(u);
+  std::sort(axes.begin(), axes.end(), [&](const Dir& a, const Dir& b) {
+    const double ka = key(a), kb = key(b);
+    if (std::abs(ka - kb) > 1e-9) return ka < kb;
+    return std::abs(a[2]) < std::abs(b[2]);
+  });
+  return axes;
+}
 }  // namespace
 
 void validate(const OrientationParameters& p) {
@@ -259,9 +392,8 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   const double noGradient = 1e-12 * maxTrace;
   if (!(maxTrace > 0.0)) throw InputError("orientation: the image has no gradient: there is no orientation to find");
 
-  // Per voxel, once: the fibre direction (the smallest eigenvector) and the ratio of the
-  // two smallest eigenvalues, 1 where there is no gradient (no preferred direction).
-  std::vector<std::array<float, 4>> own(n);
+  // Each voxel's direction, once (VoxelDirection).
+  std::vector<VoxelDirection> own(n);
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t v = b; v < e; ++v) {
       const TensorEigen eig = tensorEigen(tensors[v]);
@@ -271,125 +403,15 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
                 static_cast<float>(eig.smallest[2]), static_cast<float>(ratio)};
     }
   });
-  const auto ownDirection = [&](std::size_t v) -> Dir { return {own[v][0], own[v][1], own[v][2]}; };
-  const auto anisotropy = [&](std::size_t v) { return 1.0 - static_cast<double>(own[v][3]); };
 
-  // The matrix probability per voxel.
-  std::vector<float> matrix;
-  if (p.matrix == MatrixPhase::Intensity) {
-    const double scale = p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * out.rhoMm;
-    FloatVolume g = gaussianBlur(image, scale);
-    const double range = static_cast<double>(hi) - lo;
-    // The resin's grey level from the image itself (the darker of its two classes) and
-    // the fibre-rich level from the smoothed image (the brighter of its two); the
-    // threshold is their midpoint, where a blurred resin layer's edge lies. The smoothed
-    // image's own darker class would put it too high: a thin resin layer never reaches
-    // its level once blurred.
-    const double meanLo = twoClassMeans(image).first;
-    const double meanHi = std::max(twoClassMeans(g).second, meanLo);
-    const double t = 0.5 * (meanLo + meanHi);
-    const double w = std::max((meanHi - meanLo) / 8.0, 1e-9 * range);
-    matrix.resize(n);
-    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) matrix[v] = static_cast<float>(1.0 / (1.0 + std::exp((g.voxels[v] - t) / w)));
-    });
-  } else if (p.matrix == MatrixPhase::Anisotropy) {
-    matrix.resize(n);
-    for (std::size_t v = 0; v < n; ++v) matrix[v] = own[v][3];
-  }
-  const auto fibreWeight = [&](std::size_t v) { return matrix.empty() ? 1.0 : 1.0 - static_cast<double>(matrix[v]); };
+  const std::vector<float> matrix = matrixProbability(image, static_cast<double>(hi) - lo, own, p, out.rhoMm);
 
   // The directions on the image's axes.
   std::vector<Dir> axes;
-  if (!p.directions.empty()) {
-    for (const Dir& d : p.directions) axes.push_back(normalised(lpsToAxes(normalised(d), geometry.direction)));
+  if (p.directions.empty()) {
+    axes = findDirections(tensors, own, matrix, noGradient, p);
   } else {
-    const std::size_t chunks = chunkCount(n, kGrain);
-    std::vector<std::vector<double>> partial(chunks);
-    parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
-      std::vector<double>& h = partial[chunk];
-      h.assign(kBins, 0.0);
-      for (std::size_t v = b; v < e; ++v) {
-        if (!(trace(tensors[v]) > noGradient) || !(anisotropy(v) > 0.0)) continue;
-        h[static_cast<std::size_t>(directionBin(ownDirection(v)))] += anisotropy(v) * fibreWeight(v);
-      }
-    });
-    std::vector<double> histogram(kBins, 0.0);
-    for (const auto& h : partial)
-      for (int b = 0; b < kBins; ++b) histogram[static_cast<std::size_t>(b)] += h[static_cast<std::size_t>(b)];
-    int found = 0;
-    axes = histogramPeaks(histogram, p.classes, found);
-    if (found < p.classes)
-      throw InputError("orientation: the image holds " + countText(found, "distinct fibre direction", "distinct fibre directions") +
-                       ", not the " + std::to_string(p.classes) + " asked for");
-    // k-means on the tensors.
-    const std::size_t k = axes.size();
-    for (int round = 0; round < p.kmeansRounds; ++round) {
-      std::vector<std::vector<double>> sums(chunks);
-      parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
-        std::vector<double>& s = sums[chunk];
-        s.assign(k * 7, 0.0);  // six entries and the weight per class
-        for (std::size_t v = b; v < e; ++v) {
-          const double tr = trace(tensors[v]);
-          if (!(tr > noGradient)) continue;
-          const double w = fibreWeight(v);
-          if (!(w > 0.0)) continue;
-          std::size_t best = 0;
-          const Dir u = ownDirection(v);
-          const auto costOf = [&](std::size_t c) {
-            if (p.membership == OrientationMembership::Direction) {
-              const double cosine = dot(u, axes[c]);
-              return 1.0 - cosine * cosine;
-            }
-            return directionalEnergy(tensors[v], axes[c]);
-          };
-          double bestCost = costOf(0);
-          for (std::size_t c = 1; c < k; ++c) {
-            const double cost = costOf(c);
-            if (cost < bestCost) {
-              bestCost = cost;
-              best = c;
-            }
-          }
-          const double scale = w / tr;
-          for (std::size_t i = 0; i < 6; ++i) s[best * 7 + i] += scale * tensors[v][i];
-          s[best * 7 + 6] += w;
-        }
-      });
-      std::vector<double> total(k * 7, 0.0);
-      for (const auto& s : sums)
-        for (std::size_t i = 0; i < total.size(); ++i) total[i] += s[i];
-      double change = 0.0;
-      for (std::size_t c = 0; c < k; ++c) {
-        if (!(total[c * 7 + 6] > 0.0)) continue;  // an empty class keeps its direction
-        std::array<double, 6> m{};
-        for (std::size_t i = 0; i < 6; ++i) m[i] = total[c * 7 + i];
-        const Dir u = smallestEigenvector(m);
-        change = std::max(change, axialAngleDegrees(u, axes[c]));
-        axes[c] = u;
-      }
-      if (change < 1e-3) break;
-    }
-    for (std::size_t a = 0; a < k; ++a)
-      for (std::size_t b = 0; b < a; ++b)
-        if (axialAngleDegrees(axes[a], axes[b]) < 10.0)
-          throw InputError("orientation: the image holds fewer distinct fibre directions than the " +
-                           std::to_string(p.classes) + " asked for (two found directions merged)");
-    // A stable order: by the angle in the plane of the first two axes, counted from -22.5
-    // degrees so that no usual lay-up angle sits on the seam (0, 45, 90, -45 in that
-    // order), then by tilt.
-    const auto key = [](const Dir& a) {
-      double angle = std::atan2(a[1], a[0]) / kDegree;
-      while (angle < -22.5) angle += 180.0;
-      while (angle >= 157.5) angle -= 180.0;
-      return angle;
-    };
-    for (Dir& u : axes) u = canonicalSign(u);
-    std::sort(axes.begin(), axes.end(), [&](const Dir& a, const Dir& b) {
-      const double ka = key(a), kb = key(b);
-      if (std::abs(ka - kb) > 1e-9) return ka < kb;
-      return std::abs(a[2]) < std::abs(b[2]);
-    });
+    for (const Dir& d : p.directions) axes.push_back(normalised(lpsToAxes(normalised(d), geometry.direction)));
   }
 
   // The maps. The direction membership needs only each voxel's direction from here on.
@@ -406,12 +428,12 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     std::array<double, kMaxClasses> cost{}, weight{};
     for (std::size_t v = b; v < e; ++v) {
-      const double fibre = fibreWeight(v);
+      const double fibre = fibreWeightOf(matrix, v);
       if (offset) out.maps[0].voxels[v] = matrix[v];
       double least = 1.0;
       if (p.membership == OrientationMembership::Direction) {  // no gradient: a = 0, all equal
-        const Dir u = ownDirection(v);
-        const double a = anisotropy(v);
+        const Dir u = directionOf(own[v]);
+        const double a = anisotropyOf(own[v]);
         for (std::size_t c = 0; c < k; ++c) {
           const double cosine = dot(u, axes[c]);
           cost[c] = a * (1.0 - cosine * cosine);
