@@ -36,6 +36,16 @@ struct Cancelled : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The grid the keywords spacing, origin and direction describe (size from the array).
+dsc::ImageGeometry geometryOf(const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                              const std::array<double, 9>& direction) {
+  dsc::ImageGeometry g;
+  g.spacing = spacing;
+  g.origin = origin;
+  g.direction = direction;
+  return g;
+}
+
 dsc::FloatVolume volumeOf(const FloatArray& a, const dsc::ImageGeometry& g, const char* what) {
   if (a.ndim() != 3) throw py::value_error(std::string(what) + " must be a 3-D array indexed [k, j, i]");
   dsc::FloatVolume v;
@@ -98,10 +108,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
                  std::array<double, 3> spacing, std::array<double, 3> origin, std::array<double, 9> direction,
                  bool rescale, const std::string& init, bool fairing, const std::string& sampling, int threads,
                  double memoryLimitMB, const std::optional<py::function>& progress) {
-  dsc::ImageGeometry g;
-  g.spacing = spacing;
-  g.origin = origin;
-  g.direction = direction;
+  const dsc::ImageGeometry g = geometryOf(spacing, origin, direction);
   // An array: intensities. A list or tuple of arrays: one probability map per phase.
   const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
   std::vector<dsc::FloatVolume> maps;
@@ -253,11 +260,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
                          const std::string& matrix, double temperature, std::array<double, 3> spacing,
                          std::array<double, 3> origin, std::array<double, 9> direction, int threads,
                          double memoryLimitMB) {
-  dsc::ImageGeometry g;
-  g.spacing = spacing;
-  g.origin = origin;
-  g.direction = direction;
-  const dsc::FloatVolume v = volumeOf(image, g, "image");
+  const dsc::FloatVolume v = volumeOf(image, geometryOf(spacing, origin, direction), "image");
   dsc::OrientationParameters p;
   p.directions = directions;
   for (const double a : angles) p.directions.push_back(dsc::inPlaneDirection(a, v.geometry));

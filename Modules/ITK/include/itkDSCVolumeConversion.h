@@ -11,16 +11,25 @@
 
 namespace itk::dsc_detail {
 
+// The image's grid: size, spacing, origin and direction.
+template <typename TImage>
+::dsc::ImageGeometry geometryOf(const TImage& image) {
+  ::dsc::ImageGeometry g;
+  const auto region = image.GetLargestPossibleRegion();
+  for (unsigned a = 0; a < 3; ++a) {
+    g.size[a] = static_cast<int>(region.GetSize()[a]);
+    g.spacing[a] = image.GetSpacing()[a];
+    g.origin[a] = image.GetOrigin()[a];
+    for (unsigned b = 0; b < 3; ++b) g.direction[a * 3 + b] = image.GetDirection()(a, b);
+  }
+  return g;
+}
+
 template <typename TImage>
 ::dsc::FloatVolume toFloatVolume(const TImage& image) {
   ::dsc::FloatVolume v;
+  v.geometry = geometryOf(image);
   const auto region = image.GetLargestPossibleRegion();
-  for (unsigned a = 0; a < 3; ++a) {
-    v.geometry.size[a] = static_cast<int>(region.GetSize()[a]);
-    v.geometry.spacing[a] = image.GetSpacing()[a];
-    v.geometry.origin[a] = image.GetOrigin()[a];
-    for (unsigned b = 0; b < 3; ++b) v.geometry.direction[a * 3 + b] = image.GetDirection()(a, b);
-  }
   v.voxels.reserve(v.geometry.voxelCount());
   for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it)
     v.voxels.push_back(static_cast<float>(it.Get()));

@@ -30,11 +30,8 @@ void OrientationProbabilityImageFilter<TInputImage>::AddInPlaneDirection(double 
   const InputImageType* in = this->GetInput();
   if (!in) itkExceptionMacro(<< "AddInPlaneDirection needs the input (its axes) first");
   if (!m_DirectionsGiven) m_Directions.clear();
-  ::dsc::ImageGeometry g;
-  for (unsigned a = 0; a < 3; ++a)
-    for (unsigned b = 0; b < 3; ++b) g.direction[a * 3 + b] = in->GetDirection()(a, b);
   std::vector<Direction> d = m_Directions;
-  d.push_back(::dsc::inPlaneDirection(degrees, g));
+  d.push_back(::dsc::inPlaneDirection(degrees, dsc_detail::geometryOf(*in)));
   SetDirections(d);
 }
 
