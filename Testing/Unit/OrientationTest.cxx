@@ -48,6 +48,16 @@ FloatVolume straightFibres(int n, const Dir& axis, double noise = 0.02) {
   return v;
 }
 
+// DSCPhantom's laminate at noise variance 0.01.
+dsc::PhantomVolumes laminate(const std::array<int, 3>& size) {
+  dsc::PhantomParameters pp;
+  pp.layout = dsc::PhantomLayout::Laminate;
+  pp.phases = 5;
+  pp.size = size;
+  pp.noiseVariance = 0.01;
+  return dsc::generatePhantom(pp);
+}
+
 double sumOfMapsDeviation(const dsc::OrientationMaps& m) {
   double worst = 0.0;
   for (std::size_t v = 0; v < m.maps[0].voxels.size(); ++v) {
@@ -80,12 +90,7 @@ TEST(Orientation, StraightFibresDirectionWithinThreeDegrees) {
 }
 
 TEST(Orientation, DirectionsFoundInTheLaminateAreItsPlies) {
-  dsc::PhantomParameters pp;
-  pp.layout = dsc::PhantomLayout::Laminate;
-  pp.phases = 5;
-  pp.size = {64, 64, 64};
-  pp.noiseVariance = 0.01;
-  const dsc::PhantomVolumes ph = dsc::generatePhantom(pp);
+  const dsc::PhantomVolumes ph = laminate({64, 64, 64});
   dsc::OrientationParameters p;
   p.classes = 4;
   p.matrix = dsc::MatrixPhase::Intensity;
@@ -243,12 +248,7 @@ TEST(Orientation, BadParametersAreRefused) {
 }
 
 TEST(Orientation, IdenticalForAnyThreadCount) {
-  dsc::PhantomParameters pp;
-  pp.layout = dsc::PhantomLayout::Laminate;
-  pp.phases = 5;
-  pp.size = {48, 40, 48};
-  pp.noiseVariance = 0.01;
-  const FloatVolume v = dsc::generatePhantom(pp).image;
+  const FloatVolume v = laminate({48, 40, 48}).image;
   dsc::OrientationParameters p;
   p.classes = 4;
   p.matrix = dsc::MatrixPhase::Intensity;
