@@ -1,5 +1,6 @@
 #include "dsc/image/GaussianBlur.h"
 
+#include <array>
 #include <cmath>
 
 #include "dsc/Error.h"
@@ -9,15 +10,16 @@ namespace dsc {
 
 FloatVolume gaussianBlur(const FloatVolume& volume, double sigmaMm) {
   if (!(std::isfinite(sigmaMm) && sigmaMm >= 0.0)) throw ParameterError("blur sigma must be >= 0");
-  FloatVolume out = volume;
-  if (sigmaMm == 0.0 || volume.voxels.empty()) return out;
-  std::vector<float> tmp(volume.voxels.size());
-  for (int axis = 0; axis < 3; ++axis) {
+  if (sigmaMm == 0.0 || volume.voxels.empty()) return volume;
+  std::array<std::vector<double>, 3> taps;  // an axis of a (practically) zero width stays
+  for (std::size_t axis = 0; axis < 3; ++axis) {
     const double sigmaVoxels = sigmaMm / volume.geometry.spacing[axis];
-    if (volume.geometry.size[axis] < 2 || sigmaVoxels < 1e-3) continue;
-    convolveAxis(out.voxels, tmp, volume.geometry.size, axis, gaussianKernel(sigmaVoxels));
-    out.voxels.swap(tmp);
+    if (sigmaVoxels >= 1e-3) taps[axis] = gaussianKernel(sigmaVoxels);
   }
+  FloatVolume out;
+  out.geometry = volume.geometry;
+  std::vector<float> tmp;
+  convolveSeparable(volume.voxels, out.voxels, tmp, volume.geometry.size, taps);
   return out;
 }
 

@@ -88,4 +88,29 @@ void convolveAxis(const std::vector<float>& in, std::vector<float>& out, const s
   });
 }
 
+void convolveSeparable(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
+                       const std::array<int, 3>& size, const std::array<std::vector<double>, 3>& taps) {
+  out.resize(in.size());
+  tmp.resize(in.size());
+  const auto used = [&](int axis) {
+    return size[static_cast<std::size_t>(axis)] > 1 && !taps[static_cast<std::size_t>(axis)].empty();
+  };
+  // The passes alternate between out and tmp, starting so that the last lands in out.
+  int passes = 0;
+  for (int axis = 0; axis < 3; ++axis) passes += used(axis);
+  if (passes == 0) {
+    out = in;
+    return;
+  }
+  std::vector<float>* bufs[2] = {&out, &tmp};
+  int next = passes % 2 == 1 ? 0 : 1;
+  const std::vector<float>* src = &in;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!used(axis)) continue;
+    convolveAxis(*src, *bufs[next], size, axis, taps[static_cast<std::size_t>(axis)]);
+    src = bufs[next];
+    next = 1 - next;
+  }
+}
+
 }  // namespace dsc

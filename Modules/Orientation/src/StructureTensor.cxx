@@ -15,25 +15,6 @@ namespace {
 
 constexpr std::size_t kGrain = 1 << 15;
 
-// in -> out, one kernel per axis (an axis of a single voxel is left alone); `tmp` is
-// scratch of the same size. The result is in `out`.
-void separable(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
-               const std::array<int, 3>& size, const std::array<std::vector<double>, 3>& taps) {
-  const std::vector<float>* src = &in;
-  std::vector<float>* bufs[2] = {&out, &tmp};
-  // The passes alternate between out and tmp, starting so that the last lands in out.
-  int passes = 0;
-  for (int axis = 0; axis < 3; ++axis) passes += size[static_cast<std::size_t>(axis)] > 1;
-  int next = passes % 2 == 1 ? 0 : 1;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (size[static_cast<std::size_t>(axis)] < 2) continue;
-    convolveAxis(*src, *bufs[next], size, axis, taps[static_cast<std::size_t>(axis)]);
-    src = bufs[next];
-    next = 1 - next;
-  }
-  if (passes == 0) out = in;
-}
-
 }  // namespace
 
 StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, double rhoMm) {
@@ -58,7 +39,7 @@ StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, d
       std::fill(g.begin(), g.end(), 0.0f);
       continue;
     }
-    separable(image.voxels, g, tmp, size, taps);
+    convolveSeparable(image.voxels, g, tmp, size, taps);
     const float perMm = static_cast<float>(1.0 / spacing[static_cast<std::size_t>(a)]);
     parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t v = b; v < e; ++v) g[v] *= perMm;
@@ -78,7 +59,7 @@ StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, d
     parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t v = b; v < e; ++v) product[v] = ga[v] * gb[v];
     });
-    separable(product, smoothed, tmp, size, smooth);
+    convolveSeparable(product, smoothed, tmp, size, smooth);
     parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t v = b; v < e; ++v) out.tensors[v][static_cast<std::size_t>(c)] = smoothed[v];
     });

@@ -22,4 +22,10 @@ std::vector<double> gaussianDerivativeKernel(double sigmaVoxels);
 void convolveAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& size, int axis,
                   const std::vector<double>& taps);
 
+// in convolved along x, y and z in turn with taps[axis] into out; an axis whose taps are
+// empty, or of a single voxel, is left alone (no axis left: a copy). `tmp` is scratch;
+// out and tmp are resized to in's size and must not alias it.
+void convolveSeparable(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
+                       const std::array<int, 3>& size, const std::array<std::vector<double>, 3>& taps);
+
 }  // namespace dsc
