@@ -41,9 +41,11 @@ OrientationParameters orientationParameters(const SegmentationOptions& o, const 
   p.sigmaMm = o.orientationSigma;
   p.rhoMm = o.orientationRho;
   p.memoryLimitMB = o.memoryLimit;
-  if (o.matrixPhase == "intensity") p.matrix = MatrixPhase::Intensity;
-  else if (o.matrixPhase == "anisotropy") p.matrix = MatrixPhase::Anisotropy;
-  else if (o.matrixPhase != "none") throw ParameterError("--matrix-phase: none, intensity or anisotropy, got " + o.matrixPhase);
+  try {
+    p.matrix = matrixPhaseNamed(o.matrixPhase);
+  } catch (const ParameterError& e) {
+    throw ParameterError(std::string("--matrix-phase: ") + e.what());
+  }
   try {
     validate(p);
   } catch (const ParameterError& e) {

@@ -271,9 +271,11 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   p.rhoMm = rho;
   p.temperature = temperature;
   p.memoryLimitMB = memoryLimitMB;
-  if (matrix == "intensity") p.matrix = dsc::MatrixPhase::Intensity;
-  else if (matrix == "anisotropy") p.matrix = dsc::MatrixPhase::Anisotropy;
-  else if (matrix != "none") throw dsc::ParameterError("matrix: none, intensity or anisotropy, got " + matrix);
+  try {
+    p.matrix = dsc::matrixPhaseNamed(matrix);
+  } catch (const dsc::ParameterError& e) {
+    throw dsc::ParameterError(std::string("matrix: ") + e.what());
+  }
   dsc::OrientationMaps maps;
   dsc::withThreads(threads, [&] { maps = dsc::orientationProbabilityMaps(v, p); });
   py::list arrays;

@@ -286,6 +286,13 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
 }
 }  // namespace
 
+MatrixPhase matrixPhaseNamed(const std::string& name) {
+  if (name == "none") return MatrixPhase::None;
+  if (name == "intensity") return MatrixPhase::Intensity;
+  if (name == "anisotropy") return MatrixPhase::Anisotropy;
+  throw ParameterError("none, intensity or anisotropy, got " + name);
+}
+
 void validate(const OrientationParameters& p) {
   if (p.directions.empty()) {
     if (p.classes < 1 || p.classes > kMaxClasses)

@@ -28,6 +28,10 @@ namespace dsc {
 
 enum class MatrixPhase { None, Intensity, Anisotropy };
 
+// The rule called `name`: "none", "intensity" or "anisotropy" (the spelling of the
+// command line, the Slicer panel and Python). ParameterError naming the choices otherwise.
+MatrixPhase matrixPhaseNamed(const std::string& name);
+
 enum class OrientationMembership {
   Direction,  // on the voxel's own fibre direction v: d_k = a (1 - (u_k . v)^2)
   Tensor,     // on the tensor's energy along u_k: d_k = u_k^T S u_k / trace S
