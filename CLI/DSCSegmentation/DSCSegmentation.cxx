@@ -160,12 +160,12 @@ int run(int argc, char** argv) {
   dsc::OrientationMaps orientation;
   if (options.orientation()) {
     progress.stage(0.05, 0.1, false);
-    orientation = makeOrientationMaps(options, input.rescaled);
+    orientation = makeOrientationMaps(options, input.rescaled, &progress);
     throwIfCancelled();
   }
   progress.stage(options.orientation() ? 0.1 : 0.05, options.femQuality ? 0.8 : 0.9, true);
   SegmentationOutput out =
-      runSegmentation(options, input, &progress, options.orientation() ? &orientation.maps : nullptr);
+      runSegmentation(options, input, &progress, options.orientation() ? &orientation.maps : nullptr, !mapPaths.empty());
   if (options.phases == dsc::kAutoPhases) options.phases = out.stats.phases;
   out.mesh.phases = dsc::defaultPhases(options.phases, options.phaseNames);
   if (options.femQuality) {  // the mesh outputs use the FEM mesh; the label map stays

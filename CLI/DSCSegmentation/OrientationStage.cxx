@@ -78,11 +78,15 @@ std::vector<std::string> probabilityOutputPaths(const std::string& prefix, int c
   return out;
 }
 
-OrientationMaps makeOrientationMaps(const SegmentationOptions& o, const FloatVolume& rescaled) {
+OrientationMaps makeOrientationMaps(const SegmentationOptions& o, const FloatVolume& rescaled,
+                                    ProgressReporter* progress) {
   const OrientationParameters p = orientationParameters(o, rescaled.geometry);
   OrientationMaps maps;
   try {
-    maps = orientationProbabilityMaps(rescaled, p);
+    maps = orientationProbabilityMaps(rescaled, p, [&](double fraction) {
+      if (progress) progress->stageProgress(fraction);
+      throwIfCancelled();
+    });
   } catch (const InputError& e) {
     throw InputError(o.input + ": " + e.what());
   }

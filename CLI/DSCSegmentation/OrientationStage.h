@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "RunControl.h"
 #include "SegmentationOptions.h"
 #include "dsc/orientation/OrientationMaps.h"
 
@@ -23,7 +24,9 @@ int orientationPhaseCount(const SegmentationOptions& options);
 std::vector<std::string> probabilityOutputPaths(const std::string& prefix, int count);
 
 // The maps of input (rescaled to [0, 1]), with a note on stderr naming the directions
-// unless quiet. Throws InputError naming the input.
-OrientationMaps makeOrientationMaps(const SegmentationOptions& options, const FloatVolume& rescaled);
+// unless quiet, reporting as the current stage of `progress` (may be null). Throws
+// InputError naming the input, Cancelled once a cancel signal has arrived.
+OrientationMaps makeOrientationMaps(const SegmentationOptions& options, const FloatVolume& rescaled,
+                                    ProgressReporter* progress);
 
 }  // namespace dsc::cli

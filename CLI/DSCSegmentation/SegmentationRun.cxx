@@ -46,7 +46,8 @@ class ProgressObserver : public itk::Command {
 }  // namespace
 
 SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInput& input,
-                                   ProgressReporter* progress, const std::vector<FloatVolume>* computedMaps) {
+                                   ProgressReporter* progress, std::vector<FloatVolume>* computedMaps,
+                                   bool returnMaps) {
   using Filter = itk::DSCSegmentationImageFilter<FloatImage>;
   auto filter = Filter::New();
   filter->SetNumberOfPhases(static_cast<unsigned>(o.phases));
@@ -62,10 +63,14 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
                       : o.sampling == "nearest" ? Filter::SamplingEnum::Nearest
                                                 : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
-  if (computedMaps) {
+  std::vector<FloatImage::Pointer> mapImages;
+  if (computedMaps) {  // each map lives on as the filter's input only
     filter->SetUseProbabilityInputs(true);
-    for (std::size_t k = 0; k < computedMaps->size(); ++k)
-      filter->SetInput(static_cast<unsigned>(k), detail::toItk((*computedMaps)[k]));
+    for (std::size_t k = 0; k < computedMaps->size(); ++k) {
+      mapImages.push_back(detail::toItk((*computedMaps)[k]));
+      (*computedMaps)[k] = FloatVolume{};
+      filter->SetInput(static_cast<unsigned>(k), mapImages.back());
+    }
   } else if (o.probability.empty()) {
     filter->SetInput(detail::toItk(input.rescaled));
     if (input.padding.found) {  // 0 = padding, outside the model
@@ -118,6 +123,11 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   out.means = filter->GetMeshOutput()->GetPhaseMeans();
   out.measures = filter->GetMeshOutput()->GetMeasures();
   out.labels = detail::fromItk(*filter->GetLabelOutput());
+  filter = nullptr;
+  for (std::size_t k = 0; k < mapImages.size(); ++k) {
+    if (returnMaps) (*computedMaps)[k] = detail::fromItk(*mapImages[k]);
+    mapImages[k] = nullptr;
+  }
   return out;
 }
 

@@ -242,6 +242,27 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
     EXPECT_LT(dsc::axialAngleDegrees(found->GetDirections()[k], dsc::inPlaneDirection(dsc::kLaminatePlyAngles[k], g)), 3.0)
         << k;
 
+  // Progress while it runs, and an abort asked from an observer stops it.
+  auto aborted = Orientation::New();
+  aborted->SetInput(image);
+  aborted->SetNumberOfDirections(4);
+  std::vector<float> progress;
+  auto observer = itk::CStyleCommand::New();
+  struct Watch {
+    Orientation* filter;
+    std::vector<float>* progress;
+  } watch{aborted.GetPointer(), &progress};
+  observer->SetClientData(&watch);
+  observer->SetCallback([](itk::Object*, const itk::EventObject&, void* data) {
+    auto* w = static_cast<Watch*>(data);
+    w->progress->push_back(w->filter->GetProgress());
+    if (w->filter->GetProgress() > 0.3f) w->filter->AbortGenerateDataOn();
+  });
+  aborted->AddObserver(itk::ProgressEvent(), observer);
+  EXPECT_THROW(aborted->Update(), itk::ProcessAborted);
+  ASSERT_GE(progress.size(), 3u);
+  EXPECT_LT(progress.back(), 0.9f);
+
   dsc::FloatVolume flat = ph.image;
   std::fill(flat.voxels.begin(), flat.voxels.end(), 0.5f);
   auto constant = Orientation::New();

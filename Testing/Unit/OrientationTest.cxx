@@ -1,6 +1,7 @@
 // The orientation filter: fibre directions recovered from synthetic fibres and from the
 // laminate phantom, maps that partition 1, degenerate input and bad parameters refused,
 // the same maps for any thread count.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -260,6 +261,28 @@ TEST(Orientation, IdenticalForAnyThreadCount) {
     for (std::size_t k = 0; k < runs[0].maps.size(); ++k) EXPECT_EQ(runs[r].maps[k].voxels, runs[0].maps[k].voxels);
     EXPECT_EQ(runs[r].directions, runs[0].directions);
   }
+}
+
+TEST(Orientation, ProgressRisesToOneAndCanStopTheWork) {
+  const FloatVolume v = straightFibres(24, {1, 0, 0});
+  dsc::OrientationParameters p;
+  p.classes = 1;
+  std::vector<double> seen;
+  const dsc::OrientationMaps m = dsc::orientationProbabilityMaps(v, p, [&](double f) { seen.push_back(f); });
+  ASSERT_GE(seen.size(), 10u);  // the nine convolutions and the steps after them
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GT(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_EQ(m.maps.size(), 1u);
+
+  struct Stop {};
+  int calls = 0;
+  EXPECT_THROW(dsc::orientationProbabilityMaps(v, p,
+                                               [&](double) {
+                                                 if (++calls == 3) throw Stop{};
+                                               }),
+               Stop);
+  EXPECT_EQ(calls, 3);
 }
 
 TEST(Orientation, InPlaneAnglesFollowTheImageAxes) {

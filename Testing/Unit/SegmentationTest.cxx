@@ -465,6 +465,10 @@ TEST(Segmentation, IdenticalForAnyThreadCount) {
     sp.threads = threads;
     expectIdentical(pOne, segmentProbabilities(maps, sp), std::to_string(threads) + " threads, probabilities");
   }
+  // Maps handed over give the same mesh as maps lent, and are taken.
+  std::vector<FloatVolume> given = maps;
+  expectIdentical(pOne, segmentProbabilities(std::move(given), sp), "maps handed over");
+  EXPECT_TRUE(given.empty());
   sp.threads = -1;
   EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
 }

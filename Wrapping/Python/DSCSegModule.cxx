@@ -166,7 +166,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
-    r = probabilities ? dsc::segmentProbabilities(maps, p, report)
+    r = probabilities ? dsc::segmentProbabilities(std::move(maps), p, report)  // the copies become the model's
                       : dsc::segmentIntensity(std::move(image), p, report);  // the volume becomes the model's
   }
   if (pending) throw std::move(*pending);
@@ -259,7 +259,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
                          const std::vector<double>& angles, int classes, double sigma, double rho,
                          const std::string& matrix, double temperature, std::array<double, 3> spacing,
                          std::array<double, 3> origin, std::array<double, 9> direction, int threads,
-                         double memoryLimitMB) {
+                         double memoryLimitMB, const std::optional<py::function>& progress) {
   const dsc::FloatVolume v = volumeOf(image, geometryOf(spacing, origin, direction), "image");
   dsc::OrientationParameters p;
   p.directions = directions;
@@ -276,8 +276,32 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   } catch (const dsc::ParameterError& e) {
     throw dsc::ParameterError(std::string("matrix: ") + e.what());
   }
+  // As in segment(): the callback and Ctrl-C are heard between the library's passes; the
+  // run stops there and the Python exception is raised once the library has returned.
+  struct Stop {};
+  std::optional<py::error_already_set> pending;
+  bool cancelled = false;
+  const auto report = [&](double fraction) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (progress) {
+        const py::object go = (*progress)(fraction);
+        if (!go.is_none() && !go.cast<bool>()) cancelled = true;
+      }
+    } catch (py::error_already_set& e) {
+      pending.emplace(std::move(e));
+    }
+    if (pending || cancelled) throw Stop{};
+  };
   dsc::OrientationMaps maps;
-  dsc::withThreads(threads, [&] { maps = dsc::orientationProbabilityMaps(v, p); });
+  try {
+    py::gil_scoped_release release;
+    dsc::withThreads(threads, [&] { maps = dsc::orientationProbabilityMaps(v, p, report); });
+  } catch (const Stop&) {
+  }
+  if (pending) throw std::move(*pending);
+  if (cancelled) throw Cancelled("the orientation maps were cancelled by the progress callback");
   py::list arrays;
   const std::vector<py::ssize_t> shape{image.shape(0), image.shape(1), image.shape(2)};
   for (const dsc::FloatVolume& m : maps.maps) {
@@ -331,7 +355,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("temperature") = dsc::OrientationParameters{}.temperature,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("threads") = 0,
-        py::arg("memory_limit_mb") = 0.0,
+        py::arg("memory_limit_mb") = 0.0, py::arg("progress") = py::none(),
         "Fibre-orientation probability maps of a grey image (numpy, indexed [k, j, i]) by the\n"
         "structure tensor: one map per fibre direction, given as LPS vectors (directions) or as\n"
         "angles in degrees in the plane of the image's first two axes (angles), or `classes`\n"
@@ -341,8 +365,10 @@ PYBIND11_MODULE(dscseg, m) {
         "every voxel; pass it to segment()), directions (LPS unit vectors, one per fibre map),\n"
         "matrix_map (0 or -1), fractions (share of voxels whose largest map is each), sigma,\n"
         "rho. memory_limit_mb: what the maps may take (0 = what the machine has free; more is\n"
-        "refused at once). Raises ValueError on bad input (a constant image, fewer directions\n"
-        "than asked) or parameters.");
+        "refused at once). progress(fraction) is called as the work goes and stops it by\n"
+        "returning False (raising dscseg.Cancelled); Ctrl-C stops it too (KeyboardInterrupt).\n"
+        "Raises ValueError on bad input (a constant image, fewer directions than asked) or\n"
+        "parameters.");
   m.def("write", &writeResult, py::arg("result"), py::arg("path"), py::arg("phase_names") = std::vector<std::string>{},
         "Writes the mesh of a segment() result to path, in the format its extension names:\n"
         ".vtu .vtk .msh .inp .mesh .node .feb .xdmf (volume meshes), .vtp .stl .obj\n"

@@ -187,6 +187,14 @@ def check_orientation_maps():
         raise AssertionError("a constant image has no orientation")
     except ValueError:
         pass
+    seen = []
+    dscseg.orientation_maps(image, classes=2, progress=seen.append)
+    assert len(seen) >= 10 and seen == sorted(seen) and seen[-1] == 1.0, seen
+    try:
+        dscseg.orientation_maps(image, classes=2, progress=lambda f: f < 0.3)
+        raise AssertionError("a progress callback returning False stops the maps")
+    except dscseg.Cancelled:
+        pass
 
 
 def check_progress_and_interrupt(image, spacing):

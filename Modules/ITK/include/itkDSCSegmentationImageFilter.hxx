@@ -85,7 +85,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
         maps.push_back(dsc_detail::toFloatVolume(*in));
       }
       geometry = maps[0].geometry;
-      r = ::dsc::segmentProbabilities(maps, p, progress);
+      r = ::dsc::segmentProbabilities(std::move(maps), p, progress);  // the copies become the model's
     } else {
       ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInputImage(0));
       for (float x : image.voxels)

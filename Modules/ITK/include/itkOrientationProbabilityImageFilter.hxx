@@ -105,9 +105,21 @@ void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
   p.matrix = m_MatrixPhase;
   p.memoryLimitMB = m_MemoryLimit;
   ::dsc::OrientationMaps maps;
+  // The library reports between its passes, on this thread: progress, and the abort.
+  auto progress = [this](double fraction) {
+    this->UpdateProgress(static_cast<float>(0.99 * fraction));
+    if (this->GetAbortGenerateData()) {
+      ProcessAborted abort(__FILE__, __LINE__);
+      abort.SetDescription("OrientationProbabilityImageFilter: aborted");
+      throw abort;
+    }
+  };
   try {
     const ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInput());
-    ::dsc::withThreads(static_cast<int>(m_NumberOfThreads), [&] { maps = ::dsc::orientationProbabilityMaps(image, p); });
+    ::dsc::withThreads(static_cast<int>(m_NumberOfThreads),
+                       [&] { maps = ::dsc::orientationProbabilityMaps(image, p, progress); });
+  } catch (const ExceptionObject&) {
+    throw;
   } catch (const std::exception& e) {  // the library's typed errors become ITK exceptions
     itkExceptionMacro(<< e.what());
   }

@@ -356,7 +356,8 @@ std::string describeDirection(const Dir& lps, const ImageGeometry& geometry) {
   return text;
 }
 
-OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& p) {
+OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& p,
+                                           const std::function<void(double)>& progress) {
   validate(p);
   const ImageGeometry& geometry = image.geometry;
   const std::size_t n = geometry.voxelCount();
@@ -391,7 +392,13 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   OrientationMaps out;
   out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
   out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 4.0 * voxel;
-  StructureTensorField field = structureTensor(image, out.sigmaMm, out.rhoMm);
+  // Shares of the run's time, as measured at the defaults: the tensor's convolutions most.
+  constexpr double kTensorDone = 0.75, kEigenDone = 0.82, kMatrixDone = 0.86, kDirectionsDone = 0.93;
+  auto report = [&](double fraction) {
+    if (progress) progress(fraction);
+  };
+  StructureTensorField field =
+      structureTensor(image, out.sigmaMm, out.rhoMm, [&](double f) { report(kTensorDone * f); });
   const auto& tensors = field.tensors;
 
   double maxTrace = 0.0;
@@ -411,7 +418,9 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     }
   });
 
+  report(kEigenDone);
   const std::vector<float> matrix = matrixProbability(image, static_cast<double>(hi) - lo, own, p, out.rhoMm);
+  report(kMatrixDone);
 
   // The directions on the image's axes.
   std::vector<Dir> axes;
@@ -421,6 +430,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     for (const Dir& d : p.directions) axes.push_back(normalised(lpsToAxes(normalised(d), geometry.direction)));
   }
 
+  report(kDirectionsDone);
   // The maps. The direction membership needs only each voxel's direction from here on.
   if (p.membership == OrientationMembership::Direction) field = StructureTensorField{};
   const std::size_t k = axes.size();
@@ -474,6 +484,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     ++count[best];
   }
   for (const std::size_t c : count) out.fractions.push_back(static_cast<double>(c) / static_cast<double>(n));
+  report(1.0);
   return out;
 }
 

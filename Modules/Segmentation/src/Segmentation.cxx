@@ -528,7 +528,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   return r;
 }
 
-SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>& maps,
+SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps,
                                                  const SegmentationParameters& p,
                                                  const ProgressCallback& progress) {
   if (maps.size() < 2) throw ParameterError("the probability model needs at least 2 maps");
@@ -536,14 +536,16 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
   q.phases = static_cast<int>(maps.size());
   validateParameters(q, maps[0].geometry);
   const MemoryBudget budget = MemoryBudget::forRun(q.memoryLimitMB, maps[0].voxels.size() * maps.size());
-  std::vector<ImageField> fields;
   for (const FloatVolume& m : maps) {
     requireFinite(m, "probability map");
     if (!(m.geometry == maps[0].geometry))
       throw InputError("probability maps must share one geometry");
-    fields.emplace_back(m);
   }
-  DataTerm data = DataTerm::probability(fields);
+  const ImageGeometry geometry = maps[0].geometry;
+  std::vector<ImageField> fields;
+  for (FloatVolume& m : maps) fields.emplace_back(std::move(m));  // the model's own, not a copy
+  maps.clear();
+  DataTerm data = DataTerm::probability(std::move(fields));
   auto init = [&](const Complex& c) {
     std::vector<double> cost;
     tetMeanCosts(c, data, cost);
@@ -568,13 +570,13 @@ SegmentationResult segmentProbabilitiesOnThreads(const std::vector<FloatVolume>&
     }
     return best;
   };
-  auto classAt = [&](const Vec3& x) { return mostProbable([&](int k) { return fields[k].sample(x); }); };
-  std::vector<std::uint8_t> voxelClass(maps[0].voxels.size());
+  auto classAt = [&](const Vec3& x) { return mostProbable([&](int k) { return data.map(k).sample(x); }); };
+  std::vector<std::uint8_t> voxelClass(geometry.voxelCount());
   for (std::size_t i = 0; i < voxelClass.size(); ++i)
-    voxelClass[i] = static_cast<std::uint8_t>(mostProbable([&](int k) { return maps[k].voxels[i]; }));
+    voxelClass[i] = static_cast<std::uint8_t>(mostProbable([&](int k) { return data.map(k).voxel(i); }));
   Complex initial;
   {
-    const VoxelClasses classes(maps[0].geometry.size, maps[0].geometry.spacing, std::move(voxelClass));
+    const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
     initial = initialComplex(data, q, budget, classAt, classes, init);
   }
   SegmentationResult r = run(std::move(initial), data, q, budget, progress);
@@ -612,8 +614,13 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uin
 SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
                                         const SegmentationParameters& p,
                                         const ProgressCallback& progress) {
+  return segmentProbabilities(std::vector<FloatVolume>(maps), p, progress);
+}
+
+SegmentationResult segmentProbabilities(std::vector<FloatVolume>&& maps, const SegmentationParameters& p,
+                                        const ProgressCallback& progress) {
   SegmentationResult r;
-  withThreads(p.threads, [&] { r = segmentProbabilitiesOnThreads(maps, p, progress); });
+  withThreads(p.threads, [&] { r = segmentProbabilitiesOnThreads(std::move(maps), p, progress); });
   return r;
 }
 

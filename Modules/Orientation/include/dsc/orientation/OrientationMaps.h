@@ -2,23 +2,26 @@
 // matrix, when asked), summing to 1 in every voxel, for the segmentation's probability
 // model. Fibres of one grey value in bundles of different directions become phases.
 //
-// The membership of a voxel with structure tensor S (StructureTensor.h) to direction u_k:
-//   d_k = u_k^T S u_k / trace S            in [0, 1]; 0 along the fibres
+// The membership of a voxel to direction u_k is a softmax of a distance d_k
+// (OrientationMembership below: by default d_k = a (1 - (u_k . v)^2) on the voxel's own
+// fibre direction v and its anisotropy a = 1 - lambda_1 / lambda_2):
 //   P_k = exp(-(d_k - min_j d_j) / T) / sum_j exp(-(d_j - min_j d_j) / T)
-// with the temperature T. An isotropic neighbourhood (resin, noise) has d_k = 1/3 for
+// with the temperature T. An isotropic neighbourhood (resin, noise) has the same d_k for
 // every k and shares its membership evenly; a voxel without any gradient gets 1/K each.
 // With a matrix phase of probability M (below), the fibre maps are (1 - M) P_k.
 //
 // The matrix (resin) phase:
 //   Intensity   from the grey value g smoothed at matrixScaleMm: the resin is darker.
-//               M = 1 / (1 + exp((g - t) / w)) with t the two-class Otsu threshold of g
-//               and w = (mean above t - mean below t) / 8.
+//               M = 1 / (1 + exp((g - t) / w)), t the midpoint of the resin level (the
+//               darker of the image's two classes) and the fibre-rich level (the brighter
+//               of the smoothed image's two), w = (fibre level - resin level) / 8.
 //   Anisotropy  from the weakness of the orientation: M = lambda_1 / lambda_2 (the two
 //               smallest eigenvalues of S), 1 where there is no preferred direction.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,7 +90,11 @@ struct OrientationMaps {
 // limit (naming both). Deterministic for any thread count. Memory while it runs: about
 // 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
 // (tensors and each voxel's direction) plus 4 per map.
-OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters);
+// progress, when given, receives the fraction done (rising, 0..1) after each step of the
+// work (the tensor's convolutions, the directions, the maps), on the calling thread; it
+// may throw to stop the computation (the ITK filter's abort does).
+OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const OrientationParameters& parameters,
+                                           const std::function<void(double)>& progress = {});
 
 // The LPS direction at `degrees` in the plane of the image's first two axes, from the
 // first toward the second: cos(a) D e_i + sin(a) D e_j.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "dsc/image/Volume.h"
@@ -27,7 +28,10 @@ struct StructureTensorField {
 // 0 < rho (finite), InputError for an empty image. Threads: the voxel passes run in
 // parallel and the result does not depend on their number.
 // Memory: about 48 bytes per voxel beside the image while it runs, 24 in the result.
-StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, double rhoMm);
+// progress, when given, receives the fraction done (rising, 0..1) after each of the nine
+// separable convolutions, on the calling thread; it may throw to stop the computation.
+StructureTensorField structureTensor(const FloatVolume& image, double sigmaMm, double rhoMm,
+                                     const std::function<void(double)>& progress = {});
 
 // Eigenvalues (ascending) and the unit eigenvector of the smallest one, by Eigen's
 // closed-form 3x3 solver.

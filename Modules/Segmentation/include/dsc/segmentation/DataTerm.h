@@ -24,6 +24,8 @@ class DataTerm {
   int phases() const { return phases_; }
   bool isProbability() const { return !maps_.empty(); }
   const ImageField& grid() const { return isProbability() ? maps_[0] : image_; }
+  // Probability model: the map of phase k.
+  const ImageField& map(int k) const { return maps_[static_cast<std::size_t>(k)]; }
   const std::vector<double>& means() const { return means_; }
   void setMeans(std::vector<double> means) { means_ = std::move(means); }
 

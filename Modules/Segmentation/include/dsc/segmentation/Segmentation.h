@@ -188,5 +188,9 @@ double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g);
 SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,
                                         const SegmentationParameters& p,
                                         const ProgressCallback& progress = {});
+// The same, taking the maps over (they are the model's fields; `maps` is left empty):
+// one copy of the maps less for the whole run.
+SegmentationResult segmentProbabilities(std::vector<FloatVolume>&& maps, const SegmentationParameters& p,
+                                        const ProgressCallback& progress = {});
 
 }  // namespace dsc
