@@ -135,7 +135,7 @@ int run(int argc, char** argv) {
                    (options.phases == dsc::kAutoPhases ? std::string("auto") : std::to_string(options.phases)) +
                    " phases");
   progress.stage(0.0, 0.05, false);
-  const LoadedInput input = loadInput(options);
+  LoadedInput input = loadInput(options);
   const auto& series = input.image.info.allSeries;
   if (series.size() > 1 && options.seriesUid.empty() && !options.info && !options.quiet)
     std::cerr << "DSCSegmentation: note: " << series.size() << " series in " << options.input << "; segmenting "

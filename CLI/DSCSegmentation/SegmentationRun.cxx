@@ -45,7 +45,7 @@ class ProgressObserver : public itk::Command {
 
 }  // namespace
 
-SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInput& input,
+SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& input,
                                    ProgressReporter* progress, std::vector<FloatVolume>* computedMaps,
                                    bool returnMaps) {
   using Filter = itk::DSCSegmentationImageFilter<FloatImage>;
@@ -64,6 +64,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
                                                 : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
   std::vector<FloatImage::Pointer> mapImages;
+  FloatImage::Pointer image;  // the rescaled input, while the run lasts
   if (computedMaps) {  // each map lives on as the filter's input only
     filter->SetUseProbabilityInputs(true);
     for (std::size_t k = 0; k < computedMaps->size(); ++k) {
@@ -72,7 +73,9 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
       filter->SetInput(static_cast<unsigned>(k), mapImages.back());
     }
   } else if (o.probability.empty()) {
-    filter->SetInput(detail::toItk(input.rescaled));
+    image = detail::toItk(input.rescaled);
+    input.rescaled.voxels = std::vector<float>{};  // lives on as the filter's input only
+    filter->SetInput(image);
     if (input.padding.found) {  // 0 = padding, outside the model
       LabelVolume inside;
       inside.geometry = input.rescaled.geometry;
@@ -124,6 +127,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, const LoadedInp
   out.measures = filter->GetMeshOutput()->GetMeasures();
   out.labels = detail::fromItk(*filter->GetLabelOutput());
   filter = nullptr;
+  if (image) input.rescaled = detail::fromItk(*image);
   for (std::size_t k = 0; k < mapImages.size(); ++k) {
     if (returnMaps) (*computedMaps)[k] = detail::fromItk(*mapImages[k]);
     mapImages[k] = nullptr;

@@ -27,9 +27,10 @@ struct SegmentationOutput {
 // which must share the input's grid and lie in [0, 1], or the maps made in this run,
 // `computedMaps`, when not null). Reports the filter's progress as the current stage of
 // `progress` (may be null). Throws Cancelled when a cancel signal stopped the filter.
-// computedMaps are emptied while the model holds them (one copy fewer of every map for
-// the run); with returnMaps they are given back after it, otherwise left empty.
-SegmentationOutput runSegmentation(const SegmentationOptions& options, const LoadedInput& input,
+// The intensity model's input.rescaled and computedMaps are emptied while the model
+// holds them (one copy fewer of the image, or of every map, for the run); the image is
+// given back after it, the maps with returnMaps (otherwise they are left empty).
+SegmentationOutput runSegmentation(const SegmentationOptions& options, LoadedInput& input,
                                    ProgressReporter* progress, std::vector<FloatVolume>* computedMaps = nullptr,
                                    bool returnMaps = false);
 
