@@ -86,6 +86,35 @@ std::string safeName(const std::string& text, const std::string& fallback) {
   return out;
 }
 
+namespace {
+
+// The file name without a volume format's extension, or "" for any other file.
+std::string volumeStem(const fs::path& file) {
+  const std::string name = file.filename().string();
+  for (const char* e : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd", ".tif", ".tiff"}) {
+    const std::string ext = e;
+    if (name.size() > ext.size() && name.compare(name.size() - ext.size(), std::string::npos, ext) == 0)
+      return name.substr(0, name.size() - ext.size());
+  }
+  return "";
+}
+
+// One volume file as a case, its folder named for the file (made unique by `stems`).
+void addVolume(const fs::path& file, const fs::path& out, std::map<std::string, int>& stems,
+               std::vector<BatchCase>& cases) {
+  std::error_code ec;
+  BatchCase c;
+  c.volume = file.string();
+  const std::string stem = volumeStem(file);
+  std::string name = safeName(stem.empty() ? file.filename().string() : stem, "volume");
+  if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
+  c.outputDir = (out / "volumes" / name).string();
+  setEstimate(c, static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2);
+  cases.push_back(std::move(c));
+}
+
+}  // namespace
+
 std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
                                     const DicomInventoryParameters& p) {
   std::error_code ec;
@@ -96,10 +125,14 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
     return cases;
   }
   if (!fs::is_regular_file(input, ec)) throw InputError(input + ": no such file or directory");
+  std::map<std::string, int> stems;
+  if (!volumeStem(input).empty()) {  // one volume: a batch of one case
+    addVolume(input, out, stems, cases);
+    return cases;
+  }
   std::ifstream list(input);
   if (!list) throw InputError(input + ": cannot be read");
   const fs::path base = fs::path(input).parent_path();
-  std::map<std::string, int> stems;
   std::string line;
   for (int number = 1; std::getline(list, line); ++number) {
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
@@ -113,19 +146,7 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
     if (fs::is_directory(entry, ec)) {
       addSeries(entry.string(), out, p, cases);
     } else if (fs::is_regular_file(entry, ec)) {
-      BatchCase c;
-      c.volume = entry.string();
-      std::string stem = entry.filename().string();
-      for (const char* ext : {".nii.gz", ".nrrd", ".nhdr", ".nii", ".mha", ".mhd", ".tif", ".tiff"})
-        if (stem.size() > std::string(ext).size() && stem.compare(stem.size() - std::string(ext).size(), std::string::npos, ext) == 0) {
-          stem.erase(stem.size() - std::string(ext).size());
-          break;
-        }
-      std::string name = safeName(stem, "volume");
-      if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
-      c.outputDir = (out / "volumes" / name).string();
-      setEstimate(c, static_cast<std::uint64_t>(fs::file_size(entry, ec)) / 2);
-      cases.push_back(std::move(c));
+      addVolume(entry, out, stems, cases);
     } else {
       throw InputError(where + ": " + entry.string() + ": no such file or directory");
     }

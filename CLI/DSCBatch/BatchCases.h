@@ -1,5 +1,5 @@
 // The cases of a batch: every DICOM series below a folder (or below each folder of a
-// list file), and every volume file a list names; each with its output folder and a
+// list file), and every volume file a list names (or the one volume given); each with its output folder and a
 // decision (segment it, or skip it and why).
 #pragma once
 
@@ -32,7 +32,8 @@ struct BatchCase {
 // other byte '_', at most 64 characters, never "", "." or "..".
 std::string safeName(const std::string& text, const std::string& fallback);
 
-// INPUT is a folder (searched for DICOM series) or a text file of paths, one per line
+// INPUT is a folder (searched for DICOM series), one volume file (by its extension:
+// .nrrd .nhdr .nii .nii.gz .mha .mhd .tif .tiff) or a text file of paths, one per line
 // (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
 // folder or a volume file. Throws InputError for a missing input, an unreadable list
 // entry, or an output folder inside an input folder (outputs must not be written

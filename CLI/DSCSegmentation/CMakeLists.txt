@@ -37,4 +37,6 @@ dscseg_warnings(DSCSegmentation)
 # "Additional module paths" (Documentation/Slicer.md). Slicer runs every executable
 # there with --xml; on Linux the name must have no '.'.
 install(TARGETS DSCSegmentation RUNTIME DESTINATION lib/DSCSeg/cli-modules)
+# And on the PATH, beside DSCBatch, which runs it for every case.
+install(TARGETS DSCSegmentation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/Documentation/Slicer.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -1,5 +1,6 @@
 # Projects of DSCSeg users, built against an install of this tree in a temporary prefix:
-# an ITK pipeline with the segmentation filter, and the engine alone.
+# an ITK pipeline with the segmentation filter, and the engine alone; and the installed
+# programs and Python module, run from such a prefix.
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME External.EngineOnly
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/EngineOnly
@@ -8,9 +9,12 @@ add_test(NAME External.ItkPipeline
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/ItkPipeline
                  -DWORK=${work}/itk "-DRUN=segment_nrrd;${work}/phantom.nrrd;${work}/itk/mesh.vtu;3"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/RunExternalProject.cmake)
+add_test(NAME External.InstalledPrograms
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK=${work}/installed
+                 -DEXPECT_PYTHON=$<TARGET_EXISTS:dscseg> -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckInstalledPrograms.cmake)
 add_test(NAME External.Phantom COMMAND DSCPhantom ${work}/phantom.nrrd ${work}/phantom_labels.nrrd --size 24)
 set_tests_properties(External.Phantom PROPERTIES FIXTURES_SETUP external_phantom)
 set_tests_properties(External.ItkPipeline PROPERTIES FIXTURES_REQUIRED external_phantom)
 # Both install into the same build tree's prefix folders of their own; they compile a
 # project each (the ITK one takes about a minute on two cores).
-set_tests_properties(External.EngineOnly External.ItkPipeline PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(External.EngineOnly External.ItkPipeline External.InstalledPrograms PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -344,6 +344,13 @@ TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {
   const std::string table = dsc::test::readBytes((out / "summary.csv").string());
   EXPECT_NE(table.find(",done,"), std::string::npos) << table;
 
+  // One volume given as INPUT is a batch of one case.
+  const fs::path single = outRoot.path() / "single";
+  r = runCommand(quote(kBatch) + " " + quote(in.file("knee.nrrd")) + " " + quote(single.string()) +
+                 " --quiet --phases 3");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(single / "volumes" / "knee" / "mesh.vtu"));
+
   dsc::test::writeBytes(in.file("bad.txt"), "knee.nrrd\nmissing.nrrd\n");
   r = runCommand(quote(kBatch) + " " + quote(in.file("bad.txt")) + " " + quote((outRoot.path() / "p").string()));
   EXPECT_EQ(r.exitCode, 1) << r.output;
