@@ -14,6 +14,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/export/MeshExport.h"
+#include "dsc/export/PhasePalette.h"
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/image/ProbabilityMaps.h"
 #include "dsc/mesh/Measures.h"
@@ -221,7 +222,10 @@ dsc::TetMesh meshOf(const py::dict& result, const std::vector<std::string>& phas
   m.labels.assign(labels.data(), labels.data() + labels.size());
   for (const int l : m.labels)
     if (l < 0 || l > 255) throw py::value_error("labels must lie in 0..255");
-  for (const std::string& name : phaseNames) m.phases.push_back({name, {1, 1, 1, 1}});
+  // Every label named and coloured as the command line does (PhasePalette.h).
+  int count = static_cast<int>(phaseNames.size());
+  for (const int l : m.labels) count = std::max(count, l + 1);
+  m.phases = dsc::defaultPhases(count, phaseNames);
   return m;
 }
 

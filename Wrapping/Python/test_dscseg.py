@@ -129,6 +129,11 @@ def check_measurements_and_exports(out, box):
         grid = reader.GetOutput()
         assert grid.GetNumberOfCells() == len(out["tetrahedra"]), grid.GetNumberOfCells()
         assert grid.GetCellData().GetArray("labels").GetRange() == (0.0, 2.0)
+        # Named phases keep the palette's colours, one per label, as the command line's.
+        colours = grid.GetCellData().GetArray("colors")
+        cell_labels = grid.GetCellData().GetArray("labels")
+        by_label = {int(cell_labels.GetTuple1(t)): colours.GetTuple4(t) for t in range(grid.GetNumberOfCells())}
+        assert len(set(by_label.values())) == 3, by_label
         dscseg.write(out, os.path.join(d, "m.msh"))
         back = meshio.read(os.path.join(d, "m.msh"))
         assert len(back.cells_dict["tetra"]) == len(out["tetrahedra"])
