@@ -17,6 +17,8 @@ std::string commandLineError(const std::string& error, const std::string& argId)
     if (arg.rfind(tag, 0) == 0) arg = arg.substr(std::string(tag).size());
   if (error.rfind("Couldn't find match for argument", 0) == 0)
     return (arg.rfind("-", 0) == 0 ? "unknown option " : "unexpected argument ") + arg + " (see --help)";
+  const std::string missing = "Required argument missing: ";
+  if (error.rfind(missing, 0) == 0) return "missing " + error.substr(missing.size()) + " (see --help)";
   return arg.empty() || arg == " " ? error : error + " (" + arg + ")";
 }
 

@@ -26,6 +26,8 @@ class SectionedHelp : public TCLAP::StdOutput {
   // follows it too.
   SectionedHelp(std::string synopsis, std::vector<HelpGroup> groups, std::vector<std::string> examples);
   void usage(TCLAP::CmdLineInterface& cmd) override;
+  // "NAME version V", the program named as invoked (not by its path).
+  void version(TCLAP::CmdLineInterface& cmd) override;
 
  private:
   std::string synopsis_;

@@ -30,6 +30,7 @@
 #include "SegmentationProcess.h"
 #include "CommaList.h"
 #include "ErrorReporting.h"
+#include "Version.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/SystemMemory.h"
@@ -46,7 +47,8 @@ const char* const kUsage =
     "Usage: DSCBatch INPUT OUTPUT_DIR [batch options] [segmentation options]\n"
     "\n"
     "Segments every DICOM series found below INPUT (a folder, any depth), or every\n"
-    "folder and volume file named in INPUT (a text or CSV file, one path per line), with\n"
+    "folder and volume file named in INPUT (a text or CSV file, one path per line), or\n"
+    "the one volume file INPUT is (by its extension), with\n"
     "DSCSegmentation, one case at a time or --jobs at once. Each case gets a folder\n"
     "OUTPUT_DIR/<PatientID>/<StudyInstanceUID>/<SeriesInstanceUID>/ (volumes:\n"
     "OUTPUT_DIR/volumes/<name>/) with mesh.vtu, labels.nrrd and labels.ctbl, stats.json,\n"
@@ -73,6 +75,7 @@ const char* const kUsage =
     "                        mesh, node, feb, xdmf, vtp, stl, obj\n"
     "  --quiet               No progress line\n"
     "  --help                This text\n"
+    "  --version             The version\n"
     "\n"
     "Segmentation options (--phases, --alpha, --edge-length, --init, --fem-quality, ...)\n"
     "are passed to every case as given; see DSCSegmentation --help. The outputs are\n"
@@ -125,6 +128,9 @@ Options parse(int argc, char** argv) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
+      std::exit(0);
+    } else if (a == "--version") {
+      std::cout << "DSCBatch version " << dsc::cli::kVersion << std::endl;
       std::exit(0);
     }
   std::size_t i = 0;

@@ -71,6 +71,15 @@ PhantomCommandLine parse(int argc, char** argv) {
     out.exitNow = true;
     return out;
   } catch (const TCLAP::ArgException& e) {
+    // TCLAP takes an unknown option for a missing positional argument: name the option.
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg.rfind("--", 0) != 0) continue;
+      const std::string name = arg.substr(2, arg.find('=') == std::string::npos ? std::string::npos : arg.find('=') - 2);
+      bool known = false;
+      for (const TCLAP::Arg* a : cmd.getArgList()) known = known || a->getName() == name;
+      if (!known) throw dsc::ParameterError("unknown option " + arg.substr(0, arg.find('=')) + " (see --help)");
+    }
     throw dsc::ParameterError(dsc::cli::commandLineError(e.error(), e.argId()));
   }
   out.imagePath = image.getValue();

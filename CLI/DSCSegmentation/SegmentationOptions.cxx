@@ -2,6 +2,7 @@
 
 #include <tclap/CmdLine.h>
 
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -27,6 +28,10 @@ namespace {
 class GroupedHelp : public TCLAP::StdOutput {
  public:
   void usage(TCLAP::CmdLineInterface& cmd) override { std::cout << helpText(cmd.getProgramName()); }
+  void version(TCLAP::CmdLineInterface& cmd) override {
+    std::cout << std::filesystem::path(cmd.getProgramName()).filename().string() << " version " << cmd.getVersion()
+              << std::endl;
+  }
 };
 
 void requireInRange(const ParameterRange& r, double v, const char* option, const char* note) {
@@ -175,8 +180,10 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
 
   o.input = a.text("inputVolume");
   o.output = a.text("outputMesh");
-  // TCLAP fills the optional OUTPUT with an unknown option when none is given (--info).
-  if (o.output.rfind("--", 0) == 0) throw ParameterError("unknown option " + o.output + " (see --help)");
+  // TCLAP fills an optional positional argument with an unknown option where none is
+  // given (INPUT, or OUTPUT with --info).
+  for (const std::string* positional : {&o.input, &o.output})
+    if (positional->rfind("--", 0) == 0) throw ParameterError("unknown option " + *positional + " (see --help)");
   o.info = a.flag("info");
   if (o.output.empty() && !o.info)
     throw ParameterError("missing OUTPUT.vtu, the mesh to write (--info alone describes the input; see --help)");

@@ -130,6 +130,28 @@ TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --window 5", "--window");
   // Without OUTPUT (--info), an unknown option must not pass for the mesh's name.
   expectError(quote(dir.file("x.nrrd")) + " --info --no-such-option", "unknown option --no-such-option");
+  // Nor, alone, for the input's.
+  expectError("--no-such-option", "unknown option --no-such-option");
+  // DSCPhantom too names the option, not the argument it stood for.
+  for (const std::string& arguments : {std::string("--no-such-option"), quote(dir.file("a.nrrd")) + " " +
+                                                                            quote(dir.file("b.nrrd")) + " --sise 20"}) {
+    const CommandResult r = runCommand(quote(kPhantom) + " " + arguments);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_EQ(r.output.rfind("DSCPhantom: error: unknown option --", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  const CommandResult missing = runCommand(quote(kPhantom) + " " + quote(dir.file("a.nrrd")));
+  EXPECT_EQ(missing.output, "DSCPhantom: error: missing labels (see --help)\n");
+  EXPECT_EQ(dsc::test::fileCount(dir.path()), 0u);
+}
+
+TEST(CLI, VersionNamesTheProgram) {
+  for (const char* program : {"DSCSegmentation", "DSCPhantom", "DSCBatch"}) {
+    const CommandResult r = runCommand(quote(dsc::test::binDir() + "/" + program) + " --version");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.rfind(std::string(program) + " version ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
 }
 
 TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
