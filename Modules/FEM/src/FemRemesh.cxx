@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/mesh/FaceMatching.h"
+#include "dsc/mesh/Geometry.h"
 
 namespace dsc {
 
@@ -18,26 +20,18 @@ namespace {
 
 using Point = std::array<double, 3>;
 
+// Six times the signed volume: the engine's predicate (Geometry.h).
 double signedVolume6(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  return orient3d(Vec3(a[0], a[1], a[2]), Vec3(b[0], b[1], b[2]), Vec3(c[0], c[1], c[2]), Vec3(d[0], d[1], d[2]));
 }
 
-// The vertices of face i of a tetrahedron: the three corners other than i.
-std::array<int, 3> faceOf(const std::array<int, 4>& t, int i) {
+// The sorted vertices of face i (opposite corner i) of tetrahedron t.
+std::array<int, 3> sortedFace(const std::array<int, 4>& t, int i) {
   std::array<int, 3> f{};
-  int k = 0;
-  for (int j = 0; j < 4; ++j)
-    if (j != i) f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(j)];
+  for (std::size_t k = 0; k < 3; ++k) f[k] = t[static_cast<std::size_t>(kFaceVertex[i][k])];
+  std::sort(f.begin(), f.end());
   return f;
 }
-
-struct FaceUse {
-  std::array<int, 3> key;  // sorted vertex indices
-  int tet;
-};
 
 struct DisjointSets {
   explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -121,38 +115,25 @@ TetMesh remeshForFem(const TetMesh& input, const FemRemeshParameters& given, Fem
   }
   const TetMesh& mesh = parameters.gradeBoundary ? graded : input;
 
-  // Every face with the tetrahedra that use it.
-  std::vector<FaceUse> faces;
-  faces.reserve(mesh.tets.size() * 4);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int i = 0; i < 4; ++i) {
-      std::array<int, 3> k = faceOf(mesh.tets[t], i);
-      std::sort(k.begin(), k.end());
-      faces.push_back({k, static_cast<int>(t)});
-    }
-  std::sort(faces.begin(), faces.end(), [](const FaceUse& a, const FaceUse& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-  });
-
-  // Facets (interfaces and boundary) and the face-connected same-label components.
+  // Facets (interfaces and boundary, in the order of their sorted vertices) and the
+  // face-connected same-label components, from the engine's face table.
+  std::vector<std::array<Index, 4>> across;
+  if (!matchFaces(mesh.tets, mesh.points.size(), nullptr, across))
+    throw ParameterError("remeshForFem: a face is shared by more than two tetrahedra");
   std::vector<std::array<int, 3>> facets;
   DisjointSets components(mesh.tets.size());
-  for (std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
-    if (j - i > 2)
-      throw ParameterError("remeshForFem: a face is shared by " + std::to_string(j - i) + " tetrahedra");
-    if (j - i == 1) {
-      facets.push_back(faces[i].key);
-    } else {
-      const int a = faces[i].tet, b = faces[i + 1].tet;
-      if (mesh.labels[static_cast<std::size_t>(a)] != mesh.labels[static_cast<std::size_t>(b)])
-        facets.push_back(faces[i].key);
-      else
-        components.unite(a, b);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const Index n = across[t][static_cast<std::size_t>(i)];
+      if (n == kNoIndex) {
+        facets.push_back(sortedFace(mesh.tets[t], i));
+      } else if (static_cast<std::size_t>(n) > t) {  // each shared face once
+        if (mesh.labels[t] != mesh.labels[static_cast<std::size_t>(n)]) facets.push_back(sortedFace(mesh.tets[t], i));
+        else components.unite(static_cast<int>(t), static_cast<int>(n));
+      }
     }
-    i = j;
-  }
+  std::sort(facets.begin(), facets.end());
+  across = {};
 
   if (report) report->facets = static_cast<long>(facets.size());
 

@@ -22,9 +22,6 @@ namespace {
 using Point = std::array<double, 3>;
 using Tetra = std::array<int, 4>;
 constexpr double kDegree = kPi / 180.0;
-// The engine's edge order of tetDihedralAngles: edge (i, j) with the other corners k, l;
-// its two faces are those opposite k and l.
-constexpr int kEdgeCorners[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
 
 Vec3 vec(const Point& p) { return {p[0], p[1], p[2]}; }
 double orient(const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -89,8 +86,8 @@ bool isForced(const TetMesh& m, const FaceSet& constrained, std::size_t t, doubl
   for (std::size_t k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.tets[t][k])];
   const std::array<double, 6> angles = dihedralAngles(p);
   for (std::size_t e = 0; e < 6; ++e)
-    if (angles[e] < minAngle && constrained.count(faceOf(m.tets[t], kEdgeCorners[e][2])) &&
-        constrained.count(faceOf(m.tets[t], kEdgeCorners[e][3])))
+    if (angles[e] < minAngle && constrained.count(faceOf(m.tets[t], kTetEdgeCorners[e][2])) &&
+        constrained.count(faceOf(m.tets[t], kTetEdgeCorners[e][3])))
       return true;
   return false;
 }

@@ -7,16 +7,14 @@ namespace dsc {
 std::array<double, 6> tetDihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c,
                                         const Vec3& d) {
   const Vec3* p[4] = {&a, &b, &c, &d};
-  static constexpr int kEdge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                      {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
   std::array<double, 6> out{};
   for (int e = 0; e < 6; ++e) {
-    const Vec3& pi = *p[kEdge[e][0]];
-    const Vec3 edge = *p[kEdge[e][1]] - pi;
+    const Vec3& pi = *p[kTetEdgeCorners[e][0]];
+    const Vec3 edge = *p[kTetEdgeCorners[e][1]] - pi;
     // The normals of the two faces at the edge, both taken perpendicular to it, enclose
     // the interior angle between the half-planes towards the two other vertices.
-    const Vec3 n1 = edge.cross(*p[kEdge[e][2]] - pi);
-    const Vec3 n2 = edge.cross(*p[kEdge[e][3]] - pi);
+    const Vec3 n1 = edge.cross(*p[kTetEdgeCorners[e][2]] - pi);
+    const Vec3 n2 = edge.cross(*p[kTetEdgeCorners[e][3]] - pi);
     const double den = n1.norm() * n2.norm();
     const double cs = den > 0.0 ? std::clamp(n1.dot(n2) / den, -1.0, 1.0) : 1.0;
     out[e] = std::acos(cs);

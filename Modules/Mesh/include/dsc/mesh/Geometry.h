@@ -32,6 +32,11 @@ inline double tetQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   return 6.0 * std::sqrt(2.0) * tetVolume(a, b, c, d) / (l2 * std::sqrt(l2));
 }
 
+// The six edges of a tetrahedron in the order of tetDihedralAngles: corners (i, j) of
+// the edge, then the other two (k, l); the edge's two faces are those opposite k and l.
+inline constexpr int kTetEdgeCorners[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                              {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
 // The six dihedral angles (radians) of a tetrahedron, at edges 01, 02, 03, 12, 13, 23.
 std::array<double, 6> tetDihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c,
                                         const Vec3& d);
