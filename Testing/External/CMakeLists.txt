@@ -15,6 +15,6 @@ add_test(NAME External.InstalledPrograms
 add_test(NAME External.Phantom COMMAND DSCPhantom ${work}/phantom.nrrd ${work}/phantom_labels.nrrd --size 24)
 set_tests_properties(External.Phantom PROPERTIES FIXTURES_SETUP external_phantom)
 set_tests_properties(External.ItkPipeline PROPERTIES FIXTURES_REQUIRED external_phantom)
-# Both install into the same build tree's prefix folders of their own; they compile a
-# project each (the ITK one takes about a minute on two cores).
+# Each installs into a prefix folder of its own; two compile a project against it (the
+# ITK one is the longest test to build), so they run alone.
 set_tests_properties(External.EngineOnly External.ItkPipeline External.InstalledPrograms PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -539,7 +539,7 @@ TEST_F(CLIBadInput, NonOrthonormalDirectionIsRefused) {
   expectInputError(path, "not orthonormal");
 }
 
-// Inputs whose trouble used to be reported as something else.
+// Inputs whose trouble could pass for something else: the message names the real one.
 TEST_F(CLIBadInput, OddInputsAreNamedForWhatTheyAre) {
   const std::string bilevel = dir.file("b1.tif");
   writeTiff(bilevel, {{1, 1}, {1, 1}, {1, 1}});

@@ -110,9 +110,8 @@ TEST(CLISurfaceAccuracy, InterfaceVerticesLieOnThePhantomSurfacesInWorldCoordina
               dist.size(), median, p95, worst);
   RecordProperty("median_mm", std::to_string(median));
   RecordProperty("p95_mm", std::to_string(p95));
-  // Measured (seed 1, deterministic): median 0.23 mm, 95th percentile 0.72 mm, max 2.9 mm;
-  // with a graded initial mesh 0.24 / 1.09 / 3.1 mm. Against a phantom shifted by one
-  // voxel (0.8 mm) the median is 0.44 mm, with the identity direction 16 mm: both fail.
+  // The bounds tell a right mesh from one a voxel off (0.8 mm) or in the wrong frame
+  // (identity direction): both of those fail the median bound.
   EXPECT_LT(median, 0.4);
   EXPECT_LT(p95, 1.5);
 }

@@ -376,7 +376,7 @@ TEST(ImageReader, NiftiOrientationsThatHangTheReaderAreRefused) {
 }
 
 // A few bytes under a header announcing a large volume: refused before ITK allocates it
-// (NrrdIO took 4 GB and 11 s to find a 100-byte file short).
+// (NrrdIO would allocate the whole volume before finding the file short).
 TEST(ImageReader, NrrdDataShorterThanItsHeaderAnnouncesIsRefusedBeforeAllocating) {
   dsc::test::TempDir dir;
   const std::string head = "NRRD0004\ntype: float\ndimension: 3\nsizes: 1000 1000 1000\nendian: little\n";

@@ -65,7 +65,7 @@ TEST(MeshFairing, NoisyPlaneGetsFlatter) {
   EXPECT_GT(s.movedVertices, 0);
   EXPECT_EQ(s.unfinished, 0);
   const double after = meanInterfaceDistance(c, phi);
-  // One filtering pass removes about 40 % of white vertex noise (measured 0.59).
+  // One filtering pass removes a good part of white vertex noise.
   EXPECT_LT(after, 0.7 * before) << "before " << before << " after " << after;
   // The sheet is not pushed to one side: label 1 keeps its volume to a small fraction of
   // the jitter's volume scale (area 1 x amplitude).

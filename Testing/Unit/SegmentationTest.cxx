@@ -286,8 +286,8 @@ TEST(Segmentation, FivePhases) {
 
 // The sub-voxel figure in small: on a partial-volume phantom under strong noise the
 // interface fairing brings the interface vertices closer to the analytic surfaces
-// (mean of the nearer phase's |signed distance|; 97^3: 0.254 -> 0.203 mm) and moves the
-// voxel labels by little either way (97^3: +0.10 points, here -0.04); the complex stays valid.
+// (mean of the nearer phase's |signed distance|) and moves the voxel labels by little
+// either way (Benchmarks.md, "Sub-voxel interfaces"); the complex stays valid.
 TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
   PhantomParameters pp = smallPhantom(3, 0.1, 64);
   pp.supersampling = 4;
@@ -490,7 +490,7 @@ TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
   sp.freezeDisplacement = 0.05;
   const SegmentationResult active = segmentIntensity(ph.image, sp, counter(movesActive));
   EXPECT_TRUE(validateComplex(active.complex).ok());
-  EXPECT_LT(movesActive, movesAll * 9 / 10);  // measured: 0.81
+  EXPECT_LT(movesActive, movesAll * 9 / 10);
   EXPECT_NEAR(correctFraction(active.voxels.labels, ph.labels), correctFraction(all.voxels.labels, ph.labels),
               2e-4);
   sp.freezeDisplacement = -0.1;

@@ -118,9 +118,9 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
   for (Index v = 0; v < nv; ++v)
     movable[v] = inc.begin(v) != inc.end(v) && !c.isJunction(Vertex(v)) && !c.isBoxVertex(Vertex(v));
   // Sheets meet at a junction at the angles the data and the area term set there;
-  // fairing the ring around a junction vertex sharpens the wedges between its sheets (the
-  // FEM pass then found 9.3 degree wedges at 48^3 it could not mend) and moved voxels to
-  // the wrong phase. The ring stays.
+  // fairing the ring around a junction vertex would sharpen the wedges between its sheets
+  // into slivers the FEM pass cannot mend, and move voxels to the wrong phase. The ring
+  // stays.
   for (Index v = 0; v < nv; ++v)
     if (inc.begin(v) != inc.end(v) && c.isJunction(Vertex(v)))
       for (Index k = inc.begin(v); k < inc.end(v); ++k)

@@ -138,8 +138,8 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
   // Flat interface parts keep edges up to 3 L that the coarsening gives them (the same
-  // flatness bound); curved ones are split beyond 2 L as before. (4 L made the meshes
-  // smaller still, but left flat slivers the FEM pass could not remove at 48^3.)
+  // flatness bound); curved ones are split beyond 2 L. Longer flat edges leave slivers on
+  // flat interfaces that the FEM pass cannot remove.
   DeformParameters deformParameters = p.deform;
   if (p.coarseningInterval > 0 && p.coarsening.interface && deformParameters.repair.flatInterfaceEdge == 0.0) {
     deformParameters.repair.flatCurvature = p.coarsening.maxMeanCurvature / s0;
@@ -339,8 +339,8 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
 // 2 voxel lengths for a sharp image in which an equilateral interface triangle of that
 // edge tells the two closest phases apart at 3 sigma by its mean intensity (c sqrt(area
 // / voxel area) >= 3 sigma) and whose lattice at that edge stays within the budget, 3
-// otherwise. (Measured on the variance-0.05 phantom: edges of 2.05 and 2.2 voxels gave 791
-// and 881 wrong voxels against 704 at 2, so the choice is between whole voxel lengths.)
+// otherwise. Edges between whole voxel lengths do worse than either (Benchmarks.md, the
+// image model).
 double defaultEdgeLength(const ImageModelEstimate& m, const ImageGeometry& g) {
   const double s0 = std::cbrt(g.spacing[0] * g.spacing[1] * g.spacing[2]);
   const double fine = 2.0;

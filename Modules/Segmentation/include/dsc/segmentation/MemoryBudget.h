@@ -1,7 +1,7 @@
-// The memory a segmentation may take, and what a mesh of a given size takes. Peaks of
-// this implementation, measured with /usr/bin/time on phantoms of 100^3 and 160^3 voxels
-// at edge lengths 1 to 3 voxels, stay below 40 MB + 24 bytes per voxel + 200 bytes per
-// tetrahedron (the complex, its attributes, the voxel labels and the exported copy).
+// The memory a segmentation may take, and what a mesh of a given size takes: 40 MB + 24
+// bytes per voxel + 200 bytes per tetrahedron (the complex, its attributes, the voxel
+// labels and the exported copy), an upper bound of the run's peak at edge lengths of 1 to
+// 3 voxels.
 #pragma once
 
 #include <cstdint>

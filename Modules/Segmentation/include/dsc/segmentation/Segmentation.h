@@ -84,8 +84,8 @@ struct SegmentationParameters {
   // ones below counting 0) stays below stopDisplacement (voxel lengths; the paper's
   // 0.01) for stopCalmIterations iterations in a row, or when the
   // energy has not dropped by stopEnergyChange (relative) within the last stopWindow
-  // iterations. On noisy images the energy keeps creeping down by ~0.01 % per
-  // iteration as the interface jitters; 0.1 % per 10 iterations ends that plateau.
+  // iterations: on noisy images the energy keeps creeping down as the interface
+  // jitters, and this rule ends that plateau.
   double stopDisplacement = 0.01;
   // The active set: an interface vertex whose step this iteration is shorter than this
   // (voxel lengths) stays where it is, and its star is not repaired. Its adaptive step
