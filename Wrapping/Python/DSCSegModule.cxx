@@ -59,16 +59,37 @@ dsc::FloatVolume volumeOf(const FloatArray& a, const dsc::ImageGeometry& g, cons
 
 // The CLI's checks and rescaling of an intensity image: finite values, some contrast,
 // min-max onto [0, 1].
-void prepareIntensities(dsc::FloatVolume& v, bool rescale) {
+// rescale: "minmax", "percentile" or "window" (the CLI's --rescale, with `window` and
+// `percentiles` as its --window and --percentiles), True for "minmax", False for none (the
+// values must then lie in [0, 1] already).
+void prepareIntensities(dsc::FloatVolume& v, const py::object& rescale, const std::optional<std::array<double, 2>>& window,
+                        const std::array<double, 2>& percentiles) {
   for (float x : v.voxels)
     if (!std::isfinite(x)) throw dsc::InputError("image: NaN or infinite voxels");
-  if (rescale) {
-    v = dsc::applyWindow(v, dsc::rescaleWindow(v, dsc::RescaleSettings{}));  // InputError without contrast
+  dsc::RescaleSettings settings;
+  if (py::isinstance<py::bool_>(rescale)) {
+    if (!rescale.cast<bool>()) {
+      if (window) throw dsc::ParameterError("window: only with rescale='window'");
+      const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
+      if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
+      if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
+      return;
+    }
+  } else if (py::isinstance<py::str>(rescale)) {
+    settings.method = dsc::parseRescaleMethod(rescale.cast<std::string>());
   } else {
-    const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
-    if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
-    if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
+    throw dsc::ParameterError("rescale: 'minmax', 'percentile', 'window', True or False");
   }
+  settings.lowPercentile = percentiles[0];
+  settings.highPercentile = percentiles[1];
+  if (settings.method == dsc::RescaleMethod::Window) {
+    if (!window) throw dsc::ParameterError("rescale='window' needs window=(low, high) in the image's units");
+    settings.windowLow = (*window)[0];
+    settings.windowHigh = (*window)[1];
+  } else if (window) {
+    throw dsc::ParameterError("window: only with rescale='window'");
+  }
+  v = dsc::applyWindow(v, dsc::rescaleWindow(v, settings));  // InputError without contrast
 }
 
 py::dict measurementsOf(const dsc::Complex& c) {
@@ -107,8 +128,10 @@ py::dict statsOf(const dsc::SegmentationStats& s) {
 
 py::dict segment(const py::object& input, int phases, double alpha, double edgeLength, int maxIterations,
                  std::array<double, 3> spacing, std::array<double, 3> origin, std::array<double, 9> direction,
-                 bool rescale, const std::string& init, bool fairing, const std::string& sampling, int threads,
-                 double memoryLimitMB, const std::optional<py::function>& progress) {
+                 const py::object& rescale, const std::optional<std::array<double, 2>>& window,
+                 const std::array<double, 2>& percentiles, const std::string& init, bool fairing,
+                 const std::string& sampling, int threads, double memoryLimitMB,
+                 const std::optional<py::function>& progress) {
   const dsc::ImageGeometry g = geometryOf(spacing, origin, direction);
   // An array: intensities. A list or tuple of arrays: one probability map per phase.
   const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
@@ -126,7 +149,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
     phases = static_cast<int>(maps.size());
   } else {
     image = volumeOf(input.cast<FloatArray>(), g, "image");
-    prepareIntensities(image, rescale);
+    prepareIntensities(image, rescale, window, percentiles);
   }
   dsc::SegmentationParameters p;
   p.phases = phases;
@@ -331,7 +354,10 @@ PYBIND11_MODULE(dscseg, m) {
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
-        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("rescale") = true,
+        py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
+        py::arg("rescale") = dsc::rescaleMethodName(dsc::RescaleSettings{}.method), py::arg("window") = py::none(),
+        py::arg("percentiles") =
+            std::array<double, 2>{dsc::RescaleSettings{}.lowPercentile, dsc::RescaleSettings{}.highPercentile},
         py::arg("init") = d.initialisation == dsc::Initialisation::Otsu ? "otsu" : "mixture",
         py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = "auto", py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
@@ -344,6 +370,9 @@ PYBIND11_MODULE(dscseg, m) {
         "cannot tell apart), sampling and edge_length_used (what the defaults became),\n"
         "measurements (volumes in mm^3 per label, interface_areas as (a, b, mm^2),\n"
         "junction_lengths as (labels, mm), junction_length, components per label) and stats.\n"
+        "rescale = minmax, percentile (the percentiles, default 0.5 and 99.5) or window (a fixed\n"
+        "window=(low, high) in the image's units, e.g. Hounsfield units) onto [0, 1], as the\n"
+        "command line's --rescale; False: the values must lie in [0, 1] already.\n"
         "edge_length 0 = from the image (2 voxel lengths for a sharp image of low noise, 3\n"
         "otherwise); init = mixture (Gaussian mixture) or otsu; fairing = the final\n"
         "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"

@@ -94,6 +94,24 @@ def main():
             raise AssertionError(f"a bad image must be refused ({kwargs})")
         except ValueError:
             pass
+    # The CLI's rescalings: the same image in Hounsfield-like units through a fixed window
+    # gives the min-max run's mesh; percentiles clamp outliers.
+    hu = image * 2000.0 - 1000.0
+    lo, hi = float(hu.min()), float(hu.max())
+    windowed = dscseg.segment(hu, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), rescale="window", window=(lo, hi))
+    minmax = dscseg.segment(hu, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), rescale="minmax")
+    assert np.array_equal(windowed["labelmap"], minmax["labelmap"])
+    spiked = image.copy()
+    spiked[0, 0, 0] = 50.0  # one hot pixel
+    robust = dscseg.segment(spiked, phases=3, spacing=spacing, rescale="percentile", percentiles=(0.5, 99.5))
+    assert float(np.mean(robust["labelmap"] == truth)) > 0.97
+    for kwargs in [{"rescale": "cubic"}, {"rescale": "window"}, {"rescale": "minmax", "window": (0, 1)},
+                   {"rescale": 3}, {"rescale": "percentile", "percentiles": (60, 40)}]:
+        try:
+            dscseg.segment(image, **kwargs)
+            raise AssertionError(f"a bad rescaling must be refused ({kwargs})")
+        except ValueError:
+            pass
     # --phases auto: the three phases of this image.
     auto = dscseg.segment(image, phases=0, spacing=spacing)
     assert auto["phases"] == 3, auto["phases"]
