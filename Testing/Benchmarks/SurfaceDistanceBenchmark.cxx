@@ -3,7 +3,10 @@
 // phantom's surfaces, for DSCSeg's tetrahedral interfaces and for voxel surfaces
 // (vtkDiscreteMarchingCubes) of the Potts ICM labels (best beta) and of the ground-truth
 // labels; DSCSeg also without its final interface fairing.
-// Usage: DSCSurfaceDistanceBenchmark [size=100] [supersampling=1] [seed=1]
+// Usage: DSCSurfaceDistanceBenchmark [size=100] [supersampling=1] [seed=1] [every-vertex]
+// every-vertex: DSCSeg visits every interface vertex and retries every failed repair
+// (SegmentationParameters::freezeDisplacement = 0, deform.repair.retryQualityDrop = 0),
+// the reference for what the active set and the retry rule cost in accuracy.
 // With supersampling 1 (the DSCPhantom default) the image is a step function sampled at
 // voxel centres: it carries no information on where a surface lies between two centres.
 // supersampling > 1 adds partial-volume mixing (PhantomParameters::supersampling).
@@ -147,8 +150,10 @@ int main(int argc, char** argv) {
   const int size = argc > 1 ? std::atoi(argv[1]) : 100;
   const int supersampling = argc > 2 ? std::atoi(argv[2]) : 1;
   const int seed = argc > 3 ? std::atoi(argv[3]) : 1;
-  if (size < 16 || size > 512 || supersampling < 1 || supersampling > 8 || seed < 1) {
-    std::fprintf(stderr, "usage: DSCSurfaceDistanceBenchmark [size 16..512] [supersampling 1..8] [seed >= 1]\n");
+  const bool everyVertex = argc > 4 && std::string(argv[4]) == "every-vertex";
+  if (size < 16 || size > 512 || supersampling < 1 || supersampling > 8 || seed < 1 || (argc > 4 && !everyVertex)) {
+    std::fprintf(stderr,
+                 "usage: DSCSurfaceDistanceBenchmark [size 16..512] [supersampling 1..8] [seed >= 1] [every-vertex]\n");
     return 2;
   }
   std::printf("| case | method | correct voxels %% | mean distance (mm) | 95th percentile (mm) | median (mm) | "
@@ -171,6 +176,10 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       SegmentationParameters sp;
       sp.interfaceFairing = fairing;
+      if (everyVertex) {
+        sp.freezeDisplacement = 0.0;
+        sp.deform.repair.retryQualityDrop = 0.0;
+      }
       const SegmentationResult r = segmentIntensity(ph.image, sp);
       const TetMesh mesh = physicalTetMesh(r.complex, ph.image.geometry);
       const LabelVolume dscLabels = labelVolumeOf(r.voxels, ph.image.geometry);
