@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsc/image/IntensityRescale.h"
+#include "dsc/segmentation/Segmentation.h"
 
 namespace dsc::cli {
 
@@ -15,22 +16,22 @@ struct SegmentationOptions {
   std::string input;   // image file or DICOM directory
   std::string output;  // mesh file (.vtu)
   bool info = false;   // describe the input and the Otsu thresholds, write nothing
-  int phases = 3;      // N, 2..255, or 0 (--phases auto) until the run has chosen
+  int phases = SegmentationParameters{}.phases;  // N, 2..255, or 0 (--phases auto) until the run has chosen
   bool phasesChosen = false;  // --info with --phases auto: phases holds the choice
   std::string seriesUid;                        // DICOM: series to read
   RescaleSettings rescale;                      // intensities -> [0,1]
   std::optional<std::array<double, 3>> spacing; // overrides the file's spacing (mm)
 
-  // The segmentation (defaults: see dsc::SegmentationParameters).
-  double alpha = 0.1;           // interface weight, voxel units
-  double edgeLength = 0.0;      // mm; 0 = from the image (2 or 3 voxel lengths)
+  // The segmentation (defaults: dsc::SegmentationParameters; the parser sets them all).
+  double alpha = SegmentationParameters{}.alpha;            // interface weight, voxel units
+  double edgeLength = SegmentationParameters{}.edgeLength;  // mm; 0 = from the image (2 or 3 voxel lengths)
   double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
-  int maxIterations = 200;
-  int threads = 0;              // 0 = all cores
-  double memoryLimit = 0.0;     // MB; 0 = what the machine has free
-  int relabelInterval = 5;
+  int maxIterations = SegmentationParameters{}.maxIterations;
+  int threads = SegmentationParameters{}.threads;               // 0 = all cores
+  double memoryLimit = SegmentationParameters{}.memoryLimitMB;  // MB; 0 = what the machine has free
+  int relabelInterval = SegmentationParameters{}.relabelInterval;
   bool otsuInit = false;        // --init otsu (default: mixture)
-  bool fairing = true;          // interface fairing at the end (--no-fairing turns it off)
+  bool fairing = SegmentationParameters{}.interfaceFairing;  // interface fairing at the end (--no-fairing turns it off)
   std::string sampling = "auto";  // --sampling auto|linear|nearest (intensity model)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
                                          // (--probability list or --probability-1..6)
