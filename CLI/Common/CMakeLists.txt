@@ -2,5 +2,4 @@
 add_library(dsccliutil STATIC CommaList.cxx ErrorReporting.cxx SectionedHelp.cxx)
 target_include_directories(dsccliutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dsccliutil PUBLIC dsccommon dscseg_tclap)
-target_compile_definitions(dsccliutil PUBLIC DSCSEG_VERSION="${PROJECT_VERSION}")
 dscseg_warnings(dsccliutil)

@@ -6,3 +6,7 @@ add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.
 dscseg_library(dsccommon Common)
 target_link_libraries(dsccommon PUBLIC Threads::Threads)
 dscseg_warnings(dsccommon)
+# dsc/Version.h: the version of project(), for the libraries, the programs and Python.
+configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/dsc/Version.h @ONLY)
+target_include_directories(dsccommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/dsc/Version.h DESTINATION ${DSCSEG_INSTALL_INCLUDEDIR}/dsc)

@@ -20,6 +20,7 @@
 #include "dsc/mesh/Measures.h"
 #include "dsc/orientation/OrientationMaps.h"
 #include "dsc/Parallel.h"
+#include "dsc/Version.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -350,6 +351,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
 
 PYBIND11_MODULE(dscseg, m) {
   m.doc() = "DSCSeg: multi-phase segmentation of a volume into a labelled tetrahedral mesh";
+  m.attr("__version__") = dsc::kVersion;
   const dsc::SegmentationParameters& d = kDefaults;
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,

@@ -253,8 +253,12 @@ def check_defaults_agree_with_the_command_line():
     binary = os.environ.get("DSCSEG_BIN")
     if not binary:
         return
+    version = subprocess.run([os.path.join(binary, "DSCSegmentation"), "--version"], check=True,
+                             capture_output=True, text=True).stdout
+    assert version == f"DSCSegmentation version {dscseg.__version__}\n", (version, dscseg.__version__)
     xml = ET.fromstring(subprocess.run([os.path.join(binary, "DSCSegmentation"), "--xml"], check=True,
                                        capture_output=True, text=True).stdout)
+    assert xml.findtext("version") == dscseg.__version__, xml.findtext("version")
     flags = {e.findtext("longflag"): e for e in xml.iter() if e.findtext("longflag")}
     ranges = dscseg.ranges()
     for py_name, flag in [("phases", "phases"), ("alpha", "alpha"), ("max_iterations", "max_iterations"),
