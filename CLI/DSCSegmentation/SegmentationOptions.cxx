@@ -242,12 +242,18 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   requireInRange(ranges::maxIterations, o.maxIterations, "--max-iterations", "");
   o.relabelInterval = a.integer("relabelInterval");
   requireInRange(ranges::relabelInterval, o.relabelInterval, "--relabel-interval", " (0 = never)");
-  if (a.text("init") == "otsu") o.otsuInit = true;
-  else if (a.text("init") != "mixture") throw ParameterError("--init: mixture or otsu, got " + a.text("init"));
+  try {
+    o.otsuInit = initialisationNamed(a.text("init")) == Initialisation::Otsu;
+  } catch (const ParameterError& e) {
+    throw ParameterError(std::string("--init: ") + e.what());
+  }
   o.fairing = !a.flag("noFairing");
   o.sampling = a.text("sampling");
-  if (o.sampling != "auto" && o.sampling != "linear" && o.sampling != "nearest")
-    throw ParameterError("--sampling: auto, linear or nearest, got " + o.sampling);
+  try {
+    samplingNamed(o.sampling);
+  } catch (const ParameterError& e) {
+    throw ParameterError(std::string("--sampling: ") + e.what());
+  }
   std::vector<std::string> slots;  // --probability-1..6 (the Slicer form), in order, no gaps
   int gap = 0;
   for (int k = 1; k <= kProbabilitySlots; ++k) {

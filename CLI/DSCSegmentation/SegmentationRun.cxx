@@ -59,9 +59,10 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.otsuInit);
   filter->SetInterfaceFairing(o.fairing);
-  filter->SetSampling(o.sampling == "linear"    ? Filter::SamplingEnum::Linear
-                      : o.sampling == "nearest" ? Filter::SamplingEnum::Nearest
-                                                : Filter::SamplingEnum::Auto);
+  const Sampling sampling = samplingNamed(o.sampling);
+  filter->SetSampling(sampling == Sampling::Linear    ? Filter::SamplingEnum::Linear
+                      : sampling == Sampling::Nearest ? Filter::SamplingEnum::Nearest
+                                                      : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
   std::vector<FloatImage::Pointer> mapImages;
   FloatImage::Pointer image;  // the rescaled input, while the run lasts

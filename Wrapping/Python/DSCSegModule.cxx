@@ -160,11 +160,16 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
   p.interfaceFairing = fairing;
   p.threads = threads;
   p.memoryLimitMB = memoryLimitMB;
-  if (init == "otsu") p.initialisation = dsc::Initialisation::Otsu;
-  else if (init != "mixture") throw py::value_error("init must be mixture or otsu");
-  if (sampling == "linear") p.sampling = dsc::Sampling::Linear;
-  else if (sampling == "nearest") p.sampling = dsc::Sampling::Nearest;
-  else if (sampling != "auto") throw py::value_error("sampling must be auto, linear or nearest");
+  try {
+    p.initialisation = dsc::initialisationNamed(init);
+  } catch (const dsc::ParameterError& e) {
+    throw dsc::ParameterError(std::string("init: ") + e.what());
+  }
+  try {
+    p.sampling = dsc::samplingNamed(sampling);
+  } catch (const dsc::ParameterError& e) {
+    throw dsc::ParameterError(std::string("sampling: ") + e.what());
+  }
 
   // Ctrl-C (and the callback) are heard at every progress report: the run stops there
   // and the Python exception is raised once the library has returned.

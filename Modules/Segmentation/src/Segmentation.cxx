@@ -587,6 +587,19 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
 
 }  // namespace
 
+Initialisation initialisationNamed(const std::string& name) {
+  if (name == "mixture") return Initialisation::Mixture;
+  if (name == "otsu") return Initialisation::Otsu;
+  throw ParameterError("mixture or otsu, got '" + name + "'");
+}
+
+Sampling samplingNamed(const std::string& name) {
+  if (name == "auto") return Sampling::Auto;
+  if (name == "linear") return Sampling::Linear;
+  if (name == "nearest") return Sampling::Nearest;
+  throw ParameterError("auto, linear or nearest, got '" + name + "'");
+}
+
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress) {
   validateParameters(p, rescaled.geometry);

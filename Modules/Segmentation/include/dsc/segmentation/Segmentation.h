@@ -38,6 +38,12 @@ enum class Sampling {
 };
 constexpr double kSharpMixedness = 0.2;
 
+// The choice called `name`, in the spelling of the command line, the Slicer panel and
+// Python: "mixture" or "otsu"; "auto", "linear" or "nearest". ParameterError naming the
+// choices otherwise.
+Initialisation initialisationNamed(const std::string& name);
+Sampling samplingNamed(const std::string& name);
+
 // The engine's deformation settings as the segmentation uses them: a tetrahedron whose
 // improvement failed is retried only once its quality dropped by 0.05 (the interface
 // moves at every sub-step, so its neighbourhood always changed).
