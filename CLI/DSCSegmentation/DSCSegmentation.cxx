@@ -89,10 +89,11 @@ int run(int argc, char** argv) {
   // Every output is checked before any work, so a bad path fails at once.
   if (!options.info) {
     if (!dsc::isSupportedMeshExtension(options.output))
-      throw dsc::ParameterError(options.output + ": unsupported mesh format (use .vtu, .vtk, .msh, .inp, .mesh, "
-                                                 ".node, .feb, .xdmf, .vtp, .stl or .obj)");
+      throw dsc::ParameterError(options.output + ": unsupported mesh format (use " +
+                                dsc::supportedMeshExtensionsText() + ")");
     for (const std::string& e : options.exports)
-      if (!dsc::isSupportedMeshExtension(e)) throw dsc::ParameterError(e + ": unsupported mesh format");
+      if (!dsc::isSupportedMeshExtension(e))
+        throw dsc::ParameterError(e + ": unsupported mesh format (use " + dsc::supportedMeshExtensionsText() + ")");
     if (!options.labelmap.empty() && !dsc::isSupportedVolumeExtension(options.labelmap))
       throw dsc::ParameterError(options.labelmap + ": unsupported label map format (use .nrrd, .nii, .nii.gz, .mha)");
     if (!options.preview.empty() && !hasSuffix(options.preview, ".png"))

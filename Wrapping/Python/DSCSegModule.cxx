@@ -260,8 +260,7 @@ dsc::TetMesh meshOf(const py::dict& result, const std::vector<std::string>& phas
 
 void writeResult(const py::dict& result, const std::string& path, const std::vector<std::string>& phaseNames) {
   if (!dsc::isSupportedMeshExtension(path))
-    throw py::value_error(path + ": unsupported mesh format (use .vtu, .vtk, .msh, .inp, .mesh, .node, .feb, .xdmf, "
-                                 ".vtp, .stl or .obj)");
+    throw py::value_error(path + ": unsupported mesh format (use " + dsc::supportedMeshExtensionsText() + ")");
   const dsc::TetMesh m = meshOf(result, phaseNames);
   py::gil_scoped_release release;
   dsc::writeMesh(m, path);

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <iterator>
 
 #include "ExportPhases.h"
 #include "Writers.h"
@@ -10,8 +11,10 @@
 namespace dsc {
 namespace {
 
+// The volume mesh formats, then the surface formats from kFirstSurface on.
 constexpr const char* kExtensions[] = {".vtu", ".vtk", ".msh", ".inp", ".mesh", ".node",
                                        ".feb", ".xdmf", ".vtp", ".stl", ".obj"};
+constexpr std::size_t kFirstSurface = 8;
 
 // The lower-case extension of a path's file name, dot included: "a/B.MSH" -> ".msh";
 // ".msh" (a bare extension) -> ".msh".
@@ -34,11 +37,18 @@ bool isSupportedMeshExtension(const std::string& path) {
   return false;
 }
 
+std::string supportedMeshExtensionsText() {
+  std::string text;
+  for (std::size_t i = 0; i < std::size(kExtensions); ++i)
+    text += (i == 0 ? "" : i == kFirstSurface ? ", or " : " ") + std::string(kExtensions[i]);
+  return text + " for phase surfaces";
+}
+
 void writeMesh(const TetMesh& mesh, const std::string& path, const MeshExportOptions& options) {
   const std::string ext = extensionOf(options.format.empty() ? path : options.format);
   if (!isSupportedMeshExtension(ext)) {
     throw ParameterError(path + ": unsupported mesh format '" + (ext.empty() ? std::string("(no extension)") : ext) +
-                         "' (use .vtu .vtk .msh .inp .mesh .node .feb .xdmf, or .vtp .stl .obj for phase surfaces)");
+                         "' (use " + supportedMeshExtensionsText() + ")");
   }
   detail::requireExportableMesh(mesh, path);
   const std::vector<detail::ExportPhase> phases = detail::collectPhases(mesh);
