@@ -4,6 +4,7 @@
 
 #include "FemStage.h"
 #include "Version.h"
+#include "dsc/orientation/OrientationMaps.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/Segmentation.h"
 
@@ -141,11 +142,12 @@ std::vector<ParameterSpec> buildTable() {
   // Orientation-filter probability maps.
   t.push_back(constrained(flagged("orientation", K::Integer, "orientationClasses", "orientation",
                                   "Fibre directions to find",
-                                  "Segment by fibre orientation: find K fibre directions (1..9) in the image "
-                                  "(structure tensor) and segment one phase per direction (plus the matrix "
-                                  "phase); 0 = off",
+                                  "Segment by fibre orientation: find K fibre directions (1.." +
+                                      std::to_string(kMaxOrientationClasses) +
+                                      ") in the image (structure tensor) and segment one phase per direction "
+                                      "(plus the matrix phase); 0 = off",
                                   "0", "K"),
-                          "0", "9", "1"));
+                          "0", std::to_string(kMaxOrientationClasses), "1"));
   t.push_back(flagged("orientation", K::StringVector, "orientationDirections", "orientation-directions",
                       "Fibre directions",
                       "Segment by fibre orientation along these directions instead of finding them: angles in "

@@ -106,8 +106,9 @@ class TableArguments {
 // a bad value is refused before the input is read.
 void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
   o.orientationClasses = a.integer("orientationClasses");
-  if (o.orientationClasses < 0 || o.orientationClasses > 9)
-    throw ParameterError("--orientation: K must be 1..9 (0 = off), got " + std::to_string(o.orientationClasses));
+  if (o.orientationClasses < 0 || o.orientationClasses > kMaxOrientationClasses)
+    throw ParameterError("--orientation: K must be 1.." + std::to_string(kMaxOrientationClasses) + " (0 = off), got " +
+                         std::to_string(o.orientationClasses));
   if (a.isSet("orientationDirections")) {
     if (o.orientationClasses > 0) throw ParameterError("--orientation and --orientation-directions exclude each other");
     o.orientationDirections = splitList(a.text("orientationDirections"), "--orientation-directions");

@@ -25,7 +25,7 @@ using Dir = std::array<double, 3>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 constexpr std::size_t kGrain = 1 << 16;
-constexpr int kMaxClasses = 9;
+constexpr int kMaxClasses = kMaxOrientationClasses;
 
 double dot(const Dir& a, const Dir& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(const Dir& a) { return std::sqrt(dot(a, a)); }

@@ -31,6 +31,9 @@ namespace dsc {
 
 enum class MatrixPhase { None, Intensity, Anisotropy };
 
+// The most fibre directions one set of maps holds (OrientationParameters::classes).
+inline constexpr int kMaxOrientationClasses = 9;
+
 // The rule called `name`: "none", "intensity" or "anisotropy" (the spelling of the
 // command line, the Slicer panel and Python). ParameterError naming the choices otherwise.
 MatrixPhase matrixPhaseNamed(const std::string& name);
