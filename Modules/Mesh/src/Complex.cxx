@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <type_traits>
 #include <utility>
 
 #include "dsc/Error.h"
@@ -530,40 +531,34 @@ std::vector<Index> Complex::compact(Order order) {
   assignOrder(tmap, keyed);
   const Index nt = static_cast<Index>(keyed.size());
 
-  // Scatter into fresh arrays (a permutation cannot be applied in place in one sweep).
-  std::vector<Vec3> pos(nv);
-  std::vector<Index> vtet(nv);
-  std::vector<std::uint8_t> vbox(nv), vflags(nv);
-  std::vector<std::uint64_t> vversion(nv);
-  for (Index v = 0; v < vertexCapacity(); ++v) {
-    const Index w = vmap[v];
-    if (w == kNoIndex) continue;
-    pos[w] = pos_[v];
-    vtet[w] = tmap[vtet_[v]];
-    vbox[w] = vbox_[v];
-    vflags[w] = vflags_[v];
-    vversion[w] = vversion_[v];
-  }
-  std::vector<std::array<Index, 4>> tv(nt), tn(nt);
-  std::vector<Label> tlabel(nt);
-  for (Index t = 0; t < tetCapacity(); ++t) {
-    const Index u = tmap[t];
-    if (u == kNoIndex) continue;
-    for (int i = 0; i < 4; ++i) {
-      tv[u][i] = vmap[tv_[t][i]];
-      tn[u][i] = tn_[t][i] >= 0 ? tmap[tn_[t][i]] : kNoIndex;
-    }
-    tlabel[u] = tlabel_[t];
-  }
-  pos_.swap(pos);
-  vtet_.swap(vtet);
-  vbox_.swap(vbox);
-  vflags_.swap(vflags);
-  vversion_.swap(vversion);
+  keyed = {};  // released before the fresh arrays are made
+
+  // Scatter into fresh arrays (a permutation cannot be applied in place in one sweep),
+  // one array at a time: at most one fresh array lives beside the old ones, which bounds
+  // the peak memory of a large mesh's compaction.
+  auto permute = [](auto& array, const std::vector<Index>& map, Index size, auto&& valueAt) {
+    std::remove_reference_t<decltype(array)> fresh(static_cast<std::size_t>(size));
+    for (std::size_t i = 0; i < map.size(); ++i)
+      if (map[i] != kNoIndex) fresh[static_cast<std::size_t>(map[i])] = valueAt(static_cast<Index>(i));
+    array.swap(fresh);
+  };
+  permute(pos_, vmap, nv, [&](Index v) { return pos_[v]; });
+  permute(vtet_, vmap, nv, [&](Index v) { return tmap[vtet_[v]]; });
+  permute(vbox_, vmap, nv, [&](Index v) { return vbox_[v]; });
+  permute(vflags_, vmap, nv, [&](Index v) { return vflags_[v]; });
+  permute(vversion_, vmap, nv, [&](Index v) { return vversion_[v]; });
+  permute(tv_, tmap, nt, [&](Index t) {
+    std::array<Index, 4> q;
+    for (int i = 0; i < 4; ++i) q[i] = vmap[tv_[t][i]];
+    return q;
+  });
+  permute(tn_, tmap, nt, [&](Index t) {
+    std::array<Index, 4> q;
+    for (int i = 0; i < 4; ++i) q[i] = tn_[t][i] >= 0 ? tmap[tn_[t][i]] : kNoIndex;
+    return q;
+  });
+  permute(tlabel_, tmap, nt, [&](Index t) { return tlabel_[t]; });
   vstamp_.assign(nv, 0);
-  tv_.swap(tv);
-  tn_.swap(tn);
-  tlabel_.swap(tlabel);
   talive_.assign(nt, 1);
   tstamp_.assign(nt, 0);
   freeV_.clear();

@@ -12,25 +12,6 @@ DataTerm DataTerm::intensity(ImageField image, int phases, std::vector<std::uint
   d.excluded_ = std::move(excluded);
   if (!d.excluded_.empty() && d.excluded_.size() != d.image_.voxels().size())
     throw InternalError("DataTerm: one exclusion flag per voxel expected");
-  const bool masked = !d.excluded_.empty();
-  const auto& n = d.image_.size();
-  const std::size_t columns = static_cast<std::size_t>(n[0]) * n[1], nz = n[2];
-  d.prefix1_.assign(columns * (nz + 1), 0.0);
-  if (masked) d.prefixExcluded_.assign(columns * (nz + 1), 0);
-  for (std::size_t col = 0; col < columns; ++col) {
-    double s1 = 0.0, s2 = 0.0;
-    std::uint32_t out = 0;
-    for (std::size_t k = 0; k < nz; ++k) {
-      const std::size_t v = col + columns * k;
-      const bool skip = masked && d.excluded_[v];
-      const double value = skip ? 0.0 : d.image_.voxel(v);
-      s1 += value;
-      s2 += value * value;
-      d.prefix1_[col * (nz + 1) + k + 1] = s1;
-      if (masked) d.prefixExcluded_[col * (nz + 1) + k + 1] = out += skip ? 1u : 0u;
-    }
-    d.sumSquares_ += s2;
-  }
   d.means_.resize(phases);
   for (int k = 0; k < phases; ++k) d.means_[k] = static_cast<double>(k) / (phases - 1);
   return d;
@@ -64,8 +45,32 @@ void DataTerm::costs(const Vec3& p, double* cost) const {
   }
 }
 
+void DataTerm::buildColumnSums() {
+  const bool masked = !excluded_.empty();
+  const auto& n = image_.size();
+  const std::size_t columns = static_cast<std::size_t>(n[0]) * n[1], nz = n[2];
+  prefix1_.assign(columns * (nz + 1), 0.0);
+  if (masked) prefixExcluded_.assign(columns * (nz + 1), 0);
+  sumSquares_ = 0.0;
+  for (std::size_t col = 0; col < columns; ++col) {
+    double s1 = 0.0, s2 = 0.0;
+    std::uint32_t out = 0;
+    for (std::size_t k = 0; k < nz; ++k) {
+      const std::size_t v = col + columns * k;
+      const bool skip = masked && excluded_[v];
+      const double value = skip ? 0.0 : image_.voxel(v);
+      s1 += value;
+      s2 += value * value;
+      prefix1_[col * (nz + 1) + k + 1] = s1;
+      if (masked) prefixExcluded_[col * (nz + 1) + k + 1] = out += skip ? 1u : 0u;
+    }
+    sumSquares_ += s2;
+  }
+}
+
 double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
   if (!isProbability() && !labelling.runs.empty()) {
+    if (prefix1_.empty()) buildColumnSums();
     // Sums per phase from the runs: S1 and counts, then c = S1 / n and, the runs tiling
     // the image, sum (I - c)^2 = sum I^2 + sum_k (n_k c_k^2 - 2 c_k S1_k).
     const std::size_t stride = static_cast<std::size_t>(image_.size()[2]) + 1;

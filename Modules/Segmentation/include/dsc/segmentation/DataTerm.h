@@ -68,7 +68,10 @@ class DataTerm {
   std::vector<double> means_;
   // Per column (i + nx j), prefix sums of I along k: entry col * (nz + 1) + k is the sum
   // over k' < k. Double: exact enough for any column length. The sum of I^2 needs no
-  // table: over the whole image it does not depend on the labelling.
+  // table: over the whole image it does not depend on the labelling. Built at the first
+  // mean update, so that they do not add to the initial mesh's peak (8 bytes per voxel
+  // beside the start's smoothed image).
+  void buildColumnSums();
   std::vector<double> prefix1_;
   double sumSquares_ = 0.0;
   std::vector<std::uint8_t> excluded_;
