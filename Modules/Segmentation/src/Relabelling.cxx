@@ -81,34 +81,38 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
     return false;
   };
   // The data costs do not depend on the labels: those of today's candidates in
-  // parallel first; a tetrahedron that becomes a candidate during the sweep (a
-  // neighbour's relabelling put one of its vertices on the interface) gets its own later.
-  std::vector<double> dataCost;  // per call: not kept per host thread afterwards
-  std::vector<unsigned char> ready;
-  dataCost.resize(capacity * n);
-  ready.assign(capacity, 0);
-  parallelFor(capacity, 1024, [&](std::size_t begin, std::size_t end) {
+  // parallel first, stored for the candidates only (slot[t], in tetrahedron order; a
+  // large mesh's interface holds a small share of its tetrahedra); a tetrahedron that
+  // becomes a candidate during the sweep (a neighbour's relabelling put one of its
+  // vertices on the interface) gets its own later.
+  constexpr Index kNoSlot = kNoIndex;
+  std::vector<Index> slot(capacity, kNoSlot);  // per call: not kept per host thread afterwards
+  std::vector<Index> slotTet;
+  for (std::size_t ti = 0; ti < capacity; ++ti)
+    if (candidate(Tet(static_cast<Index>(ti)))) {
+      slot[ti] = static_cast<Index>(slotTet.size());
+      slotTet.push_back(static_cast<Index>(ti));
+    }
+  std::vector<double> dataCost(slotTet.size() * static_cast<std::size_t>(n));
+  parallelFor(slotTet.size(), 1024, [&](std::size_t begin, std::size_t end) {
     static thread_local std::vector<Vec3> pts;
     static thread_local std::vector<double> k;
-    for (std::size_t ti = begin; ti < end; ++ti) {
-      const Tet t(static_cast<Index>(ti));
-      if (!candidate(t)) continue;
-      tetDataCosts(c, data, t, pts, k, &dataCost[ti * n]);
-      ready[ti] = 1;
-    }
+    for (std::size_t s = begin; s < end; ++s)
+      tetDataCosts(c, data, Tet(slotTet[s]), pts, k, &dataCost[s * static_cast<std::size_t>(n)]);
   });
 
   static thread_local std::vector<Vec3> pts;
   static thread_local std::vector<double> k;
-  std::vector<double> cost(n);
+  std::vector<double> cost(n), late(n);
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
     const Tet t(ti);
     if (!candidate(t)) continue;
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
-    double* d = &dataCost[static_cast<std::size_t>(ti) * n];
-    if (!ready[ti]) tetDataCosts(c, data, t, pts, k, d);
+    const Index at = slot[static_cast<std::size_t>(ti)];
+    double* d = at != kNoSlot ? &dataCost[static_cast<std::size_t>(at) * n] : late.data();
+    if (at == kNoSlot) tetDataCosts(c, data, t, pts, k, d);
     std::copy(d, d + n, cost.begin());
     for (int i = 0; i < 4; ++i) {
       const Tet nb = c.neighbour(t, i);
