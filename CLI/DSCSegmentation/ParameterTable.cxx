@@ -4,6 +4,7 @@
 
 #include "FemStage.h"
 #include "Version.h"
+#include "dsc/image/IntensityRescale.h"
 #include "dsc/orientation/OrientationMaps.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -169,15 +170,18 @@ std::vector<ParameterSpec> buildTable() {
                       "", "PREFIX"));
 
   // Intensity rescaling (advanced).
+  const RescaleSettings rescaleDefaults;
   t.push_back(choice("intensity", "rescale", "rescale", "Rescaling",
-                     "Intensities mapped to [0,1]: minmax, percentile (see Percentiles) or window (see Window)",
+                     "Intensities mapped to [0,1]: minmax, percentile (the percentiles below) or window (the "
+                     "fixed window below)",
                      {"minmax", "percentile", "window"}));
   t.push_back(flagged("intensity", K::DoubleVector, "window", "window", "Window",
-                      "Fixed window lo,hi in input units (e.g. HU) mapped to [0,1]; with Rescaling = window", "",
+                      "Fixed window lo,hi in input units (e.g. HU) mapped to [0,1], for the window rescaling", "",
                       "lo,hi"));
   t.push_back(flagged("intensity", K::DoubleVector, "percentiles", "percentiles", "Percentiles",
-                      "Percentiles lo,hi mapped to [0,1] (default 0.5,99.5); with Rescaling = percentile", "",
-                      "lo,hi"));
+                      "Percentiles lo,hi mapped to [0,1] (default " + numberText(rescaleDefaults.lowPercentile) +
+                          "," + numberText(rescaleDefaults.highPercentile) + "), for the percentile rescaling",
+                      "", "lo,hi"));
 
   // Advanced.
   t.push_back(bounded(flagged("advanced", K::Integer, "relabelInterval", "relabel-interval", "Relabel interval",
