@@ -38,6 +38,39 @@ struct Cancelled : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Ctrl-C and the user's progress callback, heard at each of the library's reports (from
+// the thread that released the GIL): the run stops there, and the Python exception (or
+// Cancelled) is raised by raiseIfStopped() once the library has returned.
+class PythonProgress {
+ public:
+  explicit PythonProgress(const std::optional<py::function>& callback) : callback_(callback) {}
+  // Takes the GIL; false when the run is to stop (a signal, an exception in the
+  // callback, or the callback returning False).
+  template <typename... Args>
+  bool goOn(Args... args) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (callback_) {
+        const py::object go = (*callback_)(args...);
+        if (!go.is_none() && !go.cast<bool>()) cancelled_ = true;
+      }
+    } catch (py::error_already_set& e) {
+      pending_.emplace(std::move(e));
+    }
+    return !pending_ && !cancelled_;
+  }
+  void raiseIfStopped(bool aborted, const char* what) {
+    if (pending_) throw std::move(*pending_);
+    if (cancelled_ || aborted) throw Cancelled(what);
+  }
+
+ private:
+  const std::optional<py::function>& callback_;
+  std::optional<py::error_already_set> pending_;
+  bool cancelled_ = false;
+};
+
 // The grid the keywords spacing, origin and direction describe (size from the array).
 dsc::ImageGeometry geometryOf(const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
                               const std::array<double, 9>& direction) {
@@ -59,36 +92,33 @@ dsc::FloatVolume volumeOf(const FloatArray& a, const dsc::ImageGeometry& g, cons
 }
 
 // The CLI's checks and rescaling of an intensity image: finite values, some contrast,
-// min-max onto [0, 1].
-// rescale: "minmax", "percentile" or "window" (the CLI's --rescale, with `window` and
-// `percentiles` as its --window and --percentiles), True for "minmax", False for none (the
-// values must then lie in [0, 1] already).
+// then onto [0, 1] as rescale says: "minmax", "percentile" or "window" (the CLI's
+// --rescale, with `window` and `percentiles` as its --window and --percentiles), True for
+// "minmax", False for none (the values must then lie in [0, 1] already).
 void prepareIntensities(dsc::FloatVolume& v, const py::object& rescale, const std::optional<std::array<double, 2>>& window,
                         const std::array<double, 2>& percentiles) {
   for (float x : v.voxels)
     if (!std::isfinite(x)) throw dsc::InputError("image: NaN or infinite voxels");
-  dsc::RescaleSettings settings;
-  if (py::isinstance<py::bool_>(rescale)) {
-    if (!rescale.cast<bool>()) {
-      if (window) throw dsc::ParameterError("window: only with rescale='window'");
-      const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
-      if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
-      if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
-      return;
-    }
-  } else if (py::isinstance<py::str>(rescale)) {
-    settings.method = dsc::parseRescaleMethod(rescale.cast<std::string>());
-  } else {
+  const bool asBool = py::isinstance<py::bool_>(rescale);
+  if (!asBool && !py::isinstance<py::str>(rescale))
     throw dsc::ParameterError("rescale: 'minmax', 'percentile', 'window', True or False");
+  dsc::RescaleSettings settings;
+  if (!asBool) settings.method = dsc::parseRescaleMethod(rescale.cast<std::string>());
+  const bool rescaled = !asBool || rescale.cast<bool>();
+  const bool windowed = rescaled && settings.method == dsc::RescaleMethod::Window;
+  if (window && !windowed) throw dsc::ParameterError("window: only with rescale='window'");
+  if (windowed && !window) throw dsc::ParameterError("rescale='window' needs window=(low, high) in the image's units");
+  if (!rescaled) {
+    const auto [lo, hi] = std::minmax_element(v.voxels.begin(), v.voxels.end());
+    if (*lo < 0.0f || *hi > 1.0f) throw dsc::InputError("image: with rescale=False the values must lie in [0, 1]");
+    if (!(*hi > *lo)) throw dsc::InputError("image: constant, no contrast to segment");
+    return;
   }
   settings.lowPercentile = percentiles[0];
   settings.highPercentile = percentiles[1];
-  if (settings.method == dsc::RescaleMethod::Window) {
-    if (!window) throw dsc::ParameterError("rescale='window' needs window=(low, high) in the image's units");
+  if (windowed) {
     settings.windowLow = (*window)[0];
     settings.windowHigh = (*window)[1];
-  } else if (window) {
-    throw dsc::ParameterError("window: only with rescale='window'");
   }
   v = dsc::applyWindow(v, dsc::rescaleWindow(v, settings));  // InputError without contrast
 }
@@ -171,26 +201,9 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
     throw dsc::ParameterError(std::string("sampling: ") + e.what());
   }
 
-  // Ctrl-C (and the callback) are heard at every progress report: the run stops there
-  // and the Python exception is raised once the library has returned.
-  std::optional<py::error_already_set> pending;
-  bool cancelled = false;
+  PythonProgress heard(progress);
   const dsc::ProgressCallback report = [&](double fraction, const dsc::IterationReport& r) {
-    py::gil_scoped_acquire gil;
-    try {
-      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      if (progress) {
-        const py::object go = (*progress)(fraction, r.iteration);
-        if (!go.is_none() && !go.cast<bool>()) {
-          cancelled = true;
-          return false;
-        }
-      }
-    } catch (py::error_already_set& e) {
-      pending.emplace(std::move(e));
-      return false;
-    }
-    return true;
+    return heard.goOn(fraction, r.iteration);
   };
   const dsc::ImageGeometry geometry = probabilities ? maps.front().geometry : image.geometry;
   dsc::SegmentationResult r;
@@ -199,8 +212,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
     r = probabilities ? dsc::segmentProbabilities(std::move(maps), p, report)  // the copies become the model's
                       : dsc::segmentIntensity(std::move(image), p, report);  // the volume becomes the model's
   }
-  if (pending) throw std::move(*pending);
-  if (cancelled || r.stats.aborted) throw Cancelled("the segmentation was cancelled by the progress callback");
+  heard.raiseIfStopped(r.stats.aborted, "the segmentation was cancelled by the progress callback");
 
   const dsc::TetMesh m = dsc::physicalTetMesh(r.complex, geometry);
   py::array_t<double> points({static_cast<py::ssize_t>(m.points.size()), py::ssize_t(3)});
@@ -308,23 +320,11 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   } catch (const dsc::ParameterError& e) {
     throw dsc::ParameterError(std::string("matrix: ") + e.what());
   }
-  // As in segment(): the callback and Ctrl-C are heard between the library's passes; the
-  // run stops there and the Python exception is raised once the library has returned.
+  // The library stops at an exception from its progress callback.
   struct Stop {};
-  std::optional<py::error_already_set> pending;
-  bool cancelled = false;
+  PythonProgress heard(progress);
   const auto report = [&](double fraction) {
-    py::gil_scoped_acquire gil;
-    try {
-      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      if (progress) {
-        const py::object go = (*progress)(fraction);
-        if (!go.is_none() && !go.cast<bool>()) cancelled = true;
-      }
-    } catch (py::error_already_set& e) {
-      pending.emplace(std::move(e));
-    }
-    if (pending || cancelled) throw Stop{};
+    if (!heard.goOn(fraction)) throw Stop{};
   };
   dsc::OrientationMaps maps;
   try {
@@ -332,8 +332,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
     dsc::withThreads(threads, [&] { maps = dsc::orientationProbabilityMaps(v, p, report); });
   } catch (const Stop&) {
   }
-  if (pending) throw std::move(*pending);
-  if (cancelled) throw Cancelled("the orientation maps were cancelled by the progress callback");
+  heard.raiseIfStopped(false, "the orientation maps were cancelled by the progress callback");
   py::list arrays;
   const std::vector<py::ssize_t> shape{image.shape(0), image.shape(1), image.shape(2)};
   for (const dsc::FloatVolume& m : maps.maps) {
