@@ -33,7 +33,7 @@ std::string wrapText(const std::string& text, std::size_t column, std::size_t in
 SectionedHelp::SectionedHelp(std::string synopsis, std::vector<HelpGroup> groups, std::vector<std::string> examples)
     : synopsis_(std::move(synopsis)), groups_(std::move(groups)), examples_(std::move(examples)) {}
 
-void SectionedHelp::version(TCLAP::CmdLineInterface& cmd) {
+void printVersion(TCLAP::CmdLineInterface& cmd) {
   std::cout << std::filesystem::path(cmd.getProgramName()).filename().string() << " version " << cmd.getVersion()
             << std::endl;
 }

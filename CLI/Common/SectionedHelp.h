@@ -20,14 +20,16 @@ struct HelpGroup {
   std::vector<std::string> flags;  // long names without "--"
 };
 
+// "NAME version V" on stdout, the program named as invoked (not by its path).
+void printVersion(TCLAP::CmdLineInterface& cmd);
+
 class SectionedHelp : public TCLAP::StdOutput {
  public:
   // `synopsis` follows the program name ("IMAGE LABELS [options]"); each example line
   // follows it too.
   SectionedHelp(std::string synopsis, std::vector<HelpGroup> groups, std::vector<std::string> examples);
   void usage(TCLAP::CmdLineInterface& cmd) override;
-  // "NAME version V", the program named as invoked (not by its path).
-  void version(TCLAP::CmdLineInterface& cmd) override;
+  void version(TCLAP::CmdLineInterface& cmd) override { printVersion(cmd); }
 
  private:
   std::string synopsis_;

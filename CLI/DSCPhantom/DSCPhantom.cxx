@@ -75,10 +75,10 @@ PhantomCommandLine parse(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg.rfind("--", 0) != 0) continue;
-      const std::string name = arg.substr(2, arg.find('=') == std::string::npos ? std::string::npos : arg.find('=') - 2);
+      const std::string flag = arg.substr(0, arg.find('='));  // "--name" of "--name=value"
       bool known = false;
-      for (const TCLAP::Arg* a : cmd.getArgList()) known = known || a->getName() == name;
-      if (!known) throw dsc::ParameterError("unknown option " + arg.substr(0, arg.find('=')) + " (see --help)");
+      for (const TCLAP::Arg* a : cmd.getArgList()) known = known || a->getName() == flag.substr(2);
+      if (!known) throw dsc::ParameterError("unknown option " + flag + " (see --help)");
     }
     throw dsc::ParameterError(dsc::cli::commandLineError(e.error(), e.argId()));
   }

@@ -2,7 +2,6 @@
 
 #include <tclap/CmdLine.h>
 
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -14,6 +13,7 @@
 #include "HelpText.h"
 #include "OrientationStage.h"
 #include "ParameterTable.h"
+#include "SectionedHelp.h"
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/image/PhaseCount.h"
@@ -28,10 +28,7 @@ namespace {
 class GroupedHelp : public TCLAP::StdOutput {
  public:
   void usage(TCLAP::CmdLineInterface& cmd) override { std::cout << helpText(cmd.getProgramName()); }
-  void version(TCLAP::CmdLineInterface& cmd) override {
-    std::cout << std::filesystem::path(cmd.getProgramName()).filename().string() << " version " << cmd.getVersion()
-              << std::endl;
-  }
+  void version(TCLAP::CmdLineInterface& cmd) override { printVersion(cmd); }
 };
 
 void requireInRange(const ParameterRange& r, double v, const char* option, const char* note) {

@@ -553,7 +553,8 @@ SliverRemovalStats removeSlivers(TetMesh& mesh, const SliverRemovalParameters& p
     throw ParameterError("removeSlivers: the maximum dihedral angle must be in (90, 180) degrees");
   if (p.maxPasses < 0 || p.maxRing < 3 || p.maxRing >= kMaxRingPolygon ||
       !(p.targetMargin >= 1.0 && p.targetMargin <= 2.0))
-    throw ParameterError("removeSlivers: maxPasses >= 0, maxRing in 3..12 and targetMargin in [1, 2] needed");
+    throw ParameterError("removeSlivers: maxPasses >= 0, maxRing in 3.." + std::to_string(kMaxRingPolygon - 1) +
+                         " and targetMargin in [1, 2] needed");
   if (mesh.labels.size() != mesh.tets.size()) throw ParameterError("removeSlivers: one label per tetrahedron needed");
   const double minAngle = p.minDihedralDegrees * kDegree;
   const double before = minDihedralDegrees(mesh, nullptr, minAngle, false);

@@ -85,8 +85,7 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   // large mesh's interface holds a small share of its tetrahedra); a tetrahedron that
   // becomes a candidate during the sweep (a neighbour's relabelling put one of its
   // vertices on the interface) gets its own later.
-  constexpr Index kNoSlot = kNoIndex;
-  std::vector<Index> slot(capacity, kNoSlot);  // per call: not kept per host thread afterwards
+  std::vector<Index> slot(capacity, kNoIndex);  // per call: not kept per host thread afterwards
   std::vector<Index> slotTet;
   for (std::size_t ti = 0; ti < capacity; ++ti)
     if (candidate(Tet(static_cast<Index>(ti)))) {
@@ -103,7 +102,7 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
 
   static thread_local std::vector<Vec3> pts;
   static thread_local std::vector<double> k;
-  std::vector<double> cost(n), late(n);
+  std::vector<double> cost(n);
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
     const Tet t(ti);
@@ -111,9 +110,12 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
     const Index at = slot[static_cast<std::size_t>(ti)];
-    double* d = at != kNoSlot ? &dataCost[static_cast<std::size_t>(at) * n] : late.data();
-    if (at == kNoSlot) tetDataCosts(c, data, t, pts, k, d);
-    std::copy(d, d + n, cost.begin());
+    if (at == kNoIndex) {
+      tetDataCosts(c, data, t, pts, k, cost.data());
+    } else {
+      const double* d = &dataCost[static_cast<std::size_t>(at) * n];
+      std::copy(d, d + n, cost.begin());
+    }
     for (int i = 0; i < 4; ++i) {
       const Tet nb = c.neighbour(t, i);
       if (!nb.isValid()) continue;  // the box costs nothing
