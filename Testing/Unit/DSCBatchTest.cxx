@@ -350,6 +350,16 @@ TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {
                  " --quiet --phases 3");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::is_regular_file(single / "volumes" / "knee" / "mesh.vtu"));
+  // A truncated one fails as a case: a one-line error, exit 1, the reason in the summary,
+  // no mesh.
+  const std::string knee = dsc::test::readBytes(in.file("knee.nrrd"));
+  dsc::test::writeBytes(in.file("cut.nrrd"), knee.substr(0, knee.size() / 2));
+  const fs::path cut = outRoot.path() / "cut";
+  r = runCommand(quote(kBatch) + " " + quote(in.file("cut.nrrd")) + " " + quote(cut.string()) + " --quiet --phases 3");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("DSCBatch: error: 1 of 1 cases failed"), std::string::npos) << r.output;
+  EXPECT_NE(dsc::test::readBytes((cut / "summary.csv").string()).find(",failed,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(cut / "volumes" / "cut" / "mesh.vtu"));
 
   dsc::test::writeBytes(in.file("bad.txt"), "knee.nrrd\nmissing.nrrd\n");
   r = runCommand(quote(kBatch) + " " + quote(in.file("bad.txt")) + " " + quote((outRoot.path() / "p").string()));
