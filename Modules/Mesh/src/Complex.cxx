@@ -1,11 +1,13 @@
 #include "dsc/mesh/Complex.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <type_traits>
 #include <utility>
 
 #include "dsc/Error.h"
+#include "VisitedSet.h"
 
 namespace dsc {
 
@@ -27,6 +29,17 @@ int permutationSign(int p0, int p1, int p2, int p3) {
   return (inversions & 1) ? -1 : 1;
 }
 
+// A face of the cavity or of the new tetrahedra in replaceTets(), by its sorted vertices.
+struct FaceRecord {
+  std::array<Index, 3> key;
+  Index tet;
+  int face;
+};
+
+// The arena of this thread's operations, and the complex it belongs to.
+thread_local Complex::Arena* tArena = nullptr;
+thread_local const Complex* tArenaOwner = nullptr;
+
 }  // namespace
 
 Complex::Complex(const Box& box, double edgeLength) : box_(box), edgeLength_(edgeLength) {
@@ -40,12 +53,26 @@ void Complex::setEdgeLength(double L) {
 }
 
 Vertex Complex::addVertex(const Vec3& p) {
+  std::vector<Index>* spare = &spareV_;
+  if (tArenaOwner == this) {
+    if (tArena->vertices.empty()) throw InternalError("Complex: the arena has no vertex slot left");
+    spare = &tArena->vertices;
+  }
+  if (!spare->empty()) {  // a slot that was never alive: no consumer holds data for it
+    const Index v = spare->back();
+    spare->pop_back();
+    pos_[v] = p;
+    vtet_[v] = kNoIndex;
+    vbox_[v] = boxMaskOf(p);
+    vflags_[v] = kAlive;
+    vversion_[v] = version_.next();
+    return Vertex(v);
+  }
   pos_.push_back(p);
   vtet_.push_back(kNoIndex);
   vbox_.push_back(boxMaskOf(p));
   vflags_.push_back(kAlive);
-  vstamp_.push_back(0);
-  vversion_.push_back(++version_);
+  vversion_.push_back(version_.next());
   return Vertex(static_cast<Index>(pos_.size() - 1));
 }
 
@@ -56,7 +83,6 @@ Tet Complex::addTet(const std::array<Index, 4>& v, Label label) {
   talive_.push_back(1);
   tfailed_.push_back(0);
   tfailedQuality_.push_back(0.0f);
-  tstamp_.push_back(0);
   return Tet(static_cast<Index>(tv_.size() - 1));
 }
 
@@ -89,22 +115,6 @@ void Complex::buildAdjacency() {
   }
 }
 
-std::uint32_t Complex::nextTetStamp() const {
-  if (++tstampNow_ == 0) {  // wrapped: reset all stamps once every 2^32 queries
-    std::fill(tstamp_.begin(), tstamp_.end(), 0u);
-    tstampNow_ = 1;
-  }
-  return tstampNow_;
-}
-
-std::uint32_t Complex::nextVertexStamp() const {
-  if (++vstampNow_ == 0) {
-    std::fill(vstamp_.begin(), vstamp_.end(), 0u);
-    vstampNow_ = 1;
-  }
-  return vstampNow_;
-}
-
 int Complex::localIndex(Tet t, Vertex v) const {
   const auto& tv = tv_[t.idx()];
   for (int i = 0; i < 4; ++i)
@@ -117,7 +127,7 @@ void Complex::setLabel(Tet t, Label l) {
   tlabel_[t.idx()] = l;
   for (Index v : tv_[t.idx()]) {
     updateVertexFlags(Vertex(v));
-    vversion_[v] = ++version_;
+    vversion_[v] = version_.next();
   }
 }
 
@@ -130,9 +140,10 @@ bool Complex::failedImprovementStands(Tet t) const {
 }
 
 std::uint64_t Complex::neighbourhoodVersion(Vertex v) const {
-  star(v, scratchTets_);
+  static thread_local std::vector<Tet> st;
+  star(v, st);
   std::uint64_t latest = vversion_[v.idx()];
-  for (Tet t : scratchTets_)
+  for (Tet t : st)
     for (Index w : tv_[t.idx()]) latest = std::max(latest, vversion_[w]);
   return latest;
 }
@@ -144,7 +155,7 @@ void Complex::setAllLabels(const std::vector<Label>& labels) {
   for (Index v = 0; v < vertexCapacity(); ++v)
     if (vflags_[v] & kAlive) {
       updateVertexFlags(Vertex(v));
-      vversion_[v] = ++version_;
+      vversion_[v] = version_.next();
     }
 }
 
@@ -163,46 +174,73 @@ Vec3 Complex::barycentre(Tet t) const {
   return 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]);
 }
 
+namespace {
+
+// The star of a vertex with more tetrahedra than starOf's table takes, by a
+// traversal that uses the thread's VisitedSet.
+[[gnu::noinline]] void largeStar(Index v, Index seed, const std::vector<std::array<Index, 4>>& tv,
+                                 const std::vector<std::array<Index, 4>>& tn, std::vector<Tet>& out) {
+  static thread_local VisitedSet seen;
+  seen.clear();
+  out.assign(1, Tet(seed));
+  seen.insert(seed);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Index t = out[k].idx();
+    for (int i = 0; i < 4; ++i) {
+      const Index n = tn[t][i];
+      if (tv[t][i] != v && n >= 0 && seen.insert(n)) out.push_back(Tet(n));
+    }
+  }
+}
+
+}  // namespace
+
 void Complex::star(Vertex v, std::vector<Tet>& out) const {
   out.clear();
   const Index seed = vtet_[v.idx()];
   if (seed == kNoIndex) return;
-  const std::uint32_t s = nextTetStamp();
+  // Most stars have fewer than kSmall tetrahedra: a table on the stack holds them
+  // (half full at most), and largeStar takes the others.
+  constexpr std::size_t kSmall = 48, kSlots = 128;
+  Index table[kSlots];
+  std::fill(table, table + kSlots, kNoIndex);
   out.push_back(Tet(seed));
-  tstamp_[seed] = s;
+  table[(static_cast<std::uint32_t>(seed) * 2654435761u >> 9) & (kSlots - 1)] = seed;
   for (std::size_t k = 0; k < out.size(); ++k) {
     const Index t = out[k].idx();
     for (int i = 0; i < 4; ++i) {
-      if (tv_[t][i] == v.idx()) continue;  // the face opposite v does not contain v
       const Index n = tn_[t][i];
-      if (n >= 0 && tstamp_[n] != s) {
-        tstamp_[n] = s;
-        out.push_back(Tet(n));
-      }
+      if (tv_[t][i] == v.idx() || n < 0) continue;  // the face opposite v does not contain v
+      std::size_t h = (static_cast<std::uint32_t>(n) * 2654435761u >> 9) & (kSlots - 1);
+      while (table[h] != kNoIndex && table[h] != n) h = (h + 1) & (kSlots - 1);
+      if (table[h] == n) continue;
+      if (out.size() == kSmall) return largeStar(v.idx(), seed, tv_, tn_, out);
+      table[h] = n;
+      out.push_back(Tet(n));
     }
   }
 }
 
 void Complex::adjacentVertices(Vertex v, std::vector<Vertex>& out) const {
-  starAndNeighbours(v, scratchTets_, out);
+  static thread_local std::vector<Tet> st;
+  starAndNeighbours(v, st, out);
 }
 
 void Complex::starAndNeighbours(Vertex v, std::vector<Tet>& st, std::vector<Vertex>& out) const {
   out.clear();
   star(v, st);
-  const std::uint32_t s = nextVertexStamp();
-  vstamp_[v.idx()] = s;
+  static thread_local VisitedSet seen;
+  seen.clear();
+  seen.insert(v.idx());
   for (Tet t : st)
     for (Index w : tv_[t.idx()])
-      if (vstamp_[w] != s) {
-        vstamp_[w] = s;
-        out.push_back(Vertex(w));
-      }
+      if (seen.insert(w)) out.push_back(Vertex(w));
 }
 
 Tet Complex::findTetWithEdge(Vertex a, Vertex b) const {
-  star(a, scratchTets_);
-  for (Tet t : scratchTets_)
+  static thread_local std::vector<Tet> st;
+  star(a, st);
+  for (Tet t : st)
     if (localIndex(t, b) >= 0) return t;
   return Tet();
 }
@@ -284,7 +322,7 @@ int Complex::interfaceFaceCountAroundEdge(Vertex a, Vertex b, Tet seed) const {
 }
 
 std::uint8_t Complex::computeVertexFlags(Vertex v) const {
-  std::vector<Tet>& st = scratchStar_;
+  static thread_local std::vector<Tet> st;
   star(v, st);
   if (st.empty()) return 0;
   std::uint8_t flags = kAlive;
@@ -295,24 +333,21 @@ std::uint8_t Complex::computeVertexFlags(Vertex v) const {
   flags |= kInterface;
 
   // Same-label components of the star, connected through faces that contain v.
-  const std::uint32_t s = nextTetStamp();
+  static thread_local VisitedSet seen;
+  seen.clear();
   int components = 0;
-  std::vector<Index>& stack = scratchStack_;
+  static thread_local std::vector<Index> stack;
   for (Tet t0 : st) {
-    if (tstamp_[t0.idx()] == s) continue;
+    if (!seen.insert(t0.idx())) continue;
     ++components;
     stack.assign(1, t0.idx());
-    tstamp_[t0.idx()] = s;
     while (!stack.empty()) {
       const Index t = stack.back();
       stack.pop_back();
       for (int i = 0; i < 4; ++i) {
         if (tv_[t][i] == v.idx()) continue;
         const Index n = tn_[t][i];
-        if (n >= 0 && tstamp_[n] != s && tlabel_[n] == tlabel_[t]) {
-          tstamp_[n] = s;
-          stack.push_back(n);
-        }
+        if (n >= 0 && tlabel_[n] == tlabel_[t] && seen.insert(n)) stack.push_back(n);
       }
     }
   }
@@ -320,7 +355,7 @@ std::uint8_t Complex::computeVertexFlags(Vertex v) const {
 
   // Junction edges from v: count interface faces per edge (each face is seen from both
   // of its tetrahedra, so an edge with k interface faces collects 2k).
-  std::vector<std::pair<Index, int>>& counts = scratchCounts_;
+  static thread_local std::vector<std::pair<Index, int>> counts;
   counts.clear();
   for (Tet t : st) {
     const int lv = localIndex(t, v);
@@ -346,48 +381,110 @@ void Complex::updateVertexFlags(Vertex v) {
 }
 
 Index Complex::allocTet() {
-  if (!freeT_.empty()) {
-    const Index t = freeT_.back();
-    freeT_.pop_back();
+  std::vector<Index>& free = tArenaOwner == this ? tArena->tets : freeT_;
+  if (!free.empty()) {
+    const Index t = free.back();
+    free.pop_back();
     tfailed_[t] = 0;
     return t;
   }
+  if (tArenaOwner == this) throw InternalError("Complex: the arena has no tetrahedron slot left");
   addTet({kNoIndex, kNoIndex, kNoIndex, kNoIndex}, 0);
   return tetCapacity() - 1;
 }
 
+void Complex::freeTet(Index t) {
+  talive_[t] = 0;
+  (tArenaOwner == this ? tArena->tets : freeT_).push_back(t);
+}
+
+void Complex::fillArena(Arena& a, Index tets, Index vertices) {
+  while (static_cast<Index>(a.tets.size()) < tets && !freeT_.empty()) {
+    a.tets.push_back(freeT_.back());
+    freeT_.pop_back();
+  }
+  while (static_cast<Index>(a.tets.size()) < tets) {
+    addTet({kNoIndex, kNoIndex, kNoIndex, kNoIndex}, 0);
+    talive_.back() = 0;
+    a.tets.push_back(tetCapacity() - 1);
+  }
+  while (static_cast<Index>(a.vertices.size()) < vertices && !spareV_.empty()) {
+    a.vertices.push_back(spareV_.back());
+    spareV_.pop_back();
+  }
+  while (static_cast<Index>(a.vertices.size()) < vertices) {
+    pos_.push_back(Vec3::Zero());
+    vtet_.push_back(kNoIndex);
+    vbox_.push_back(0);
+    vflags_.push_back(0);
+    vversion_.push_back(0);
+    a.vertices.push_back(vertexCapacity() - 1);
+  }
+}
+
+void Complex::drainArena(Arena& a) {
+  freeT_.insert(freeT_.end(), a.tets.rbegin(), a.tets.rend());
+  spareV_.insert(spareV_.end(), a.vertices.rbegin(), a.vertices.rend());
+  freeV_.insert(freeV_.end(), a.removed.begin(), a.removed.end());
+  a.tets.clear();
+  a.vertices.clear();
+  a.removed.clear();
+}
+
+Complex::ArenaScope::ArenaScope(const Complex& c, Arena& a) : previousOwner_(tArenaOwner), previous_(tArena) {
+  tArenaOwner = &c;
+  tArena = &a;
+}
+
+Complex::ArenaScope::~ArenaScope() {
+  tArenaOwner = previousOwner_;
+  tArena = previous_;
+}
+
+Index Complex::tetSlotsLeft() const {
+  return tArenaOwner == this ? static_cast<Index>(tArena->tets.size()) : std::numeric_limits<Index>::max();
+}
+
+Index Complex::vertexSlotsLeft() const {
+  return tArenaOwner == this ? static_cast<Index>(tArena->vertices.size())
+                             : std::numeric_limits<Index>::max();
+}
+
 void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec>& fresh,
                           std::vector<Tet>* created, FlagUpdate flags) {
+  static thread_local std::vector<FaceRecord> boundaryFaces, newFaces;
+  static thread_local std::vector<Index> newSlots;
   // 1. The cavity's boundary faces and who lies across them.
-  const std::uint32_t s = nextTetStamp();
-  for (Tet t : old) tstamp_[t.idx()] = s;
-  boundaryFaces_.clear();
+  static thread_local VisitedSet cavity;
+  cavity.clear();
+  for (Tet t : old) cavity.insert(t.idx());
+  boundaryFaces.clear();
   for (Tet t : old) {
     for (int i = 0; i < 4; ++i) {
       const Index n = tn_[t.idx()][i];
-      if (n >= 0 && tstamp_[n] == s) continue;
+      if (n >= 0 && cavity.contains(n)) continue;
       int back = -1;
       if (n >= 0)
         for (int j = 0; j < 4; ++j)
           if (tn_[n][j] == t.idx()) back = j;
       const auto& f = kFaceVertex[i];
       const auto& tv = tv_[t.idx()];
-      boundaryFaces_.push_back({sortedKey(tv[f[0]], tv[f[1]], tv[f[2]]), n, back});
+      boundaryFaces.push_back({sortedKey(tv[f[0]], tv[f[1]], tv[f[2]]), n, back});
     }
   }
   auto byKey = [](const FaceRecord& x, const FaceRecord& y) { return x.key < y.key; };
-  std::sort(boundaryFaces_.begin(), boundaryFaces_.end(), byKey);
+  std::sort(boundaryFaces.begin(), boundaryFaces.end(), byKey);
 
   // 2. Match the new tetrahedra's faces among themselves and against the boundary,
   //    before anything changes, so a malformed request leaves the complex untouched.
-  newFaces_.clear();
+  newFaces.clear();
   for (std::size_t k = 0; k < fresh.size(); ++k)
     for (int i = 0; i < 4; ++i) {
       const auto& f = kFaceVertex[i];
       const auto& v = fresh[k].v;
-      newFaces_.push_back({sortedKey(v[f[0]], v[f[1]], v[f[2]]), static_cast<Index>(k), i});
+      newFaces.push_back({sortedKey(v[f[0]], v[f[1]], v[f[2]]), static_cast<Index>(k), i});
     }
-  std::sort(newFaces_.begin(), newFaces_.end(), byKey);
+  std::sort(newFaces.begin(), newFaces.end(), byKey);
   // Box faces of the cavity may be re-triangulated (a split or collapse on the box), so
   // an unmatched new face is accepted when its three vertices share a box plane; every
   // inner boundary face must be matched exactly.
@@ -395,19 +492,19 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
     return (vbox_[key[0]] & vbox_[key[1]] & vbox_[key[2]]) != 0;
   };
   std::size_t matchedInner = 0, innerBoundary = 0;
-  for (const FaceRecord& f : boundaryFaces_) innerBoundary += f.tet >= 0;
-  for (std::size_t k = 0; k < newFaces_.size();) {
-    if (k + 1 < newFaces_.size() && newFaces_[k + 1].key == newFaces_[k].key) {
-      if (k + 2 < newFaces_.size() && newFaces_[k + 2].key == newFaces_[k].key)
+  for (const FaceRecord& f : boundaryFaces) innerBoundary += f.tet >= 0;
+  for (std::size_t k = 0; k < newFaces.size();) {
+    if (k + 1 < newFaces.size() && newFaces[k + 1].key == newFaces[k].key) {
+      if (k + 2 < newFaces.size() && newFaces[k + 2].key == newFaces[k].key)
         throw InternalError("replaceTets: a new face is shared by three tetrahedra");
       k += 2;
       continue;
     }
     const auto it =
-        std::lower_bound(boundaryFaces_.begin(), boundaryFaces_.end(), newFaces_[k], byKey);
-    if (it != boundaryFaces_.end() && it->key == newFaces_[k].key) {
+        std::lower_bound(boundaryFaces.begin(), boundaryFaces.end(), newFaces[k], byKey);
+    if (it != boundaryFaces.end() && it->key == newFaces[k].key) {
       matchedInner += it->tet >= 0;
-    } else if (!onBoxPlane(newFaces_[k].key)) {
+    } else if (!onBoxPlane(newFaces[k].key)) {
       throw InternalError("replaceTets: the new tetrahedra do not fill the cavity");
     }
     ++k;
@@ -416,32 +513,29 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
     throw InternalError("replaceTets: the new tetrahedra leave a hole in the cavity");
 
   // 3. Commit: reuse the old slots first, in order, so results are deterministic.
-  newSlots_.clear();
+  newSlots.clear();
   for (std::size_t k = 0; k < fresh.size(); ++k)
-    newSlots_.push_back(k < old.size() ? old[k].idx() : allocTet());
-  for (std::size_t k = fresh.size(); k < old.size(); ++k) {
-    talive_[old[k].idx()] = 0;
-    freeT_.push_back(old[k].idx());
-  }
+    newSlots.push_back(k < old.size() ? old[k].idx() : allocTet());
+  for (std::size_t k = fresh.size(); k < old.size(); ++k) freeTet(old[k].idx());
   for (std::size_t k = 0; k < fresh.size(); ++k) {
-    const Index t = newSlots_[k];
+    const Index t = newSlots[k];
     tv_[t] = fresh[k].v;
     tlabel_[t] = fresh[k].label;
     talive_[t] = 1;
     tn_[t] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
   }
-  for (std::size_t k = 0; k < newFaces_.size();) {
-    const FaceRecord& f = newFaces_[k];
-    const Index t = newSlots_[f.tet];
-    if (k + 1 < newFaces_.size() && newFaces_[k + 1].key == f.key) {
-      const Index u = newSlots_[newFaces_[k + 1].tet];
+  for (std::size_t k = 0; k < newFaces.size();) {
+    const FaceRecord& f = newFaces[k];
+    const Index t = newSlots[f.tet];
+    if (k + 1 < newFaces.size() && newFaces[k + 1].key == f.key) {
+      const Index u = newSlots[newFaces[k + 1].tet];
       tn_[t][f.face] = u;
-      tn_[u][newFaces_[k + 1].face] = t;
+      tn_[u][newFaces[k + 1].face] = t;
       k += 2;
       continue;
     }
-    const auto it = std::lower_bound(boundaryFaces_.begin(), boundaryFaces_.end(), f, byKey);
-    if (it != boundaryFaces_.end() && it->key == f.key) {
+    const auto it = std::lower_bound(boundaryFaces.begin(), boundaryFaces.end(), f, byKey);
+    if (it != boundaryFaces.end() && it->key == f.key) {
       tn_[t][f.face] = it->tet;
       if (it->tet >= 0) tn_[it->tet][it->face] = t;
     }  // else a new box face: no neighbour
@@ -449,29 +543,32 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
   }
 
   // 4. Back-references and flags of every vertex whose star changed.
-  ++version_;
-  for (Index t : newSlots_)
+  const std::uint64_t version = version_.next();
+  for (Index t : newSlots)
     for (Index v : tv_[t]) {
       vtet_[v] = t;
-      vversion_[v] = version_;
+      vversion_[v] = version;
     }
   if (flags != FlagUpdate::None) {
-    const std::uint32_t vs = nextVertexStamp();
-    for (Index t : newSlots_)
+    // Each vertex once, in the order of first appearance.
+    static thread_local VisitedSet seen;
+    static thread_local std::vector<Index> touched;
+    seen.clear();
+    touched.clear();
+    for (Index t : newSlots)
       for (Index v : tv_[t])
-        if (vstamp_[v] != vs) {
-          vstamp_[v] = vs;
-          if (flags == FlagUpdate::All || (vflags_[v] & kInterface)) updateVertexFlags(Vertex(v));
-        }
+        if (seen.insert(v)) touched.push_back(v);
+    for (Index v : touched)
+      if (flags == FlagUpdate::All || (vflags_[v] & kInterface)) updateVertexFlags(Vertex(v));
   }
   if (created)
-    for (Index t : newSlots_) created->push_back(Tet(t));
+    for (Index t : newSlots) created->push_back(Tet(t));
 }
 
 void Complex::removeVertex(Vertex v) {
   vflags_[v.idx()] = 0;
   vtet_[v.idx()] = kNoIndex;
-  freeV_.push_back(v.idx());
+  (tArenaOwner == this ? tArena->removed : freeV_).push_back(v.idx());
 }
 
 namespace {
@@ -558,14 +655,12 @@ std::vector<Index> Complex::compact(Order order) {
     return q;
   });
   permute(tlabel_, tmap, nt, [&](Index t) { return tlabel_[t]; });
-  vstamp_.assign(nv, 0);
   talive_.assign(nt, 1);
-  tstamp_.assign(nt, 0);
   freeV_.clear();
+  spareV_.clear();
   freeT_.clear();
   tfailed_.assign(nt, 0);
   tfailedQuality_.assign(nt, 0.0f);
-  tstampNow_ = vstampNow_ = 0;
   return vmap;
 }
 

@@ -9,9 +9,15 @@
 // adjacency, vertex back-references and vertex flags current in the neighbourhood only.
 // Deleted elements are marked and recycled through free lists; compact() renumbers
 // between iterations. Handles are stable until compact().
+//
+// Threads: queries write no shared state, so any number of threads may query one
+// complex while none modifies it. Local operations may also run on several threads at
+// once when each works on its own part (no tetrahedron read by one is written by
+// another) and takes new slots from its own Arena; see BlockPasses.h.
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -69,7 +75,9 @@ class Complex {
   // --- sizes and iteration (indices include dead slots up to compact()) ---
   Index vertexCapacity() const { return static_cast<Index>(pos_.size()); }
   Index tetCapacity() const { return static_cast<Index>(tv_.size()); }
-  Index vertexCount() const { return vertexCapacity() - static_cast<Index>(freeV_.size()); }
+  Index vertexCount() const {
+    return vertexCapacity() - static_cast<Index>(freeV_.size() + spareV_.size());
+  }
   Index tetCount() const { return tetCapacity() - static_cast<Index>(freeT_.size()); }
   bool isAlive(Vertex v) const { return vflags_[v.idx()] & kAlive; }
   bool isAlive(Tet t) const { return talive_[t.idx()] != 0; }
@@ -83,12 +91,12 @@ class Complex {
   // Moves a vertex; its box mask stays (motion is constrained to its box planes).
   void setPosition(Vertex v, const Vec3& p) {
     pos_[v.idx()] = p;
-    vversion_[v.idx()] = ++version_;
+    vversion_[v.idx()] = version_.next();
   }
   // Moves a vertex anywhere in the box and recomputes its box mask (used by collapses).
   void relocate(Vertex v, const Vec3& p) {
     pos_[v.idx()] = p;
-    vversion_[v.idx()] = ++version_;
+    vversion_[v.idx()] = version_.next();
     vbox_[v.idx()] = boxMaskOf(p);
   }
   // A counter that grows whenever v moves, its star changes or a tetrahedron of it is
@@ -96,12 +104,12 @@ class Complex {
   std::uint64_t version(Vertex v) const { return vversion_[v.idx()]; }
   // The largest version over v and the vertices of its star. O(|star(v)|).
   std::uint64_t neighbourhoodVersion(Vertex v) const;
-  std::uint64_t currentVersion() const { return version_; }
+  std::uint64_t currentVersion() const { return version_.now(); }
   // A failed improvement of t, remembered until its surroundings change: true if t was
   // marked and no vertex of its vertices' stars changed since (O(4 stars)). New
   // tetrahedra and compact() clear the mark.
   void markFailedImprovement(Tet t) {
-    tfailed_[t.idx()] = version_ + 1;
+    tfailed_[t.idx()] = version_.now() + 1;
     tfailedQuality_[t.idx()] = static_cast<float>(quality(t));
   }
   bool failedImprovementStands(Tet t) const;
@@ -193,6 +201,39 @@ class Complex {
   enum class Order { Index, Spatial };
   std::vector<Index> compact(Order order = Order::Index);
 
+  // --- slots for operations on several threads ---
+  // Free slots that one thread's operations take new elements from, and give removed
+  // ones back to, while other threads work elsewhere in the complex. Filled and drained
+  // on one thread, in a fixed order, so that element indices do not depend on the
+  // thread count.
+  struct Arena {
+    std::vector<Index> tets;      // free tetrahedron slots
+    std::vector<Index> vertices;  // vertex slots never used
+    std::vector<Index> removed;   // vertices removed meanwhile
+  };
+  // Gives a at least `tets` tetrahedron and `vertices` vertex slots: free ones first,
+  // then new ones at the end of the arrays. Not thread-safe.
+  void fillArena(Arena& a, Index tets, Index vertices);
+  // Returns a's slots to the complex. Not thread-safe.
+  void drainArena(Arena& a);
+  // While one lives, replaceTets(), addVertex() and removeVertex() on this thread take
+  // and give slots through the arena (and throw InternalError when it runs out).
+  class ArenaScope {
+   public:
+    ArenaScope(const Complex& c, Arena& a);
+    ~ArenaScope();
+    ArenaScope(const ArenaScope&) = delete;
+    ArenaScope& operator=(const ArenaScope&) = delete;
+
+   private:
+    const Complex* previousOwner_;
+    Arena* previous_;
+  };
+  // Tetrahedron and vertex slots left to this thread's operations on this complex (the
+  // largest Index without an arena).
+  Index tetSlotsLeft() const;
+  Index vertexSlotsLeft() const;
+
   // Flags of v as a from-scratch computation would give them (used by the validator).
   std::uint8_t computeVertexFlags(Vertex v) const;
   // Box-plane mask that a position has (within a tolerance relative to L).
@@ -200,8 +241,23 @@ class Complex {
 
  private:
   Index allocTet();
-  std::uint32_t nextTetStamp() const;
-  std::uint32_t nextVertexStamp() const;
+  void freeTet(Index t);
+
+  // A counter that threads may advance at once; copies take its value.
+  class Counter {
+   public:
+    Counter() = default;
+    Counter(const Counter& o) : value_(o.now()) {}
+    Counter& operator=(const Counter& o) {
+      value_.store(o.now(), std::memory_order_relaxed);
+      return *this;
+    }
+    std::uint64_t now() const { return value_.load(std::memory_order_relaxed); }
+    std::uint64_t next() { return value_.fetch_add(1, std::memory_order_relaxed) + 1; }
+
+   private:
+    std::atomic<std::uint64_t> value_{0};
+  };
 
   Box box_;
   double edgeLength_ = 1.0;
@@ -211,8 +267,9 @@ class Complex {
   std::vector<std::uint8_t> vbox_;
   std::vector<std::uint8_t> vflags_;
   std::vector<std::uint64_t> vversion_;
-  std::uint64_t version_ = 0;
-  std::vector<Index> freeV_;
+  Counter version_;
+  std::vector<Index> freeV_;   // removed vertices (their slots are not reused)
+  std::vector<Index> spareV_;  // vertex slots an arena left unused (reused first)
 
   std::vector<std::array<Index, 4>> tv_;
   std::vector<std::array<Index, 4>> tn_;
@@ -221,25 +278,6 @@ class Complex {
   std::vector<std::uint64_t> tfailed_;  // markFailedImprovement's version, 0 = none
   std::vector<float> tfailedQuality_;   // and the tetrahedron's quality then
   std::vector<Index> freeT_;
-
-  // Scratch for traversals: an element is visited when its stamp equals the current one,
-  // so no clearing is needed between queries. Not thread-safe (one complex, one thread).
-  mutable std::vector<std::uint32_t> tstamp_;
-  mutable std::vector<std::uint32_t> vstamp_;
-  mutable std::uint32_t tstampNow_ = 0;
-  mutable std::uint32_t vstampNow_ = 0;
-
-  // Reused buffers of replaceTets(), to avoid per-operation allocation.
-  struct FaceRecord {
-    std::array<Index, 3> key;
-    Index tet;
-    int face;
-  };
-  std::vector<FaceRecord> boundaryFaces_, newFaces_;
-  std::vector<Index> newSlots_;
-  mutable std::vector<Tet> scratchTets_, scratchStar_;
-  mutable std::vector<Index> scratchStack_;
-  mutable std::vector<std::pair<Index, int>> scratchCounts_;
 };
 
 }  // namespace dsc
