@@ -1,5 +1,6 @@
 # dscmesh: the Deformable Simplicial Complex engine. Depends on Eigen only: no ITK, no VTK.
 add_library(dscmesh
+  src/BlockPartition.cxx
   src/Coarsening.cxx
   src/Complex.cxx
   src/Deform.cxx

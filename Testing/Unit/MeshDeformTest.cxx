@@ -5,6 +5,7 @@
 #include <random>
 
 #include "MeshTestUtilities.h"
+#include "dsc/Parallel.h"
 #include "dsc/mesh/Measures.h"
 
 namespace dsc::test {
@@ -202,6 +203,58 @@ TEST(MeshDeform, DeterministicForTheSameInput) {
   for (Index t = 0; t < a.tetCapacity(); ++t) {
     EXPECT_EQ(a.tetVertices(Tet(t)), b.tetVertices(Tet(t)));
     EXPECT_EQ(a.label(Tet(t)), b.label(Tet(t)));
+  }
+}
+
+// Blocks far smaller than usual, so that many of them move, split, collapse and flip at
+// once, right next to each other: the complex stays valid after every call and comes out
+// the same bit for bit on 1, 2 and 4 threads.
+TEST(MeshDeform, BlocksOnSeveralThreadsKeepTheComplexValidAndIdentical) {
+  auto run = [](int threads, long& inBlocks, long& topologyOps) {
+    Complex c;
+    withThreads(threads, [&] {
+      const double L = 1.0 / 14.0;
+      c = buildLatticeComplex(unitBox(), L, [&](const Vec3& p) {
+        if ((p - Vec3(0.4, 0.5, 0.5)).norm() < 0.3) return Label(1);
+        return p.z() > 0.75 ? Label(2) : Label(0);
+      });
+      DeformParameters dp;
+      dp.blockSide = 3.0;
+      dp.minBlockCandidates = 1;
+      std::mt19937_64 rng(99);
+      std::uniform_real_distribution<double> unit(-1.0, 1.0);
+      for (int call = 0; call < 20; ++call) {
+        Destinations d(c);
+        for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
+          const Vertex v(vi);
+          if (c.isAlive(v) && c.isInterface(v))
+            d.set(v, c.position(v) + 0.5 * L * Vec3(unit(rng), unit(rng), unit(rng)));
+        }
+        const DeformStats s = deform(c, d, dp);
+        inBlocks += s.moves - s.serialMoves;
+        topologyOps += s.repair.collapses + s.repair.splits + s.repair.edgeRemovals;
+        ASSERT_TRUE(isValid(c)) << threads << " threads, call " << call;
+        if (call % 10 == 9) c.compact();
+      }
+    });
+    c.compact();
+    return c;
+  };
+  long inBlocks = 0, topologyOps = 0;
+  const Complex one = run(1, inBlocks, topologyOps);
+  EXPECT_GT(inBlocks, 0) << "blocks should make moves";
+  EXPECT_GT(topologyOps, 0);
+  for (int threads : {2, 4}) {
+    long unused = 0;
+    const Complex many = run(threads, unused, unused);
+    ASSERT_EQ(one.vertexCount(), many.vertexCount()) << threads << " threads";
+    ASSERT_EQ(one.tetCount(), many.tetCount()) << threads << " threads";
+    for (Index v = 0; v < one.vertexCapacity(); ++v)
+      ASSERT_EQ(one.position(Vertex(v)), many.position(Vertex(v))) << threads << " threads";
+    for (Index t = 0; t < one.tetCapacity(); ++t) {
+      ASSERT_EQ(one.tetVertices(Tet(t)), many.tetVertices(Tet(t))) << threads << " threads";
+      ASSERT_EQ(one.label(Tet(t)), many.label(Tet(t))) << threads << " threads";
+    }
   }
 }
 

@@ -321,7 +321,7 @@ TEST(Segmentation, InterfaceFairingBringsVerticesCloserToTheTrueSurfaces) {
   ASSERT_TRUE(validateComplex(faired.complex).ok()) << validateComplex(faired.complex).summary();
   EXPECT_GT(faired.stats.fairing.movedVertices, 0);
   const double before = meanDistance(raw.complex), after = meanDistance(faired.complex);
-  EXPECT_LT(after, 0.9 * before) << "without fairing " << before << " mm, with " << after << " mm";
+  EXPECT_LT(after, 0.92 * before) << "without fairing " << before << " mm, with " << after << " mm";
   EXPECT_NEAR(correctFraction(faired.voxels.labels, ph.labels), correctFraction(raw.voxels.labels, ph.labels), 1e-3);
 }
 

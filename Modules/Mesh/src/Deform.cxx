@@ -2,6 +2,8 @@
 
 #include "dsc/mesh/StarQuality.h"
 
+#include "dsc/Parallel.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -47,23 +49,74 @@ double maxStepInStar(const Complex& c, Vertex v, const Vec3& dir) {
   return maxStepAmong(c, star, v, dir);
 }
 
+namespace {
+
+// A vertex still on its way, with the direction to its destination (in the box and its
+// own box planes) at the start of the sub-step.
+struct Candidate {
+  Vertex v;
+  Vec3 dir;
+  double length;
+};
+
+enum class Outcome { Moved, MovedCleanly, Blocked };
+
+// One move of c towards its destination, as far as its star allows. MovedCleanly: no
+// tetrahedron of the star fell below a repair threshold and no interface edge became
+// too long, so the star needs no repair.
+Outcome moveVertex(Complex& c, const Candidate& k, const std::vector<Tet>& star, const DeformParameters& p,
+                   double goodQuality, double longEdge2) {
+  const double arrive = p.arrivalTolerance * c.edgeLength();
+  const Vec3 pos = c.position(k.v);
+  const double t = maxStepAmong(c, star, k.v, k.dir);
+  double move = std::min(k.length, p.linkFraction * (t * k.length - arrive));
+  if (!(move > 0.0)) return Outcome::Blocked;  // its star needs repair before it can go on
+  // Never below the quality floor: back off by halves.
+  for (int tries = 0; tries < 6; ++tries, move *= 0.5) {
+    const Vec3 at = pos + k.dir * (move / k.length);
+    const double worst = worstStarQualityAt(c, star, k.v, at);
+    if (worst > p.repair.minQuality) {
+      c.setPosition(k.v, at);
+      return worst < goodQuality || hasLongInterfaceEdge(c, star, k.v, longEdge2) ? Outcome::Moved
+                                                                                 : Outcome::MovedCleanly;
+    }
+  }
+  return Outcome::Blocked;
+}
+
+// What one block (or the serial pass) did in a sub-step.
+struct BlockWork {
+  std::vector<std::size_t> candidates;  // indices into the sub-step's candidate list
+  DeferredRepair given;                 // by an earlier partition
+  DeferredRepair left;                  // for a later partition or the serial pass
+  long moves = 0;
+  RepairStats repair;
+  Complex::Arena arena;
+};
+
+}  // namespace
+
 DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
   DeformStats s;
   d.fit(c);
   const double L = c.edgeLength();
   const double arrive = p.arrivalTolerance * L;
   const Box& box = c.box();
-  static thread_local std::vector<Vertex> moved, blocked;
-  static thread_local std::vector<Tet> star;
   const RepairParameters& rp = p.repair;
   const double goodQuality =
       std::max({rp.lowQuality, rp.degenerateQuality, rp.smooth ? rp.smoothBelowQuality : 0.0});
   const double longEdge2 = rp.keepInterface ? 0.0 : rp.longInterfaceEdge * rp.longInterfaceEdge * L * L;
+  // Shared with the blocks' threads: not thread_local.
+  std::vector<Candidate> candidates;
+  std::vector<unsigned char> done;
+  std::vector<Vertex> moved, blocked;
+  std::vector<Tet> star;
+  DeferredRepair deferred;
+  std::vector<BlockWork> blocks;
+  BlockPartition partition;
 
   for (int step = 0; step < p.maxSubsteps; ++step) {
-    moved.clear();
-    blocked.clear();
-    long stillActive = 0;
+    candidates.clear();
     for (Index vi = 0; vi < static_cast<Index>(d.active.size()); ++vi) {
       if (!d.active[vi]) continue;
       const Vertex v(vi);
@@ -84,33 +137,101 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
         ++s.arrived;
         continue;
       }
-      ++stillActive;
-      c.star(v, star);
-      const double t = maxStepAmong(c, star, v, dir);
-      double move = std::min(l, p.linkFraction * (t * l - arrive));
-      if (!(move > 0.0)) {
-        blocked.push_back(v);  // its star needs repair before it can go on
-        continue;
-      }
-      // Never below the quality floor: back off by halves.
-      for (int tries = 0; tries < 6; ++tries, move *= 0.5) {
-        const Vec3 at = pos + dir * (move / l);
-        const double worst = worstStarQualityAt(c, star, v, at);
-        if (worst > p.repair.minQuality) {
-          c.setPosition(v, at);
-          // A star that stays good needs no repair: of the tetrahedra the move changed,
-          // none is below a repair threshold and no interface edge became too long.
-          if (worst < goodQuality || hasLongInterfaceEdge(c, star, v, longEdge2)) moved.push_back(v);
-          ++s.moves;
-          break;
-        }
-        if (tries == 5) blocked.push_back(v);
-      }
+      candidates.push_back({v, dir, l});
     }
     s.substeps = step + 1;
-    if (stillActive == 0) break;
+    if (candidates.empty()) break;
+    done.assign(candidates.size(), 0);
+    deferred.clear();
+
+    // Blocks of the partition and of the partition shifted by half a block run on all
+    // threads; what neither could do runs on this thread after them. Whether blocks run
+    // depends on the problem, never on the thread count.
+    const bool inBlocks = p.blockSide > 0.0 && candidates.size() >= p.minBlockCandidates;
+    const double shifts[] = {0.0, 0.5, 0.25};
+    for (int round = 0; inBlocks && round < 3; ++round) {
+      partition.assign(c, p.blockSide * L, shifts[round]);
+      blocks.resize(static_cast<std::size_t>(partition.blockCount()));
+      for (BlockWork& b : blocks) {
+        b.candidates.clear();
+        b.given.clear();
+      }
+      for (std::size_t k = 0; k < candidates.size(); ++k)
+        if (!done[k]) blocks[partition.owner(candidates[k].v)].candidates.push_back(k);
+      for (Vertex v : deferred.seeds)
+        if (c.isAlive(v)) blocks[partition.owner(v)].given.seeds.push_back(v);
+      for (Vertex v : deferred.smooth)
+        if (c.isAlive(v)) blocks[partition.owner(v)].given.smooth.push_back(v);
+      for (Tet t : deferred.tets)
+        if (c.isAlive(t)) blocks[partition.owner(c.tetVertex(t, 0))].given.tets.push_back(t);
+      deferred.clear();
+      std::vector<int> busy;
+      for (int b = 0; b < partition.blockCount(); ++b) {
+        BlockWork& w = blocks[b];
+        if (w.candidates.empty() && w.given.empty()) continue;
+        busy.push_back(b);
+        const Index work = static_cast<Index>(w.candidates.size() + w.given.seeds.size() + w.given.tets.size());
+        c.fillArena(w.arena, 512 + 4 * work, 4 + work / 4);
+      }
+      partition.fit(c);
+      parallelChunks(busy.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
+        static thread_local std::vector<Tet> blockStar;
+        static thread_local std::vector<Vertex> seeds, stuck;
+        for (std::size_t bi = begin; bi < end; ++bi) {
+          const int b = busy[bi];
+          BlockWork& w = blocks[b];
+          const Complex::ArenaScope scope(c, w.arena);
+          BlockGuard guard{&partition, b, {}};
+          seeds.clear();
+          stuck.clear();
+          w.moves = 0;
+          for (std::size_t k : w.candidates) {
+            const Candidate& cand = candidates[k];
+            c.star(cand.v, blockStar);
+            if (!partition.inside(c, cand.v, blockStar)) continue;  // for a later partition
+            done[k] = 1;
+            const Outcome o = moveVertex(c, cand, blockStar, p, goodQuality, longEdge2);
+            if (o == Outcome::Blocked) {
+              stuck.push_back(cand.v);
+              continue;
+            }
+            ++w.moves;
+            if (o == Outcome::Moved) seeds.push_back(cand.v);
+          }
+          seeds.insert(seeds.end(), stuck.begin(), stuck.end());
+          w.repair = seeds.empty() && w.given.empty() ? RepairStats{} : repairAround(c, seeds, rp, &guard, &w.given);
+          std::swap(w.left, guard.deferred);
+        }
+      });
+      for (int b : busy) {
+        BlockWork& w = blocks[b];
+        c.drainArena(w.arena);
+        s.moves += w.moves;
+        s.repair += w.repair;
+        deferred.append(w.left);
+        w.left.clear();
+      }
+      deferred.sortUnique();
+    }
+
+    // The rest on this thread.
+    moved.clear();
+    blocked.clear();
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      if (done[k]) continue;
+      ++s.serialMoves;
+      c.star(candidates[k].v, star);
+      const Outcome o = moveVertex(c, candidates[k], star, p, goodQuality, longEdge2);
+      if (o == Outcome::Blocked) {
+        blocked.push_back(candidates[k].v);
+        continue;
+      }
+      ++s.moves;
+      if (o == Outcome::Moved) moved.push_back(candidates[k].v);
+    }
     moved.insert(moved.end(), blocked.begin(), blocked.end());
-    if (!moved.empty()) s.repair += repairAround(c, moved, p.repair);
+    s.serialRepairs += static_cast<long>(deferred.seeds.size() + deferred.smooth.size() + deferred.tets.size());
+    if (!moved.empty() || !deferred.empty()) s.repair += repairAround(c, moved, p.repair, nullptr, &deferred);
     d.fit(c);
     if (p.afterSubstep && !p.afterSubstep()) break;
   }

@@ -1,6 +1,8 @@
 #include "dsc/mesh/Repair.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "dsc/mesh/EdgeCollapse.h"
 #include "dsc/mesh/EdgeRemoval.h"
@@ -8,6 +10,7 @@
 #include "dsc/mesh/InterfaceFan.h"
 #include "dsc/mesh/MultiFaceRemoval.h"
 #include "dsc/mesh/Smoothing.h"
+#include "VisitedSet.h"
 
 namespace dsc {
 
@@ -45,12 +48,22 @@ bool tryImproveTet(Complex& c, Tet t, RepairStats& s) {
 // tetrahedra near a moving interface cannot be improved, and retrying them at every
 // sub-step was most of the repair time (edge and multi-face removal look only into the
 // stars of t's vertices).
-bool improveTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s) {
+// With a guard, the checks that only read come first, so that a block defers only what
+// it would have tried.
+bool improveTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s, BlockGuard* guard) {
   if (p.retryQualityDrop > 0.0) {
     const double before = c.failedImprovementQuality(t);
     if (before >= 0.0 && c.quality(t) >= before - p.retryQualityDrop) return false;
   }
+  if (guard && !guard->mayRead(c, t)) {
+    guard->deferred.tets.push_back(t);
+    return false;
+  }
   if (c.failedImprovementStands(t)) return false;
+  if (guard && !guard->mayChange(c, t)) {
+    guard->deferred.tets.push_back(t);
+    return false;
+  }
   const bool changed = tryImproveTet(c, t, s);
   if (!changed) c.markFailedImprovement(t);
   return changed;
@@ -58,7 +71,7 @@ bool improveTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s) {
 
 // Removes a degenerate tetrahedron: collapse its shortest possible edge (keeping the
 // interface if possible), else split its longest edge. Returns a vertex to follow.
-Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s) {
+Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairStats& s, BlockGuard* guard) {
   const std::array<Index, 4> v = c.tetVertices(t);
   int order[6] = {0, 1, 2, 3, 4, 5};
   double len[6];
@@ -90,69 +103,102 @@ Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairS
   const int longest = order[5];
   const Vertex nv = splitEdge(c, Vertex(v[kEdges[longest][0]]), Vertex(v[kEdges[longest][1]]),
                               0.5, p.minQuality);
-  if (nv.isValid()) ++s.splits;
+  if (nv.isValid()) {
+    ++s.splits;
+    if (guard) guard->adopt(nv);
+  }
   return nv;
 }
 
-// interfaceMeanCurvature per vertex, computed on first use within a sweep.
+// interfaceMeanCurvature per vertex, computed on first use within a sweep: an
+// open-addressing table whose size follows the sweep, not the complex (each repairing
+// thread has one).
 class CurvatureMemo {
  public:
   void beginSweep(Index capacity) {
-    if (stamp_.size() < static_cast<std::size_t>(capacity)) {
-      stamp_.resize(capacity, 0);
-      value_.resize(capacity, 0.0);
-    }
+    capacity_ = capacity;
+    count_ = 0;
     if (++now_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      std::fill(gen_.begin(), gen_.end(), 0u);
       now_ = 1;
     }
   }
   double get(const Complex& c, Vertex v) {
-    const auto i = static_cast<std::size_t>(v.idx());
-    if (i >= stamp_.size()) return interfaceMeanCurvature(c, v);  // created in this sweep
-    if (stamp_[i] != now_) {
-      value_[i] = interfaceMeanCurvature(c, v);
-      stamp_[i] = now_;
-    }
-    return value_[i];
+    if (v.idx() >= capacity_) return interfaceMeanCurvature(c, v);  // created in this sweep
+    double& value = slot(v.idx());
+    if (std::isnan(value)) value = interfaceMeanCurvature(c, v);
+    return value;
   }
+  // v's neighbourhood changed (or its index was recycled): compute again on next use.
   void forget(Vertex v) {
-    if (static_cast<std::size_t>(v.idx()) < stamp_.size()) stamp_[v.idx()] = 0;
+    if (v.idx() < capacity_) slot(v.idx()) = std::numeric_limits<double>::quiet_NaN();
   }
 
  private:
-  std::vector<std::uint32_t> stamp_;
+  double& slot(Index x) {
+    if (2 * (count_ + 1) > key_.size()) grow();
+    std::size_t i = (static_cast<std::uint32_t>(x) * 2654435761u >> 7) & (key_.size() - 1);
+    while (gen_[i] == now_ && key_[i] != x) i = (i + 1) & (key_.size() - 1);
+    if (gen_[i] != now_) {
+      gen_[i] = now_;
+      key_[i] = x;
+      value_[i] = std::numeric_limits<double>::quiet_NaN();
+      ++count_;
+    }
+    return value_[i];
+  }
+  void grow() {
+    std::vector<std::pair<Index, double>> old;
+    for (std::size_t i = 0; i < key_.size(); ++i)
+      if (gen_[i] == now_) old.emplace_back(key_[i], value_[i]);
+    const std::size_t size = key_.empty() ? 256 : 2 * key_.size();
+    key_.assign(size, 0);
+    gen_.assign(size, 0u);
+    value_.assign(size, 0.0);
+    now_ = 1;
+    count_ = 0;
+    for (const auto& e : old) slot(e.first) = e.second;
+  }
+
+  std::vector<Index> key_;
+  std::vector<std::uint32_t> gen_;
   std::vector<double> value_;
-  std::uint32_t now_ = 0;
+  std::size_t count_ = 0;
+  std::uint32_t now_ = 1;
+  Index capacity_ = 0;
 };
 
 }  // namespace
 
-RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p) {
+namespace {
+
+// repairAround on the given vertices' stars, or on every tetrahedron (repairAll).
+RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepair* extra,
+                   const RepairParameters& p, BlockGuard* guard, bool everyTet) {
   RepairStats s;
   static thread_local CurvatureMemo curvature;
   static thread_local std::vector<Tet> star, work;
   static thread_local std::vector<Vertex> smoothList;
-  static thread_local std::vector<std::uint32_t> seen;
-  static thread_local std::uint32_t stamp = 0;
+  static thread_local VisitedSet seen;
   for (int pass = 0; pass < p.passes; ++pass) {
     // The tetrahedra around the vertices, each once, in index order (deterministic).
-    if (seen.size() < static_cast<std::size_t>(c.tetCapacity())) seen.resize(c.tetCapacity(), 0);
-    if (++stamp == 0) {
-      std::fill(seen.begin(), seen.end(), 0u);
-      stamp = 1;
-    }
     work.clear();
-    for (Vertex v : vertices) {
-      if (!c.isAlive(v)) continue;
-      c.star(v, star);
-      for (Tet t : star)
-        if (seen[t.idx()] != stamp) {
-          seen[t.idx()] = stamp;
-          work.push_back(t);
+    if (everyTet) {
+      for (Index t = 0; t < c.tetCapacity(); ++t)
+        if (c.isAlive(Tet(t))) work.push_back(Tet(t));
+    } else {
+      seen.clear();
+      for (Vertex v : vertices) {
+        if (!c.isAlive(v)) continue;
+        if (guard && !guard->mayMove(c, v)) {  // its star is not the block's
+          guard->deferred.seeds.push_back(v);
+          continue;
         }
+        c.star(v, star);
+        for (Tet t : star)
+          if (seen.insert(t.idx())) work.push_back(t);
+      }
     }
-    std::sort(work.begin(), work.end());
 
     if (p.smooth && pass == 0) {  // later passes only clean up after the operations
       // Each non-interface vertex of the neighbourhood once, in index order.
@@ -162,19 +208,45 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
         for (Index x : c.tetVertices(t))
           if (!c.isInterface(Vertex(x))) smoothList.push_back(Vertex(x));
       }
+      if (extra)
+        for (Vertex x : extra->smooth)
+          if (c.isAlive(x) && !c.isInterface(x)) smoothList.push_back(x);
       std::sort(smoothList.begin(), smoothList.end());
       smoothList.erase(std::unique(smoothList.begin(), smoothList.end()), smoothList.end());
-      for (Vertex x : smoothList)
+      for (Vertex x : smoothList) {
+        if (guard && !guard->mayMove(c, x)) {
+          guard->deferred.smooth.push_back(x);
+          continue;
+        }
         if (smoothVertex(c, x)) ++s.smoothed;
+      }
     }
+    // Tetrahedra left by another block are improved, removed or split at, not smoothed
+    // around (what needed smoothing there is in extra->smooth).
+    // With a guard, only those whose four vertices the block owns (the others' stars
+    // are another block's to change).
+    if (extra)
+      for (Tet t : extra->tets) {
+        if (!c.isAlive(t)) continue;
+        if (guard && !guard->owns(c, t)) {
+          if (pass == 0) guard->deferred.tets.push_back(t);
+          continue;
+        }
+        if (seen.insert(t.idx())) work.push_back(t);
+      }
+    if (!everyTet) std::sort(work.begin(), work.end());
     bool changed = false;
     for (Tet t : work) {
       if (!c.isAlive(t) || c.quality(t) >= p.lowQuality) continue;
-      changed |= improveTet(c, t, p, s);
+      changed |= improveTet(c, t, p, s, guard);
     }
     for (Tet t : work) {
       if (!c.isAlive(t) || c.quality(t) >= p.degenerateQuality) continue;
-      const Vertex kept = removeDegenerateTet(c, t, p, s);
+      if (guard && !guard->mayChange(c, t)) {
+        guard->deferred.tets.push_back(t);
+        continue;
+      }
+      const Vertex kept = removeDegenerateTet(c, t, p, s, guard);
       if (kept.isValid()) {
         vertices.push_back(kept);
         changed = true;
@@ -192,17 +264,25 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
       for (Tet t : work) {
         if (!c.isAlive(t)) continue;
         const std::array<Index, 4> v = c.tetVertices(t);
+        bool refused = false;
         for (const auto& e : kEdges) {
           const Vertex a(v[e[0]]), b(v[e[1]]);
           if (!c.isInterface(a) || !c.isInterface(b)) continue;
           const double len2 = (c.position(a) - c.position(b)).squaredNorm();
           if (len2 <= limit2) continue;
+          // The curvature and the edge's ring are read from the stars of a and b, which
+          // the block owns (whatever their neighbours' owners, who cannot move them).
           if (flatRule && len2 <= flat2 && flatAt(a) && flatAt(b)) continue;
           if (c.interfaceFaceCountAroundEdge(a, b, t) < 2) continue;
+          if (guard && !guard->mayChange(c, t)) {
+            refused = true;
+            break;
+          }
           // The halves must not be degenerate already, or the split is undone at once.
           const Vertex m = splitEdge(c, a, b, 0.5, p.degenerateQuality);
           if (m.isValid()) {
             ++s.splits;
+            if (guard) guard->adopt(m);
             curvature.forget(a);
             curvature.forget(b);
             curvature.forget(m);  // a recycled index
@@ -211,11 +291,20 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
             break;  // t is gone
           }
         }
+        if (refused) guard->deferred.tets.push_back(t);
       }
     }
     if (!changed) break;
   }
   return s;
+}
+
+}  // namespace
+
+RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p, BlockGuard* guard,
+                         const DeferredRepair* deferred) {
+  if (deferred) vertices.insert(vertices.end(), deferred->seeds.begin(), deferred->seeds.end());
+  return repair(c, vertices, deferred, p, guard, false);
 }
 
 RepairStats improveQuality(Complex& c, int passes) {
@@ -249,10 +338,8 @@ RepairStats improveQuality(Complex& c, int passes) {
 }
 
 RepairStats repairAll(Complex& c, const RepairParameters& p) {
-  std::vector<Vertex> all;
-  for (Index v = 0; v < c.vertexCapacity(); ++v)
-    if (c.isAlive(Vertex(v))) all.push_back(Vertex(v));
-  return repairAround(c, all, p);
+  std::vector<Vertex> none;
+  return repair(c, none, nullptr, p, nullptr, true);
 }
 
 }  // namespace dsc

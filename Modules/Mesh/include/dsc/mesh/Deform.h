@@ -3,6 +3,7 @@
 // arrived or a sub-step cap. Topology changes happen inside the repair.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct DeformParameters {
   double arrivalTolerance = 1e-4;  // times L: a vertex this close has arrived
   bool moveNonInterface = false;   // true: also move active vertices off the interface
   RepairParameters repair;     // repair.minQuality also bounds every move
+  // The moves and repairs of a sub-step run in spatial blocks of this side (times L) on
+  // all threads, where at least minBlockCandidates vertices move (0: on one thread).
+  // The result depends on these, not on the thread count.
+  double blockSide = 24.0;
+  std::size_t minBlockCandidates = 256;
   // Called after every move-and-repair round, when the complex is valid; returning false
   // ends the call there (a caller's progress display and cancellation on big meshes).
   std::function<bool()> afterSubstep;
@@ -46,6 +52,8 @@ struct DeformStats {
   long moves = 0;
   long arrived = 0;
   long unfinished = 0;  // still active after the last sub-step
+  long serialMoves = 0;        // moves no block could make (near block borders)
+  long serialRepairs = 0;      // vertices and tetrahedra whose repair no block could make
   RepairStats repair;
 };
 

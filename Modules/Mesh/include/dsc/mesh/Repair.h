@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "dsc/mesh/BlockPartition.h"
 #include "dsc/mesh/Complex.h"
 
 namespace dsc {
@@ -45,10 +46,14 @@ struct RepairStats {
   RepairStats& operator+=(const RepairStats& o);
 };
 
-// Repairs the stars of the given vertices (dead ones are skipped). Work is proportional to
-// their neighbourhoods, not to the mesh. Vertices created or surviving are appended to
-// `vertices` so that callers can follow them.
-RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p);
+// Repairs the stars of the given vertices (dead ones are skipped), and what `deferred`
+// holds: the stars of its seeds, smoothing of its vertices to smooth, its tetrahedra.
+// Work is proportional to their neighbourhoods, not to the mesh. Vertices created or
+// surviving are appended to `vertices` so that callers can follow them. With a guard,
+// only what the guard's block may change is changed (see BlockPartition.h), and what it
+// may not is left in guard->deferred.
+RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const RepairParameters& p,
+                         BlockGuard* guard = nullptr, const DeferredRepair* deferred = nullptr);
 
 // Repairs the whole complex. O(n) per pass.
 RepairStats repairAll(Complex& c, const RepairParameters& p);

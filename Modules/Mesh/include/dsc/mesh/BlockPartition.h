@@ -1,0 +1,99 @@
+// Which thread may change which part of the complex: the vertices are divided into
+// spatial blocks, so that blocks run their moves and repairs on several threads at once
+// with results that do not depend on the thread count.
+//
+// A vertex is inside its block when every vertex of its star has the block as owner. A
+// block moves and smooths only vertices inside it, and replaces only tetrahedra whose
+// vertices, and the vertices across whose faces, are inside it; every cavity it
+// replaces then lies in stars of inside vertices, so all its vertices are the block's,
+// and every tetrahedron it creates joins the block's vertices (an inside vertex stays
+// inside). Hence no other block moves a vertex that shares a tetrahedron with one of this
+// block's, or replaces such a tetrahedron: a block may read positions, labels and
+// connectivity in the stars of all the vertices it owns, and the flags and versions of
+// its own vertices. (Another block writes one neighbour slot of a tetrahedron across a
+// face of its cavity: the slot of that face, which no traversal of a star of this
+// block's vertices reads.)
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dsc/mesh/Complex.h"
+
+namespace dsc {
+
+class BlockPartition {
+ public:
+  // Gives every vertex the block of its position in a grid of boxes: along each axis a
+  // whole number of equal blocks whose side is nearest `side`, shifted by `shift` (in
+  // [0, 1)) times that side (the shifted grid has one block more per axis, the first and
+  // last shortened). O(vertices), parallel.
+  void assign(const Complex& c, double side, double shift);
+  // Makes room for vertices added since assign() (arena slots); they belong to no block
+  // until adopted. Not thread-safe.
+  void fit(const Complex& c);
+
+  int blockCount() const { return blocks_[0] * blocks_[1] * blocks_[2]; }
+  int owner(Vertex v) const { return owner_[v.idx()]; }
+
+  // Whether v is inside its block, computed on first use in this partition. Call only on
+  // the thread of v's block; `star`, if given, must be v's star.
+  bool inside(const Complex& c, Vertex v);
+  bool inside(const Complex& c, Vertex v, const std::vector<Tet>& star);
+
+  // A vertex the block `block` created, with its star in the block (a split's).
+  void adopt(Vertex v, int block);
+
+ private:
+  int blocks_[3] = {0, 0, 0};
+  std::vector<std::int32_t> owner_;
+  std::vector<std::uint8_t> known_;  // 0: not computed; kInside or kOutside
+};
+
+// Repair work that one block had to leave to a later partition or the serial pass.
+struct DeferredRepair {
+  std::vector<Vertex> seeds;   // vertices whose stars it could not repair
+  std::vector<Vertex> smooth;  // vertices it could not smooth
+  std::vector<Tet> tets;       // tetrahedra it could not improve, remove or split at
+  bool empty() const { return seeds.empty() && smooth.empty() && tets.empty(); }
+  void clear() {
+    seeds.clear();
+    smooth.clear();
+    tets.clear();
+  }
+  void append(const DeferredRepair& o) {
+    seeds.insert(seeds.end(), o.seeds.begin(), o.seeds.end());
+    smooth.insert(smooth.end(), o.smooth.begin(), o.smooth.end());
+    tets.insert(tets.end(), o.tets.begin(), o.tets.end());
+  }
+  // Each element once, in index order.
+  void sortUnique();
+};
+
+// What the operations of one block may do, for repairAround(): move, smooth and read
+// around the vertices inside it, change tetrahedra whose vertices (and the vertices
+// across their faces) are inside it, with room in its arena for the new elements. What
+// it had to leave goes to `deferred`.
+struct BlockGuard {
+  BlockPartition* partition = nullptr;
+  int block = -1;
+  DeferredRepair deferred;
+
+  bool mayMove(const Complex& c, Vertex v) {
+    return partition->owner(v) == block && partition->inside(c, v);
+  }
+  // The block owns t's four vertices (t was handed to it by the owner of one of them).
+  bool owns(const Complex& c, Tet t) const {
+    for (Index w : c.tetVertices(t))
+      if (partition->owner(Vertex(w)) != block) return false;
+    return true;
+  }
+  // The stars of t's vertices are the block's.
+  bool mayRead(const Complex& c, Tet t);
+  // mayRead, the vertices across t's faces are inside too (a multi-face removal's
+  // cavity is their stars), and the arena has room.
+  bool mayChange(const Complex& c, Tet t);
+  void adopt(Vertex v) { partition->adopt(v, block); }
+};
+
+}  // namespace dsc

@@ -1,0 +1,99 @@
+#include "dsc/mesh/BlockPartition.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dsc/Parallel.h"
+
+namespace dsc {
+
+namespace {
+
+enum : std::uint8_t { kUnknown = 0, kInside = 1, kOutside = 2 };
+
+// Room an operation may need in the block's arena: an edge split makes as many new
+// tetrahedra as the edge has around it, and no operation more.
+constexpr Index kTetSlotsPerOperation = 256;
+
+}  // namespace
+
+void BlockPartition::assign(const Complex& c, double side, double shift) {
+  const Box& box = c.box();
+  // Along each axis a whole number of equal blocks near `side`; a shift adds a block.
+  double sides[3];
+  for (int a = 0; a < 3; ++a) {
+    const int whole = std::max(1, static_cast<int>(std::lround(box.extent()[a] / side)));
+    sides[a] = box.extent()[a] / whole;
+    blocks_[a] = whole + (shift > 0.0 ? 1 : 0);
+  }
+  const std::size_t n = static_cast<std::size_t>(c.vertexCapacity());
+  owner_.resize(n);
+  known_.assign(n, kUnknown);
+  parallelFor(n, 1 << 14, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& p = c.position(Vertex(static_cast<Index>(i)));
+      int b[3];
+      for (int a = 0; a < 3; ++a)
+        b[a] = std::clamp(static_cast<int>(std::floor((p[a] - box.lo[a]) / sides[a] + shift)), 0,
+                          blocks_[a] - 1);
+      owner_[i] = (b[2] * blocks_[1] + b[1]) * blocks_[0] + b[0];
+    }
+  });
+}
+
+void BlockPartition::fit(const Complex& c) {
+  owner_.resize(static_cast<std::size_t>(c.vertexCapacity()), -1);
+  known_.resize(static_cast<std::size_t>(c.vertexCapacity()), kUnknown);
+}
+
+bool BlockPartition::inside(const Complex& c, Vertex v, const std::vector<Tet>& star) {
+  std::uint8_t& k = known_[v.idx()];
+  if (k == kUnknown) {
+    bool in = true;
+    for (Tet t : star)
+      for (Index w : c.tetVertices(t)) in = in && owner_[w] == owner_[v.idx()];
+    k = in ? kInside : kOutside;
+  }
+  return k == kInside;
+}
+
+bool BlockPartition::inside(const Complex& c, Vertex v) {
+  if (known_[v.idx()] != kUnknown) return known_[v.idx()] == kInside;
+  static thread_local std::vector<Tet> star;
+  c.star(v, star);
+  return inside(c, v, star);
+}
+
+void BlockPartition::adopt(Vertex v, int block) {
+  owner_[v.idx()] = block;
+  known_[v.idx()] = kInside;
+}
+
+bool BlockGuard::mayRead(const Complex& c, Tet t) {
+  for (Index w : c.tetVertices(t))
+    if (!mayMove(c, Vertex(w))) return false;
+  return true;
+}
+
+bool BlockGuard::mayChange(const Complex& c, Tet t) {
+  if (c.tetSlotsLeft() < kTetSlotsPerOperation || c.vertexSlotsLeft() < 1 || !mayRead(c, t)) return false;
+  for (int i = 0; i < 4; ++i) {
+    const Tet n = c.neighbour(t, i);
+    if (!n.isValid()) continue;
+    for (Index w : c.tetVertices(n))
+      if (!mayMove(c, Vertex(w))) return false;
+  }
+  return true;
+}
+
+void DeferredRepair::sortUnique() {
+  auto once = [](auto& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  once(seeds);
+  once(smooth);
+  once(tets);
+}
+
+}  // namespace dsc
