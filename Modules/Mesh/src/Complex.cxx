@@ -187,8 +187,9 @@ namespace {
   for (std::size_t k = 0; k < out.size(); ++k) {
     const Index t = out[k].idx();
     for (int i = 0; i < 4; ++i) {
+      if (tv[t][i] == v) continue;  // the face opposite v does not contain v
       const Index n = tn[t][i];
-      if (tv[t][i] != v && n >= 0 && seen.insert(n)) out.push_back(Tet(n));
+      if (n >= 0 && seen.insert(n)) out.push_back(Tet(n));
     }
   }
 }
@@ -209,8 +210,11 @@ void Complex::star(Vertex v, std::vector<Tet>& out) const {
   for (std::size_t k = 0; k < out.size(); ++k) {
     const Index t = out[k].idx();
     for (int i = 0; i < 4; ++i) {
+      // The face opposite v does not contain v; its neighbour slot is not read (another
+      // block may be writing it).
+      if (tv_[t][i] == v.idx()) continue;
       const Index n = tn_[t][i];
-      if (tv_[t][i] == v.idx() || n < 0) continue;  // the face opposite v does not contain v
+      if (n < 0) continue;
       std::size_t h = (static_cast<std::uint32_t>(n) * 2654435761u >> 9) & (kSlots - 1);
       while (table[h] != kNoIndex && table[h] != n) h = (h + 1) & (kSlots - 1);
       if (table[h] == n) continue;

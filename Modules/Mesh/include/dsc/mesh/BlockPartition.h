@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dsc/mesh/Complex.h"
@@ -95,5 +96,13 @@ struct BlockGuard {
   bool mayChange(const Complex& c, Tet t);
   void adopt(Vertex v) { partition->adopt(v, block); }
 };
+
+// Calls visit(v, guard) for every vertex of `vertices` (in their order within each block)
+// on the thread of its block, if it is inside its block, for a grid of blocks of side
+// `side` and two shifted grids; visit returns false, having changed nothing, to leave v
+// to a later grid. Returns the vertices no grid took, in their order, for the caller
+// to visit on its own thread. Visits may collapse but not create elements.
+std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Vertex>& vertices,
+                                  const std::function<bool(Vertex, BlockGuard&)>& visit);
 
 }  // namespace dsc

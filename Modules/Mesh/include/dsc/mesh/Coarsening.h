@@ -5,6 +5,7 @@
 // triangle keeps its angles. Junction lines and box edges stay.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,11 @@ struct CoarseningParameters {
   double maxMeanCurvature = 0.03;
   double minInterfaceAngleDegrees = 10.0;  // every new interface triangle
   int candidates = 3;               // shortest edges tried per vertex
+  // The sweep runs in spatial blocks of this side (times L) on all threads when the
+  // complex has at least minBlockVertices vertices (0: on one thread); the result
+  // depends on these, not on the thread count.
+  double blockSide = 24.0;
+  std::size_t minBlockVertices = 256;
 };
 
 struct CoarseningStats {
@@ -34,8 +40,8 @@ struct CoarseningMemory {
   std::vector<std::uint64_t> refusedAt;
 };
 
-// One sweep over the vertices in index order. O(n) star visits; with a memory, vertices
-// refused before and untouched since cost one star visit.
+// One sweep over the vertices, in index order within each block. O(n) star visits; with
+// a memory, vertices refused before and untouched since cost one star visit.
 CoarseningStats coarsen(Complex& c, const CoarseningParameters& p = {},
                         CoarseningMemory* memory = nullptr);
 
