@@ -13,7 +13,7 @@
 // Threads: queries write no shared state, so any number of threads may query one
 // complex while none modifies it. Local operations may also run on several threads at
 // once when each works on its own part (no tetrahedron read by one is written by
-// another) and takes new slots from its own Arena; see BlockPasses.h.
+// another) and takes new slots from its own Arena; see BlockPartition.h.
 #pragma once
 
 #include <array>
