@@ -61,7 +61,7 @@ struct Candidate {
 
 enum class Outcome { Moved, MovedCleanly, Blocked };
 
-// One move of c towards its destination, as far as its star allows. MovedCleanly: no
+// One move of k.v towards its destination, as far as its star allows. MovedCleanly: no
 // tetrahedron of the star fell below a repair threshold and no interface edge became
 // too long, so the star needs no repair.
 Outcome moveVertex(Complex& c, const Candidate& k, const std::vector<Tet>& star, const DeformParameters& p,
@@ -144,9 +144,9 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
     done.assign(candidates.size(), 0);
     deferred.clear();
 
-    // Blocks of the partition and of the partition shifted by half a block run on all
-    // threads; what neither could do runs on this thread after them. Whether blocks run
-    // depends on the problem, never on the thread count.
+    // The blocks of a grid and of two shifted grids run on all threads; what none could
+    // do runs on this thread after them. Whether blocks run depends on the problem,
+    // never on the thread count.
     const bool inBlocks = p.blockSide > 0.0 && candidates.size() >= p.minBlockCandidates;
     const double shifts[] = {0.0, 0.5, 0.25};
     for (int round = 0; inBlocks && round < 3; ++round) {
