@@ -86,13 +86,27 @@ bool BlockGuard::mayChange(const Complex& c, Tet t) {
   return true;
 }
 
+void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
+               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work) {
+  partition.fit(c);  // the arenas' new vertex slots
+  parallelChunks(busy.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const int b = busy[i];
+      const Complex::ArenaScope scope(c, arenas[b]);
+      BlockGuard guard{&partition, b, {}};
+      work(b, guard);
+    }
+  });
+  for (int b : busy) c.drainArena(arenas[b]);
+}
+
 std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Vertex>& vertices,
                                   const std::function<bool(Vertex, BlockGuard&)>& visit) {
   std::vector<Vertex> pending = vertices;
   BlockPartition partition;
   std::vector<std::vector<Vertex>> lists, left;
-  std::vector<Complex::Arena> arenas;
-  for (const double shift : {0.0, 0.5, 0.25}) {
+  std::vector<Complex::Arena> arenas;  // removed elements go there
+  for (const double shift : kBlockGridShifts) {
     if (pending.empty()) break;
     partition.assign(c, side, shift);
     const std::size_t blocks = static_cast<std::size_t>(partition.blockCount());
@@ -103,22 +117,14 @@ std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Ver
     std::vector<int> busy;
     for (std::size_t b = 0; b < blocks; ++b)
       if (!lists[b].empty()) busy.push_back(static_cast<int>(b));
-    parallelChunks(busy.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        const int b = busy[i];
-        const Complex::ArenaScope scope(c, arenas[b]);  // removed elements go to the arena
-        BlockGuard guard{&partition, b, {}};
-        for (Vertex v : lists[b]) {
-          if (!c.isAlive(v)) continue;
-          if (!partition.inside(c, v) || !visit(v, guard)) left[b].push_back(v);
-        }
+    runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
+      for (Vertex v : lists[b]) {
+        if (!c.isAlive(v)) continue;
+        if (!partition.inside(c, v) || !visit(v, guard)) left[b].push_back(v);
       }
     });
     pending.clear();
-    for (int b : busy) {
-      c.drainArena(arenas[b]);
-      pending.insert(pending.end(), left[b].begin(), left[b].end());
-    }
+    for (int b : busy) pending.insert(pending.end(), left[b].begin(), left[b].end());
     std::sort(pending.begin(), pending.end());
   }
   return pending;

@@ -176,8 +176,8 @@ Vec3 Complex::barycentre(Tet t) const {
 
 namespace {
 
-// The star of a vertex with more tetrahedra than starOf's table takes, by a
-// traversal that uses the thread's VisitedSet.
+// The star of a vertex with more tetrahedra than Complex::star's stack table takes, by
+// a traversal that uses the thread's VisitedSet.
 [[gnu::noinline]] void largeStar(Index v, Index seed, const std::vector<std::array<Index, 4>>& tv,
                                  const std::vector<std::array<Index, 4>>& tn, std::vector<Tet>& out) {
   static thread_local VisitedSet seen;
@@ -206,7 +206,7 @@ void Complex::star(Vertex v, std::vector<Tet>& out) const {
   Index table[kSlots];
   std::fill(table, table + kSlots, kNoIndex);
   out.push_back(Tet(seed));
-  table[(static_cast<std::uint32_t>(seed) * 2654435761u >> 9) & (kSlots - 1)] = seed;
+  table[(indexHash(seed) >> 9) & (kSlots - 1)] = seed;
   for (std::size_t k = 0; k < out.size(); ++k) {
     const Index t = out[k].idx();
     for (int i = 0; i < 4; ++i) {
@@ -215,7 +215,7 @@ void Complex::star(Vertex v, std::vector<Tet>& out) const {
       if (tv_[t][i] == v.idx()) continue;
       const Index n = tn_[t][i];
       if (n < 0) continue;
-      std::size_t h = (static_cast<std::uint32_t>(n) * 2654435761u >> 9) & (kSlots - 1);
+      std::size_t h = (indexHash(n) >> 9) & (kSlots - 1);
       while (table[h] != kNoIndex && table[h] != n) h = (h + 1) & (kSlots - 1);
       if (table[h] == n) continue;
       if (out.size() == kSmall) return largeStar(v.idx(), seed, tv_, tn_, out);

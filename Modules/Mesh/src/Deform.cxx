@@ -2,8 +2,6 @@
 
 #include "dsc/mesh/StarQuality.h"
 
-#include "dsc/Parallel.h"
-
 #include <algorithm>
 #include <limits>
 
@@ -91,7 +89,6 @@ struct BlockWork {
   DeferredRepair left;                  // for a later partition or the serial pass
   long moves = 0;
   RepairStats repair;
-  Complex::Arena arena;
 };
 
 }  // namespace
@@ -113,6 +110,7 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
   std::vector<Tet> star;
   DeferredRepair deferred;
   std::vector<BlockWork> blocks;
+  std::vector<Complex::Arena> arenas;
   BlockPartition partition;
 
   for (int step = 0; step < p.maxSubsteps; ++step) {
@@ -148,10 +146,11 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
     // do runs on this thread after them. Whether blocks run depends on the problem,
     // never on the thread count.
     const bool inBlocks = p.blockSide > 0.0 && candidates.size() >= p.minBlockCandidates;
-    const double shifts[] = {0.0, 0.5, 0.25};
-    for (int round = 0; inBlocks && round < 3; ++round) {
-      partition.assign(c, p.blockSide * L, shifts[round]);
+    for (const double shift : kBlockGridShifts) {
+      if (!inBlocks) break;
+      partition.assign(c, p.blockSide * L, shift);
       blocks.resize(static_cast<std::size_t>(partition.blockCount()));
+      arenas.resize(blocks.size());
       for (BlockWork& b : blocks) {
         b.candidates.clear();
         b.given.clear();
@@ -171,41 +170,34 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
         if (w.candidates.empty() && w.given.empty()) continue;
         busy.push_back(b);
         const Index work = static_cast<Index>(w.candidates.size() + w.given.seeds.size() + w.given.tets.size());
-        c.fillArena(w.arena, 512 + 4 * work, 4 + work / 4);
+        c.fillArena(arenas[b], 512 + 4 * work, 4 + work / 4);
       }
-      partition.fit(c);
-      parallelChunks(busy.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
+      runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
         static thread_local std::vector<Tet> blockStar;
         static thread_local std::vector<Vertex> seeds, stuck;
-        for (std::size_t bi = begin; bi < end; ++bi) {
-          const int b = busy[bi];
-          BlockWork& w = blocks[b];
-          const Complex::ArenaScope scope(c, w.arena);
-          BlockGuard guard{&partition, b, {}};
-          seeds.clear();
-          stuck.clear();
-          w.moves = 0;
-          for (std::size_t k : w.candidates) {
-            const Candidate& cand = candidates[k];
-            c.star(cand.v, blockStar);
-            if (!partition.inside(c, cand.v, blockStar)) continue;  // for a later partition
-            done[k] = 1;
-            const Outcome o = moveVertex(c, cand, blockStar, p, goodQuality, longEdge2);
-            if (o == Outcome::Blocked) {
-              stuck.push_back(cand.v);
-              continue;
-            }
-            ++w.moves;
-            if (o == Outcome::Moved) seeds.push_back(cand.v);
+        BlockWork& w = blocks[b];
+        seeds.clear();
+        stuck.clear();
+        w.moves = 0;
+        for (std::size_t k : w.candidates) {
+          const Candidate& cand = candidates[k];
+          c.star(cand.v, blockStar);
+          if (!partition.inside(c, cand.v, blockStar)) continue;  // for a later grid
+          done[k] = 1;
+          const Outcome o = moveVertex(c, cand, blockStar, p, goodQuality, longEdge2);
+          if (o == Outcome::Blocked) {
+            stuck.push_back(cand.v);
+            continue;
           }
-          seeds.insert(seeds.end(), stuck.begin(), stuck.end());
-          w.repair = seeds.empty() && w.given.empty() ? RepairStats{} : repairAround(c, seeds, rp, &guard, &w.given);
-          std::swap(w.left, guard.deferred);
+          ++w.moves;
+          if (o == Outcome::Moved) seeds.push_back(cand.v);
         }
+        seeds.insert(seeds.end(), stuck.begin(), stuck.end());
+        w.repair = seeds.empty() && w.given.empty() ? RepairStats{} : repairAround(c, seeds, rp, &guard, &w.given);
+        std::swap(w.left, guard.deferred);
       });
       for (int b : busy) {
         BlockWork& w = blocks[b];
-        c.drainArena(w.arena);
         s.moves += w.moves;
         s.repair += w.repair;
         deferred.append(w.left);
@@ -219,7 +211,6 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
     blocked.clear();
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       if (done[k]) continue;
-      ++s.serialMoves;
       c.star(candidates[k].v, star);
       const Outcome o = moveVertex(c, candidates[k], star, p, goodQuality, longEdge2);
       if (o == Outcome::Blocked) {
@@ -227,6 +218,7 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
         continue;
       }
       ++s.moves;
+      ++s.serialMoves;
       if (o == Outcome::Moved) moved.push_back(candidates[k].v);
     }
     moved.insert(moved.end(), blocked.begin(), blocked.end());

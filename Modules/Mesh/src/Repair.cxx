@@ -110,61 +110,28 @@ Vertex removeDegenerateTet(Complex& c, Tet t, const RepairParameters& p, RepairS
   return nv;
 }
 
-// interfaceMeanCurvature per vertex, computed on first use within a sweep: an
-// open-addressing table whose size follows the sweep, not the complex (each repairing
-// thread has one).
+// interfaceMeanCurvature per vertex, computed on first use within a sweep (each
+// repairing thread has one).
 class CurvatureMemo {
  public:
   void beginSweep(Index capacity) {
     capacity_ = capacity;
-    count_ = 0;
-    if (++now_ == 0) {
-      std::fill(gen_.begin(), gen_.end(), 0u);
-      now_ = 1;
-    }
+    values_.clear();
   }
   double get(const Complex& c, Vertex v) {
     if (v.idx() >= capacity_) return interfaceMeanCurvature(c, v);  // created in this sweep
-    double& value = slot(v.idx());
+    double& value = values_.find(v.idx(), kUnknown);
     if (std::isnan(value)) value = interfaceMeanCurvature(c, v);
     return value;
   }
   // v's neighbourhood changed (or its index was recycled): compute again on next use.
   void forget(Vertex v) {
-    if (v.idx() < capacity_) slot(v.idx()) = std::numeric_limits<double>::quiet_NaN();
+    if (v.idx() < capacity_) values_.find(v.idx(), kUnknown) = kUnknown;
   }
 
  private:
-  double& slot(Index x) {
-    if (2 * (count_ + 1) > key_.size()) grow();
-    std::size_t i = (static_cast<std::uint32_t>(x) * 2654435761u >> 7) & (key_.size() - 1);
-    while (gen_[i] == now_ && key_[i] != x) i = (i + 1) & (key_.size() - 1);
-    if (gen_[i] != now_) {
-      gen_[i] = now_;
-      key_[i] = x;
-      value_[i] = std::numeric_limits<double>::quiet_NaN();
-      ++count_;
-    }
-    return value_[i];
-  }
-  void grow() {
-    std::vector<std::pair<Index, double>> old;
-    for (std::size_t i = 0; i < key_.size(); ++i)
-      if (gen_[i] == now_) old.emplace_back(key_[i], value_[i]);
-    const std::size_t size = key_.empty() ? 256 : 2 * key_.size();
-    key_.assign(size, 0);
-    gen_.assign(size, 0u);
-    value_.assign(size, 0.0);
-    now_ = 1;
-    count_ = 0;
-    for (const auto& e : old) slot(e.first) = e.second;
-  }
-
-  std::vector<Index> key_;
-  std::vector<std::uint32_t> gen_;
-  std::vector<double> value_;
-  std::size_t count_ = 0;
-  std::uint32_t now_ = 1;
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  IndexTable<double> values_;
   Index capacity_ = 0;
 };
 

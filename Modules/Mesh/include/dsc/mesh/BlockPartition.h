@@ -97,9 +97,19 @@ struct BlockGuard {
   void adopt(Vertex v) { partition->adopt(v, block); }
 };
 
+// The grids of the block passes, in order: the grid, then the grid shifted by 1/2 and by
+// 1/4 of a block (a vertex near the borders of one lies inside a block of another).
+inline constexpr double kBlockGridShifts[] = {0.0, 0.5, 0.25};
+
+// Runs work(b, guard) for each block b of `busy` on all threads, under its own guard and
+// with arenas[b] as its arena (filled by the caller); then drains the arenas in the
+// order of `busy`.
+void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
+               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work);
+
 // Calls visit(v, guard) for every vertex of `vertices` (in their order within each block)
-// on the thread of its block, if it is inside its block, for a grid of blocks of side
-// `side` and two shifted grids; visit returns false, having changed nothing, to leave v
+// on the thread of its block, if it is inside its block, for the grids of blocks of
+// side `side` (kBlockGridShifts); visit returns false, having changed nothing, to leave v
 // to a later grid. Returns the vertices no grid took, in their order, for the caller
 // to visit on its own thread. Visits may collapse but not create elements.
 std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Vertex>& vertices,
