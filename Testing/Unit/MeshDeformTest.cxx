@@ -2,10 +2,12 @@
 // with the validator after every call.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "MeshTestUtilities.h"
 #include "dsc/Parallel.h"
+#include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Measures.h"
 
 namespace dsc::test {
@@ -255,6 +257,30 @@ TEST(MeshDeform, BlocksOnSeveralThreadsKeepTheComplexValidAndIdentical) {
       ASSERT_EQ(one.tetVertices(Tet(t)), many.tetVertices(Tet(t))) << threads << " threads";
       ASSERT_EQ(one.label(Tet(t)), many.label(Tet(t))) << threads << " threads";
     }
+  }
+}
+
+// A block side far below an edge (or not a length at all) is no error: the grids keep at
+// most 64 blocks per axis, nearly every vertex is left to the serial pass, and the
+// deformation and the coarsening end valid.
+TEST(MeshDeform, AbsurdBlockSidesStayBoundedAndValid) {
+  for (double side : {1e-12, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    Complex c = makeComplex(1.0 / 10.0, [&](const Vec3& p) { return (p - kCentre).norm() < 0.25; });
+    DeformParameters dp;
+    dp.blockSide = side;
+    dp.minBlockCandidates = 1;
+    Destinations d(c);
+    for (Index vi = 0; vi < c.vertexCapacity(); ++vi)
+      if (c.isAlive(Vertex(vi)) && c.isInterface(Vertex(vi)))
+        d.set(Vertex(vi), kCentre + 0.3 * (c.position(Vertex(vi)) - kCentre).normalized());
+    const DeformStats s = deform(c, d, dp);
+    EXPECT_GT(s.moves, 0) << "side " << side;
+    ASSERT_TRUE(isValid(c)) << "side " << side;
+    CoarseningParameters cp;
+    cp.blockSide = side;
+    cp.minBlockVertices = 1;
+    coarsen(c, cp);
+    ASSERT_TRUE(isValid(c)) << "side " << side;
   }
 }
 

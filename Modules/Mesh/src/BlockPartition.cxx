@@ -15,6 +15,10 @@ enum : std::uint8_t { kUnknown = 0, kInside = 1, kOutside = 2 };
 // tetrahedra as the edge has around it, and no operation more.
 constexpr Index kTetSlotsPerOperation = 256;
 
+// Blocks per axis of a grid (before the shift's extra one): enough for thousands of
+// voxels per axis at the default side, few enough that the per-block lists stay small.
+constexpr int kMaxBlocksPerAxis = 64;
+
 }  // namespace
 
 void BlockPartition::assign(const Complex& c, double side, double shift) {
@@ -22,7 +26,9 @@ void BlockPartition::assign(const Complex& c, double side, double shift) {
   // Along each axis a whole number of equal blocks near `side`; a shift adds a block.
   double sides[3];
   for (int a = 0; a < 3; ++a) {
-    const int whole = std::max(1, static_cast<int>(std::lround(box.extent()[a] / side)));
+    // At most kMaxBlocksPerAxis, whatever side is asked (a tiny or invalid one too).
+    const double wanted = box.extent()[a] / side;
+    const int whole = wanted >= 1.0 ? static_cast<int>(std::lround(std::min(wanted, double(kMaxBlocksPerAxis)))) : 1;
     sides[a] = box.extent()[a] / whole;
     blocks_[a] = whole + (shift > 0.0 ? 1 : 0);
   }

@@ -26,9 +26,9 @@ namespace dsc {
 class BlockPartition {
  public:
   // Gives every vertex the block of its position in a grid of boxes: along each axis a
-  // whole number of equal blocks whose side is nearest `side`, shifted by `shift` (in
-  // [0, 1)) times that side (the shifted grid has one block more per axis, the first and
-  // last shortened). O(vertices), parallel.
+  // whole number (1 to 64) of equal blocks whose side is nearest `side`, shifted by
+  // `shift` (in [0, 1)) times that side (the shifted grid has one block more per axis,
+  // the first and last shortened). O(vertices), parallel.
   void assign(const Complex& c, double side, double shift);
   // Makes room for vertices added since assign() (arena slots); they belong to no block
   // until adopted. Not thread-safe.
