@@ -20,7 +20,7 @@ add_library(dscexport
 dscseg_library(dscexport Export)
 target_link_libraries(dscexport
   PUBLIC dscimage dsccommon
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  PRIVATE dscmesh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
 
 # HDF5 for the XDMF heavy data (Debian: libhdf5-dev, a VTK/ITK dependency). Without it
 # .xdmf is still written, with the arrays inline (XdmfHeavyData::Xml).

@@ -85,7 +85,7 @@ TEST(PhaseSurfaceTest, NonManifoldMeshIsRefused) {
     extractPhaseSurface(mesh, 0, true);
     ADD_FAILURE() << "accepted";
   } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("shared by 3 tetrahedra"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shared by more than two tetrahedra"), std::string::npos) << e.what();
   }
 }
 

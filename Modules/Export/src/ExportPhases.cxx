@@ -8,16 +8,20 @@
 
 #include "dsc/Error.h"
 #include "dsc/export/PhasePalette.h"
+#include "dsc/mesh/Geometry.h"
 
 namespace dsc::detail {
 
+namespace {
+
+// The engine's orientation predicate: det[p1-p0, p2-p0, p3-p0].
 double orientation(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
                    const std::array<double, 3>& p2, const std::array<double, 3>& p3) {
-  const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-  const double b[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-  const double c[3] = {p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]};
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  const auto vec = [](const std::array<double, 3>& p) { return Vec3(p[0], p[1], p[2]); };
+  return orient3d(vec(p0), vec(p1), vec(p2), vec(p3));
 }
+
+}  // namespace
 
 void requireExportableMesh(const TetMesh& mesh, const std::string& context) {
   const auto fail = [&](const std::string& what) { throw ParameterError(context + ": " + what); };

@@ -31,8 +31,4 @@ std::vector<ExportPhase> collectPhases(const TetMesh& mesh);
 // start with a letter gets the prefix "phase_".
 std::string phaseIdentifier(const std::string& name);
 
-// det[p1-p0, p2-p0, p3-p0] (six times the signed volume).
-double orientation(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
-                   const std::array<double, 3>& p2, const std::array<double, 3>& p3);
-
 }  // namespace dsc::detail

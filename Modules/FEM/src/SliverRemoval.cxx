@@ -249,31 +249,29 @@ class SliverRemover {
     if (ring.size() != m) return c;
     for (std::size_t i = 0; i < m; ++i)  // every face around the edge free (one label: yes)
       if (constrained_.count(faceKey(a, b, ring[i]))) return c;
-    // The engine's programme over the ring polygon, under this pass's quality.
+    // The engine's programme over the ring polygon, under this pass's quality; the two
+    // tetrahedra on triangle (i, k, j) of the ring.
+    const auto tetsOn = [&](int i, int k, int j) {
+      const int x = ring[static_cast<std::size_t>(i)], y = ring[static_cast<std::size_t>(k)],
+                z = ring[static_cast<std::size_t>(j)];
+      return std::array<Tetra, 2>{Tetra{x, y, z, b}, Tetra{y, x, z, a}};
+    };
     RingTriangulation& rt = ringScratch_;
+    const int last = static_cast<int>(m) - 1;
     triangulateRing(
-        static_cast<int>(m) - 1,
+        last,
         [&](int i, int k, int j) {
-          const int x = ring[static_cast<std::size_t>(i)], y = ring[static_cast<std::size_t>(k)],
-                    z = ring[static_cast<std::size_t>(j)];
-          return std::min(qualityOf({pt(x), pt(y), pt(z), pt(b)}), qualityOf({pt(y), pt(x), pt(z), pt(a)}));
+          const std::array<Tetra, 2> q = tetsOn(i, k, j);
+          return std::min(qualityOf(q[0]), qualityOf(q[1]));
         },
         rt);
-    const double worst = rt.best[0][m - 1];
+    const double worst = rt.best[0][last];
     if (!(worst > 0.0)) return c;
     c.kind = Candidate::EdgeRemoval;
     c.worst = worst;
-    std::vector<std::pair<std::size_t, std::size_t>> todo{{0, m - 1}};
-    while (!todo.empty()) {
-      const auto [i, j] = todo.back();
-      todo.pop_back();
-      if (j < i + 2) continue;
-      const std::size_t k = static_cast<std::size_t>(rt.split[i][j]);
-      c.fresh.push_back({ring[i], ring[k], ring[j], b});
-      c.fresh.push_back({ring[k], ring[i], ring[j], a});
-      todo.push_back({i, k});
-      todo.push_back({k, j});
-    }
+    forEachRingTriangle(rt, 0, last, [&](int i, int k, int j) {
+      for (const Tetra& q : tetsOn(i, k, j)) c.fresh.push_back(q);
+    });
     return c;
   }
 
@@ -293,7 +291,8 @@ class SliverRemover {
               z = q[static_cast<std::size_t>(kFaceVertex[i][2])];
     c.kind = Candidate::FaceFlip;
     c.old = {t, u};
-    c.fresh = {{a, b, x, y}, {a, b, y, z}, {a, b, z, x}};
+    const int face[3] = {x, y, z};
+    forEachTetAroundEdge(a, b, face, 3, [&](const Tetra& f) { c.fresh.push_back(f); });
     c.worst = std::numeric_limits<double>::infinity();
     for (const Tetra& f : c.fresh) c.worst = std::min(c.worst, qualityOf(f));
     return c;

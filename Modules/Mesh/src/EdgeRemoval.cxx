@@ -73,13 +73,11 @@ bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalPara
 
 void emitTriangulation(const RemovalPlan& plan, int i, int j, Label label, Vertex a, Vertex b,
                        std::vector<TetSpec>& out) {
-  if (j - i < 2) return;
-  const int k = plan.t.split[i][j];
   const auto& r = plan.r;
-  out.push_back({{a.idx(), r[i].idx(), r[k].idx(), r[j].idx()}, label});
-  out.push_back({{b.idx(), r[i].idx(), r[j].idx(), r[k].idx()}, label});
-  emitTriangulation(plan, i, k, label, a, b, out);
-  emitTriangulation(plan, k, j, label, a, b, out);
+  forEachRingTriangle(plan.t, i, j, [&](int x, int k, int y) {
+    out.push_back({{a.idx(), r[x].idx(), r[k].idx(), r[y].idx()}, label});
+    out.push_back({{b.idx(), r[x].idx(), r[y].idx(), r[k].idx()}, label});
+  });
 }
 
 struct RemovalScratch {

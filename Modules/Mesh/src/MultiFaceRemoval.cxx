@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dsc/mesh/RingTriangulation.h"
+
 namespace dsc {
 
 namespace {
@@ -38,11 +40,10 @@ bool boundaryCycle(const std::vector<DiscFace>& disc, std::vector<Index>& ring) 
 
 double ringQuality(const Complex& c, Vertex p, Vertex q, const std::vector<Index>& ring) {
   double worst = 1.0;
-  const std::size_t m = ring.size();
-  for (std::size_t i = 0; i < m; ++i)
-    worst = std::min(worst, tetQuality(c.position(p), c.position(q),
-                                       c.position(Vertex(ring[i])),
-                                       c.position(Vertex(ring[(i + 1) % m]))));
+  forEachTetAroundEdge(p.idx(), q.idx(), ring.data(), ring.size(), [&](const std::array<Index, 4>& v) {
+    worst = std::min(worst, tetQuality(c.position(Vertex(v[0])), c.position(Vertex(v[1])),
+                                       c.position(Vertex(v[2])), c.position(Vertex(v[3]))));
+  });
   return worst;
 }
 
@@ -119,9 +120,8 @@ bool removeMultiFace(Complex& c, Tet t, int face, const MultiFaceRemovalParamete
   if (c.findTetWithEdge(p, q).isValid()) return false;  // pq exists already
   static thread_local std::vector<TetSpec> fresh;
   fresh.clear();
-  const std::size_t m = ring.size();
-  for (std::size_t i = 0; i < m; ++i)
-    fresh.push_back({{p.idx(), q.idx(), ring[i], ring[(i + 1) % m]}, label});
+  forEachTetAroundEdge(p.idx(), q.idx(), ring.data(), ring.size(),
+                       [&](const std::array<Index, 4>& v) { fresh.push_back({v, label}); });
   c.replaceTets(old, fresh, nullptr, Complex::FlagUpdate::None);  // one label, same vertices
   return true;
 }

@@ -20,7 +20,7 @@ struct TriangleSurface {
 // the surface when the mesh tiles a box. Triangles are oriented so that their normals
 // ((p1-p0) x (p2-p0)) point out of the phase. The triangles of a closed surface
 // enclose the phase volume exactly (divergence theorem). A label absent from the mesh
-// gives an empty surface. Cost O(#tets log #tets). Throws ParameterError for a malformed
+// gives an empty surface. Cost O(#points + #tets). Throws ParameterError for a malformed
 // mesh (see writeMesh).
 TriangleSurface extractPhaseSurface(const TetMesh& mesh, int label, bool includeBoxFaces = true);
 

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <limits>
 
 namespace dsc {
@@ -40,6 +42,25 @@ void triangulateRing(int last, const TriangleQuality& triangleQuality, RingTrian
         }
       }
     }
+}
+
+// Calls triangle(i, k, j) for every triangle of the best triangulation of polygon i..j
+// (filled by triangulateRing): the triangle on chord (i, j) first, then those of i..k,
+// then those of k..j. Each caller makes its two tetrahedra per triangle from it.
+template <typename Triangle>
+void forEachRingTriangle(const RingTriangulation& t, int i, int j, const Triangle& triangle) {
+  if (j - i < 2) return;
+  const int k = t.split[i][j];
+  triangle(i, k, j);
+  forEachRingTriangle(t, i, k, triangle);
+  forEachRingTriangle(t, k, j, triangle);
+}
+
+// The tetrahedra (p, q, r_i, r_i+1) around a new edge (p, q) whose ring r_0..r_(m-1) is
+// ordered so that they are positive: a 2-3 flip (m = 3) and multi-face removal.
+template <typename Tetrahedron>
+void forEachTetAroundEdge(int p, int q, const int* ring, std::size_t m, const Tetrahedron& tetrahedron) {
+  for (std::size_t i = 0; i < m; ++i) tetrahedron(std::array<int, 4>{p, q, ring[i], ring[(i + 1) % m]});
 }
 
 }  // namespace dsc
