@@ -34,6 +34,7 @@
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/SystemMemory.h"
+#include "dsc/export/MeshExport.h"
 #include "dsc/io/ImageWriter.h"
 
 namespace {
@@ -43,8 +44,18 @@ using namespace dsc::batch;
 
 constexpr const char* kProgram = "DSCBatch";
 
-const char* const kUsage =
-    "Usage: DSCBatch INPUT OUTPUT_DIR [batch options] [segmentation options]\n"
+// The formats --export-formats takes: every mesh format but .vtu, which each case writes.
+std::vector<std::string> exportFormats() {
+  std::vector<std::string> out;
+  for (const std::string& ext : dsc::supportedMeshExtensions())
+    if (ext != ".vtu") out.push_back(ext.substr(1));
+  return out;
+}
+
+std::string usage() {
+  std::string formats;
+  for (const std::string& f : exportFormats()) formats += (formats.empty() ? "" : ", ") + f;
+  return "Usage: DSCBatch INPUT OUTPUT_DIR [batch options] [segmentation options]\n"
     "\n"
     "Segments every DICOM series found below INPUT (a folder, any depth), or every\n"
     "folder and volume file named in INPUT (a text or CSV file, one path per line), or\n"
@@ -71,8 +82,8 @@ const char* const kUsage =
     "  --list-only           Write OUTPUT_DIR/inventory.csv (the cases, what would be\n"
     "                        done, the memory estimate) and stop\n"
     "  --min-slices N        Fewer slices are no volume (2..100000) [3]\n"
-    "  --export-formats E,.. Further mesh files per case, by extension: vtk, msh, inp,\n"
-    "                        mesh, node, feb, xdmf, vtp, stl, obj\n"
+    "  --export-formats E,.. Further mesh files per case, by extension:\n"
+    "                        " + formats + "\n"
     "  --quiet               No progress line\n"
     "  --help                This text\n"
     "  --version             The version\n"
@@ -86,6 +97,7 @@ const char* const kUsage =
     "Examples:\n"
     "  DSCBatch /data/pacs-export /data/meshes --jobs 2 --phases 3\n"
     "  DSCBatch cases.txt out --list-only\n";
+}
 
 volatile sig_atomic_t gStop = 0;
 
@@ -127,7 +139,7 @@ Options parse(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << usage();
       std::exit(0);
     } else if (a == "--version") {
       std::cout << "DSCBatch version " << dsc::cli::kVersion << std::endl;
@@ -169,10 +181,10 @@ Options parse(int argc, char** argv) {
     else if (flag == "--min-slices") o.minSlices = static_cast<int>(integerOption(flag, next(), 2, 100000));
     else if (flag == "--only") o.only = next();
     else if (flag == "--export-formats") {
-      static const std::set<std::string> known = {"vtk", "msh", "inp", "mesh", "node", "feb", "xdmf", "vtp", "stl", "obj"};
+      const std::vector<std::string> known = exportFormats();
       for (std::string ext : dsc::cli::splitList(next(), "--export-formats")) {
         if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
-        if (!known.count(ext)) throw dsc::ParameterError("--export-formats: unknown format '" + ext + "' (see --help)");
+        if (std::find(known.begin(), known.end(), ext) == known.end()) throw dsc::ParameterError("--export-formats: unknown format '" + ext + "' (see --help)");
         o.exportExtensions.push_back(ext);
       }
     } else if (flag == "--force") o.force = true;

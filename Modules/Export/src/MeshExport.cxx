@@ -37,6 +37,10 @@ bool isSupportedMeshExtension(const std::string& path) {
   return false;
 }
 
+std::vector<std::string> supportedMeshExtensions() {
+  return {std::begin(kExtensions), std::end(kExtensions)};
+}
+
 std::string supportedMeshExtensionsText() {
   std::string text;
   for (std::size_t i = 0; i < std::size(kExtensions); ++i)

@@ -64,6 +64,10 @@ void writeMesh(const TetMesh& mesh, const std::string& path, const MeshExportOpt
 // True if writeMesh supports the extension of `path` (a file name, or just ".msh").
 bool isSupportedMeshExtension(const std::string& path);
 
+// The extensions writeMesh supports, dot included, the volume formats (".vtu" first)
+// before the surface formats.
+std::vector<std::string> supportedMeshExtensions();
+
 // The extensions writeMesh supports, for messages: ".vtu .vtk ... .xdmf, or .vtp .stl .obj
 // for phase surfaces".
 std::string supportedMeshExtensionsText();
