@@ -10,7 +10,6 @@ add_subdirectory(IO)
 add_subdirectory(Export)
 add_subdirectory(ITK)
 add_subdirectory(Preview)
-# The optional TetGen (AGPL-3.0) component: FEM-grade re-meshing.
-if(DSCSEG_USE_TETGEN)
-  add_subdirectory(FEM)
-endif()
+# The optional TetGen (AGPL-3.0) component: FEM-grade re-meshing (its parameters are
+# there in every build).
+add_subdirectory(FEM)

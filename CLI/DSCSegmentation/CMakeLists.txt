@@ -16,7 +16,7 @@ add_library(dscsegcli STATIC
   OrientationStage.cxx
 )
 target_include_directories(dscsegcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dscsegcli PUBLIC dscio dscimage dscorientation dscitk dscexport dscpreview dsccliutil PRIVATE dscseg_tclap
+target_link_libraries(dscsegcli PUBLIC dscio dscimage dscorientation dscitk dscexport dscpreview dsccliutil dscfemparameters PRIVATE dscseg_tclap
   Threads::Threads)
 # The module description points at the walkthrough as installed.
 include(GNUInstallDirs)

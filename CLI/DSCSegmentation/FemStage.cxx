@@ -22,14 +22,6 @@ bool femQualityAvailable() {
 }
 
 #ifdef DSCSEG_HAVE_TETGEN
-static_assert(ranges::femMinDihedralDegrees.minimum == kMinFemMinDihedral &&
-                  ranges::femMinDihedralDegrees.maximum == kMaxFemMinDihedral &&
-                  ranges::femRadiusEdge.minimum == kMinFemRadiusEdge && ranges::femRadiusEdge.maximum == kMaxFemRadiusEdge,
-              "one range for the CLI and the FEM module");
-static_assert(FemRemeshParameters{}.minDihedralDegrees == kFemDefaultMinDihedral &&
-                  FemRemeshParameters{}.maxRadiusEdgeRatio == kFemDefaultRadiusEdge,
-              "one default for the CLI and the FEM module");
-
 FemPassReport runFemPass(const SegmentationOptions& options, TetMesh& mesh) {
   FemRemeshParameters p;
   p.minDihedralDegrees = options.femMinDihedral;

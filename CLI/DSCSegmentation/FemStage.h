@@ -6,15 +6,11 @@
 #include <string>
 
 #include "dsc/TetMesh.h"
+#include "dsc/fem/FemRemeshParameters.h"
 
 namespace dsc::cli {
 
 struct SegmentationOptions;
-
-// The defaults of --fem-min-dihedral and --fem-radius-edge: FemRemeshParameters{}'s
-// (FemRemesh.h; FemStage.cxx checks), here for builds without the component too.
-inline constexpr double kFemDefaultMinDihedral = 10.0;
-inline constexpr double kFemDefaultRadiusEdge = 1.5;
 
 // What the pass did, for the statistics and the summary line.
 struct FemPassReport {

@@ -223,12 +223,12 @@ std::vector<ParameterSpec> buildTable() {
                               "FEM minimum dihedral angle",
                               "With the FEM-grade mesh: dihedral angle target (TetGen -q; " +
                                   rangeText(ranges::femMinDihedralDegrees) + ": higher targets do not finish)",
-                              numberText(kFemDefaultMinDihedral), "DEG"),
+                              numberText(FemRemeshParameters{}.minDihedralDegrees), "DEG"),
                       ranges::femMinDihedralDegrees, ranges::femMinDihedralDegrees.minimum, "1"));
   t.push_back(bounded(flagged("advanced", K::Double, "femRadiusEdge", "fem-radius-edge", "FEM radius-edge ratio",
                               "With the FEM-grade mesh: circumradius / shortest edge bound (TetGen -q; " +
                                   rangeText(ranges::femRadiusEdge) + ")",
-                              numberText(kFemDefaultRadiusEdge), "R"),
+                              numberText(FemRemeshParameters{}.maxRadiusEdgeRatio), "R"),
                       ranges::femRadiusEdge, ranges::femRadiusEdge.minimum, "0.1"));
   t.push_back(fileParam("advanced", K::File, "previewFile", "preview", "Preview image",
                         "Write a quick-look PNG: axial, coronal and sagittal mid-slices with the phase boundaries",

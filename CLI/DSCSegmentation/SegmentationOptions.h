@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dsc/fem/FemRemeshParameters.h"
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/segmentation/Segmentation.h"
 
@@ -49,8 +50,8 @@ struct SegmentationOptions {
   std::vector<std::string> phaseNames;   // names of the phases, in label order
   std::string preview;          // optional quick-look PNG
   bool femQuality = false;      // --fem-quality: TetGen FEM-grade re-meshing (FemStage.h)
-  double femMinDihedral = 10.0; // degrees, its dihedral-angle target
-  double femRadiusEdge = 1.5;   // its radius-edge ratio bound
+  double femMinDihedral = FemRemeshParameters{}.minDihedralDegrees;  // degrees, its dihedral-angle target
+  double femRadiusEdge = FemRemeshParameters{}.maxRadiusEdgeRatio;   // its radius-edge ratio bound
   bool quiet = false;           // no progress display
   std::string returnParameterFile;  // 3D Slicer's "name = value" results file
   bool slicerProgress = false;  // progress as Slicer's XML tags on stdout (also with a return file)

@@ -4,7 +4,6 @@ add_library(dscsegmentation
   src/InitialComplex.cxx
   src/MemoryBudget.cxx
   src/RunEstimate.cxx
-  src/ParameterRanges.cxx
   src/ImageModel.cxx
   src/InterfaceForces.cxx
   src/PhysicalOutput.cxx

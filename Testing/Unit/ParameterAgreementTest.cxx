@@ -36,8 +36,8 @@ std::vector<Ranged> rangedParameters() {
           {"relabel-interval", &r::relabelInterval, static_cast<double>(kDefaults.relabelInterval)},
           {"threads", &r::threads, static_cast<double>(kDefaults.threads)},
           {"memory-limit", &r::memoryLimitMB, kDefaults.memoryLimitMB},
-          {"fem-min-dihedral", &r::femMinDihedralDegrees, dsc::cli::kFemDefaultMinDihedral},
-          {"fem-radius-edge", &r::femRadiusEdge, dsc::cli::kFemDefaultRadiusEdge}};
+          {"fem-min-dihedral", &r::femMinDihedralDegrees, dsc::FemRemeshParameters{}.minDihedralDegrees},
+          {"fem-radius-edge", &r::femRadiusEdge, dsc::FemRemeshParameters{}.maxRadiusEdgeRatio}};
 }
 
 // The text between <tag> and </tag> in the first element block of the XML that names

@@ -1,4 +1,4 @@
-#include "dsc/segmentation/ParameterRanges.h"
+#include "dsc/ParameterRange.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,7 +6,9 @@
 namespace dsc {
 
 bool inRange(const ParameterRange& r, double v) {
-  return v >= r.minimum && v <= r.maximum && (!r.integer || std::floor(v) == v);
+  const bool above = r.excludesMinimum ? v > r.minimum : v >= r.minimum;
+  const bool below = r.excludesMaximum ? v < r.maximum : v <= r.maximum;
+  return above && below && (!r.integer || std::floor(v) == v);
 }
 
 std::string numberText(double v) {
@@ -25,7 +27,9 @@ std::string numberText(double v) {
 std::string rangeText(const ParameterRange& r) {
   std::ostringstream os;
   if (r.integer) os << numberText(r.minimum) << ".." << numberText(r.maximum);
-  else os << '[' << numberText(r.minimum) << ", " << numberText(r.maximum) << ']';
+  else
+    os << (r.excludesMinimum ? '(' : '[') << numberText(r.minimum) << ", " << numberText(r.maximum)
+       << (r.excludesMaximum ? ')' : ']');
   if (*r.unit) os << ' ' << r.unit;
   return os.str();
 }

@@ -8,6 +8,8 @@
 #include <iomanip>
 #include <numeric>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dsc/Error.h"
@@ -79,12 +81,11 @@ void checkInput(const TetMesh& mesh) {
 }  // namespace
 
 std::string femRemeshSwitches(const FemRemeshParameters& p) {
-  if (!(p.maxRadiusEdgeRatio >= kMinFemRadiusEdge && p.maxRadiusEdgeRatio <= kMaxFemRadiusEdge))
-    throw ParameterError("remeshForFem: the radius-edge ratio bound must be in [1.1, 100]");
-  if (!(p.minDihedralDegrees >= kMinFemMinDihedral && p.minDihedralDegrees <= kMaxFemMinDihedral))
-    throw ParameterError("remeshForFem: the minimum dihedral angle must be in [1, 20] degrees");
-  if (!(p.maxDihedralDegrees > 90.0 && p.maxDihedralDegrees < 180.0))
-    throw ParameterError("remeshForFem: the optimisation's dihedral angle bound must be in (90, 180) degrees");
+  for (const auto& [range, value] : {std::pair{ranges::femRadiusEdge, p.maxRadiusEdgeRatio},
+                                      std::pair{ranges::femMinDihedralDegrees, p.minDihedralDegrees},
+                                      std::pair{ranges::femMaxDihedralDegrees, p.maxDihedralDegrees}})
+    if (!inRange(range, value))
+      throw ParameterError(std::string("remeshForFem: the ") + range.name + " must be in " + rangeText(range));
   if (!(p.maxVolume >= 0.0 && std::isfinite(p.maxVolume)))
     throw ParameterError("remeshForFem: the maximum volume must be >= 0 (0 = none)");
   std::ostringstream s;

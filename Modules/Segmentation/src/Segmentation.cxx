@@ -41,15 +41,13 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     }
   };
   if (p.phases != kAutoPhases) require(ranges::phases, p.phases, " (or automatic for intensities)");
-  if (p.phases == kAutoPhases && (p.autoMaxPhases < 2 || p.autoMaxPhases > 20))
-    throw ParameterError("the automatic phase count's maximum must be in 2..20");
+  if (p.phases == kAutoPhases) require(ranges::autoMaxPhases, p.autoMaxPhases, "");
   require(ranges::alpha, p.alpha, "");
   require(ranges::edgeLength, p.edgeLength, " (0 = from the image)");
   require(ranges::maxIterations, p.maxIterations, "");
   require(ranges::relabelInterval, p.relabelInterval, " (0 = never)");
-  if (!(p.timeStep > 0.0 && p.timeStep <= 10.0)) throw ParameterError("time step must be in (0, 10]");
-  if (!(p.freezeDisplacement >= 0.0 && p.freezeDisplacement < 1.0))
-    throw ParameterError("freeze displacement must be in [0, 1) voxel lengths");
+  require(ranges::timeStep, p.timeStep, "");
+  require(ranges::freezeDisplacement, p.freezeDisplacement, "");
   if (p.interfaceFairing) checkFairingParameters(p.fairing);
   checkDiffusionParameters(p.startDiffusion);
   resolveThreads(p.threads);  // throws for a negative or absurd count

@@ -16,8 +16,7 @@
 #include <string>
 
 #include "dsc/TetMesh.h"
-#include "dsc/fem/BoundaryGrading.h"
-#include "dsc/fem/SliverRemoval.h"
+#include "dsc/fem/FemRemeshParameters.h"
 
 namespace dsc {
 
@@ -25,42 +24,6 @@ namespace dsc {
 // memory, ...). The message names TetGen's exit code and what it means.
 struct FemRemeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-// The dihedral targets the FEM pass accepts: above the highest, TetGen's refinement and
-// the sliver pass grow without end or run for minutes even on small meshes. The
-// radius-edge bounds: below the lowest TetGen's refinement need not terminate.
-constexpr double kMinFemMinDihedral = 1.0, kMaxFemMinDihedral = 20.0;
-constexpr double kMinFemRadiusEdge = 1.1, kMaxFemRadiusEdge = 100.0;
-
-struct FemRemeshParameters {
-  // Quality bounds of TetGen's "-q<ratio>/<angle>". TetGen refines until every
-  // tetrahedron has circumradius / shortest edge <= maxRadiusEdgeRatio (> 1.0; TetGen's
-  // refinement terminates for ratios >= about 1.1) and then improves the mesh towards a
-  // minimum dihedral angle of minDihedralDegrees. For TetGen the dihedral bound is only
-  // a target; the sliver pass after it (removeSlivers) then works to the same bound. What
-  // no mesh of the preserved triangles can reach (a wedge between two of them narrower
-  // than the bound) stays and is counted as forced (see Documentation/Benchmarks.md).
-  double maxRadiusEdgeRatio = 1.5;
-  double minDihedralDegrees = 10.0;  // degrees, in [kMinFemMinDihedral, kMaxFemMinDihedral]
-  // TetGen's optimisation (flips, smoothing) works on the tetrahedra with a dihedral
-  // angle above this ("-o/<angle>", degrees in (90, 180); TetGen's own default is 165).
-  // Most tetrahedra below minDihedralDegrees have their largest angle between 150 and
-  // 165 degrees, so 150 lets the optimisation reach them.
-  double maxDihedralDegrees = 150.0;
-  // Split the long boundary triangles before TetGen (see BoundaryGrading.h).
-  bool gradeBoundary = true;
-  BoundaryGradingParameters boundaryGrading;
-  // Remove the slivers TetGen leaves (SliverRemoval.h) with minDihedralDegrees as the
-  // bound (sliverRemoval.minDihedralDegrees is overridden by it).
-  bool removeSlivers = true;
-  SliverRemovalParameters sliverRemoval;
-  // Upper bound on the volume of a tetrahedron (TetGen "-a"), in mm^3; 0 = none.
-  double maxVolume = 0.0;
-  // At most this many points added by TetGen ("-S"): a dihedral target it cannot reach
-  // would otherwise make it refine without end, gigabytes within a minute. 0: 20 times
-  // the input's points, at least 100000.
-  long maxSteinerPoints = 0;
 };
 
 // What remeshForFem did besides calling TetGen.

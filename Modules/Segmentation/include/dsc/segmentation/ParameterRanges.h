@@ -1,31 +1,14 @@
-// The allowed range of every parameter a user sets, written once. The library refuses
-// values outside them (validateParameters, ParameterError); the command line's parser
-// and --help, the 3D Slicer module's constraints, the ITK filter and the Python module
-// all read them from here, and their defaults from SegmentationParameters{}.
+// The allowed range of every segmentation parameter a user sets, written once. The
+// library refuses values outside them (validateParameters, ParameterError); the command
+// line's parser and --help, the 3D Slicer module's constraints, the ITK filter and the
+// Python module all read them from here, and their defaults from SegmentationParameters{}.
+// The FEM pass's ranges are in dsc/fem/FemRemeshParameters.h.
 #pragma once
 
-#include <string>
-
 #include "dsc/Parallel.h"
+#include "dsc/ParameterRange.h"
 
 namespace dsc {
-
-struct ParameterRange {
-  const char* name;  // as the messages name it
-  double minimum;
-  double maximum;
-  bool integer;
-  const char* unit;  // "" for none
-};
-
-// Whether v lies in [minimum, maximum] (and is whole for an integer parameter); NaN never.
-bool inRange(const ParameterRange& r, double v);
-
-// A bound as messages and help print it: "0.1", "1000", "1e6".
-std::string numberText(double v);
-
-// "2..255" for an integer range, "[0, 1e9] MB" for a real one.
-std::string rangeText(const ParameterRange& r);
 
 namespace ranges {
 
@@ -39,10 +22,10 @@ inline constexpr ParameterRange maxIterations{"max iterations", 0, 100000, true,
 inline constexpr ParameterRange relabelInterval{"relabel interval", 0, 100000, true, ""};
 inline constexpr ParameterRange threads{"threads", 0, kMaxThreads, true, ""};
 inline constexpr ParameterRange memoryLimitMB{"memory limit", 0, 1e9, false, "MB"};
-// The FEM pass (FemRemesh.h; the command line checks them also in builds without it):
-// higher dihedral targets do not finish, radius-edge bounds below 1.1 neither.
-inline constexpr ParameterRange femMinDihedralDegrees{"FEM minimum dihedral angle", 1, 20, false, "degrees"};
-inline constexpr ParameterRange femRadiusEdge{"FEM radius-edge ratio", 1.1, 100, false, ""};
+// Library parameters without a command-line option.
+inline constexpr ParameterRange autoMaxPhases{"the automatic phase count's maximum", 2, 20, true, ""};
+inline constexpr ParameterRange timeStep{"time step", 0, 10, false, "", true, false};
+inline constexpr ParameterRange freezeDisplacement{"freeze displacement", 0, 1, false, "voxel lengths", false, true};
 
 }  // namespace ranges
 
