@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "dsc/Error.h"
 #include "dsc/export/MeshExport.h"
@@ -356,6 +357,30 @@ PYBIND11_MODULE(dscseg, m) {
   m.doc() = "DSCSeg: multi-phase segmentation of a volume into a labelled tetrahedral mesh";
   m.attr("__version__") = dsc::kVersion;
   const dsc::SegmentationParameters& d = kDefaults;
+  static const std::string segmentDoc =
+      std::string("Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
+                  "image's histogram modes, 2 to ") +
+      std::to_string(d.autoMaxPhases) +
+      "), or, given a list of arrays, runs the probability\n"
+      "model on them (one map per phase, values in [0, 1], on one grid; phases = their\n"
+      "number). Returns a dict: points (n x 3, LPS mm), tetrahedra (m x 4, positively\n"
+      "oriented), labels (m), labelmap (same shape as image, uint8; 0 = darkest phase),\n"
+      "means, iterations, converged, phases, warnings (a lost phase, or means the noise\n"
+      "cannot tell apart), sampling and edge_length_used (what the defaults became),\n"
+      "measurements (volumes in mm^3 per label, interface_areas as (a, b, mm^2),\n"
+      "junction_lengths as (labels, mm), junction_length, components per label) and stats.\n"
+      "rescale = minmax, percentile (between the two `percentiles`) or window (a fixed\n"
+      "window=(low, high) in the image's units, e.g. Hounsfield units) onto [0, 1], as the\n"
+      "command line's --rescale; False: the values must lie in [0, 1] already.\n"
+      "edge_length 0 = from the image (2 voxel lengths for a sharp image of low noise, 3\n"
+      "otherwise); init = mixture (Gaussian mixture) or otsu; fairing = the final\n"
+      "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
+      "images, trilinear for partial-volume ones), linear or nearest; threads = worker\n"
+      "threads (0 = all cores; the result is the same for every count); memory_limit_mb =\n"
+      "memory the run may reach (0 = what the machine has free; a mesh needing more raises\n"
+      "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
+      "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
+      "too (KeyboardInterrupt). Raises ValueError on bad input.";
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
@@ -366,27 +391,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("init") = d.initialisation == dsc::Initialisation::Otsu ? "otsu" : "mixture",
         py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = "auto", py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
-        "Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
-        "image's histogram modes, 2 to 6), or, given a list of arrays, runs the probability\n"
-        "model on them (one map per phase, values in [0, 1], on one grid; phases = their\n"
-        "number). Returns a dict: points (n x 3, LPS mm), tetrahedra (m x 4, positively\n"
-        "oriented), labels (m), labelmap (same shape as image, uint8; 0 = darkest phase),\n"
-        "means, iterations, converged, phases, warnings (a lost phase, or means the noise\n"
-        "cannot tell apart), sampling and edge_length_used (what the defaults became),\n"
-        "measurements (volumes in mm^3 per label, interface_areas as (a, b, mm^2),\n"
-        "junction_lengths as (labels, mm), junction_length, components per label) and stats.\n"
-        "rescale = minmax, percentile (the percentiles, default 0.5 and 99.5) or window (a fixed\n"
-        "window=(low, high) in the image's units, e.g. Hounsfield units) onto [0, 1], as the\n"
-        "command line's --rescale; False: the values must lie in [0, 1] already.\n"
-        "edge_length 0 = from the image (2 voxel lengths for a sharp image of low noise, 3\n"
-        "otherwise); init = mixture (Gaussian mixture) or otsu; fairing = the final\n"
-        "feature-preserving interface fairing; sampling = auto (nearest voxel for sharp\n"
-        "images, trilinear for partial-volume ones), linear or nearest; threads = worker\n"
-        "threads (0 = all cores; the result is the same for every count); memory_limit_mb =\n"
-        "memory the run may reach (0 = what the machine has free; a mesh needing more raises\n"
-        "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
-        "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
-        "too (KeyboardInterrupt). Raises ValueError on bad input.");
+        segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
         py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0, py::arg("matrix") = "none",
