@@ -51,6 +51,15 @@ ParameterSpec choice(const char* group, const char* name, const char* flag, cons
   return p;
 }
 
+// The spellings of a library choice with the library's default first (choice's default).
+template <std::size_t N>
+std::vector<std::string> defaultFirst(const char* const (&names)[N], const char* defaultName) {
+  std::vector<std::string> out{defaultName};
+  for (const char* n : names)
+    if (out.front() != n) out.push_back(n);
+  return out;
+}
+
 ParameterSpec fileParam(const char* group, ParamKind kind, const char* name, const char* flag, const char* label,
                         const char* description, const char* channel, const char* type, const char* extensions,
                         const char* hint) {
@@ -191,12 +200,12 @@ std::vector<ParameterSpec> buildTable() {
                       ranges::relabelInterval, ranges::relabelInterval.minimum, "1"));
   t.push_back(choice("advanced", "init", "init", "Initialisation",
                      "Initial labels from thresholds: mixture (Gaussian mixture) or otsu (multi-level Otsu)",
-                     {"mixture", "otsu"}));
+                     defaultFirst(kInitialisationNames, initialisationName(defaults.initialisation))));
   t.push_back(choice("advanced", "sampling", "sampling", "Image sampling",
                      "How the intensities are read between voxel centres: auto (the nearest voxel where the voxels "
                      "between two phases are of one or the other, a sharp image; trilinear where they mix, partial "
                      "volume), linear or nearest",
-                     {"auto", "linear", "nearest"}));
+                     defaultFirst(kSamplingNames, samplingName(defaults.sampling))));
   t.push_back(flagged("advanced", K::Boolean, "noFairing", "no-fairing", "No interface fairing",
                       "Keep the interface vertices where the iterations left them, without the final "
                       "feature-preserving fairing (bilateral normal filtering) that removes their noise scatter",

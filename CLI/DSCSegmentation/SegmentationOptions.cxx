@@ -241,14 +241,13 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   o.relabelInterval = a.integer("relabelInterval");
   requireInRange(ranges::relabelInterval, o.relabelInterval, "--relabel-interval", " (0 = never)");
   try {
-    o.otsuInit = initialisationNamed(a.text("init")) == Initialisation::Otsu;
+    o.initialisation = initialisationNamed(a.text("init"));
   } catch (const ParameterError& e) {
     throw ParameterError(std::string("--init: ") + e.what());
   }
   o.fairing = !a.flag("noFairing");
-  o.sampling = a.text("sampling");
   try {
-    samplingNamed(o.sampling);
+    o.sampling = samplingNamed(a.text("sampling"));
   } catch (const ParameterError& e) {
     throw ParameterError(std::string("--sampling: ") + e.what());
   }

@@ -31,9 +31,9 @@ struct SegmentationOptions {
   int threads = SegmentationParameters{}.threads;               // 0 = all cores
   double memoryLimit = SegmentationParameters{}.memoryLimitMB;  // MB; 0 = what the machine has free
   int relabelInterval = SegmentationParameters{}.relabelInterval;
-  bool otsuInit = false;        // --init otsu (default: mixture)
+  Initialisation initialisation = SegmentationParameters{}.initialisation;  // --init
   bool fairing = SegmentationParameters{}.interfaceFairing;  // interface fairing at the end (--no-fairing turns it off)
-  std::string sampling = "auto";  // --sampling auto|linear|nearest (intensity model)
+  Sampling sampling = SegmentationParameters{}.sampling;  // --sampling (intensity model)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
                                          // (--probability list or --probability-1..6)
   // Orientation-filter maps (OrientationStage.h) instead of the intensity model.

@@ -57,12 +57,11 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   filter->SetNumberOfThreads(static_cast<unsigned>(o.threads));
   filter->SetMemoryLimit(o.memoryLimit);
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
-  filter->SetUseOtsuInitialisation(o.otsuInit);
+  filter->SetUseOtsuInitialisation(o.initialisation == Initialisation::Otsu);
   filter->SetInterfaceFairing(o.fairing);
-  const Sampling sampling = samplingNamed(o.sampling);
-  filter->SetSampling(sampling == Sampling::Linear    ? Filter::SamplingEnum::Linear
-                      : sampling == Sampling::Nearest ? Filter::SamplingEnum::Nearest
-                                                      : Filter::SamplingEnum::Auto);
+  filter->SetSampling(o.sampling == Sampling::Linear    ? Filter::SamplingEnum::Linear
+                      : o.sampling == Sampling::Nearest ? Filter::SamplingEnum::Nearest
+                                                        : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
   std::vector<FloatImage::Pointer> mapImages;
   FloatImage::Pointer image;  // the rescaled input, while the run lasts

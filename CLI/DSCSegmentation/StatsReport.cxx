@@ -43,8 +43,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"model\": " << quoted(o.probability.empty() ? "intensity" : "probability") << ",\n";
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
-     << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(o.otsuInit ? "otsu" : "mixture")
-     << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(o.sampling)
+     << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(initialisationName(o.initialisation))
+     << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(samplingName(o.sampling))
      << ", \"threads\": " << usableThreads(o.threads) << "},\n";
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";

@@ -80,7 +80,8 @@ TEST(ParameterAgreement, CommandLineDefaultsAreTheLibrarys) {
   EXPECT_EQ(o.threads, kDefaults.threads);
   EXPECT_EQ(o.memoryLimit, kDefaults.memoryLimitMB);
   EXPECT_EQ(o.fairing, kDefaults.interfaceFairing);
-  EXPECT_EQ(o.otsuInit, kDefaults.initialisation == dsc::Initialisation::Otsu);
+  EXPECT_EQ(o.initialisation, kDefaults.initialisation);
+  EXPECT_EQ(o.sampling, kDefaults.sampling);
 }
 
 TEST(ParameterAgreement, CommandLineRefusesWhatTheLibraryRefuses) {

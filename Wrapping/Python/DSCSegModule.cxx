@@ -388,8 +388,8 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("rescale") = dsc::rescaleMethodName(dsc::RescaleSettings{}.method), py::arg("window") = py::none(),
         py::arg("percentiles") =
             std::array<double, 2>{dsc::RescaleSettings{}.lowPercentile, dsc::RescaleSettings{}.highPercentile},
-        py::arg("init") = d.initialisation == dsc::Initialisation::Otsu ? "otsu" : "mixture",
-        py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = "auto", py::arg("threads") = d.threads,
+        py::arg("init") = dsc::initialisationName(d.initialisation),
+        py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = dsc::samplingName(d.sampling), py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
         segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),

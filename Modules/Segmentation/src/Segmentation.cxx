@@ -585,18 +585,26 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
 
 }  // namespace
 
-Initialisation initialisationNamed(const std::string& name) {
-  if (name == "mixture") return Initialisation::Mixture;
-  if (name == "otsu") return Initialisation::Otsu;
-  throw ParameterError("mixture or otsu, got '" + name + "'");
+namespace {
+
+// The index of `name` among `names`; ParameterError "a, b or c, got 'name'" otherwise.
+template <std::size_t N>
+int choiceNamed(const char* const (&names)[N], const std::string& name) {
+  std::string list;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (name == names[i]) return static_cast<int>(i);
+    list += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(names[i]);
+  }
+  throw ParameterError(list + ", got '" + name + "'");
 }
 
-Sampling samplingNamed(const std::string& name) {
-  if (name == "auto") return Sampling::Auto;
-  if (name == "linear") return Sampling::Linear;
-  if (name == "nearest") return Sampling::Nearest;
-  throw ParameterError("auto, linear or nearest, got '" + name + "'");
+}  // namespace
+
+Initialisation initialisationNamed(const std::string& name) {
+  return static_cast<Initialisation>(choiceNamed(kInitialisationNames, name));
 }
+
+Sampling samplingNamed(const std::string& name) { return static_cast<Sampling>(choiceNamed(kSamplingNames, name)); }
 
 SegmentationResult segmentIntensity(const FloatVolume& rescaled, const SegmentationParameters& p,
                                     const ProgressCallback& progress) {

@@ -38,8 +38,14 @@ enum class Sampling {
 };
 constexpr double kSharpMixedness = 0.2;
 
-// The choice called `name`, in the spelling of the command line, the Slicer panel and
-// Python: "mixture" or "otsu"; "auto", "linear" or "nearest". ParameterError naming the
+// The spellings of the choices, in enum order: the command line's, the Slicer panel's
+// and Python's.
+inline constexpr const char* kInitialisationNames[] = {"mixture", "otsu"};
+inline constexpr const char* kSamplingNames[] = {"auto", "linear", "nearest"};
+inline const char* initialisationName(Initialisation i) { return kInitialisationNames[static_cast<int>(i)]; }
+inline const char* samplingName(Sampling s) { return kSamplingNames[static_cast<int>(s)]; }
+
+// The choice called `name` (one of the spellings above). ParameterError naming the
 // choices otherwise.
 Initialisation initialisationNamed(const std::string& name);
 Sampling samplingNamed(const std::string& name);
