@@ -1,6 +1,6 @@
 # dsccommon: what every module shares: typed errors, one-line messages, atomic file
 # output (write to a temporary name, rename when complete; a run's files together),
-# deterministic threads and the memory the process may use.
+# deterministic threads, the memory the process may use, and parameter ranges.
 find_package(Threads REQUIRED)
 add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx src/ParameterRange.cxx)
 dscseg_library(dsccommon Common)

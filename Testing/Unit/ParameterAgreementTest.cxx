@@ -128,6 +128,26 @@ TEST(ParameterAgreement, LibraryRefusesOutsideTheRanges) {
   p = {};
   p.memoryLimitMB = dsc::ranges::memoryLimitMB.maximum * 2;
   refused(p, dsc::ranges::memoryLimitMB);
+  // The open bounds: a time step of 0 and a freeze displacement of 1 are refused.
+  p = {};
+  p.timeStep = dsc::ranges::timeStep.minimum;
+  refused(p, dsc::ranges::timeStep);
+  p = {};
+  p.freezeDisplacement = dsc::ranges::freezeDisplacement.maximum;
+  refused(p, dsc::ranges::freezeDisplacement);
+  p = {};
+  p.phases = dsc::kAutoPhases;
+  p.autoMaxPhases = static_cast<int>(dsc::ranges::autoMaxPhases.maximum) + 1;
+  refused(p, dsc::ranges::autoMaxPhases);
+}
+
+TEST(ParameterAgreement, RangesPrintTheirOpenBounds) {
+  EXPECT_EQ(dsc::rangeText(dsc::ranges::timeStep), "(0, 10]");
+  EXPECT_EQ(dsc::rangeText(dsc::ranges::freezeDisplacement), "[0, 1) voxel lengths");
+  EXPECT_FALSE(dsc::inRange(dsc::ranges::timeStep, 0.0));
+  EXPECT_TRUE(dsc::inRange(dsc::ranges::timeStep, 10.0));
+  EXPECT_TRUE(dsc::inRange(dsc::ranges::freezeDisplacement, 0.0));
+  EXPECT_FALSE(dsc::inRange(dsc::ranges::freezeDisplacement, 1.0));
 }
 
 TEST(ParameterAgreement, ItkFilterStartsFromTheLibrarysDefaults) {

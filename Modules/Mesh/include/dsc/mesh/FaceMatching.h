@@ -1,5 +1,6 @@
 // Which tetrahedron lies across each face of a mesh given as vertex quadruples: the one
-// face table of the engine (Complex) and of the FEM pass, which works on a TetMesh.
+// face table of the engine (Complex), of the FEM pass and of the phase surfaces, which
+// work on a TetMesh.
 #pragma once
 
 #include <array>

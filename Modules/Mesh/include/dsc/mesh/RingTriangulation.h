@@ -2,7 +2,9 @@
 // heart of edge removal: the m tetrahedra around an edge (a, b) become, for each
 // triangle of a triangulation of the ring r_0..r_(m-1), one tetrahedron with a and one
 // with b; the programme finds the triangulation whose worst tetrahedron is best, under
-// any quality the caller measures. Shared by the engine's removeEdge and the FEM pass.
+// any quality the caller measures. Its inverse, the fan of tetrahedra around a new edge,
+// is here too (2-3 flip, multi-face removal). Shared by the engine's operations and the
+// FEM pass, so that both build their tetrahedra the same way.
 #pragma once
 
 #include <algorithm>
