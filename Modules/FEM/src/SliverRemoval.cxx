@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -40,54 +39,32 @@ void dihedralRange(const std::array<Point, 4>& p, double& lo, double& hi) {
   hi = *h;
 }
 
-struct FaceKey {
-  int a, b, c;  // sorted
-  bool operator==(const FaceKey& o) const { return a == o.a && b == o.b && c == o.c; }
-};
-FaceKey faceKey(int x, int y, int z) {
-  if (x > y) std::swap(x, y);
-  if (y > z) std::swap(y, z);
-  if (x > y) std::swap(x, y);
-  return {x, y, z};
-}
-struct FaceHash {
-  std::size_t operator()(const FaceKey& k) const {
-    std::uint64_t h = static_cast<std::uint32_t>(k.a);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-using FaceSet = std::unordered_set<FaceKey, FaceHash>;
-
-FaceKey faceOf(const Tetra& t, int i) {
-  return faceKey(t[static_cast<std::size_t>(kFaceVertex[i][0])], t[static_cast<std::size_t>(kFaceVertex[i][1])],
-                 t[static_cast<std::size_t>(kFaceVertex[i][2])]);
-}
-
-// Faces used by one tetrahedron or by two of different labels.
-FaceSet constrainedFaces(const TetMesh& m) {
+// Per tetrahedron, bit i set when its face i is constrained: used by one tetrahedron
+// only (the boundary) or by two of different labels (an interface). From the engine's
+// face table.
+std::vector<std::uint8_t> constrainedFaces(const TetMesh& m) {
   std::vector<std::array<Index, 4>> across;
   if (!matchFaces(m.tets, m.points.size(), nullptr, across))
     throw ParameterError("removeSlivers: a face is shared by more than two tetrahedra");
-  FaceSet out;
+  std::vector<std::uint8_t> mask(m.tets.size(), 0);
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int i = 0; i < 4; ++i) {
       const Index n = across[t][static_cast<std::size_t>(i)];
-      if (n == kNoIndex || m.labels[static_cast<std::size_t>(n)] != m.labels[t]) out.insert(faceOf(m.tets[t], i));
+      if (n == kNoIndex || m.labels[static_cast<std::size_t>(n)] != m.labels[t])
+        mask[t] = static_cast<std::uint8_t>(mask[t] | (1u << i));
     }
-  return out;
+  return mask;
 }
 
 // Forced in the sense of SliverRemovalStats: an angle below the bound at an edge whose
 // two faces in t are both constrained.
-bool isForced(const TetMesh& m, const FaceSet& constrained, std::size_t t, double minAngle) {
+bool isForced(const TetMesh& m, const std::vector<std::uint8_t>& constrained, std::size_t t, double minAngle) {
   std::array<Point, 4> p;
   for (std::size_t k = 0; k < 4; ++k) p[k] = m.points[static_cast<std::size_t>(m.tets[t][k])];
   const std::array<double, 6> angles = dihedralAngles(p);
   for (std::size_t e = 0; e < 6; ++e)
-    if (angles[e] < minAngle && constrained.count(faceOf(m.tets[t], kTetEdgeCorners[e][2])) &&
-        constrained.count(faceOf(m.tets[t], kTetEdgeCorners[e][3])))
+    if (angles[e] < minAngle && (constrained[t] >> kTetEdgeCorners[e][2] & 1u) &&
+        (constrained[t] >> kTetEdgeCorners[e][3] & 1u))
       return true;
   return false;
 }
@@ -95,17 +72,13 @@ bool isForced(const TetMesh& m, const FaceSet& constrained, std::size_t t, doubl
 class SliverRemover {
  public:
   SliverRemover(TetMesh& m, const SliverRemovalParameters& p)
-      : m_(m), p_(p), constrained_(constrainedFaces(m)), alive_(m.tets.size(), 1), stars_(m.points.size()),
-        pinned_(m.points.size(), 0) {
+      : m_(m), p_(p), alive_(m.tets.size(), 1), stars_(m.points.size()), pinned_(m.points.size(), 0) {
     minAngle_ = p.minDihedralDegrees * kDegree;
     maxAngle_ = p.maxDihedralDegrees * kDegree;
     for (std::size_t t = 0; t < m_.tets.size(); ++t)
       for (const int v : m_.tets[t]) stars_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
-    for (const FaceKey& k : constrained_)
-      for (const int v : {k.a, k.b, k.c}) pinned_[static_cast<std::size_t>(v)] = 1;
+    pinConstrainedVertices();
   }
-
-  const FaceSet& constrained() const { return constrained_; }
 
   SliverRemovalStats run() {
     SliverRemovalStats s;
@@ -179,7 +152,12 @@ class SliverRemover {
       if (u != t && has(u, b) && has(u, c)) return u;
     return -1;
   }
-  bool freeFace(int t, int i) const { return !constrained_.count(faceOf(m_.tets[static_cast<std::size_t>(t)], i)); }
+  // A face is free when a tetrahedron of the same label lies across it. The operations
+  // keep every constrained face and add none, so this is the input's constraint.
+  bool freeFace(int t, int i) const {
+    const int u = neighbour(t, i);
+    return u >= 0 && label(u) == label(t);
+  }
 
   void removeTet(int t) {
     alive_[static_cast<std::size_t>(t)] = 0;
@@ -247,8 +225,7 @@ class SliverRemover {
       ring.push_back(it->second);
     }
     if (ring.size() != m) return c;
-    for (std::size_t i = 0; i < m; ++i)  // every face around the edge free (one label: yes)
-      if (constrained_.count(faceKey(a, b, ring[i]))) return c;
+    // A closed ring of one label: every face around the edge is free.
     // The engine's programme over the ring polygon, under this pass's quality; the two
     // tetrahedra on triangle (i, k, j) of the ring.
     const auto tetsOn = [&](int i, int k, int j) {
@@ -278,9 +255,8 @@ class SliverRemover {
   // The 2-3 flip of face i of t.
   Candidate faceFlip(int t, int i) const {
     Candidate c;
-    if (!freeFace(t, i)) return c;
     const int u = neighbour(t, i);
-    if (u < 0 || label(u) != label(t)) return c;
+    if (u < 0 || label(u) != label(t)) return c;  // the face is constrained
     const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
     const int a = q[static_cast<std::size_t>(i)];
     int b = -1;
@@ -304,27 +280,24 @@ class SliverRemover {
     Candidate c;
     std::sort(tets.begin(), tets.end());
     tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
-    std::unordered_map<FaceKey, std::pair<int, int>, FaceHash> count;  // key -> (uses, tet*4+i)
-    for (const int t : tets)
-      for (int i = 0; i < 4; ++i) {
-        auto& e = count[faceOf(m_.tets[static_cast<std::size_t>(t)], i)];
-        ++e.first;
-        e.second = 4 * t + i;
-      }
     std::vector<Tetra> shell;  // boundary faces as tetrahedra with slot -1 for the apex
     std::unordered_set<int> kept;
     double size = 0.0;
-    for (const auto& [k, e] : count) {
-      if (e.first == 2) {
-        if (constrained_.count(k)) return c;
-        continue;
+    for (const int t : tets)
+      for (int i = 0; i < 4; ++i) {
+        const int u = neighbour(t, i);
+        if (u >= 0 && std::binary_search(tets.begin(), tets.end(), u)) {
+          if (label(u) != label(t)) return c;  // an interface inside the cavity
+          continue;
+        }
+        const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
+        Tetra fresh = q;
+        fresh[static_cast<std::size_t>(i)] = -1;
+        shell.push_back(fresh);
+        const auto corner = [&](int k) { return q[static_cast<std::size_t>(kFaceVertex[i][k])]; };
+        for (int k = 0; k < 3; ++k) kept.insert(corner(k));
+        size += std::sqrt(squaredDistance(pt(corner(0)), pt(corner(1))));
       }
-      Tetra q = m_.tets[static_cast<std::size_t>(e.second / 4)];
-      q[static_cast<std::size_t>(e.second % 4)] = -1;
-      shell.push_back(q);
-      for (const int v : {k.a, k.b, k.c}) kept.insert(v);
-      size += std::sqrt(squaredDistance(pt(k.a), pt(k.b)));
-    }
     // Vertices inside the cavity disappear: only free ones may.
     for (const int t : tets)
       for (const int v : m_.tets[static_cast<std::size_t>(t)])
@@ -511,26 +484,35 @@ class SliverRemover {
     for (std::size_t t = 0; t < m_.tets.size(); ++t)
       for (const int v : m_.tets[t]) stars_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
     pinned_.assign(m_.points.size(), 0);
-    constrained_ = constrainedFaces(m_);
+    pinConstrainedVertices();
+  }
+
+  // No vertex on a constrained face may move or disappear.
+  void pinConstrainedVertices() {
+    const std::vector<std::uint8_t> constrained = constrainedFaces(m_);
+    for (std::size_t t = 0; t < m_.tets.size(); ++t)
+      for (int i = 0; i < 4; ++i)
+        if (constrained[t] >> i & 1u)
+          for (const int k : kFaceVertex[i]) pinned_[static_cast<std::size_t>(m_.tets[t][static_cast<std::size_t>(k)])] = 1;
   }
 
   TetMesh& m_;
   SliverRemovalParameters p_;
   mutable RingTriangulation ringScratch_;  // edge removal's programme
-  FaceSet constrained_;
   std::vector<char> alive_;
   std::vector<std::vector<int>> stars_;
   std::vector<char> pinned_;
   double minAngle_ = 0.0, maxAngle_ = 0.0;
 };
 
-long countForced(const TetMesh& m, const FaceSet& constrained, double minAngle) {
+long countForced(const TetMesh& m, const std::vector<std::uint8_t>& constrained, double minAngle) {
   long n = 0;
   for (std::size_t t = 0; t < m.tets.size(); ++t) n += isForced(m, constrained, t, minAngle);
   return n;
 }
 
-double minDihedralDegrees(const TetMesh& m, const FaceSet* constrained, double minAngle, bool skipForced) {
+double minDihedralDegrees(const TetMesh& m, const std::vector<std::uint8_t>* constrained, double minAngle,
+                          bool skipForced) {
   double lo = 180.0;
   for (std::size_t t = 0; t < m.tets.size(); ++t) {
     if (skipForced && isForced(m, *constrained, t, minAngle)) continue;
@@ -561,8 +543,9 @@ SliverRemovalStats removeSlivers(TetMesh& mesh, const SliverRemovalParameters& p
   SliverRemovalStats s = remover.run();  // the operation counts; the angles below
   s.minDihedralBefore = before;
   s.minDihedralAfter = minDihedralDegrees(mesh, nullptr, minAngle, false);
-  s.minDihedralUnforced = minDihedralDegrees(mesh, &remover.constrained(), minAngle, true);
-  s.forcedAfter = countForced(mesh, remover.constrained(), minAngle);
+  const std::vector<std::uint8_t> constrained = constrainedFaces(mesh);
+  s.minDihedralUnforced = minDihedralDegrees(mesh, &constrained, minAngle, true);
+  s.forcedAfter = countForced(mesh, constrained, minAngle);
   return s;
 }
 
