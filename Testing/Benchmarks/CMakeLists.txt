@@ -31,7 +31,7 @@ dscseg_warnings(DSCSurfaceDistanceBenchmark)
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   add_executable(DSCCgalMeshBenchmark CgalMeshBenchmark.cxx)
-  target_link_libraries(DSCCgalMeshBenchmark PRIVATE dscitk dscexport dscsegmentation dscphantom CGAL::CGAL)
+  target_link_libraries(DSCCgalMeshBenchmark PRIVATE dscitk dscio dscexport dscsegmentation dscphantom CGAL::CGAL)
   # CGAL sits in /usr/include, a system directory: its own warnings stay out of ours.
   dscseg_warnings(DSCCgalMeshBenchmark)
   message(STATUS "Benchmarks: DSCCgalMeshBenchmark with CGAL ${CGAL_VERSION}")

@@ -6,6 +6,10 @@
 // Usage: DSCCgalMeshBenchmark [size=100] [levels=5]
 // levels: how many of the five Mesh_3 settings (coarse to fine) to run; three more runs
 // follow (no cell-size bound at two settings, and Lloyd + ODT at one).
+// Usage: DSCCgalMeshBenchmark labels FILE: Mesh_3 on a label map file, every label meshed,
+// with the criteria of the voxel pipeline in DSCSegmentationBenchmark speed (facet angle
+// 30, radius-edge 3, size 3 mm); prints one line "tetrahedra N points N dihedral A-B
+// seconds S" (S: building the domain and make_mesh_3).
 //
 // Mesh_3 input: the ground-truth labels as an in-memory CGAL::Image_3 (spacing and origin
 // of the phantom), padded by one voxel of value 0 on every side so that the meshed box
@@ -51,6 +55,7 @@
 
 #include "InterfaceDistances.h"
 #include "dsc/export/LabelRasterizer.h"
+#include "dsc/io/ImageReader.h"
 #include "dsc/segmentation/PhysicalOutput.h"
 #include "dsc/mesh/Geometry.h"
 #include "dsc/phantom/DefaultPhantom.h"
@@ -75,8 +80,9 @@ using Criteria = CGAL::Mesh_criteria_3<Tr>;
 // usual values; Delaunay refinement terminates for angles up to 30).
 struct Setting {
   const char* name;
-  double facetSize, facetDistance, cellSize;  // mm; cellSize 0 = no bound
+  double facetSize, facetDistance, cellSize;  // mm; cellSize 0 = no bound; facetDistance 0 = none
   bool lloydOdt;
+  double facetAngle = 25.0;  // degrees
 };
 
 // A mesh with, per point, the set of phases (bits) of the interface triangles it lies on.
@@ -208,7 +214,7 @@ Measured runCgal(const LabelVolume& labels, const Setting& s, bool meshBackgroun
     domain.add_features(edges.begin(), edges.end());
   }
   namespace params = CGAL::parameters;
-  const Criteria criteria(params::edge_size = s.facetSize, params::facet_angle = 25.0,
+  const Criteria criteria(params::edge_size = s.facetSize, params::facet_angle = s.facetAngle,
                           params::facet_size = s.facetSize, params::facet_distance = s.facetDistance,
                           params::cell_radius_edge_ratio = 3.0, params::cell_size = s.cellSize);
   C3t3 c3t3;
@@ -263,9 +269,49 @@ void print(const Row& r) {
   std::fflush(stdout);
 }
 
+// The labels mode: Mesh_3 on a label map file with the speed benchmark's criteria.
+int meshLabelFile(const std::string& path) {
+  const LoadedImage loaded = readImage(path);
+  LabelVolume labels;
+  labels.geometry = loaded.volume.geometry;
+  labels.voxels.reserve(loaded.volume.voxels.size());
+  for (const float x : loaded.volume.voxels) {
+    if (!(x >= 0.0f && x <= 254.0f) || x != std::floor(x)) {
+      std::fprintf(stderr, "DSCCgalMeshBenchmark: %s: labels must be whole numbers in 0..254\n", path.c_str());
+      return 1;
+    }
+    labels.voxels.push_back(static_cast<unsigned char>(x));
+  }
+  const Setting s{"speed pipeline", 3.0, 0.0, 3.0, false, 30.0};
+  double secs = 0.0;
+  const Measured m = runCgal(labels, s, true, secs);
+  double lo = 180.0, hi = 0.0;
+  for (const auto& t : m.mesh.tets) {
+    const auto p = [&](int v) {
+      const auto& q = m.mesh.points[static_cast<std::size_t>(v)];
+      return Vec3(q[0], q[1], q[2]);
+    };
+    for (const double a : tetDihedralAngles(p(t[0]), p(t[1]), p(t[2]), p(t[3]))) {
+      lo = std::min(lo, a * 180.0 / kPi);
+      hi = std::max(hi, a * 180.0 / kPi);
+    }
+  }
+  std::printf("tetrahedra %zu points %zu dihedral %.1f-%.1f seconds %.2f\n", m.mesh.tets.size(),
+              m.mesh.points.size(), lo, hi, secs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "labels") {
+    try {
+      return meshLabelFile(argv[2]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "DSCCgalMeshBenchmark: %s\n", e.what());
+      return 1;
+    }
+  }
   const int size = argc > 1 ? std::atoi(argv[1]) : 100;
   const int levels = argc > 2 ? std::atoi(argv[2]) : 5;
   if (size < 16 || size > 512 || levels < 1 || levels > 5) {

@@ -7,6 +7,8 @@
 #include "SpeedBenchmark.h"
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +25,7 @@
 #include "dsc/baselines/LabelAgreement.h"
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/io/ImageReader.h"
+#include "dsc/io/ImageWriter.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -104,7 +107,7 @@ struct Case {
   const LabelVolume* truth = nullptr;
 };
 
-void runCase(const Case& k, int threads, bool trace) {
+double runCase(const Case& k, int threads, bool trace) {
   SegmentationParameters sp;
   sp.phases = 3;
   sp.threads = threads;
@@ -140,9 +143,58 @@ void runCase(const Case& k, int threads, bool trace) {
               r.stats.secondsForces, r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling,
               monotonic ? "rising, longest gap" : "NOT MONOTONIC, longest gap", longestGap);
   std::fflush(stdout);
+  return m.wall;
 }
 
-void runPipeline(const Case& k) {
+// DSCCgalMeshBenchmark beside this program, or "" where CGAL was not found at configure
+// time.
+std::string cgalProgram() {
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return {};
+  std::string dir(self, static_cast<std::size_t>(n));
+  dir.erase(dir.rfind('/') + 1);
+  const std::string program = dir + "DSCCgalMeshBenchmark";
+  return ::access(program.c_str(), X_OK) == 0 ? program : std::string();
+}
+
+// Mesh_3 on `labels` in a child process (its own peak memory): the label map goes through
+// a temporary NRRD. False if the child failed.
+bool runMesh3(const std::string& program, const LabelVolume& labels, Measured& m, std::string& result) {
+  char dir[] = "/tmp/dscseg-speed-XXXXXX";
+  if (!::mkdtemp(dir)) return false;
+  const std::string file = std::string(dir) + "/labels.nrrd";
+  writeVolume(labels, file);
+  int out[2];
+  if (::pipe(out) != 0) return false;
+  const auto t0 = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    ::close(out[0]);
+    ::close(out[1]);
+    ::execl(program.c_str(), program.c_str(), "labels", file.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  result.clear();
+  char buf[512];
+  for (ssize_t n; (n = ::read(out[0], buf, sizeof buf)) > 0;) result.append(buf, static_cast<std::size_t>(n));
+  ::close(out[0]);
+  int status = 0;
+  rusage u{};
+  const bool ok = pid > 0 && ::wait4(pid, &status, 0, &u) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  m.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  m.cpu = u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  m.peakMb = u.ru_maxrss / 1024;
+  std::remove(file.c_str());
+  ::rmdir(dir);
+  return ok;
+}
+
+// The voxel pipeline: diffusion + Otsu, then Mesh_3 on its labels where it is built.
+// Returns the pipeline's wall time (0 when Mesh_3 did not run).
+double runPipeline(const Case& k) {
   LabelVolume labels;
   const Measured m = measure([&] { labels = baselines::curvatureDiffusionOtsuLabels(k.image, 3); });
   std::string correct = "";
@@ -154,6 +206,22 @@ void runPipeline(const Case& k) {
   std::printf("| %s | CurvDiff + Otsu (ITK) | %.2f | %.2f | %ld | | | %s | %s | | | |\n", k.name.c_str(), m.wall,
               m.cpu, m.peakMb, join(fractions(labels.voxels, 3)).c_str(), correct.c_str());
   std::fflush(stdout);
+  static const std::string program = cgalProgram();
+  if (program.empty()) return 0.0;
+  Measured mesh;
+  std::string line;
+  long tets = 0, points = 0;
+  double lo = 0, hi = 0, secs = 0;
+  if (!runMesh3(program, labels, mesh, line) ||
+      std::sscanf(line.c_str(), "tetrahedra %ld points %ld dihedral %lf-%lf seconds %lf", &tets, &points, &lo, &hi,
+                  &secs) != 5) {
+    std::fprintf(stderr, "speed: Mesh_3 failed on %s: %s\n", k.name.c_str(), line.c_str());
+    return 0.0;
+  }
+  std::printf("| %s | Mesh_3 (CGAL) on those labels | %.2f | %.2f | %ld | %ld | %.1f-%.1f | | | | | |\n",
+              k.name.c_str(), mesh.wall, mesh.cpu, mesh.peakMb, tets, lo, hi);
+  std::fflush(stdout);
+  return m.wall + mesh.wall;
 }
 
 }  // namespace
@@ -198,11 +266,25 @@ int speedBenchmark(int argc, char** argv) {
     list.push_back({"phantom 512^3, variance 0.05", p512.image, &p512.labels});
   }
   if (has("cement512") && !cement.voxels.empty()) list.push_back({"cement mirrored 512^3", mirrorTile(cement, 4)});
+  std::vector<std::string> notes;
   for (const Case& k : list) {
-    runPipeline(k);
-    runCase(k, threads > 0 ? threads : hw, trace);
-    if (threads == 0 && hw > 1) runCase(k, 1, false);
+    const double pipeline = runPipeline(k);
+    const int n = threads > 0 ? threads : hw;
+    const double all = runCase(k, n, trace);
+    char buf[256];
+    if (pipeline > 0.0) {
+      std::snprintf(buf, sizeof buf, "%s: DSCSeg on %d threads takes %.2f x the voxel pipeline's time (%.1f s)",
+                    k.name.c_str(), n, all / pipeline, pipeline);
+      notes.push_back(buf);
+    }
+    if (threads == 0 && hw > 1) {
+      const double one = runCase(k, 1, false);
+      std::snprintf(buf, sizeof buf, "%s: from 1 to %d threads %.2f x", k.name.c_str(), n, one / all);
+      notes.push_back(buf);
+    }
   }
+  std::printf("\n");
+  for (const std::string& line : notes) std::printf("%s\n", line.c_str());
   return 0;
 }
 
