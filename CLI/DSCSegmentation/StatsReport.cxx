@@ -78,7 +78,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"iterations\": " << s.iterations << ",\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n";
   js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
-     << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing) << "},\n";
+     << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing)
+     << ", \"quality_pass\": " << num(s.secondsQualityPass) << "},\n";
   // What the image's own statistics made of the defaults (intensity model).
   js << "  \"image_model\": {\"noise_sigma\": " << num(s.imageModel.noiseSigma)
      << ", \"min_contrast\": " << num(s.imageModel.minContrast) << ", \"mixedness\": "

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "MeshTestUtilities.h"
+#include "dsc/Parallel.h"
 #include "dsc/mesh/EdgeRemoval.h"
 #include "dsc/mesh/Measures.h"
 #include "dsc/mesh/Repair.h"
@@ -55,8 +56,8 @@ TEST(MeshQualityPass, EdgeRemovalAcrossAFlatInterfaceKeepsBothRegions) {
   }
 }
 
-TEST(MeshQualityPass, ImprovesTheWorstElementsAndKeepsTheSegmentation) {
-  // A ball grown and jiggled by deform leaves poor tetrahedra around its interface.
+// A ball grown and jiggled by deform: it leaves poor tetrahedra around its interface.
+Complex jiggledBall() {
   const Vec3 centre(0.5, 0.5, 0.5);
   Complex c = makeComplex(1.0 / 16, [&](const Vec3& p) { return (p - centre).norm() < 0.25; });
   for (int k = 0; k < 6; ++k) {
@@ -69,6 +70,11 @@ TEST(MeshQualityPass, ImprovesTheWorstElementsAndKeepsTheSegmentation) {
       }
     deform(c, d);
   }
+  return c;
+}
+
+TEST(MeshQualityPass, ImprovesTheWorstElementsAndKeepsTheSegmentation) {
+  Complex c = jiggledBall();
   ASSERT_TRUE(isValid(c));
   const VoxelGrid grid{{40, 40, 40}, {1.0 / 40, 1.0 / 40, 1.0 / 40}};
   // The grid's box is [-s/2, (n - 1/2) s]: shift the complex's frame by s/2 for labelling.
@@ -95,6 +101,44 @@ TEST(MeshQualityPass, ImprovesTheWorstElementsAndKeepsTheSegmentation) {
   EXPECT_LT(static_cast<double>(differ) / before.size(), 0.001);
   const auto v1 = labelVolumes(c);
   for (std::size_t k = 0; k < volumes.size(); ++k) EXPECT_NEAR(v1[k], volumes[k], 0.005 * volumes[k]);
+}
+
+// The pass in blocks of 3 L (about 5 per axis, so that most vertices are some block's):
+// valid, no worse than before, the labels' volumes kept, and bit-identical on 1, 2 and 4
+// threads.
+TEST(MeshQualityPass, InBlocksOnSeveralThreadsIsValidAndIdentical) {
+  const Complex start = jiggledBall();
+  const auto volumes = labelVolumes(start);
+  const QualityStats q0 = qualityStats(start);
+  auto run = [&](int threads) {
+    Complex c = start;
+    withThreads(threads, [&] { improveQuality(c, 3, 3.0); });
+    return c;
+  };
+  const Complex one = run(1);
+  ASSERT_TRUE(isValid(one));
+  const QualityStats q1 = qualityStats(one);
+  EXPECT_GE(q1.minQuality, q0.minQuality);
+  EXPECT_GT(q1.meanQuality, q0.meanQuality);
+  const auto v1 = labelVolumes(one);
+  for (std::size_t k = 0; k < volumes.size(); ++k) EXPECT_NEAR(v1[k], volumes[k], 0.005 * volumes[k]);
+  for (int threads : {2, 4}) {
+    const Complex many = run(threads);
+    ASSERT_TRUE(isValid(many)) << threads << " threads";
+    ASSERT_EQ(one.tetCapacity(), many.tetCapacity()) << threads << " threads";
+    ASSERT_EQ(one.vertexCapacity(), many.vertexCapacity()) << threads << " threads";
+    for (Index v = 0; v < one.vertexCapacity(); ++v) {
+      ASSERT_EQ(one.isAlive(Vertex(v)), many.isAlive(Vertex(v))) << threads << " threads";
+      if (!one.isAlive(Vertex(v))) continue;
+      ASSERT_EQ(one.position(Vertex(v)), many.position(Vertex(v))) << threads << " threads";
+    }
+    for (Index t = 0; t < one.tetCapacity(); ++t) {
+      ASSERT_EQ(one.isAlive(Tet(t)), many.isAlive(Tet(t))) << threads << " threads";
+      if (!one.isAlive(Tet(t))) continue;
+      ASSERT_EQ(one.tetVertices(Tet(t)), many.tetVertices(Tet(t))) << threads << " threads";
+      ASSERT_EQ(one.label(Tet(t)), many.label(Tet(t))) << threads << " threads";
+    }
+  }
 }
 
 }  // namespace

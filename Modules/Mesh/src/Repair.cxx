@@ -274,13 +274,79 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
   return repair(c, vertices, deferred, p, guard, false);
 }
 
-RepairStats improveQuality(Complex& c, int passes) {
+namespace {
+
+// repairAround(seeds) by blocks: the stars of the seeds, repaired in the blocks of the
+// grid and of two shifted grids on all threads (BlockPartition.h), what no block could
+// repair on this thread after them.
+RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const RepairParameters& p, double side) {
+  DeferredRepair deferred;
+  deferred.seeds = seeds;
+  RepairStats s;
+  BlockPartition partition;
+  std::vector<Complex::Arena> arenas;
+  std::vector<DeferredRepair> given, left;
+  std::vector<RepairStats> stats;
+  for (const double shift : kBlockGridShifts) {
+    partition.assign(c, side, shift);
+    const std::size_t n = static_cast<std::size_t>(partition.blockCount());
+    given.assign(n, DeferredRepair());
+    left.assign(n, DeferredRepair());
+    stats.assign(n, RepairStats());
+    arenas.resize(n);
+    for (Vertex v : deferred.seeds)
+      if (c.isAlive(v)) given[partition.owner(v)].seeds.push_back(v);
+    for (Vertex v : deferred.smooth)
+      if (c.isAlive(v)) given[partition.owner(v)].smooth.push_back(v);
+    for (Tet t : deferred.tets)
+      if (c.isAlive(t)) given[partition.owner(c.tetVertex(t, 0))].tets.push_back(t);
+    deferred.clear();
+    std::vector<int> busy;
+    for (std::size_t b = 0; b < n; ++b) {
+      if (given[b].empty()) continue;
+      busy.push_back(static_cast<int>(b));
+      const Index work = static_cast<Index>(given[b].seeds.size() + given[b].tets.size());
+      c.fillArena(arenas[b], 512 + 4 * work, 4 + work / 4);
+    }
+    runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
+      static thread_local std::vector<Vertex> none;
+      none.clear();
+      stats[static_cast<std::size_t>(b)] = repairAround(c, none, p, &guard, &given[static_cast<std::size_t>(b)]);
+      std::swap(left[static_cast<std::size_t>(b)], guard.deferred);
+    });
+    for (int b : busy) {
+      s += stats[static_cast<std::size_t>(b)];
+      deferred.append(left[static_cast<std::size_t>(b)]);
+    }
+    deferred.sortUnique();
+  }
+  std::vector<Vertex> none;
+  if (!deferred.empty()) s += repairAround(c, none, p, nullptr, &deferred);
+  return s;
+}
+
+}  // namespace
+
+RepairStats improveQuality(Complex& c, int passes, double blockSide) {
   RepairParameters p;
   p.keepInterface = true;
   p.passes = passes;
   p.smoothBelowQuality = 1.0;  // every vertex off the interface
   p.lowQuality = 0.4;
-  RepairStats s = repairAll(c, p);
+  // Large sets of stars are repaired in blocks.
+  const auto repairStars = [&](std::vector<Vertex>& seeds) {
+    return blockSide > 0.0 && seeds.size() >= kMinBlockWork ? repairInBlocks(c, seeds, p, blockSide * c.edgeLength())
+                                                           : repairAround(c, seeds, p);
+  };
+  RepairStats s;
+  if (blockSide > 0.0 && static_cast<std::size_t>(c.vertexCount()) >= kMinBlockWork) {
+    std::vector<Vertex> every;
+    for (Index v = 0; v < c.vertexCapacity(); ++v)
+      if (c.isAlive(Vertex(v))) every.push_back(Vertex(v));
+    s = repairStars(every);
+  } else {
+    s = repairAll(c, p);
+  }
   // The worst elements left sit on the interface: slide their interface vertices
   // within the tangent plane, then repair once more.
   std::vector<Vertex> touched;
@@ -299,7 +365,7 @@ RepairStats improveQuality(Complex& c, int passes) {
       }
     }
     if (touched.empty()) break;
-    s += repairAround(c, touched, p);
+    s += repairStars(touched);
   }
   return s;
 }

@@ -15,6 +15,7 @@
 // block's vertices reads.)
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -100,6 +101,11 @@ struct BlockGuard {
 // The grids of the block passes, in order: the grid, then the grid shifted by 1/2 and by
 // 1/4 of a block (a vertex near the borders of one lies inside a block of another).
 inline constexpr double kBlockGridShifts[] = {0.0, 0.5, 0.25};
+
+// The defaults of the passes that run in blocks (deform, coarsen, improveQuality): the
+// block side in edge lengths, and the least work (vertices) for which blocks are used.
+inline constexpr double kDefaultBlockSide = 24.0;
+inline constexpr std::size_t kMinBlockWork = 256;
 
 // Runs work(b, guard) for each block b of `busy` on all threads, under its own guard and
 // with arenas[b] as its arena (filled by the caller); then drains the arenas in the

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dsc/mesh/BlockPartition.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/InterfaceFan.h"  // interfaceMeanCurvature, the flatness measure
 
@@ -25,8 +26,8 @@ struct CoarseningParameters {
   // The sweep runs in spatial blocks of this side (times L) on all threads when the
   // complex has at least minBlockVertices vertices (0: on one thread); the result
   // depends on these, not on the thread count.
-  double blockSide = 24.0;
-  std::size_t minBlockVertices = 256;
+  double blockSide = kDefaultBlockSide;
+  std::size_t minBlockVertices = kMinBlockWork;
 };
 
 struct CoarseningStats {

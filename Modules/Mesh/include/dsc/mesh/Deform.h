@@ -40,8 +40,8 @@ struct DeformParameters {
   // The moves and repairs of a sub-step run in spatial blocks of this side (times L) on
   // all threads, where at least minBlockCandidates vertices move (0: on one thread).
   // The result depends on these, not on the thread count.
-  double blockSide = 24.0;
-  std::size_t minBlockCandidates = 256;
+  double blockSide = kDefaultBlockSide;
+  std::size_t minBlockCandidates = kMinBlockWork;
   // Called after every move-and-repair round, when the complex is valid; returning false
   // ends the call there (a caller's progress display and cancellation on big meshes).
   std::function<bool()> afterSubstep;

@@ -59,7 +59,11 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
 RepairStats repairAll(Complex& c, const RepairParameters& p);
 
 // The final quality pass: smoothing, flips, edge removal and interface-preserving
-// collapses over the whole complex, labels and interfaces untouched. O(n) per pass.
-RepairStats improveQuality(Complex& c, int passes = 3);
+// collapses over the whole complex, labels and interfaces untouched. O(n) per pass. Its
+// repairs of many stars (the whole complex, then the stars around the interface vertices
+// it slides) run in spatial blocks of blockSide (times L) on all threads when there are
+// at least kMinBlockWork of them (0: on one thread); the result depends on blockSide,
+// not on the thread count.
+RepairStats improveQuality(Complex& c, int passes = 3, double blockSide = kDefaultBlockSide);
 
 }  // namespace dsc
