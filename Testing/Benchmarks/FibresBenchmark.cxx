@@ -134,8 +134,6 @@ void runCase(const char* name, const FloatVolume& image, const LabelVolume& trut
 
   SegmentationParameters sp;
   sp.phases = phases;
-  if (const char* e = std::getenv("X_ALPHA")) sp.alpha = std::atof(e);       // EXPERIMENT
-  if (const char* e = std::getenv("X_EDGE")) sp.edgeLength = std::atof(e);   // EXPERIMENT
   t0 = Clock::now();
   const SegmentationResult r = segmentProbabilities(om.maps, sp);
   const double dscSeconds = secondsSince(t0) + filterSeconds;
