@@ -166,7 +166,11 @@ bool runMesh3(const std::string& program, const LabelVolume& labels, Measured& m
   const std::string file = std::string(dir) + "/labels.nrrd";
   writeVolume(labels, file);
   int out[2];
-  if (::pipe(out) != 0) return false;
+  if (::pipe(out) != 0) {
+    std::remove(file.c_str());
+    ::rmdir(dir);
+    return false;
+  }
   const auto t0 = Clock::now();
   const pid_t pid = ::fork();
   if (pid == 0) {
