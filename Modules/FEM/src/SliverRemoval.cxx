@@ -152,11 +152,12 @@ class SliverRemover {
       if (u != t && has(u, b) && has(u, c)) return u;
     return -1;
   }
-  // A face is free when a tetrahedron of the same label lies across it. The operations
-  // keep every constrained face and add none, so this is the input's constraint.
-  bool freeFace(int t, int i) const {
+  // The tetrahedron across face i of t if the face is free, else -1. A face is free
+  // when a tetrahedron of the same label lies across it; the operations keep every
+  // constrained face and add none, so this is the input's constraint.
+  int freeNeighbour(int t, int i) const {
     const int u = neighbour(t, i);
-    return u >= 0 && label(u) == label(t);
+    return u >= 0 && label(u) == label(t) ? u : -1;
   }
 
   void removeTet(int t) {
@@ -255,8 +256,8 @@ class SliverRemover {
   // The 2-3 flip of face i of t.
   Candidate faceFlip(int t, int i) const {
     Candidate c;
-    const int u = neighbour(t, i);
-    if (u < 0 || label(u) != label(t)) return c;  // the face is constrained
+    const int u = freeNeighbour(t, i);
+    if (u < 0) return c;
     const Tetra& q = m_.tets[static_cast<std::size_t>(t)];
     const int a = q[static_cast<std::size_t>(i)];
     int b = -1;
@@ -375,11 +376,10 @@ class SliverRemover {
       for (std::size_t k = begin; k < end; ++k)
         for (int i = 0; i < 4; ++i) {
           const int u0 = out[k];
-          if (!freeFace(u0, i)) continue;
           bool ok = true;
           for (const int v : through) ok = ok && m_.tets[static_cast<std::size_t>(u0)][static_cast<std::size_t>(i)] != v;
           if (!ok) continue;
-          const int u = neighbour(u0, i);
+          const int u = freeNeighbour(u0, i);
           if (u >= 0 && seen.insert(u).second && out.size() < limit) out.push_back(u);
         }
       begin = end;

@@ -157,20 +157,14 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
       }
       for (std::size_t k = 0; k < candidates.size(); ++k)
         if (!done[k]) blocks[partition.owner(candidates[k].v)].candidates.push_back(k);
-      for (Vertex v : deferred.seeds)
-        if (c.isAlive(v)) blocks[partition.owner(v)].given.seeds.push_back(v);
-      for (Vertex v : deferred.smooth)
-        if (c.isAlive(v)) blocks[partition.owner(v)].given.smooth.push_back(v);
-      for (Tet t : deferred.tets)
-        if (c.isAlive(t)) blocks[partition.owner(c.tetVertex(t, 0))].given.tets.push_back(t);
+      deferred.handOut(c, partition, [&](int b) -> DeferredRepair& { return blocks[b].given; });
       deferred.clear();
       std::vector<int> busy;
       for (int b = 0; b < partition.blockCount(); ++b) {
         BlockWork& w = blocks[b];
         if (w.candidates.empty() && w.given.empty()) continue;
         busy.push_back(b);
-        const Index work = static_cast<Index>(w.candidates.size() + w.given.seeds.size() + w.given.tets.size());
-        c.fillArena(arenas[b], 512 + 4 * work, 4 + work / 4);
+        fillBlockArena(c, arenas[b], w.candidates.size() + w.given.seeds.size() + w.given.tets.size());
       }
       runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
         static thread_local std::vector<Tet> blockStar;

@@ -294,19 +294,13 @@ RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const R
     left.assign(n, DeferredRepair());
     stats.assign(n, RepairStats());
     arenas.resize(n);
-    for (Vertex v : deferred.seeds)
-      if (c.isAlive(v)) given[partition.owner(v)].seeds.push_back(v);
-    for (Vertex v : deferred.smooth)
-      if (c.isAlive(v)) given[partition.owner(v)].smooth.push_back(v);
-    for (Tet t : deferred.tets)
-      if (c.isAlive(t)) given[partition.owner(c.tetVertex(t, 0))].tets.push_back(t);
+    deferred.handOut(c, partition, [&](int b) -> DeferredRepair& { return given[static_cast<std::size_t>(b)]; });
     deferred.clear();
     std::vector<int> busy;
     for (std::size_t b = 0; b < n; ++b) {
       if (given[b].empty()) continue;
       busy.push_back(static_cast<int>(b));
-      const Index work = static_cast<Index>(given[b].seeds.size() + given[b].tets.size());
-      c.fillArena(arenas[b], 512 + 4 * work, 4 + work / 4);
+      fillBlockArena(c, arenas[b], given[b].seeds.size() + given[b].tets.size());
     }
     runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
       static thread_local std::vector<Vertex> none;

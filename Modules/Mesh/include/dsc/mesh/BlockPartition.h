@@ -63,6 +63,17 @@ struct DeferredRepair {
     smooth.clear();
     tets.clear();
   }
+  // Adds each element still alive to the share of the block that owns it (a
+  // tetrahedron: the owner of its first vertex); share(b) is block b's DeferredRepair.
+  template <class Share>
+  void handOut(const Complex& c, const BlockPartition& partition, Share&& share) const {
+    for (Vertex v : seeds)
+      if (c.isAlive(v)) share(partition.owner(v)).seeds.push_back(v);
+    for (Vertex v : smooth)
+      if (c.isAlive(v)) share(partition.owner(v)).smooth.push_back(v);
+    for (Tet t : tets)
+      if (c.isAlive(t)) share(partition.owner(c.tetVertex(t, 0))).tets.push_back(t);
+  }
   void append(const DeferredRepair& o) {
     seeds.insert(seeds.end(), o.seeds.begin(), o.seeds.end());
     smooth.insert(smooth.end(), o.smooth.begin(), o.smooth.end());
@@ -112,6 +123,13 @@ inline constexpr std::size_t kMinBlockWork = 256;
 // order of `busy`.
 void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
                std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work);
+
+// Fills a block's arena for `work` vertices and tetrahedra handed to it: room for the
+// new elements of the operations around them, with a floor for small blocks.
+inline void fillBlockArena(Complex& c, Complex::Arena& arena, std::size_t work) {
+  const Index w = static_cast<Index>(work);
+  c.fillArena(arena, 512 + 4 * w, 4 + w / 4);
+}
 
 // Calls visit(v, guard) for every vertex of `vertices` (in their order within each block)
 // on the thread of its block, if it is inside its block, for the grids of blocks of
