@@ -18,8 +18,6 @@
 #include "RunControl.h"
 #include "SegmentationRun.h"
 #include "StatsReport.h"
-#include "dsc/image/EdgePreservingDiffusion.h"
-#include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/PhaseCount.h"
 #include "dsc/Error.h"
 #include "dsc/OutputTransaction.h"
@@ -144,9 +142,14 @@ int run(int argc, char** argv) {
               << " slices); --info lists them, --series-uid UID chooses another" << std::endl;
   if (options.info) {
     if (options.phases == dsc::kAutoPhases) {  // as the segmentation chooses it
-      options.phases =
-          dsc::choosePhaseCount(dsc::computeHistogram(dsc::edgePreservingDiffusion(input.rescaled), 256)).phases;
-      options.phasesChosen = true;
+      dsc::SegmentationParameters p;
+      p.phases = dsc::kAutoPhases;
+      p.alpha = options.alpha;
+      p.threads = options.threads;
+      const dsc::PhaseCountChoice choice = dsc::automaticPhaseCount(
+          input.rescaled, input.padding.found ? input.padding.padded : std::vector<std::uint8_t>{}, p);
+      options.phases = choice.phases;
+      options.phaseCountCandidates = choice.candidates;
     }
     const std::vector<double> thresholds = dsc::otsuThresholds(input.rescaled, options.phases, 256);
     printInfo(std::cout, input, options, thresholds);

@@ -38,7 +38,15 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
        << " (the next value is " << input.padding.nextValue << "): outside the model\n";
   os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
      << input.window.high << "] -> [0, 1]\n";
-  os << "phases:     " << options.phases << (options.phasesChosen ? " (auto: distinct histogram modes)" : "") << "\n";
+  os << "phases:     " << options.phases;
+  if (!options.phaseCountCandidates.empty()) {
+    os << " (auto: the lowest energy at alpha " << options.alpha << ";";
+    for (const PhaseCountCandidate& c : options.phaseCountCandidates)
+      os << " " << c.phases << ": " << std::fixed << std::setprecision(0) << c.energy << std::defaultfloat
+         << std::setprecision(6) << (c.counted ? "" : " (a class empty)");
+    os << ")";
+  }
+  os << "\n";
   os << "otsu:      ";
   for (const double t : thresholds) os << " " << t;
   os << " (rescaled);";

@@ -117,8 +117,9 @@ std::vector<ParameterSpec> buildTable() {
   };
   t.push_back(bounded(flagged("segmentation", K::Integer, "phases", "phases", "Phases",
                               "Number of phases N (" + rangeText(ranges::phases) +
-                                  "), or 0 (auto on the command line): chosen from the image, 2 to 6, as the "
-                                  "count of distinct modes of its smoothed histogram",
+                                  "), or 0 (auto on the command line): chosen from the image, 2 to " +
+                                  std::to_string(defaults.autoMaxPhases) +
+                                  ", as the count of lowest segmentation energy at this alpha",
                               std::to_string(defaults.phases), "N|auto"),
                       ranges::phases, 0, "1"));
   t.push_back(bounded(flagged("segmentation", K::Double, "alpha", "alpha", "Interface weight (alpha)",

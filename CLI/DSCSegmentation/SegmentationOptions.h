@@ -18,7 +18,8 @@ struct SegmentationOptions {
   std::string output;  // mesh file (.vtu)
   bool info = false;   // describe the input and the Otsu thresholds, write nothing
   int phases = SegmentationParameters{}.phases;  // N, 2..255, or 0 (--phases auto) until the run has chosen
-  bool phasesChosen = false;  // --info with --phases auto: phases holds the choice
+  // --info with --phases auto: the counts tried, and phases holds the choice.
+  std::vector<PhaseCountCandidate> phaseCountCandidates;
   std::string seriesUid;                        // DICOM: series to read
   RescaleSettings rescale;                      // intensities -> [0,1]
   std::optional<std::array<double, 3>> spacing; // overrides the file's spacing (mm)

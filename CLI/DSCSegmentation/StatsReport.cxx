@@ -114,12 +114,15 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "]},\n";
   js << "  \"energy\": {\"external\": " << num(s.energyExternal) << ", \"internal\": " << num(s.energyInternal)
      << "},\n";
-  if (!s.phaseCountModes.empty()) {  // --phases auto: what the count was read from
-    js << "  \"phase_count\": {\"phases\": " << s.phases << ", \"histogram_modes\": [";
-    for (std::size_t i = 0; i < s.phaseCountModes.size(); ++i) {
-      const HistogramMode& mode = s.phaseCountModes[i];
-      js << (i ? ", " : "") << "{\"position\": " << num(mode.position) << ", \"prominence\": " << num(mode.prominence)
-         << ", \"counted\": " << (mode.counted ? "true" : "false") << "}";
+  if (!s.phaseCountCandidates.empty()) {  // --phases auto: the counts tried
+    js << "  \"phase_count\": {\"phases\": " << s.phases << ", \"candidates\": [";
+    for (std::size_t i = 0; i < s.phaseCountCandidates.size(); ++i) {
+      const PhaseCountCandidate& c = s.phaseCountCandidates[i];
+      js << (i ? ", " : "") << "{\"phases\": " << c.phases << ", \"data_term\": " << num(c.dataTerm)
+         << ", \"interface_area\": " << num(c.interfaceArea) << ", \"energy\": " << num(c.energy)
+         << ", \"counted\": " << (c.counted ? "true" : "false") << ", \"means\": [";
+      for (std::size_t k = 0; k < c.means.size(); ++k) js << (k ? ", " : "") << num(c.means[k]);
+      js << "]}";
     }
     js << "]},\n";
   }

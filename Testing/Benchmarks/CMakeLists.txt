@@ -6,7 +6,7 @@ dscseg_warnings(DSCDeformBenchmark)
 add_subdirectory(Baselines)
 
 add_executable(DSCSegmentationBenchmark SegmentationBenchmark.cxx SpeedBenchmark.cxx HardCasesBenchmark.cxx
-  FibresBenchmark.cxx)
+  FibresBenchmark.cxx PhaseCountBenchmark.cxx)
 target_link_libraries(DSCSegmentationBenchmark PRIVATE dscitk dscio dscsegmentation dscphantom dscorientation
   dscbaselines)
 dscseg_warnings(DSCSegmentationBenchmark)

@@ -24,6 +24,7 @@
 #include "BenchmarkSupport.h"
 #include "FibresBenchmark.h"
 #include "HardCasesBenchmark.h"
+#include "PhaseCountBenchmark.h"
 #include "PercentCorrect.h"
 #include "SpeedBenchmark.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
@@ -337,6 +338,7 @@ int main(int argc, char** argv) {
   if (what == "speed") return bench::speedBenchmark(argc, argv);
   if (what == "hard") return bench::hardCasesBenchmark(argc, argv);
   if (what == "fibres") return bench::fibresBenchmark(argc, argv);
+  if (what == "phasecount") return bench::phaseCountBenchmark(argc, argv);
   const int size = argc > 2 ? std::atoi(argv[2]) : 100;
   if (size < 16 || size > 512) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 16..512\n");
@@ -357,7 +359,7 @@ int main(int argc, char** argv) {
       what != "seeds" && what != "all") {
     std::fprintf(stderr,
                  "usage: DSCSegmentationBenchmark [accuracy|scaling|adaptivity|creases|tradeoff|seeds|all] [size] "
-                 "[edge voxels]\n");
+                 "[edge voxels], or speed|hard|fibres|phasecount (see their headers)\n");
     return 2;
   }
   return 0;

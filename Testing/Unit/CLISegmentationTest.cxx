@@ -195,7 +195,7 @@ TEST(CLISegmentation, UnwritableOutputFailsBeforeAnyWork) {
 TEST_F(CLIStats, PhasesAutoFindsThePhantomsThreePhases) {
   const std::string text = statsOf("--phases auto");
   EXPECT_NE(text.find("\"parameters\": {\"phases\": 3,"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"phase_count\": {\"phases\": 3, \"histogram_modes\": ["), std::string::npos) << text;
+  EXPECT_NE(text.find("\"phase_count\": {\"phases\": 3, \"candidates\": [{\"phases\": 2,"), std::string::npos) << text;
   EXPECT_NE(text.find("\"label\": 2"), std::string::npos) << text;
   EXPECT_EQ(text.find("\"label\": 3"), std::string::npos) << text;
 }

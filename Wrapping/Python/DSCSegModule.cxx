@@ -359,7 +359,7 @@ PYBIND11_MODULE(dscseg, m) {
   const dsc::SegmentationParameters& d = kDefaults;
   static const std::string segmentDoc =
       std::string("Segments image (numpy, indexed [k, j, i]) into `phases` phases (0: chosen from the\n"
-                  "image's histogram modes, 2 to ") +
+                  "count of lowest segmentation energy at this alpha, 2 to ") +
       std::to_string(d.autoMaxPhases) +
       "), or, given a list of arrays, runs the probability\n"
       "model on them (one map per phase, values in [0, 1], on one grid; phases = their\n"

@@ -383,6 +383,50 @@ void requireFinite(const FloatVolume& v, const char* what) {
 
 namespace {
 
+// Voxels outside the model take the lowest value inside it, so that smoothing and
+// sampling see the darkest phase there; the histograms, the noise estimate and the data
+// term leave them out. Returns how many there are.
+long fillExcludedVoxels(FloatVolume& rescaled, const std::vector<std::uint8_t>& excluded) {
+  if (excluded.empty()) return 0;
+  if (excluded.size() != rescaled.voxels.size()) throw ParameterError("the mask must have one value per voxel");
+  long count = 0;
+  float lowest = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < excluded.size(); ++i) {
+    if (excluded[i]) ++count;
+    else lowest = std::min(lowest, rescaled.voxels[i]);
+  }
+  if (count == static_cast<long>(excluded.size())) throw InputError("image: every voxel is masked out");
+  for (std::size_t i = 0; i < excluded.size(); ++i)
+    if (excluded[i]) rescaled.voxels[i] = lowest;
+  return count;
+}
+
+// The histogram of the voxels in the model, 256 bins over [0, 1].
+IntensityHistogram histogramInside(const FloatVolume& image, const std::vector<std::uint8_t>& excluded) {
+  if (excluded.empty()) return computeHistogram(image, 256);
+  FloatVolume inside;
+  inside.geometry = image.geometry;
+  for (std::size_t i = 0; i < image.voxels.size(); ++i)
+    if (!excluded[i]) inside.voxels.push_back(image.voxels[i]);
+  inside.geometry.size = {static_cast<int>(inside.voxels.size()), 1, 1};
+  return computeHistogram(inside, 256);
+}
+
+// The image the start is made on: the edge-preserving diffusion (default) or a Gaussian
+// of one voxel.
+FloatVolume startImage(const FloatVolume& rescaled, const SegmentationParameters& p) {
+  const auto& s = rescaled.geometry.spacing;
+  return p.startSmoothing == StartSmoothing::EdgePreserving ? edgePreservingDiffusion(rescaled, p.startDiffusion)
+                                                            : gaussianBlur(rescaled, std::cbrt(s[0] * s[1] * s[2]));
+}
+
+PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
+  PhaseCountParameters cp;
+  cp.maxPhases = p.autoMaxPhases;
+  cp.alpha = p.alpha;
+  return cp;
+}
+
 // `rescaled` becomes the data term's image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
                                              const ProgressCallback& progress, std::vector<std::uint8_t> excluded) {
@@ -390,47 +434,16 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
-  // Voxels outside the model take the lowest value inside it, so that smoothing and
-  // sampling see the darkest phase there; the histograms, the noise estimate and the data
-  // term leave them out.
-  long excludedCount = 0;
-  if (!excluded.empty()) {
-    if (excluded.size() != rescaled.voxels.size()) throw ParameterError("the mask must have one value per voxel");
-    float lowest = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < excluded.size(); ++i) {
-      if (excluded[i]) ++excludedCount;
-      else lowest = std::min(lowest, rescaled.voxels[i]);
-    }
-    if (excludedCount == static_cast<long>(excluded.size())) throw InputError("image: every voxel is masked out");
-    if (excludedCount == 0) excluded.clear();
-    for (std::size_t i = 0; i < excluded.size(); ++i)
-      if (excluded[i]) rescaled.voxels[i] = lowest;
-  }
-  auto histogramOf = [&](const FloatVolume& image) {
-    if (excluded.empty()) return computeHistogram(image, 256);
-    FloatVolume inside;
-    inside.geometry = image.geometry;
-    inside.geometry.size = {static_cast<int>(image.voxels.size() - static_cast<std::size_t>(excludedCount)), 1, 1};
-    inside.voxels.reserve(image.voxels.size() - static_cast<std::size_t>(excludedCount));
-    for (std::size_t i = 0; i < image.voxels.size(); ++i)
-      if (!excluded[i]) inside.voxels.push_back(image.voxels[i]);
-    return computeHistogram(inside, 256);
-  };
-  const double voxelLength = std::cbrt(rescaled.geometry.spacing[0] * rescaled.geometry.spacing[1] *
-                                       rescaled.geometry.spacing[2]);
-  // The image the start is made on: the edge-preserving diffusion (default) or a
-  // Gaussian of one voxel.
-  std::optional<FloatVolume> smoothed = p.startSmoothing == StartSmoothing::EdgePreserving
-                                            ? edgePreservingDiffusion(rescaled, p.startDiffusion)
-                                            : gaussianBlur(rescaled, voxelLength);
+  const long excludedCount = fillExcludedVoxels(rescaled, excluded);
+  if (excludedCount == 0) excluded.clear();
+  auto histogramOf = [&](const FloatVolume& image) { return histogramInside(image, excluded); };
+  std::optional<FloatVolume> smoothed = startImage(rescaled, p);
   if (progress) progress(0.0, IterationReport{});
   // One histogram of the smoothed image serves the phase count and the thresholds.
   const IntensityHistogram startHistogram = histogramOf(*smoothed);
   PhaseCountChoice choice;
   if (p.phases == kAutoPhases) {
-    PhaseCountParameters cp;
-    cp.maxPhases = p.autoMaxPhases;
-    choice = choosePhaseCount(startHistogram, cp);
+    choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p));
     p.phases = choice.phases;
   }
   // The first classification: thresholds on the smoothed image (noise widens the
@@ -457,7 +470,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     if (p.startSmoothing == StartSmoothing::Gaussian) {
       gaussianClasses = voxelClass;
     } else {
-      const FloatVolume gaussian = gaussianBlur(rescaled, voxelLength);
+      SegmentationParameters gaussianStart = p;
+      gaussianStart.startSmoothing = StartSmoothing::Gaussian;
+      const FloatVolume gaussian = startImage(rescaled, gaussianStart);
       std::vector<double> gaussianThresholds;
       gaussianClasses = classify(gaussian, histogramOf(gaussian), gaussianThresholds);
     }
@@ -521,7 +536,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const double voxels = static_cast<double>(r.voxels.labels.size());
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, r.means,
                                    voxels > 0.0 ? std::sqrt(r.stats.energyExternal / voxels) : 0.0);
-  r.stats.phaseCountModes = choice.modes;
+  r.stats.phaseCountCandidates = choice.candidates;
   r.stats.excludedVoxels = excludedCount;
   return r;
 }
@@ -628,6 +643,20 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uin
     r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded));
   });
   return r;
+}
+
+PhaseCountChoice automaticPhaseCount(FloatVolume rescaled, const std::vector<std::uint8_t>& excluded,
+                                     const SegmentationParameters& p) {
+  validateParameters(p, rescaled.geometry);
+  requireFinite(rescaled, "image");
+  PhaseCountChoice choice;
+  withThreads(p.threads, [&] {
+    fillExcludedVoxels(rescaled, excluded);
+    const FloatVolume smoothed = startImage(rescaled, p);
+    choice = choosePhaseCount(rescaled, smoothed, histogramInside(smoothed, excluded), excluded,
+                              phaseCountParameters(p));
+  });
+  return choice;
 }
 
 SegmentationResult segmentProbabilities(const std::vector<FloatVolume>& maps,

@@ -71,8 +71,7 @@ struct SegmentationParameters {
   DiffusionParameters startDiffusion;
   Sampling sampling = Sampling::Auto;  // intensity model only; probability maps: trilinear
   // N, 2..255 (the probability model: the number of maps), or kAutoPhases (intensity
-  // model): the distinct modes of the start's smoothed histogram (PhaseCount.h,
-  // 2..autoMaxPhases).
+  // model): the count of lowest energy at this alpha, 2..autoMaxPhases (PhaseCount.h).
   int phases = 3;
   int autoMaxPhases = 6;
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
@@ -155,8 +154,8 @@ struct SegmentationStats {
   ImageModelEstimate imageModel;  // intensity model only
   bool nearestSampling = false;
   double edgeLength = 0.0;        // mm, the lattice edge used
-  // phases = kAutoPhases: the histogram modes the count was read from (PhaseCount.h).
-  std::vector<HistogramMode> phaseCountModes;
+  // phases = kAutoPhases: the counts tried and their energies (PhaseCount.h).
+  std::vector<PhaseCountCandidate> phaseCountCandidates;
   int phases = 0;                 // the number of phases segmented
   long excludedVoxels = 0;        // voxels outside the model (segmentIntensity with a mask)
   // What the user should know about the result, one sentence each with its evidence
@@ -189,6 +188,11 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationPa
 // phase where nothing else reaches). InputError when every voxel is excluded.
 SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uint8_t> excluded,
                                     const SegmentationParameters& p, const ProgressCallback& progress = {});
+
+// The count phases = kAutoPhases chooses for this image and mask (as segmentIntensity
+// takes them), with every candidate's energy: what `--info` reports before a run.
+PhaseCountChoice automaticPhaseCount(FloatVolume rescaled, const std::vector<std::uint8_t>& excluded,
+                                     const SegmentationParameters& p);
 
 // The intensity model's default edge length in mm (SegmentationParameters::edgeLength =
 // 0) for an image of geometry g whose estimate is m: 2 or 3 voxel lengths, 3 also where a
