@@ -54,8 +54,10 @@ TEST(PhaseCount, ReportsEveryCandidatesEnergy) {
   const Start s = phantomStart(3, 0.01);
   dsc::PhaseCountParameters p;
   p.maxPhases = 5;
-  const dsc::PhaseCountChoice c = dsc::choosePhaseCount(s.image, s.smoothed, s.histogram, {}, p);
+  int passes = 0;
+  const dsc::PhaseCountChoice c = dsc::choosePhaseCount(s.image, s.smoothed, s.histogram, {}, p, [&] { ++passes; });
   ASSERT_EQ(c.candidates.size(), 4u);
+  EXPECT_EQ(passes, 4 * (p.sweeps + 1));  // signs of life after every pass
   EXPECT_EQ(c.phases, 3);
   const double winner = c.candidates[1].energy;
   for (std::size_t i = 0; i < c.candidates.size(); ++i) {

@@ -138,7 +138,8 @@ std::vector<double> classMeans(const ClassSums& s) {
 
 PhaseCountCandidate scoreCount(const FloatVolume& image, const FloatVolume& smoothed, const std::vector<double>& thresholds,
                                const std::vector<std::uint8_t>& excluded, const PhaseCountParameters& p,
-                               const Grid& grid, std::vector<std::uint8_t>& cls) {
+                               const Grid& grid, std::vector<std::uint8_t>& cls,
+                               const std::function<void()>& passDone) {
   const int k = static_cast<int>(thresholds.size()) + 1;
   parallelFor(cls.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
@@ -146,9 +147,11 @@ PhaseCountCandidate scoreCount(const FloatVolume& image, const FloatVolume& smoo
                                          thresholds.begin());
   });
   ClassSums s = sumClasses(image, cls, excluded, k, grid);
+  if (passDone) passDone();
   for (int sweep = 0; sweep < p.sweeps; ++sweep) {
     sweepClasses(image, cls, excluded, classMeans(s), p.alpha, grid);
     s = sumClasses(image, cls, excluded, k, grid);
+    if (passDone) passDone();
   }
   PhaseCountCandidate out;
   out.phases = k;
@@ -171,7 +174,7 @@ PhaseCountCandidate scoreCount(const FloatVolume& image, const FloatVolume& smoo
 
 PhaseCountChoice choosePhaseCount(const FloatVolume& image, const FloatVolume& smoothed,
                                   const IntensityHistogram& histogram, const std::vector<std::uint8_t>& excluded,
-                                  const PhaseCountParameters& p) {
+                                  const PhaseCountParameters& p, const std::function<void()>& passDone) {
   if (p.minPhases < 2 || p.maxPhases < p.minPhases || p.maxPhases > kMaxClasses)
     throw ParameterError("phase count: need 2 <= min <= max <= 255");
   if (!(p.alpha >= 0.0 && p.alpha < 1e6)) throw ParameterError("phase count: alpha must be in [0, 1e6)");
@@ -193,7 +196,8 @@ PhaseCountChoice choosePhaseCount(const FloatVolume& image, const FloatVolume& s
   const PhaseCountCandidate* best = nullptr;
   const int maxPhases = std::min(p.maxPhases, histogram.binCount());
   for (int k = p.minPhases; k <= maxPhases; ++k)
-    out.candidates.push_back(scoreCount(image, smoothed, fitMixtureThresholds(histogram, k).thresholds, excluded, p, grid, cls));
+    out.candidates.push_back(scoreCount(image, smoothed, fitMixtureThresholds(histogram, k).thresholds, excluded, p, grid, cls,
+                                        passDone));
   for (const PhaseCountCandidate& c : out.candidates)
     if (c.counted && (!best || c.energy < best->energy)) best = &c;
   out.phases = best ? best->phases : p.minPhases;

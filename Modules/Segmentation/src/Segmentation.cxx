@@ -443,7 +443,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const IntensityHistogram startHistogram = histogramOf(*smoothed);
   PhaseCountChoice choice;
   if (p.phases == kAutoPhases) {
-    choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p));
+    choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p), [&] {
+      if (progress) progress(0.0, IterationReport{});
+    });
     p.phases = choice.phases;
   }
   // The first classification: thresholds on the smoothed image (noise widens the

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dsc/image/IntensityHistogram.h"
@@ -59,9 +60,10 @@ struct PhaseCountChoice {
 // empty or one flag per voxel (flagged voxels count for nothing). Deterministic for any
 // thread count; memory: one byte per voxel. Throws ParameterError for a bad range, alpha,
 // sweeps or class fraction, or mismatched sizes; InputError for an image with no voxel
-// in the model or an empty histogram.
+// in the model or an empty histogram. `passDone`, if set, is called after every pass over
+// the volume (a second or so each at 512^3), so that the caller can show signs of life.
 PhaseCountChoice choosePhaseCount(const FloatVolume& image, const FloatVolume& smoothed,
                                   const IntensityHistogram& histogram, const std::vector<std::uint8_t>& excluded,
-                                  const PhaseCountParameters& p = {});
+                                  const PhaseCountParameters& p = {}, const std::function<void()>& passDone = {});
 
 }  // namespace dsc
