@@ -412,12 +412,16 @@ IntensityHistogram histogramInside(const FloatVolume& image, const std::vector<s
   return computeHistogram(inside, 256);
 }
 
+FloatVolume oneVoxelGaussian(const FloatVolume& rescaled) {
+  const auto& s = rescaled.geometry.spacing;
+  return gaussianBlur(rescaled, std::cbrt(s[0] * s[1] * s[2]));
+}
+
 // The image the start is made on: the edge-preserving diffusion (default) or a Gaussian
 // of one voxel.
 FloatVolume startImage(const FloatVolume& rescaled, const SegmentationParameters& p) {
-  const auto& s = rescaled.geometry.spacing;
   return p.startSmoothing == StartSmoothing::EdgePreserving ? edgePreservingDiffusion(rescaled, p.startDiffusion)
-                                                            : gaussianBlur(rescaled, std::cbrt(s[0] * s[1] * s[2]));
+                                                            : oneVoxelGaussian(rescaled);
 }
 
 PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
@@ -436,11 +440,10 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters p = given;
   const long excludedCount = fillExcludedVoxels(rescaled, excluded);
   if (excludedCount == 0) excluded.clear();
-  auto histogramOf = [&](const FloatVolume& image) { return histogramInside(image, excluded); };
   std::optional<FloatVolume> smoothed = startImage(rescaled, p);
   if (progress) progress(0.0, IterationReport{});
   // One histogram of the smoothed image serves the phase count and the thresholds.
-  const IntensityHistogram startHistogram = histogramOf(*smoothed);
+  const IntensityHistogram startHistogram = histogramInside(*smoothed, excluded);
   PhaseCountChoice choice;
   if (p.phases == kAutoPhases) {
     choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p), [&] {
@@ -472,11 +475,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     if (p.startSmoothing == StartSmoothing::Gaussian) {
       gaussianClasses = voxelClass;
     } else {
-      SegmentationParameters gaussianStart = p;
-      gaussianStart.startSmoothing = StartSmoothing::Gaussian;
-      const FloatVolume gaussian = startImage(rescaled, gaussianStart);
+      const FloatVolume gaussian = oneVoxelGaussian(rescaled);
       std::vector<double> gaussianThresholds;
-      gaussianClasses = classify(gaussian, histogramOf(gaussian), gaussianThresholds);
+      gaussianClasses = classify(gaussian, histogramInside(gaussian, excluded), gaussianThresholds);
     }
     for (std::size_t i = 0; i < excluded.size(); ++i)
       if (excluded[i]) gaussianClasses[i] = 255;  // no class: not measured
