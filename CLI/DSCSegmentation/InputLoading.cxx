@@ -17,10 +17,7 @@ LoadedInput loadInput(const SegmentationOptions& options) {
   }
   try {
     if (in.padding.found) {  // the window of the voxels inside the model
-      FloatVolume inside = in.image.volume;
-      for (std::size_t i = 0; i < inside.voxels.size(); ++i)
-        if (in.padding.padded[i]) inside.voxels[i] = static_cast<float>(in.padding.nextValue);
-      in.window = rescaleWindow(inside, options.rescale);
+      in.window = rescaleWindow(withPaddingRaised(in.image.volume, in.padding), options.rescale);
     } else {
       in.window = rescaleWindow(in.image.volume, options.rescale);
     }

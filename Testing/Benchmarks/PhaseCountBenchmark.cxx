@@ -59,12 +59,10 @@ int phaseCountBenchmark(int, char**) {
     PaddingParameters pp;
     pp.declared = scan.info.declaredPadding;
     const PaddingMask padding = detectPadding(scan.volume, pp);
-    FloatVolume inside = scan.volume;
-    if (padding.found)
-      for (std::size_t i = 0; i < inside.voxels.size(); ++i)
-        if (padding.padded[i]) inside.voxels[i] = static_cast<float>(padding.nextValue);
-    row(std::string("`") + (std::string(path).substr(std::string("../shared/data/").size())) + "`",
-        rescaleIntensity(inside, RescaleSettings{}), padding.found ? padding.padded : std::vector<std::uint8_t>{}, "-");
+    const FloatVolume rescaled =
+        applyWindow(scan.volume, rescaleWindow(withPaddingRaised(scan.volume, padding), RescaleSettings{}));
+    row(std::string("`") + (std::string(path).substr(std::string("../shared/data/").size())) + "`", rescaled,
+        padding.padded, "-");
   }
   return 0;
 }

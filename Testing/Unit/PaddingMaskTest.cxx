@@ -14,6 +14,18 @@ TEST(PaddingMask, FindsTheReconstructionCirclesPadding) {
   EXPECT_EQ(m.padded, ct.padded);
 }
 
+// The window's image: padding at the lowest value inside, every other voxel as it was.
+TEST(PaddingMask, RaisedPaddingLeavesTheRestAlone) {
+  const dsc::test::PaddedCt ct = dsc::test::paddedCtPhantom();
+  const dsc::PaddingMask m = dsc::detectPadding(ct.hu);
+  ASSERT_TRUE(m.found);
+  const dsc::FloatVolume raised = dsc::withPaddingRaised(ct.hu, m);
+  ASSERT_EQ(raised.voxels.size(), ct.hu.voxels.size());
+  for (std::size_t i = 0; i < raised.voxels.size(); ++i)
+    ASSERT_EQ(raised.voxels[i], ct.padded[i] ? static_cast<float>(m.nextValue) : ct.hu.voxels[i]) << i;
+  EXPECT_EQ(dsc::withPaddingRaised(ct.hu, dsc::PaddingMask{}).voxels, ct.hu.voxels);
+}
+
 TEST(PaddingMask, NoneInOtherImages) {
   dsc::test::PaddedCt ct = dsc::test::paddedCtPhantom();
   // Padding at air's clip value: nothing stands apart.

@@ -533,11 +533,8 @@ TEST(Segmentation, MaskedPaddingIsNotAPhase) {
   ASSERT_TRUE(padding.found);
   EXPECT_EQ(padding.value, -1500.0);
   EXPECT_EQ(padding.padded, ct.padded);
-  FloatVolume inside = ct.hu;
-  for (std::size_t i = 0; i < inside.voxels.size(); ++i)
-    if (ct.padded[i]) inside.voxels[i] = static_cast<float>(padding.nextValue);
   RescaleSettings minmax;
-  const IntensityWindow window = rescaleWindow(inside, minmax);
+  const IntensityWindow window = rescaleWindow(withPaddingRaised(ct.hu, padding), minmax);
   const FloatVolume rescaled = applyWindow(ct.hu, window);
 
   SegmentationParameters sp;

@@ -62,4 +62,12 @@ PaddingMask detectPadding(const FloatVolume& volume, const PaddingParameters& p)
   return out;
 }
 
+FloatVolume withPaddingRaised(const FloatVolume& volume, const PaddingMask& mask) {
+  FloatVolume out = volume;
+  if (!mask.found) return out;
+  for (std::size_t i = 0; i < out.voxels.size(); ++i)
+    if (mask.padded[i]) out.voxels[i] = static_cast<float>(mask.nextValue);
+  return out;
+}
+
 }  // namespace dsc

@@ -37,4 +37,9 @@ struct PaddingMask {
 // O(#voxels). A constant image has no padding.
 PaddingMask detectPadding(const FloatVolume& volume, const PaddingParameters& p = {});
 
+// A copy of the volume with its padding raised to the lowest value that is not padding:
+// the image a rescaling window is taken on, so that the padding does not stretch it.
+// The volume itself where nothing was found.
+FloatVolume withPaddingRaised(const FloatVolume& volume, const PaddingMask& mask);
+
 }  // namespace dsc
