@@ -1,6 +1,9 @@
 #include "dsc/segmentation/DataTerm.h"
 
+#include <algorithm>
+
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 
 namespace dsc {
 
@@ -45,47 +48,100 @@ void DataTerm::costs(const Vec3& p, double* cost) const {
   }
 }
 
-void DataTerm::buildColumnSums() {
-  const bool masked = !excluded_.empty();
-  const auto& n = image_.size();
-  const std::size_t columns = static_cast<std::size_t>(n[0]) * n[1], nz = n[2];
-  prefix1_.assign(columns * (nz + 1), 0.0);
-  if (masked) prefixExcluded_.assign(columns * (nz + 1), 0);
-  sumSquares_ = 0.0;
-  for (std::size_t col = 0; col < columns; ++col) {
-    double s1 = 0.0, s2 = 0.0;
-    std::uint32_t out = 0;
-    for (std::size_t k = 0; k < nz; ++k) {
-      const std::size_t v = col + columns * k;
-      const bool skip = masked && excluded_[v];
-      const double value = skip ? 0.0 : image_.voxel(v);
-      s1 += value;
-      s2 += value * value;
-      prefix1_[col * (nz + 1) + k + 1] = s1;
-      if (masked) prefixExcluded_[col * (nz + 1) + k + 1] = out += skip ? 1u : 0u;
+namespace {
+
+// Per run, the sum of I over its voxels (excluded ones as 0) and the count of excluded
+// voxels. The sums run along each column from k = 0 as a prefix table's would, so that
+// each run's sum is the same double as the table's P[k1] - P[k0]; the sweep goes row of
+// columns by row (one j) and k by k, reading the image in memory order. With
+// squaresPerColumn, also each column's sum of I^2 in the same order.
+void sumRuns(const ImageField& image, const std::vector<std::uint8_t>& excluded, const std::vector<VoxelRun>& runs,
+             std::vector<double>& sums, std::vector<std::uint32_t>& excludedCounts,
+             std::vector<double>* squaresPerColumn) {
+  const auto& n = image.size();
+  const std::size_t nx = static_cast<std::size_t>(n[0]), ny = static_cast<std::size_t>(n[1]);
+  const std::size_t nz = static_cast<std::size_t>(n[2]), columns = nx * ny;
+  const bool masked = !excluded.empty();
+  // The runs of each row, checked to tile every column from k = 0 to nz in order.
+  std::vector<std::size_t> rowStart(ny + 1, runs.size());
+  std::size_t expectColumn = 0;
+  std::int32_t expectK = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const VoxelRun& run = runs[r];
+    if (expectK == static_cast<std::int32_t>(nz)) {
+      ++expectColumn;
+      expectK = 0;
     }
-    sumSquares_ += s2;
+    if (static_cast<std::size_t>(run.column) != expectColumn || run.k0 != expectK || run.k1 < run.k0)
+      throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
+    if (run.k0 == 0 && expectColumn % nx == 0) rowStart[expectColumn / nx] = r;
+    expectK = run.k1;
   }
+  if (runs.empty() || expectColumn + 1 != columns || expectK != static_cast<std::int32_t>(nz))
+    throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
+  sums.assign(runs.size(), 0.0);
+  excludedCounts.assign(masked ? runs.size() : 0, 0);
+  if (squaresPerColumn) squaresPerColumn->assign(columns, 0.0);
+  parallelFor(ny, 8, [&](std::size_t j0, std::size_t j1) {
+    std::vector<double> s(nx), start(nx), s2(nx);
+    std::vector<std::uint32_t> out(nx), outStart(nx);
+    std::vector<std::size_t> cur(nx);
+    for (std::size_t j = j0; j < j1; ++j) {
+      for (std::size_t r = rowStart[j]; r < rowStart[j + 1]; ++r)
+        if (runs[r].k0 == 0) cur[static_cast<std::size_t>(runs[r].column) - j * nx] = r;
+      std::fill(s.begin(), s.end(), 0.0);
+      std::fill(start.begin(), start.end(), 0.0);
+      std::fill(s2.begin(), s2.end(), 0.0);
+      std::fill(out.begin(), out.end(), 0u);
+      std::fill(outStart.begin(), outStart.end(), 0u);
+      for (std::size_t k = 0; k < nz; ++k) {
+        const std::size_t base = j * nx + columns * k;
+        for (std::size_t i = 0; i < nx; ++i) {
+          std::size_t r = cur[i];
+          while (runs[r].k1 == runs[r].k0) ++r;  // an empty run sums to 0
+          const bool skip = masked && excluded[base + i];
+          const double value = skip ? 0.0 : image.voxel(base + i);
+          s[i] += value;
+          s2[i] += value * value;
+          if (skip) ++out[i];
+          if (runs[r].k1 == static_cast<std::int32_t>(k + 1)) {
+            sums[r] = s[i] - start[i];
+            start[i] = s[i];
+            if (masked) {
+              excludedCounts[r] = out[i] - outStart[i];
+              outStart[i] = out[i];
+            }
+            ++r;
+          }
+          cur[i] = r;
+        }
+      }
+      if (squaresPerColumn)
+        for (std::size_t i = 0; i < nx; ++i) (*squaresPerColumn)[j * nx + i] = s2[i];
+    }
+  });
 }
+
+}  // namespace
 
 double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
   if (!isProbability() && !labelling.runs.empty()) {
-    if (prefix1_.empty()) buildColumnSums();
+    std::vector<double> squares;
+    sumRuns(image_, excluded_, labelling.runs, runSums_, runExcluded_, sumSquaresKnown_ ? nullptr : &squares);
+    if (!sumSquaresKnown_) {
+      sumSquares_ = 0.0;
+      for (const double c : squares) sumSquares_ += c;
+      sumSquaresKnown_ = true;
+    }
     // Sums per phase from the runs: S1 and counts, then c = S1 / n and, the runs tiling
     // the image, sum (I - c)^2 = sum I^2 + sum_k (n_k c_k^2 - 2 c_k S1_k).
-    const std::size_t stride = static_cast<std::size_t>(image_.size()[2]) + 1;
     std::vector<double> s1(phases_, 0.0), count(phases_, 0.0);
-    double covered = 0.0;
-    for (const VoxelRun& r : labelling.runs) {
-      const std::size_t base = static_cast<std::size_t>(r.column) * stride;
-      s1[r.label] += prefix1_[base + r.k1] - prefix1_[base + r.k0];
+    for (std::size_t i = 0; i < labelling.runs.size(); ++i) {
+      const VoxelRun& r = labelling.runs[i];
+      s1[r.label] += runSums_[i];
       count[r.label] += r.k1 - r.k0;
-      if (!prefixExcluded_.empty())
-        count[r.label] -= static_cast<double>(prefixExcluded_[base + r.k1] - prefixExcluded_[base + r.k0]);
-      covered += r.k1 - r.k0;
+      if (!runExcluded_.empty()) count[r.label] -= static_cast<double>(runExcluded_[i]);
     }
-    if (covered != static_cast<double>(image_.voxels().size()))
-      throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
     double energy = sumSquares_;
     for (int k = 0; k < phases_; ++k) {
       if (count[k] > 0) means_[k] = s1[k] / count[k];

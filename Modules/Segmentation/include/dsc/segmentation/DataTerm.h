@@ -57,8 +57,9 @@ class DataTerm {
 
   // Intensity model: the exact voxel means of each phase (Eq. 3) under the labelling; a
   // phase without voxels keeps its mean. Returns the data energy sum_voxels cost. The
-  // intensity model works on the runs with per-column prefix sums (the paper's "sum
-  // table": O(runs)); the probability model needs the voxel labels filled.
+  // intensity model works on the runs: one pass over the image, in memory order, sums
+  // each run (the paper's "sum table" without its 8 bytes per voxel); the probability
+  // model needs the voxel labels filled.
   double updateMeansAndEnergy(const VoxelLabelling& labelling);
 
  private:
@@ -66,17 +67,14 @@ class DataTerm {
   ImageField image_;
   std::vector<ImageField> maps_;
   std::vector<double> means_;
-  // Per column (i + nx j), prefix sums of I along k: entry col * (nz + 1) + k is the sum
-  // over k' < k. Double: exact enough for any column length. The sum of I^2 needs no
-  // table: over the whole image it does not depend on the labelling. Built at the first
-  // mean update, so that they do not add to the initial mesh's peak (8 bytes per voxel
-  // beside the start's smoothed image).
-  void buildColumnSums();
-  std::vector<double> prefix1_;
+  // The sum of I^2 over the image (excluded voxels left out): with the runs tiling the
+  // image it does not depend on the labelling. Computed at the first mean update.
   double sumSquares_ = 0.0;
+  bool sumSquaresKnown_ = false;
   std::vector<std::uint8_t> excluded_;
-  // With excluded voxels: per column, prefix counts of the excluded ones (as prefix1_).
-  std::vector<std::uint32_t> prefixExcluded_;
+  // Scratch of the mean update, one entry per run: its sum of I and its excluded voxels.
+  std::vector<double> runSums_;
+  std::vector<std::uint32_t> runExcluded_;
 };
 
 }  // namespace dsc

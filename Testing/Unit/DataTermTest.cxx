@@ -1,0 +1,96 @@
+// The intensity data term's phase means and energy from voxel runs: the same as from the
+// labels voxel by voxel, with and without excluded voxels, for any thread count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "dsc/Error.h"
+#include "dsc/Parallel.h"
+#include "dsc/segmentation/DataTerm.h"
+
+namespace dsc {
+namespace {
+
+struct Case {
+  FloatVolume image;
+  VoxelLabelling labels;  // labels only
+  VoxelLabelling runs;    // runs only
+  std::vector<std::uint8_t> excluded;
+};
+
+// A random image and labelling of n voxels, the labels in blocks along z so that
+// columns hold several runs; every seventh voxel excluded when `masked`.
+Case randomCase(std::array<int, 3> n, int phases, bool masked) {
+  Case c;
+  c.image.geometry.size = n;
+  const std::size_t nx = n[0], ny = n[1], nz = n[2], columns = nx * ny;
+  c.image.voxels.resize(columns * nz);
+  c.labels.labels.resize(c.image.voxels.size());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::uniform_int_distribution<int> label(0, phases - 1), length(1, 4);
+  for (float& v : c.image.voxels) v = value(rng);
+  for (std::size_t col = 0; col < columns; ++col) {
+    std::int32_t k = 0;
+    while (k < static_cast<std::int32_t>(nz)) {
+      const std::int32_t k1 = std::min<std::int32_t>(k + length(rng), static_cast<std::int32_t>(nz));
+      const auto l = static_cast<std::uint8_t>(label(rng));
+      c.runs.runs.push_back({static_cast<std::int32_t>(col), k, k1, l});
+      for (std::int32_t z = k; z < k1; ++z) c.labels.labels[col + columns * static_cast<std::size_t>(z)] = l;
+      k = k1;
+    }
+  }
+  if (masked) {
+    c.excluded.resize(c.image.voxels.size());
+    for (std::size_t v = 0; v < c.excluded.size(); ++v) c.excluded[v] = v % 7 == 3 ? 1 : 0;
+  }
+  return c;
+}
+
+TEST(DataTerm, MeansAndEnergyFromRunsEqualThoseFromTheLabels) {
+  for (const bool masked : {false, true}) {
+    const Case c = randomCase({13, 6, 21}, 3, masked);
+    DataTerm fromRuns = DataTerm::intensity(ImageField(c.image), 3, c.excluded);
+    DataTerm fromLabels = DataTerm::intensity(ImageField(c.image), 3, c.excluded);
+    const double eRuns = fromRuns.updateMeansAndEnergy(c.runs);
+    const double eLabels = fromLabels.updateMeansAndEnergy(c.labels);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(fromRuns.means()[k], fromLabels.means()[k], 1e-12) << "masked " << masked;
+    EXPECT_NEAR(eRuns, eLabels, 1e-9 * eLabels) << "masked " << masked;
+    // The means moved: the energy of the second update is that of the new means.
+    EXPECT_NEAR(fromRuns.updateMeansAndEnergy(c.runs), eRuns, 1e-9 * eRuns);
+  }
+}
+
+TEST(DataTerm, RunSumsAreTheSameForAnyThreadCount) {
+  const Case c = randomCase({40, 33, 50}, 4, true);
+  std::vector<double> means[2];
+  double energy[2] = {0, 0};
+  int i = 0;
+  for (const int threads : {1, 3}) {
+    withThreads(threads, [&] {
+      DataTerm d = DataTerm::intensity(ImageField(c.image), 4, c.excluded);
+      energy[i] = d.updateMeansAndEnergy(c.runs);
+      means[i] = d.means();
+    });
+    ++i;
+  }
+  EXPECT_EQ(energy[0], energy[1]);
+  EXPECT_EQ(means[0], means[1]);
+}
+
+TEST(DataTerm, RunsThatDoNotTileTheImageAreRefused) {
+  const Case c = randomCase({5, 4, 6}, 2, false);
+  DataTerm d = DataTerm::intensity(ImageField(c.image), 2);
+  VoxelLabelling gap = c.runs;
+  gap.runs[3].k1 -= 1;  // a voxel of no run
+  EXPECT_THROW(d.updateMeansAndEnergy(gap), InternalError);
+  VoxelLabelling missing = c.runs;
+  missing.runs.pop_back();  // the last column ends early
+  EXPECT_THROW(d.updateMeansAndEnergy(missing), InternalError);
+}
+
+}  // namespace
+}  // namespace dsc
