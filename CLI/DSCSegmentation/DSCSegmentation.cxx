@@ -167,6 +167,9 @@ int run(int argc, char** argv) {
     orientation = makeOrientationMaps(options, input.rescaled, &progress);
     throwIfCancelled();
   }
+  // The picture's grey slices, taken now: the run releases the image.
+  const dsc::PreviewImage previewImage =
+      options.preview.empty() ? dsc::PreviewImage{} : dsc::previewImage(input.rescaled);
   progress.stage(options.orientation() ? 0.1 : 0.05, options.femQuality ? 0.8 : 0.9, true);
   SegmentationOutput out =
       runSegmentation(options, input, &progress, options.orientation() ? &orientation.maps : nullptr, !mapPaths.empty());
@@ -214,7 +217,7 @@ int run(int argc, char** argv) {
     step();
   }
   if (!options.preview.empty()) {
-    dsc::writePreviewPng(input.rescaled, out.labels, out.mesh.phases, options.preview);
+    dsc::writePreviewPng(previewImage, out.labels, out.mesh.phases, options.preview);
     step();
   }
   if (!options.returnParameterFile.empty()) {

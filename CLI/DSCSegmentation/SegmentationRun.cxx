@@ -64,7 +64,8 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
                                                         : Filter::SamplingEnum::Auto);
   itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
   std::vector<FloatImage::Pointer> mapImages;
-  FloatImage::Pointer image;  // the rescaled input, while the run lasts
+  // The filter releases its inputs once the engine has its copy, except maps to be given back.
+  filter->SetReleaseInputsBeforeRun(!(computedMaps && returnMaps));
   if (computedMaps) {  // each map lives on as the filter's input only
     filter->SetUseProbabilityInputs(true);
     for (std::size_t k = 0; k < computedMaps->size(); ++k) {
@@ -73,9 +74,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
       filter->SetInput(static_cast<unsigned>(k), mapImages.back());
     }
   } else if (o.probability.empty()) {
-    image = detail::toItk(input.rescaled);
-    input.rescaled.voxels = std::vector<float>{};  // lives on as the filter's input only
-    filter->SetInput(image);
+    filter->SetInput(detail::toItk(input.rescaled));
     if (input.padding.found) {  // 0 = padding, outside the model
       LabelVolume inside;
       inside.geometry = input.rescaled.geometry;
@@ -99,6 +98,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
       maps[k] = LoadedImage{};  // the filter holds its copy
     }
   }
+  input.rescaled.voxels = std::vector<float>{};  // the filter's copy is the run's only one
   auto observer = ProgressObserver::New();
   observer->SetReporter(progress);
   filter->AddObserver(itk::ProgressEvent(), observer);
@@ -127,7 +127,6 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   out.measures = filter->GetMeshOutput()->GetMeasures();
   out.labels = detail::fromItk(*filter->GetLabelOutput());
   filter = nullptr;
-  if (image) input.rescaled = detail::fromItk(*image);
   for (std::size_t k = 0; k < mapImages.size(); ++k) {
     if (returnMaps) (*computedMaps)[k] = detail::fromItk(*mapImages[k]);
     mapImages[k] = nullptr;

@@ -27,9 +27,9 @@ struct SegmentationOutput {
 // which must share the input's grid and lie in [0, 1], or the maps made in this run,
 // `computedMaps`, when not null). Reports the filter's progress as the current stage of
 // `progress` (may be null). Throws Cancelled when a cancel signal stopped the filter.
-// The intensity model's input.rescaled and computedMaps are emptied while the model
-// holds them (one copy fewer of the image, or of every map, for the run); the image is
-// given back after it, the maps with returnMaps (otherwise they are left empty).
+// input.rescaled's voxels and computedMaps are released: the engine's copy is the run's
+// only one (the filter releases its inputs before the iterations). The maps are given
+// back after the run with returnMaps (their filter inputs then stay), the image is not.
 SegmentationOutput runSegmentation(const SegmentationOptions& options, LoadedInput& input,
                                    ProgressReporter* progress, std::vector<FloatVolume>* computedMaps = nullptr,
                                    bool returnMaps = false);

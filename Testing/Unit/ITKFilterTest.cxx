@@ -142,6 +142,57 @@ TEST(ITKFilter, TheSameOutputsForAnyNumberOfThreads) {
   }
 }
 
+// With ReleaseInputsBeforeRun the input is released once the engine has its copy,
+// before the iterations; the outputs are those of a run that keeps it.
+TEST(ITKFilter, InputsReleasedBeforeTheRunGiveTheSameOutputs) {
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  std::vector<std::vector<unsigned char>> labels;
+  std::vector<dsc::TetMesh> meshes;
+  for (const bool release : {false, true}) {
+    auto filter = Filter::New();
+    auto image = toItk(ph.image);
+    filter->SetReleaseInputsBeforeRun(release);
+    filter->SetInput(image);
+    bool releasedDuringRun = false, sawRun = false;
+    auto observer = itk::CStyleCommand::New();
+    struct Watch {
+      ImageType* image;
+      Filter* filter;
+      bool* released;
+      bool* saw;
+    } watch{image.GetPointer(), filter.GetPointer(), &releasedDuringRun, &sawRun};
+    observer->SetClientData(&watch);
+    observer->SetCallback([](itk::Object*, const itk::EventObject&, void* data) {
+      auto* w = static_cast<Watch*>(data);
+      const float f = w->filter->GetProgress();
+      if (f > 0.0f && f < 1.0f) {
+        *w->saw = true;
+        *w->released = *w->released || w->image->GetDataReleased();
+      }
+    });
+    filter->AddObserver(itk::ProgressEvent(), observer);
+    filter->Update();
+    EXPECT_TRUE(sawRun);
+    EXPECT_EQ(releasedDuringRun, release);
+    EXPECT_EQ(image->GetDataReleased(), release);
+    const auto* l = filter->GetLabelOutput();
+    labels.emplace_back(l->GetBufferPointer(), l->GetBufferPointer() + ph.labels.voxels.size());
+    meshes.push_back(filter->GetMeshOutput()->GetMesh());
+  }
+  EXPECT_EQ(labels[1], labels[0]);
+  EXPECT_EQ(meshes[1].points, meshes[0].points);
+  EXPECT_EQ(meshes[1].tets, meshes[0].tets);
+  // Run again on the released input: an exception, not a read of the freed buffer.
+  auto filter = Filter::New();
+  auto image = toItk(ph.image);
+  filter->SetInput(image);
+  filter->ReleaseInputsBeforeRunOn();
+  filter->Update();
+  filter->SetAlpha(0.2);
+  EXPECT_THROW(filter->Update(), itk::ExceptionObject);
+}
+
 TEST(ITKFilter, AbortAndBadInputRaiseITKExceptions) {
   const dsc::PhantomVolumes ph = rotatedPhantom();
   auto filter = itk::DSCSegmentationImageFilter<ImageType>::New();

@@ -232,6 +232,26 @@ TEST(Preview, InvalidInputThrowsParameterError) {
   EXPECT_THROW(dsc::writePreviewPng(v.image, truncated, kPhases, path, 64), dsc::ParameterError);
   EXPECT_THROW(dsc::writePreviewPng(v.image, v.labels, kPhases, path, 0), dsc::ParameterError);
   EXPECT_THROW(dsc::writePreviewPng(dsc::FloatVolume{}, dsc::LabelVolume{}, kPhases, path, 64), dsc::ParameterError);
+  dsc::PreviewImage cut = dsc::previewImage(v.image);
+  cut.slices[1].pop_back();
+  EXPECT_THROW(dsc::writePreviewPng(cut, v.labels, kPhases, path, 64), dsc::ParameterError);
+  EXPECT_THROW(dsc::writePreviewPng(dsc::previewImage(v.image), other.labels, kPhases, path, 64), dsc::ParameterError);
   EXPECT_FALSE(fs::exists(path));
   EXPECT_EQ(dir.entries(), 0u);
+}
+
+// The slices taken before the image is released give the picture of the image itself.
+TEST(Preview, SlicesTakenAheadGiveTheSamePicture) {
+  const auto v = phantom();
+  TempDir dir;
+  const std::string a = (dir.path / "a.png").string(), b = (dir.path / "b.png").string();
+  dsc::writePreviewPng(v.image, v.labels, kPhases, a, 64);
+  dsc::FloatVolume released = v.image;
+  const dsc::PreviewImage slices = dsc::previewImage(released);
+  released.voxels = {};
+  dsc::writePreviewPng(slices, v.labels, kPhases, b, 64);
+  const Png pa = readPng(a), pb = readPng(b);
+  EXPECT_EQ(pa.width, pb.width);
+  EXPECT_EQ(pa.height, pb.height);
+  EXPECT_EQ(pa.pixels, pb.pixels);
 }

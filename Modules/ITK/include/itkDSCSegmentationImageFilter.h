@@ -106,6 +106,14 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkGetConstMacro(UseProbabilityInputs, bool);
   itkBooleanMacro(UseProbabilityInputs);
 
+  // Release the inputs' (and the mask's) bulk data as soon as the engine has its copy,
+  // before the iterations: the run then holds one copy of the volume instead of two
+  // (0.5 GB of floats at 512^3). ITK's ReleaseDataFlag releases an input only after the
+  // update. The inputs are empty after Update(); off by default.
+  itkSetMacro(ReleaseInputsBeforeRun, bool);
+  itkGetConstMacro(ReleaseInputsBeforeRun, bool);
+  itkBooleanMacro(ReleaseInputsBeforeRun);
+
   using DataObjectPointerArraySizeType = ProcessObject::DataObjectPointerArraySizeType;
   using Superclass::MakeOutput;
   DataObject::Pointer MakeOutput(DataObjectPointerArraySizeType idx) override;
@@ -134,6 +142,10 @@ class DSCSegmentationImageFilter : public ProcessObject {
   bool m_InterfaceFairing = kDefaults.interfaceFairing;
   SamplingEnum m_Sampling = SamplingEnum::Auto;
   bool m_UseProbabilityInputs = false;
+  bool m_ReleaseInputsBeforeRun = false;
+
+  // With ReleaseInputsBeforeRun, releases the inputs and the mask.
+  void ReleaseConvertedInputs();
 };
 
 }  // namespace itk

@@ -82,11 +82,16 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
       for (unsigned k = 0; k < this->GetNumberOfIndexedInputs(); ++k) {
         const InputImageType* in = this->GetInputImage(k);
         if (!in) itkExceptionMacro(<< "probability input " << k << " is missing");
+        if (in->GetDataReleased())
+          itkExceptionMacro(<< "probability input " << k << " holds no data (released by an earlier run)");
         maps.push_back(dsc_detail::toFloatVolume(*in));
       }
       geometry = maps[0].geometry;
+      this->ReleaseConvertedInputs();
       r = ::dsc::segmentProbabilities(std::move(maps), p, progress);  // the copies become the model's
     } else {
+      if (this->GetInputImage(0)->GetDataReleased())
+        itkExceptionMacro(<< "the input holds no data (released by an earlier run)");
       ::dsc::FloatVolume image = dsc_detail::toFloatVolume(*this->GetInputImage(0));
       for (float x : image.voxels)
         if (!(x >= -1e-6f && x <= 1.0f + 1e-6f))
@@ -100,6 +105,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
         for (ImageRegionConstIterator<MaskImageType> it(mask, mask->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
           excluded.push_back(it.Get() == 0 ? 1 : 0);
       }
+      this->ReleaseConvertedInputs();
       r = ::dsc::segmentIntensity(std::move(image), std::move(excluded), p, progress);  // the copy becomes the model's
     }
   } catch (const ExceptionObject&) {
@@ -141,6 +147,17 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
 }
 
 template <typename TInputImage>
+void DSCSegmentationImageFilter<TInputImage>::ReleaseConvertedInputs() {
+  if (!m_ReleaseInputsBeforeRun) return;
+  for (unsigned k = 0; k < this->GetNumberOfIndexedInputs(); ++k) {
+    auto* in = const_cast<InputImageType*>(this->GetInputImage(k));
+    if (in) in->ReleaseData();
+  }
+  auto* mask = const_cast<MaskImageType*>(this->GetMaskImage());
+  if (mask) mask->ReleaseData();
+}
+
+template <typename TInputImage>
 void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent indent) const {
   Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfPhases: " << m_NumberOfPhases << "\n"
@@ -154,7 +171,8 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "Sampling: "
      << (m_Sampling == SamplingEnum::Linear ? "Linear" : m_Sampling == SamplingEnum::Nearest ? "Nearest" : "Auto") << "\n"
      << indent << "UseOtsuInitialisation: " << m_UseOtsuInitialisation << "\n"
-     << indent << "UseProbabilityInputs: " << m_UseProbabilityInputs << "\n";
+     << indent << "UseProbabilityInputs: " << m_UseProbabilityInputs << "\n"
+     << indent << "ReleaseInputsBeforeRun: " << m_ReleaseInputsBeforeRun << "\n";
 }
 
 }  // namespace itk

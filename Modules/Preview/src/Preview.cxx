@@ -33,34 +33,50 @@ struct Slice {
   int labelAt(int u, int v) const { return label[static_cast<std::size_t>(v) * nu + u]; }
 };
 
-// axis: the index axis held fixed (2 axial, 1 coronal, 0 sagittal) at its middle.
-Slice extractSlice(const FloatVolume& image, const LabelVolume& labels, int axis) {
-  const auto& g = image.geometry;
+// (u, v) of the slice whose index axis `axis` (2 axial, 1 coronal, 0 sagittal) is held at
+// its middle -> voxel (i, j, k); k grows upwards on screen.
+std::array<int, 3> sliceVoxel(const ImageGeometry& g, int axis, int u, int v) {
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  if (axis == 2) return {u, v, nz / 2};
+  if (axis == 1) return {u, ny / 2, nz - 1 - v};
+  return {nx / 2, u, nz - 1 - v};
+}
+
+// The slice's extent and spacing, without its values.
+Slice sliceFrame(const ImageGeometry& g, int axis) {
   Slice s;
-  // (u, v) -> (i, j, k) for each orientation; k grows upwards on screen.
-  auto index = [&](int u, int v) -> std::array<int, 3> {
-    if (axis == 2) return {u, v, nz / 2};
-    if (axis == 1) return {u, ny / 2, nz - 1 - v};
-    return {nx / 2, u, nz - 1 - v};
-  };
-  s.nu = axis == 0 ? ny : nx;
-  s.nv = axis == 2 ? ny : nz;
+  s.nu = axis == 0 ? g.size[1] : g.size[0];
+  s.nv = axis == 2 ? g.size[1] : g.size[2];
   s.su = axis == 0 ? g.spacing[1] : g.spacing[0];
   s.sv = axis == 2 ? g.spacing[1] : g.spacing[2];
-  const std::size_t n = static_cast<std::size_t>(s.nu) * s.nv;
-  s.grey.resize(n);
-  s.label.resize(n);
+  return s;
+}
+
+std::vector<float> greySlice(const FloatVolume& image, int axis) {
+  const Slice s = sliceFrame(image.geometry, axis);
+  std::vector<float> grey(static_cast<std::size_t>(s.nu) * s.nv);
   for (int v = 0; v < s.nv; ++v)
     for (int u = 0; u < s.nu; ++u) {
-      const auto ijk = index(u, v);
-      const std::size_t at = image.linearIndex(ijk[0], ijk[1], ijk[2]);
-      const float value = image.voxels[at];
-      s.grey[static_cast<std::size_t>(v) * s.nu + u] = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
-      s.label[static_cast<std::size_t>(v) * s.nu + u] = labels.voxels[at];
+      const auto ijk = sliceVoxel(image.geometry, axis, u, v);
+      const float value = image.voxels[image.linearIndex(ijk[0], ijk[1], ijk[2])];
+      grey[static_cast<std::size_t>(v) * s.nu + u] = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
+    }
+  return grey;
+}
+
+Slice labelledSlice(const PreviewImage& image, const LabelVolume& labels, int panel, int axis) {
+  Slice s = sliceFrame(image.geometry, axis);
+  s.grey = image.slices[static_cast<std::size_t>(panel)];
+  s.label.resize(s.grey.size());
+  for (int v = 0; v < s.nv; ++v)
+    for (int u = 0; u < s.nu; ++u) {
+      const auto ijk = sliceVoxel(image.geometry, axis, u, v);
+      s.label[static_cast<std::size_t>(v) * s.nu + u] = labels.voxels[labels.linearIndex(ijk[0], ijk[1], ijk[2])];
     }
   return s;
 }
+
+constexpr int kPanelAxes[3] = {2, 1, 0};  // axial, coronal, sagittal
 
 double unit(double c) { return std::isfinite(c) ? std::clamp(c, 0.0, 1.0) : 0.0; }
 
@@ -121,7 +137,7 @@ void renderPanel(const Slice& s, const std::vector<PhaseInfo>& phases, int panel
   }
 }
 
-void validate(const FloatVolume& image, const LabelVolume& labels, int panelSize) {
+void validateImage(const FloatVolume& image) {
   const auto& g = image.geometry;
   for (int a = 0; a < 3; ++a) {
     if (g.size[static_cast<std::size_t>(a)] <= 0)
@@ -132,6 +148,15 @@ void validate(const FloatVolume& image, const LabelVolume& labels, int panelSize
   if (image.voxels.size() != g.voxelCount())
     throw ParameterError("writePreviewPng: image has " + std::to_string(image.voxels.size()) + " voxels, its size says " +
                          std::to_string(g.voxelCount()));
+}
+
+void validateLabels(const PreviewImage& image, const LabelVolume& labels, int panelSize) {
+  const auto& g = image.geometry;
+  for (int p = 0; p < 3; ++p) {
+    const Slice s = sliceFrame(g, kPanelAxes[p]);
+    if (image.slices[static_cast<std::size_t>(p)].size() != static_cast<std::size_t>(s.nu) * s.nv)
+      throw ParameterError("writePreviewPng: the preview slices do not match the image size");
+  }
   const auto& ls = labels.geometry.size;
   if (ls != g.size)
     throw ParameterError("writePreviewPng: label volume is " + std::to_string(ls[0]) + "x" + std::to_string(ls[1]) + "x" +
@@ -181,15 +206,27 @@ void writeAtomically(const std::vector<unsigned char>& bytes, const std::string&
 
 }  // namespace
 
-void writePreviewPng(const FloatVolume& image01, const LabelVolume& labels, const std::vector<PhaseInfo>& phases,
+PreviewImage previewImage(const FloatVolume& image01) {
+  validateImage(image01);
+  PreviewImage p;
+  p.geometry = image01.geometry;
+  for (int k = 0; k < 3; ++k) p.slices[static_cast<std::size_t>(k)] = greySlice(image01, kPanelAxes[k]);
+  return p;
+}
+
+void writePreviewPng(const PreviewImage& image, const LabelVolume& labels, const std::vector<PhaseInfo>& phases,
                      const std::string& path, int panelSize) {
-  validate(image01, labels, panelSize);
+  validateLabels(image, labels, panelSize);
   const int width = 3 * panelSize + 2 * kGap, height = panelSize;
   std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(width) * height, 0);
-  const int axes[3] = {2, 1, 0};  // axial, coronal, sagittal
   for (int p = 0; p < 3; ++p)
-    renderPanel(extractSlice(image01, labels, axes[p]), phases, panelSize, p * (panelSize + kGap), width, rgb);
+    renderPanel(labelledSlice(image, labels, p, kPanelAxes[p]), phases, panelSize, p * (panelSize + kGap), width, rgb);
   writeAtomically(encodePng(rgb, width, height, path), path);
+}
+
+void writePreviewPng(const FloatVolume& image01, const LabelVolume& labels, const std::vector<PhaseInfo>& phases,
+                     const std::string& path, int panelSize) {
+  writePreviewPng(previewImage(image01), labels, phases, path, panelSize);
 }
 
 }  // namespace dsc

@@ -3,6 +3,7 @@
 // exposes only dsc types.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,20 @@ namespace dsc {
 // cannot be written. The PNG goes to a temporary file in the same directory, renamed
 // into place: on failure no partial file is left at (or next to) path.
 void writePreviewPng(const FloatVolume& image01, const LabelVolume& labels,
+                     const std::vector<PhaseInfo>& phases, const std::string& path,
+                     int panelSize = 384);
+
+// The grey values of the picture: the image's three mid-slices as above (axial, coronal,
+// sagittal; clamped to [0, 1]), for a caller that releases the volume before its labels
+// exist. ParameterError as above for an empty or inconsistent image.
+struct PreviewImage {
+  ImageGeometry geometry;
+  std::array<std::vector<float>, 3> slices;
+};
+PreviewImage previewImage(const FloatVolume& image01);
+
+// The same picture from those slices; ParameterError also when they do not match the geometry.
+void writePreviewPng(const PreviewImage& image, const LabelVolume& labels,
                      const std::vector<PhaseInfo>& phases, const std::string& path,
                      int panelSize = 384);
 
