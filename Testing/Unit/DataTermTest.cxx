@@ -64,6 +64,20 @@ TEST(DataTerm, MeansAndEnergyFromRunsEqualThoseFromTheLabels) {
   }
 }
 
+TEST(DataTerm, EmptyRunsCountForNothing) {
+  const Case c = randomCase({6, 5, 9}, 3, true);
+  VoxelLabelling withEmpty;
+  for (const VoxelRun& r : c.runs.runs) {
+    withEmpty.runs.push_back(r);
+    if (r.column % 3 == 0) withEmpty.runs.push_back({r.column, r.k1, r.k1, 2});  // in the middle and at the end
+  }
+  withEmpty.runs.insert(withEmpty.runs.begin(), {0, 0, 0, 1});  // at the start
+  DataTerm a = DataTerm::intensity(ImageField(c.image), 3, c.excluded);
+  DataTerm b = DataTerm::intensity(ImageField(c.image), 3, c.excluded);
+  EXPECT_EQ(a.updateMeansAndEnergy(withEmpty), b.updateMeansAndEnergy(c.runs));
+  EXPECT_EQ(a.means(), b.means());
+}
+
 TEST(DataTerm, RunSumsAreTheSameForAnyThreadCount) {
   const Case c = randomCase({40, 33, 50}, 4, true);
   std::vector<double> means[2];
@@ -90,6 +104,10 @@ TEST(DataTerm, RunsThatDoNotTileTheImageAreRefused) {
   VoxelLabelling missing = c.runs;
   missing.runs.pop_back();  // the last column ends early
   EXPECT_THROW(d.updateMeansAndEnergy(missing), InternalError);
+  VoxelLabelling skipped = c.runs;
+  for (VoxelRun& r : skipped.runs) r.column += r.column >= 7 ? 1 : 0;  // no column 7
+  EXPECT_THROW(d.updateMeansAndEnergy(skipped), InternalError);
+  EXPECT_THROW(d.updateMeansAndEnergy(VoxelLabelling{}), InternalError);
 }
 
 }  // namespace

@@ -63,22 +63,23 @@ void sumRuns(const ImageField& image, const std::vector<std::uint8_t>& excluded,
   const std::size_t nz = static_cast<std::size_t>(n[2]), columns = nx * ny;
   const bool masked = !excluded.empty();
   // The runs of each row, checked to tile every column from k = 0 to nz in order.
+  const auto tileError = [] { return InternalError("updateMeansAndEnergy: the voxel runs do not tile the image"); };
+  const auto full = static_cast<std::int32_t>(nz);
   std::vector<std::size_t> rowStart(ny + 1, runs.size());
-  std::size_t expectColumn = 0;
+  std::size_t column = 0;
   std::int32_t expectK = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const VoxelRun& run = runs[r];
-    if (expectK == static_cast<std::int32_t>(nz)) {
-      ++expectColumn;
+    if (r == 0 || static_cast<std::size_t>(run.column) != column) {  // a column's first run
+      if (r > 0 && (static_cast<std::size_t>(run.column) != column + 1 || expectK != full)) throw tileError();
+      column = static_cast<std::size_t>(run.column);
       expectK = 0;
+      if (column % nx == 0) rowStart[column / nx] = r;
     }
-    if (static_cast<std::size_t>(run.column) != expectColumn || run.k0 != expectK || run.k1 < run.k0)
-      throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
-    if (run.k0 == 0 && expectColumn % nx == 0) rowStart[expectColumn / nx] = r;
+    if (run.k0 != expectK || run.k1 < run.k0) throw tileError();
     expectK = run.k1;
   }
-  if (runs.empty() || expectColumn + 1 != columns || expectK != static_cast<std::int32_t>(nz))
-    throw InternalError("updateMeansAndEnergy: the voxel runs do not tile the image");
+  if (runs.empty() || runs[0].column != 0 || column + 1 != columns || expectK != full) throw tileError();
   sums.assign(runs.size(), 0.0);
   excludedCounts.assign(masked ? runs.size() : 0, 0);
   if (squaresPerColumn) squaresPerColumn->assign(columns, 0.0);
@@ -87,8 +88,8 @@ void sumRuns(const ImageField& image, const std::vector<std::uint8_t>& excluded,
     std::vector<std::uint32_t> out(nx), outStart(nx);
     std::vector<std::size_t> cur(nx);
     for (std::size_t j = j0; j < j1; ++j) {
-      for (std::size_t r = rowStart[j]; r < rowStart[j + 1]; ++r)
-        if (runs[r].k0 == 0) cur[static_cast<std::size_t>(runs[r].column) - j * nx] = r;
+      for (std::size_t r = rowStart[j + 1]; r-- > rowStart[j];)  // each column's first run
+        cur[static_cast<std::size_t>(runs[r].column) - j * nx] = r;
       std::fill(s.begin(), s.end(), 0.0);
       std::fill(start.begin(), start.end(), 0.0);
       std::fill(s2.begin(), s2.end(), 0.0);

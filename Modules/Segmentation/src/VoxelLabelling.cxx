@@ -97,6 +97,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
   // Per call (not kept per host thread after the segmentation).
   std::vector<Part> parts;
   parts.resize(chunkCount(capacity, kGrain));
+  out.runs = std::vector<VoxelRun>{};  // the last call's runs are not kept beside the new ones
   parallelChunks(capacity, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
     Part& part = parts[chunk];
     part.crossings.clear();
@@ -150,6 +151,10 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
   fill.assign(offset.begin(), offset.end() - 1);
   for (std::size_t k = 0; k < chunks; ++k)
     for (const Crossing& x : parts[k].crossings) sorted[fill[x.column]++] = x;
+  // Each list exists once at a time: the chunks' crossings go before the runs are made,
+  // the sorted ones before the runs are joined, each chunk's runs as it is joined.
+  parts = std::vector<Part>{};
+  fill = std::vector<std::int32_t>{};
 
   // Runs per block of columns in parallel, joined in column order.
   struct RunPart {
@@ -184,11 +189,15 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
         part.runs.push_back({static_cast<std::int32_t>(col), k0, nz, static_cast<std::uint8_t>(label)});
     }
   });
-  out.runs.clear();
+  sorted = std::vector<Crossing>{};
+  std::size_t total = 0;
+  for (const RunPart& part : runParts) total += part.runs.size();
+  out.runs.reserve(total);
   out.inconsistentCrossings = 0;
-  for (std::size_t k = 0; k < chunkCount(columns, colGrain); ++k) {
-    out.runs.insert(out.runs.end(), runParts[k].runs.begin(), runParts[k].runs.end());
-    out.inconsistentCrossings += runParts[k].inconsistent;
+  for (RunPart& part : runParts) {
+    out.runs.insert(out.runs.end(), part.runs.begin(), part.runs.end());
+    out.inconsistentCrossings += part.inconsistent;
+    part.runs = std::vector<VoxelRun>{};
   }
   if (fillVoxels) {
     out.labels.resize(columns * static_cast<std::size_t>(nz));
