@@ -236,6 +236,7 @@ TEST(Preview, InvalidInputThrowsParameterError) {
   cut.slices[1].pop_back();
   EXPECT_THROW(dsc::writePreviewPng(cut, v.labels, kPhases, path, 64), dsc::ParameterError);
   EXPECT_THROW(dsc::writePreviewPng(dsc::previewImage(v.image), other.labels, kPhases, path, 64), dsc::ParameterError);
+  EXPECT_THROW(dsc::writePreviewPng(dsc::PreviewImage{}, dsc::LabelVolume{}, kPhases, path, 64), dsc::ParameterError);
   EXPECT_FALSE(fs::exists(path));
   EXPECT_EQ(dir.entries(), 0u);
 }

@@ -99,6 +99,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
       geometry = image.geometry;
       std::vector<std::uint8_t> excluded;
       if (const MaskImageType* mask = this->GetMaskImage()) {
+        if (mask->GetDataReleased()) itkExceptionMacro(<< "the mask holds no data (released by an earlier run)");
         if (mask->GetLargestPossibleRegion().GetSize() != this->GetInputImage(0)->GetLargestPossibleRegion().GetSize())
           itkExceptionMacro(<< "the mask image must have the intensity image's size");
         excluded.reserve(image.voxels.size());

@@ -137,14 +137,18 @@ void renderPanel(const Slice& s, const std::vector<PhaseInfo>& phases, int panel
   }
 }
 
-void validateImage(const FloatVolume& image) {
-  const auto& g = image.geometry;
+void validateGeometry(const ImageGeometry& g) {
   for (int a = 0; a < 3; ++a) {
     if (g.size[static_cast<std::size_t>(a)] <= 0)
       throw ParameterError("writePreviewPng: image size must be positive along every axis");
     const double sp = g.spacing[static_cast<std::size_t>(a)];
     if (!(std::isfinite(sp) && sp > 0)) throw ParameterError("writePreviewPng: image spacing must be finite and > 0");
   }
+}
+
+void validateImage(const FloatVolume& image) {
+  const auto& g = image.geometry;
+  validateGeometry(g);
   if (image.voxels.size() != g.voxelCount())
     throw ParameterError("writePreviewPng: image has " + std::to_string(image.voxels.size()) + " voxels, its size says " +
                          std::to_string(g.voxelCount()));
@@ -152,6 +156,7 @@ void validateImage(const FloatVolume& image) {
 
 void validateLabels(const PreviewImage& image, const LabelVolume& labels, int panelSize) {
   const auto& g = image.geometry;
+  validateGeometry(g);
   for (int p = 0; p < 3; ++p) {
     const Slice s = sliceFrame(g, kPanelAxes[p]);
     if (image.slices[static_cast<std::size_t>(p)].size() != static_cast<std::size_t>(s.nu) * s.nv)
