@@ -8,6 +8,7 @@ add_library(dscimage
   src/GaussianBlur.cxx
   src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx
+  src/ThresholdClasses.cxx
   src/PhaseCount.cxx
   src/PaddingMask.cxx
   src/ProbabilityMaps.cxx

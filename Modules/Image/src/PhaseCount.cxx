@@ -6,6 +6,7 @@
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
 #include "dsc/image/MixtureThresholds.h"
+#include "dsc/image/ThresholdClasses.h"
 
 namespace dsc {
 
@@ -141,11 +142,7 @@ PhaseCountCandidate scoreCount(const FloatVolume& image, const FloatVolume& smoo
                                const Grid& grid, std::vector<std::uint8_t>& cls,
                                const std::function<void()>& passDone) {
   const int k = static_cast<int>(thresholds.size()) + 1;
-  parallelFor(cls.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      cls[i] = static_cast<std::uint8_t>(std::upper_bound(thresholds.begin(), thresholds.end(), smoothed.voxels[i]) -
-                                         thresholds.begin());
-  });
+  thresholdClasses(smoothed, thresholds, cls);
   ClassSums s = sumClasses(image, cls, excluded, k, grid);
   if (passDone) passDone();
   for (int sweep = 0; sweep < p.sweeps; ++sweep) {

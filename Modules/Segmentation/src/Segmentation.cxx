@@ -14,6 +14,7 @@
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
+#include "dsc/image/ThresholdClasses.h"
 #include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/MemoryBudget.h"
 #include "dsc/segmentation/ParameterRanges.h"
@@ -456,12 +457,8 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   auto classify = [&](const FloatVolume& image, const IntensityHistogram& h, std::vector<double>& thresholds) {
     thresholds = p.initialisation == Initialisation::Otsu ? otsuThresholds(h, p.phases)
                                                           : fitMixtureThresholds(h, p.phases).thresholds;
-    std::vector<std::uint8_t> classes(image.voxels.size());
-    parallelFor(classes.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-        classes[i] = static_cast<std::uint8_t>(
-            std::upper_bound(thresholds.begin(), thresholds.end(), image.voxels[i]) - thresholds.begin());
-    });
+    std::vector<std::uint8_t> classes;
+    thresholdClasses(image, thresholds, classes);
     return classes;
   };
   std::vector<double> thresholds;
@@ -484,9 +481,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
   if (progress) progress(0.0, IterationReport{});
-  auto classOf = [&](double value) {
-    return static_cast<int>(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
-  };
+  auto classOf = [&](double value) { return thresholdClass(thresholds, value); };
 
   // The defaults the image decides: its sampling and the edge length.
   const bool nearest = p.sampling == Sampling::Nearest ||
@@ -524,8 +519,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
           double mean = 0.0;
           for (const Vec3& x : pts) mean += smoothField.sample(x);
           mean /= static_cast<double>(pts.size());
-          labels[ti] = static_cast<Label>(
-              std::upper_bound(thresholds.begin(), thresholds.end(), mean) - thresholds.begin());
+          labels[ti] = static_cast<Label>(thresholdClass(thresholds, mean));
         }
       });
       return labels;
