@@ -26,7 +26,11 @@ Vertex splitEdge(Complex& c, Vertex a, Vertex b, double t, double minQuality) {
   for (TetSpec& s : fresh)
     for (Index& w : s.v)
       if (w == kNoIndex) w = nv.idx();
-  c.replaceTets(ring, fresh);
+  // Each old tetrahedron becomes two halves with its label, so the star of every old
+  // vertex keeps its labels, their face-connected components and the interface faces
+  // around each of its edges: only the new vertex's flags are to compute.
+  c.replaceTets(ring, fresh, nullptr, Complex::FlagUpdate::None);
+  c.updateVertexFlags(nv);
   return nv;
 }
 
