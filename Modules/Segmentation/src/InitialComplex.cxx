@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "dsc/Parallel.h"
 #include "dsc/mesh/EdgeSplit.h"
 #include "dsc/mesh/Lattice.h"
 #include "dsc/segmentation/Relabelling.h"
@@ -39,15 +40,17 @@ bool isMixed(const Complex& c, Tet t, const InitialMeshParameters& p,
   }
   tetSamplePoints(c, t, p.voxelVolume, pts);
   if (pts.size() < 2) return false;
+  // Mixed when the second most frequent class has `need` samples, i.e. when two
+  // classes have: the sampling stops there.
+  const double need = std::max(1.0, p.minorityFraction * static_cast<double>(pts.size()));
   counts.clear();
+  int reached = 0;
   for (const Vec3& x : pts) {
     const int k = classAt(x);
     if (k >= static_cast<int>(counts.size())) counts.resize(k + 1, 0);
-    ++counts[k];
+    if (++counts[k] >= need && counts[k] - 1 < need && ++reached == 2) return true;
   }
-  std::sort(counts.begin(), counts.end(), std::greater<int>());
-  const double need = std::max(1.0, p.minorityFraction * static_cast<double>(pts.size()));
-  return counts.size() > 1 && counts[1] >= need;
+  return false;
 }
 
 // Not coarser than a quarter of the box's shortest side.
@@ -78,22 +81,29 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
   const double limit2 = 3.24 * p.edgeLength * p.edgeLength;
   std::vector<Tet> candidates, next, star;
   for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
-  std::vector<std::pair<Index, Index>> edges;
-  std::vector<Vec3> pts;
-  std::vector<int> counts;
+  std::vector<std::pair<Index, Index>> edges, split;
   while (!candidates.empty() && s.rounds < 4 * (p.coarseLevels + 2)) {
     if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
       s.overBudget = true;
       break;
     }
     ++s.rounds;
+    // Which candidates to bisect, on all threads (the tests only read), then their edges
+    // in candidate order.
+    split.assign(candidates.size(), {kNoIndex, kNoIndex});
+    parallelFor(candidates.size(), 256, [&](std::size_t begin, std::size_t end) {
+      static thread_local std::vector<Vec3> pts;
+      static thread_local std::vector<int> counts;
+      for (std::size_t k = begin; k < end; ++k) {
+        const Tet t = candidates[k];
+        if (!c.isAlive(t)) continue;
+        const auto e = longestEdge(c, t);
+        if (e.second > limit2 && isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
+      }
+    });
     edges.clear();
-    for (Tet t : candidates) {
-      if (!c.isAlive(t)) continue;
-      const auto e = longestEdge(c, t);
-      if (e.second <= limit2 || !isMixed(c, t, p, classAt, uniformIn, pts, counts)) continue;
-      edges.push_back(e.first);
-    }
+    for (const auto& e : split)
+      if (e.first != kNoIndex) edges.push_back(e);
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     next.clear();

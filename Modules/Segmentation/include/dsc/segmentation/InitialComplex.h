@@ -35,6 +35,7 @@ double initialLatticeTetrahedra(const Box& box, const InitialMeshParameters& p);
 // classAt: the class (e.g. the Otsu class of the smoothed image) at an engine point.
 // uniformIn (optional): the class of every point of a box when it is known to hold one
 // class only, else -1; a tetrahedron whose bounding box is uniform is not sampled.
+// Both are called on several threads at once.
 // Every tetrahedron gets label 0; the caller labels them. O(voxels near interfaces +
 // final tets) with uniformIn, O(voxels + final tets) without.
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
