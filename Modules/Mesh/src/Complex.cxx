@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "VisitedSet.h"
 
 namespace dsc {
@@ -152,11 +153,14 @@ void Complex::setAllLabels(const std::vector<Label>& labels) {
   if (labels.size() != tv_.size()) throw InternalError("setAllLabels: one label per tetrahedron slot");
   for (Index t = 0; t < tetCapacity(); ++t)
     if (talive_[t]) tlabel_[t] = labels[t];
+  // The versions in index order, then the flags on all threads (each vertex reads its
+  // star and writes its own).
   for (Index v = 0; v < vertexCapacity(); ++v)
-    if (vflags_[v] & kAlive) {
-      updateVertexFlags(Vertex(v));
-      vversion_[v] = version_.next();
-    }
+    if (vflags_[v] & kAlive) vversion_[v] = version_.next();
+  parallelFor(static_cast<std::size_t>(vertexCapacity()), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+      if (vflags_[v] & kAlive) updateVertexFlags(Vertex(static_cast<Index>(v)));
+  });
 }
 
 double Complex::quality(Tet t) const {
