@@ -76,7 +76,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   }
   js << "  ],\n";
   js << "  \"iterations\": " << s.iterations << ",\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n";
-  js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"forces\": " << num(s.secondsForces)
+  js << "  \"seconds\": {\"total\": " << num(out.seconds) << ", \"start\": " << num(s.secondsStart)
+     << ", \"forces\": " << num(s.secondsForces)
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
      << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing)
      << ", \"quality_pass\": " << num(s.secondsQualityPass) << "},\n";

@@ -136,11 +136,12 @@ double runCase(const Case& k, int threads, bool trace) {
                                                        LabelVolume{k.image.geometry, r.voxels.labels}, *k.truth));
     correct = buf;
   }
-  std::printf("| %s | DSCSeg, %d thread%s | %.2f | %.2f | %ld | %ld | %.1f-%.1f | %s | %s | %d | %.2f / %.2f / %.2f / %.2f | %s %.2f s |\n",
+  std::printf("| %s | DSCSeg, %d thread%s | %.2f | %.2f | %ld | %ld | %.1f-%.1f | %s | %s | %d | %.2f / %.2f / %.2f / %.2f / %.2f | %s %.2f s |\n",
               k.name.c_str(), threads, threads == 1 ? "" : "s", m.wall, m.cpu, m.peakMb,
               static_cast<long>(r.complex.tetCount()), q.minDihedral, q.maxDihedral,
               join(fractions(r.voxels.labels, sp.phases)).c_str(), correct.c_str(), r.stats.iterations,
-              r.stats.secondsForces, r.stats.secondsMesh, r.stats.secondsRelabel, r.stats.secondsLabelling,
+              r.stats.secondsStart, r.stats.secondsForces, r.stats.secondsMesh, r.stats.secondsRelabel,
+              r.stats.secondsLabelling,
               monotonic ? "rising, longest gap" : "NOT MONOTONIC, longest gap", longestGap);
   std::fflush(stdout);
   return m.wall;
@@ -238,7 +239,7 @@ int speedBenchmark(int argc, char** argv) {
   const std::string cementPath = "../shared/data/qim3d/cement_128x128x128.tif";
   auto has = [&](const char* name) { return ("," + cases + ",").find("," + std::string(name) + ",") != std::string::npos; };
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::printf("| volume | method | wall s | CPU s | peak MB | tetrahedra | dihedral deg | volume %% per phase | correct %% | iterations | s forces / mesh / relabel / labelling | progress |\n");
+  std::printf("| volume | method | wall s | CPU s | peak MB | tetrahedra | dihedral deg | volume %% per phase | correct %% | iterations | s start / forces / mesh / relabel / labelling | progress |\n");
   std::printf("|---|---|---:|---:|---:|---:|---|---|---:|---:|---|---|\n");
   std::fflush(stdout);
 

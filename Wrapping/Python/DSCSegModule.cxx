@@ -150,6 +150,7 @@ py::dict statsOf(const dsc::SegmentationStats& s) {
   d["energy_external"] = s.energyExternal;
   d["energy_internal"] = s.energyInternal;
   d["excluded_voxels"] = s.excludedVoxels;
+  d["seconds_start"] = s.secondsStart;
   d["seconds_forces"] = s.secondsForces;
   d["seconds_mesh"] = s.secondsMesh;
   d["seconds_relabel"] = s.secondsRelabel;

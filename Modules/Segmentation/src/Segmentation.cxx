@@ -435,6 +435,7 @@ PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
 // `rescaled` becomes the data term's image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
                                              const ProgressCallback& progress, std::vector<std::uint8_t> excluded) {
+  const auto started = Clock::now();
   // The memory this run may reach, fixed now, before the smoothed copies are made.
   const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
   requireFinite(rescaled, "image");
@@ -526,7 +527,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     };
     initial = initialComplex(data, q, budget, classAt, classes, init);
   }
+  const double secondsStart = since(started);
   SegmentationResult r = run(std::move(initial), data, q, budget, progress);
+  r.stats.secondsStart = secondsStart;
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
@@ -541,6 +544,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
 SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps,
                                                  const SegmentationParameters& p,
                                                  const ProgressCallback& progress) {
+  const auto started = Clock::now();
   if (maps.size() < 2) throw ParameterError("the probability model needs at least 2 maps");
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
@@ -589,7 +593,9 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
     initial = initialComplex(data, q, budget, classAt, classes, init);
   }
+  const double secondsStart = since(started);
   SegmentationResult r = run(std::move(initial), data, q, budget, progress);
+  r.stats.secondsStart = secondsStart;
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, {}, 0.0);
   return r;

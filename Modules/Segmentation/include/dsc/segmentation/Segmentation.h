@@ -141,7 +141,10 @@ struct SegmentationStats {
   int iterations = 0;
   bool converged = false;  // a stopping rule fired before the cap
   bool aborted = false;
+  // secondsStart: from the model's input to the first iteration (the smoothed start, the
+  // first classification, the image model, the initial complex).
   // secondsMesh includes the coarsening, the fairing and the quality pass, also given apart.
+  double secondsStart = 0;
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
   double secondsCoarsening = 0, secondsQualityPass = 0, secondsFairing = 0;
   long initialTetrahedra = 0;
