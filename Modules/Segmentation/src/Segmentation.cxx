@@ -407,6 +407,9 @@ IntensityHistogram histogramInside(const FloatVolume& image, const std::vector<s
   if (excluded.empty()) return computeHistogram(image, 256);
   FloatVolume inside;
   inside.geometry = image.geometry;
+  // Reserved: a CT's padding leaves most of a large volume inside, too big to grow by doubling.
+  const auto outside = std::count_if(excluded.begin(), excluded.end(), [](std::uint8_t e) { return e != 0; });
+  inside.voxels.reserve(image.voxels.size() - static_cast<std::size_t>(outside));
   for (std::size_t i = 0; i < image.voxels.size(); ++i)
     if (!excluded[i]) inside.voxels.push_back(image.voxels[i]);
   inside.geometry.size = {static_cast<int>(inside.voxels.size()), 1, 1};
