@@ -72,7 +72,6 @@ void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& c
 long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   const int n = data.phases();
   const double voxelArea = p.voxelLength * p.voxelLength;
-  const std::size_t capacity = static_cast<std::size_t>(c.tetCapacity());
   auto candidate = [&](Tet t) {
     if (!c.isAlive(t)) return false;
     if (!p.interfaceOnly) return true;
@@ -80,41 +79,50 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
       if (c.isInterface(Vertex(v))) return true;
     return false;
   };
-  // The data costs do not depend on the labels: those of today's candidates in
-  // parallel first, stored for the candidates only (slot[t], in tetrahedron order; a
-  // large mesh's interface holds a small share of its tetrahedra); a tetrahedron that
-  // becomes a candidate during the sweep (a neighbour's relabelling put one of its
-  // vertices on the interface) gets its own later.
-  std::vector<Index> slot(capacity, kNoIndex);  // per call: not kept per host thread afterwards
-  std::vector<Index> slotTet;
-  for (std::size_t ti = 0; ti < capacity; ++ti)
-    if (candidate(Tet(static_cast<Index>(ti)))) {
-      slot[ti] = static_cast<Index>(slotTet.size());
-      slotTet.push_back(static_cast<Index>(ti));
+  // The data costs do not depend on the labels: those of the next block of candidates
+  // are computed in parallel when the sweep reaches them (a block at a time bounds the
+  // memory; a rough start's interface holds most of a large mesh's tetrahedra). A
+  // tetrahedron that becomes a candidate during the sweep (a neighbour's relabelling put
+  // one of its vertices on the interface) gets its own then. Either way the cost is the
+  // same function of the geometry, so the blocks do not change the result.
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::vector<Index> blockTet;  // per call: not kept per host thread afterwards
+  std::vector<double> dataCost;
+  std::size_t inBlock = 0;  // the sweep's position in blockTet
+  Index scanned = 0;        // tetrahedra before this were considered for a block
+  auto nextBlock = [&] {
+    blockTet.clear();
+    while (scanned < c.tetCapacity() && blockTet.size() < kBlock) {
+      if (candidate(Tet(scanned))) blockTet.push_back(scanned);
+      ++scanned;
     }
-  std::vector<double> dataCost(slotTet.size() * static_cast<std::size_t>(n));
-  parallelFor(slotTet.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    static thread_local std::vector<Vec3> pts;
-    static thread_local std::vector<double> k;
-    for (std::size_t s = begin; s < end; ++s)
-      tetDataCosts(c, data, Tet(slotTet[s]), pts, k, &dataCost[s * static_cast<std::size_t>(n)]);
-  });
+    dataCost.resize(blockTet.size() * static_cast<std::size_t>(n));
+    parallelFor(blockTet.size(), 1024, [&](std::size_t begin, std::size_t end) {
+      static thread_local std::vector<Vec3> pts;
+      static thread_local std::vector<double> k;
+      for (std::size_t s = begin; s < end; ++s)
+        tetDataCosts(c, data, Tet(blockTet[s]), pts, k, &dataCost[s * static_cast<std::size_t>(n)]);
+    });
+    inBlock = 0;
+  };
 
   static thread_local std::vector<Vec3> pts;
   static thread_local std::vector<double> k;
   std::vector<double> cost(n);
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
+    if (ti >= scanned) nextBlock();
+    const bool precomputed = inBlock < blockTet.size() && blockTet[inBlock] == ti;
+    if (precomputed) ++inBlock;
     const Tet t(ti);
     if (!candidate(t)) continue;
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
-    const Index at = slot[static_cast<std::size_t>(ti)];
-    if (at == kNoIndex) {
-      tetDataCosts(c, data, t, pts, k, cost.data());
-    } else {
-      const double* d = &dataCost[static_cast<std::size_t>(at) * n];
+    if (precomputed) {
+      const double* d = &dataCost[(inBlock - 1) * static_cast<std::size_t>(n)];
       std::copy(d, d + n, cost.begin());
+    } else {
+      tetDataCosts(c, data, t, pts, k, cost.data());
     }
     for (int i = 0; i < 4; ++i) {
       const Tet nb = c.neighbour(t, i);
