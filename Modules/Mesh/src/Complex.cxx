@@ -69,6 +69,7 @@ Vertex Complex::addVertex(const Vec3& p) {
     vversion_[v] = version_.next();
     return Vertex(v);
   }
+  reserveVertices(pos_.size() + 1);
   pos_.push_back(p);
   vtet_.push_back(kNoIndex);
   vbox_.push_back(boxMaskOf(p));
@@ -77,7 +78,38 @@ Vertex Complex::addVertex(const Vec3& p) {
   return Vertex(static_cast<Index>(pos_.size() - 1));
 }
 
+namespace {
+
+// A vector outgrowing its capacity doubles it. The element arrays grow by a quarter
+// instead: the first deformation after a compaction takes its slots at the ends, and
+// doubled arrays of tens of millions of tetrahedra would hold as many empty slots again
+// (beside the old arrays while they are copied).
+template <class Array>
+void reserveGrowth(Array& a, std::size_t needed) {
+  if (needed > a.capacity()) a.reserve(std::max(needed, a.capacity() + a.capacity() / 4 + 256));
+}
+
+}  // namespace
+
+void Complex::reserveTets(std::size_t n) {
+  reserveGrowth(tv_, n);
+  reserveGrowth(tn_, n);
+  reserveGrowth(tlabel_, n);
+  reserveGrowth(talive_, n);
+  reserveGrowth(tfailed_, n);
+  reserveGrowth(tfailedQuality_, n);
+}
+
+void Complex::reserveVertices(std::size_t n) {
+  reserveGrowth(pos_, n);
+  reserveGrowth(vtet_, n);
+  reserveGrowth(vbox_, n);
+  reserveGrowth(vflags_, n);
+  reserveGrowth(vversion_, n);
+}
+
 Tet Complex::addTet(const std::array<Index, 4>& v, Label label) {
+  reserveTets(tv_.size() + 1);
   tv_.push_back(v);
   tn_.push_back({kNoIndex, kNoIndex, kNoIndex, kNoIndex});
   tlabel_.push_back(label);
@@ -411,6 +443,8 @@ void Complex::fillArena(Arena& a, Index tets, Index vertices) {
     a.tets.push_back(freeT_.back());
     freeT_.pop_back();
   }
+  if (static_cast<Index>(a.tets.size()) < tets)
+    reserveTets(tv_.size() + static_cast<std::size_t>(tets) - a.tets.size());
   while (static_cast<Index>(a.tets.size()) < tets) {
     addTet({kNoIndex, kNoIndex, kNoIndex, kNoIndex}, 0);
     talive_.back() = 0;
@@ -420,6 +454,8 @@ void Complex::fillArena(Arena& a, Index tets, Index vertices) {
     a.vertices.push_back(spareV_.back());
     spareV_.pop_back();
   }
+  if (static_cast<Index>(a.vertices.size()) < vertices)
+    reserveVertices(pos_.size() + static_cast<std::size_t>(vertices) - a.vertices.size());
   while (static_cast<Index>(a.vertices.size()) < vertices) {
     pos_.push_back(Vec3::Zero());
     vtet_.push_back(kNoIndex);

@@ -242,6 +242,9 @@ class Complex {
  private:
   Index allocTet();
   void freeTet(Index t);
+  // Capacity for n elements in every array of the kind, grown by at least a quarter.
+  void reserveTets(std::size_t n);
+  void reserveVertices(std::size_t n);
 
   // A counter that threads may advance at once; copies take its value.
   class Counter {
