@@ -81,6 +81,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
      << ", \"mesh\": " << num(s.secondsMesh) << ", \"relabelling\": " << num(s.secondsRelabel)
      << ", \"labelling\": " << num(s.secondsLabelling) << ", \"fairing\": " << num(s.secondsFairing)
      << ", \"quality_pass\": " << num(s.secondsQualityPass) << "},\n";
+  js << "  \"memory_estimate_mb\": " << num(s.memoryEstimateMB) << ",\n";
   // What the image's own statistics made of the defaults (intensity model).
   js << "  \"image_model\": {\"noise_sigma\": " << num(s.imageModel.noiseSigma)
      << ", \"min_contrast\": " << num(s.imageModel.minContrast) << ", \"mixedness\": "

@@ -583,13 +583,15 @@ TEST_F(CLIBadInput, ReaderLibrariesPrintNothingOfTheirOwn) {
   EXPECT_EQ(r.output.find("(0x"), std::string::npos) << r.output;
 }
 
-// A mesh that would outgrow the memory limit is refused at once, with its estimate,
-// before the lattice is built; so is an absurd limit.
+// A run that would outgrow the memory limit is refused at once, with its estimate:
+// before the smoothed copies of the image are made, or before the lattice is built; so
+// is an absurd limit.
 TEST_F(CLIBadInput, AMeshBeyondTheMemoryLimitIsRefusedAtOnce) {
   const std::string image = dir.file("v.nrrd");
   ASSERT_EQ(runCommand(quote(kPhantom) + " --size 40 " + quote(image) + " " + quote(dir.file("t.nrrd"))).exitCode, 0);
   const std::string run = quote(image) + " " + quote(output) + " --quiet ";
-  expectError(run + "--edge-length 0.5 --memory-limit 50", "the initial lattice would need about");
+  expectError(run + "--memory-limit 60", "the smoothed start would need about");
+  expectError(run + "--edge-length 0.5 --memory-limit 110", "the initial lattice would need about");
   expectError(run + "--memory-limit -1", "--memory-limit");
   const CommandResult ok = runCommand(quote(kSegmentation) + " " + run + "--memory-limit 4000");
   EXPECT_EQ(ok.exitCode, 0) << ok.output;

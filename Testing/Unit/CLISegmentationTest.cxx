@@ -52,7 +52,8 @@ TEST(CLISegmentation, WritesMeshLabelMapStatsAndExports) {
   std::stringstream text;
   text << js.rdbuf();
   for (const char* key : {"\"iterations\"", "\"volume_mm3\"", "\"interface_area_mm2\"", "\"dihedral_degrees\"",
-                          "\"energy\"", "\"tissue\"", "\"seconds\"", "\"start\"", "\"total_volume_mm3\"",
+                          "\"energy\"", "\"tissue\"", "\"seconds\"", "\"start\"", "\"memory_estimate_mb\"",
+                          "\"total_volume_mm3\"",
                           "\"specific_surface_area_per_phase_volume_per_mm\"",
                           "\"specific_surface_area_per_total_volume_per_mm\"", "\"junctions\"",
                           "\"key\": \"0-1-2\"", "\"fairing\": true", "\"moved_vertices\"",

@@ -260,19 +260,33 @@ TEST(Segmentation, AMeshBeyondTheMemoryLimitIsRefused) {
   const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.01, 32));
   SegmentationParameters sp;
   sp.edgeLength = 1.0;
-  sp.memoryLimitMB = 45.0;  // the fixed part and the voxels fit, the lattice does not
+  sp.memoryLimitMB = 101.0;  // the fixed part and the voxels fit, the lattice does not
   try {
     segmentIntensity(ph.image, sp);
     ADD_FAILURE() << "no error";
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("would need about"), std::string::npos) << e.what();
   }
+  // Under a limit that holds it, the run reports its estimate, which the limit bounds.
+  sp.edgeLength = 0.0;
+  sp.memoryLimitMB = 300.0;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  EXPECT_GE(r.stats.memoryEstimateMB, MemoryBudget::kFixedBytes / 1e6);
+  EXPECT_LE(r.stats.memoryEstimateMB, 300.0);
+  // The start's voxels alone, then the mesh, whose stage with the least room (the
+  // iterations: fewer bytes per voxel than the initial mesh, more per tetrahedron) bounds it.
   MemoryBudget b;
-  b.limitBytes = 100'000'000;
+  b.limitBytes = 200'000'000;
   b.voxels = 1'000'000;
-  EXPECT_EQ(b.maxTetrahedra(), static_cast<std::uint64_t>((100e6 - 40e6 - 24e6) / 200.0));
-  EXPECT_NO_THROW(b.require(1e5, 1.0, "the mesh"));
-  EXPECT_THROW(b.require(1e6, 1.0, "the mesh"), ParameterError);
+  EXPECT_NO_THROW(b.require(MemoryStage::Start, 0.0, 0.0, "the start"));
+  const double fixedAndVoxels = MemoryBudget::kFixedBytes + b.iterations.bytesPerVoxel * 1e6;
+  const auto most = static_cast<std::uint64_t>((200e6 - fixedAndVoxels) / b.iterations.bytesPerTetrahedron);
+  EXPECT_EQ(b.maxTetrahedra(), most);
+  EXPECT_NO_THROW(b.require(MemoryStage::InitialMesh, static_cast<double>(most), 1.0, "the initial mesh"));
+  EXPECT_NO_THROW(b.require(MemoryStage::Iterations, static_cast<double>(most), 1.0, "the mesh"));
+  EXPECT_THROW(b.require(MemoryStage::Iterations, static_cast<double>(most) * 1.01, 1.0, "the mesh"), ParameterError);
+  b.voxels = 6'000'000;  // the smoothed copies of this image alone are too much
+  EXPECT_THROW(b.require(MemoryStage::Start, 0.0, 0.0, "the start"), ParameterError);
 }
 
 TEST(Segmentation, FivePhases) {

@@ -155,6 +155,7 @@ py::dict statsOf(const dsc::SegmentationStats& s) {
   d["seconds_mesh"] = s.secondsMesh;
   d["seconds_relabel"] = s.secondsRelabel;
   d["seconds_labelling"] = s.secondsLabelling;
+  d["memory_estimate_mb"] = s.memoryEstimateMB;
   d["warnings"] = s.warnings;
   return d;
 }

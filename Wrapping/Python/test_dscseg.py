@@ -133,6 +133,7 @@ def check_measurements_and_exports(out, box):
     assert abs(sum(length for _, length in m["junction_lengths"]) - m["junction_length"]) < 1e-9
     assert m["components"][2] == 1, m["components"]
     assert out["stats"]["iterations"] == out["iterations"] and out["stats"]["phases"] == 3
+    assert out["stats"]["memory_estimate_mb"] > 0, out["stats"]
     mesh = dscseg.to_meshio(out)
     assert len(mesh.cells[0].data) == len(out["tetrahedra"]) and mesh.cells[0].type == "tetra"
     assert list(mesh.cell_data["labels"][0]) == list(out["labels"])

@@ -1,5 +1,6 @@
 #include "dsc/segmentation/MemoryBudget.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -9,7 +10,9 @@
 
 namespace dsc {
 
-MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) {
+namespace {
+
+MemoryBudget withLimit(double limitMB, std::uint64_t voxels) {
   if (!inRange(ranges::memoryLimitMB, limitMB))
     throw ParameterError("memory limit must be in " + rangeText(ranges::memoryLimitMB) + " (0 = what is available)");
   MemoryBudget b;
@@ -22,13 +25,51 @@ MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) {
   return b;
 }
 
-void MemoryBudget::require(double tetrahedra, double edgeLength, const char* what) const {
-  if (limitBytes == 0 || peakBytes(tetrahedra) <= static_cast<double>(limitBytes)) return;
+}  // namespace
+
+MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) { return withLimit(limitMB, voxels); }
+
+MemoryBudget MemoryBudget::forProbabilityRun(double limitMB, std::uint64_t voxels, int maps) {
+  MemoryBudget b = withLimit(limitMB, voxels);
+  // The maps, the arg-max classes and the voxel labels, per voxel.
+  const double held = 4.0 * std::max(maps, 1) + 3.0;
+  b.start = {held, 0.0};
+  b.initialMesh = {held, b.initialMesh.bytesPerTetrahedron};
+  b.iterations = {held, b.iterations.bytesPerTetrahedron};
+  return b;
+}
+
+const MemoryStageCost& MemoryBudget::cost(MemoryStage stage) const {
+  switch (stage) {
+    case MemoryStage::Start: return start;
+    case MemoryStage::InitialMesh: return initialMesh;
+    case MemoryStage::Iterations: break;
+  }
+  return iterations;
+}
+
+std::uint64_t MemoryBudget::maxTetrahedra() const {
+  if (limitBytes == 0) return 0;
+  double most = -1.0;
+  for (MemoryStage stage : {MemoryStage::InitialMesh, MemoryStage::Iterations}) {
+    const double room = (static_cast<double>(limitBytes) - peakBytes(stage, 0.0)) / cost(stage).bytesPerTetrahedron;
+    most = most < 0.0 ? room : std::min(most, room);
+  }
+  return most >= 1.0 ? static_cast<std::uint64_t>(most) : 1;
+}
+
+void MemoryBudget::require(MemoryStage stage, double tetrahedra, double edgeLength, const char* what) const {
+  const double need = peakBytes(stage, tetrahedra);
+  if (limitBytes == 0 || need <= static_cast<double>(limitBytes)) return;
+  char mesh[120] = "";
+  if (tetrahedra > 0.0)
+    std::snprintf(mesh, sizeof mesh, ", %.3g tetrahedra at edge length %.3g mm", tetrahedra, edgeLength);
   char text[400];
   std::snprintf(text, sizeof text,
-                "%s would need about %.1f GB (%.3g tetrahedra at edge length %.3g mm), more than the %.1f GB "
-                "available to this run; choose a larger edge length or a higher memory limit",
-                what, peakBytes(tetrahedra) / 1e9, tetrahedra, edgeLength, static_cast<double>(limitBytes) / 1e9);
+                "%s would need about %.1f GB (%.3g voxels%s), more than the %.1f GB available to this run; %s",
+                what, need / 1e9, static_cast<double>(voxels), mesh, static_cast<double>(limitBytes) / 1e9,
+                tetrahedra > 0.0 ? "choose a larger edge length or a higher memory limit"
+                                 : "crop or downsample the image, or raise the memory limit");
   throw ParameterError(text);
 }
 

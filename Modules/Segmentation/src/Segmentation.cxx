@@ -100,13 +100,19 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   ip.coarseLevels = p.initialCoarseLevels;
   ip.voxelVolume = grid.voxelVolume();
   // Refused before a byte of mesh is allocated when even the coarse lattice does not fit.
-  budget.require(initialLatticeTetrahedra(grid.box(), ip), ip.edgeLength, "the initial lattice");
+  const double lattice = initialLatticeTetrahedra(grid.box(), ip);
+  budget.require(MemoryStage::InitialMesh, lattice, ip.edgeLength, "the initial lattice");
+  budget.require(MemoryStage::Iterations, lattice, ip.edgeLength, "the iterations on the initial lattice");
   ip.maxTetrahedra = budget.maxTetrahedra();
   InitialMeshStats stats;
   Complex c = buildInitialComplex(
       grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
-  if (stats.overBudget)
-    budget.require(static_cast<double>(c.tetCount()) * 1.5, ip.edgeLength, "the initial mesh (still refining)");
+  if (stats.overBudget) {
+    const double growing = static_cast<double>(c.tetCount()) * 1.5;
+    budget.require(MemoryStage::InitialMesh, growing, ip.edgeLength, "the initial mesh (still refining)");
+    budget.require(MemoryStage::Iterations, growing, ip.edgeLength,
+                   "the iterations on the initial mesh (still refining)");
+  }
   c.setAllLabels(initialLabels(c));
   c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   return c;
@@ -133,6 +139,8 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   r.stats.edgeLength = L;
   r.stats.phases = p.phases;
   r.stats.initialTetrahedra = c.tetCount();
+  double estimate = std::max(budget.peakBytes(MemoryStage::Start, 0.0),
+                             budget.peakBytes(MemoryStage::InitialMesh, static_cast<double>(c.tetCount())));
   if (!report(0.0)) r.stats.aborted = true;  // cancelled during the set-up
 
   const VoxelGrid vg{grid.size(), grid.spacing()};
@@ -161,7 +169,9 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   r.stats.secondsLabelling += since(t0);
 
   for (int it = 1; it <= p.maxIterations && !r.stats.aborted; ++it) {
-    budget.require(static_cast<double>(c.tetCount()), L, "the mesh");  // refinement near interfaces grows it
+    // Refinement near interfaces grows the mesh.
+    budget.require(MemoryStage::Iterations, static_cast<double>(c.tetCount()), L, "the mesh");
+    estimate = std::max(estimate, budget.peakBytes(MemoryStage::Iterations, static_cast<double>(c.tetCount())));
     // Forces.
     t0 = Clock::now();
     computeInterfaceForces(c, data, p.alpha, s0, forces);
@@ -308,6 +318,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
     }
   }
   r.stats.energyExternal = eExt;
+  r.stats.memoryEstimateMB = estimate / 1e6;
   if (!r.stats.aborted && !report(kIterationShare)) r.stats.aborted = true;
   if (p.interfaceFairing && !r.stats.aborted) {
     t0 = Clock::now();
@@ -441,6 +452,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const auto started = Clock::now();
   // The memory this run may reach, fixed now, before the smoothed copies are made.
   const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
+  budget.require(MemoryStage::Start, 0.0, 0.0, "the smoothed start");
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
   const long excludedCount = fillExcludedVoxels(rescaled, excluded);
@@ -552,7 +564,9 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
   validateParameters(q, maps[0].geometry);
-  const MemoryBudget budget = MemoryBudget::forRun(q.memoryLimitMB, maps[0].voxels.size() * maps.size());
+  const MemoryBudget budget =
+      MemoryBudget::forProbabilityRun(q.memoryLimitMB, maps[0].voxels.size(), static_cast<int>(maps.size()));
+  budget.require(MemoryStage::Start, 0.0, 0.0, "the probability model");
   for (const FloatVolume& m : maps) {
     requireFinite(m, "probability map");
     if (!(m.geometry == maps[0].geometry))

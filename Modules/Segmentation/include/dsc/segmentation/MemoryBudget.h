@@ -1,35 +1,55 @@
-// The memory a segmentation may take, and what a mesh of a given size takes: 40 MB + 24
-// bytes per voxel + 200 bytes per tetrahedron (the complex, its attributes, the voxel
-// labels and the exported copy), an upper bound of the run's peak at edge lengths of 1 to
-// 3 voxels.
+// The memory a segmentation may take, and what each stage of the run holds at its peak:
+// a fixed part plus bytes per voxel and per tetrahedron. A run is refused when a stage
+// would outgrow the limit, before that stage allocates.
+//
+// The rates are upper bounds of the peak resident memory measured per stage (VmHWM) on
+// the cement micro-CT and phantoms from 128^3 to 512^3 voxels, at edge lengths of 1 to 3
+// voxels; the per-tetrahedron rates include the slack of growing arrays and the
+// renumbering's fresh array beside the old ones.
 #pragma once
 
 #include <cstdint>
 
 namespace dsc {
 
+enum class MemoryStage {
+  Start,        // the smoothed copies of the image and the first classification; no mesh
+  InitialMesh,  // the image, the smoothed start, the classes and the lattice as it is refined
+  Iterations,   // the image, the voxel labels, the complex and its per-vertex arrays
+};
+
+struct MemoryStageCost {
+  double bytesPerVoxel = 0.0;
+  double bytesPerTetrahedron = 0.0;
+};
+
 struct MemoryBudget {
-  static constexpr double kFixedBytes = 40e6, kBytesPerVoxel = 24.0, kBytesPerTetrahedron = 200.0;
+  // The libraries, the interface forces' block of faces, the threads' buffers.
+  static constexpr double kFixedBytes = 100e6;
 
   std::uint64_t limitBytes = 0;  // 0: no limit
   std::uint64_t voxels = 0;
+  MemoryStageCost start{17.0, 0.0}, initialMesh{13.0, 75.0}, iterations{7.0, 140.0};
 
-  // limitMB > 0: that many megabytes (1e6 bytes); 0: what the machine (and the process's
-  // cgroup) has available now plus what the process holds already (the image).
+  // The intensity model. limitMB > 0: that many megabytes (1e6 bytes); 0: what the
+  // machine (and the process's cgroup) has available now plus what the process holds
+  // already (the image).
   static MemoryBudget forRun(double limitMB, std::uint64_t voxels);
+  // The probability model on `maps` maps of `voxels` voxels each, which the model holds
+  // (4 bytes per map and voxel) in place of the intensity model's image and start.
+  static MemoryBudget forProbabilityRun(double limitMB, std::uint64_t voxels, int maps);
 
-  double peakBytes(double tetrahedra) const {
-    return kFixedBytes + kBytesPerVoxel * static_cast<double>(voxels) + kBytesPerTetrahedron * tetrahedra;
+  const MemoryStageCost& cost(MemoryStage stage) const;
+  double peakBytes(MemoryStage stage, double tetrahedra) const {
+    const MemoryStageCost& k = cost(stage);
+    return kFixedBytes + k.bytesPerVoxel * static_cast<double>(voxels) + k.bytesPerTetrahedron * tetrahedra;
   }
-  // The largest mesh that fits (0 when there is no limit).
-  std::uint64_t maxTetrahedra() const {
-    if (limitBytes == 0) return 0;
-    const double room = static_cast<double>(limitBytes) - peakBytes(0.0);
-    return room > kBytesPerTetrahedron ? static_cast<std::uint64_t>(room / kBytesPerTetrahedron) : 1;
-  }
-  // Throws ParameterError("<what> would need about X GB (N tetrahedra at edge length L),
-  // more than the Y GB ...") when a mesh of `tetrahedra` does not fit.
-  void require(double tetrahedra, double edgeLength, const char* what) const;
+  // The largest mesh that fits both the initial mesh and the iterations (0 when there is
+  // no limit): the initial mesh enters the first iteration whole.
+  std::uint64_t maxTetrahedra() const;
+  // Throws ParameterError("<what> would need about X GB (...), more than the Y GB ...")
+  // when `stage` with a mesh of `tetrahedra` does not fit.
+  void require(MemoryStage stage, double tetrahedra, double edgeLength, const char* what) const;
 };
 
 }  // namespace dsc

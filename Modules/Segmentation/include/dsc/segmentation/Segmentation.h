@@ -148,6 +148,9 @@ struct SegmentationStats {
   double secondsForces = 0, secondsMesh = 0, secondsRelabel = 0, secondsLabelling = 0;
   double secondsCoarsening = 0, secondsQualityPass = 0, secondsFairing = 0;
   long initialTetrahedra = 0;
+  // The memory budget's estimate of the run's peak, MB (1e6 bytes): the largest over the
+  // start, the initial mesh and every iteration's mesh (MemoryBudget.h).
+  double memoryEstimateMB = 0.0;
   long relabelled = 0;
   long internalCollapses = 0, interfaceCollapses = 0;  // by the coarsening
   InterfaceFairingStats fairing;
