@@ -29,7 +29,7 @@ struct MemoryBudget {
 
   std::uint64_t limitBytes = 0;  // 0: no limit
   std::uint64_t voxels = 0;
-  MemoryStageCost start{17.0, 0.0}, initialMesh{13.0, 75.0}, iterations{7.0, 140.0};
+  MemoryStageCost start{17.0, 0.0}, initialMesh{13.0, 75.0}, iterations{7.0, 155.0};
 
   // The intensity model. limitMB > 0: that many megabytes (1e6 bytes); 0: what the
   // machine (and the process's cgroup) has available now plus what the process holds
