@@ -142,4 +142,26 @@ TEST(MeshQualityPass, InBlocksOnSeveralThreadsIsValidAndIdentical) {
 }
 
 }  // namespace
+
+// The pass calls alive after each of its repairs; a false ends it there with a valid
+// complex, and a pass told to go on ends as the one without a callback.
+TEST(MeshQualityPass, CallsAliveAndStopsWhenTold) {
+  const Complex start = jiggledBall();
+  Complex plain = start, told = start, stopped = start;
+  improveQuality(plain, 3, 3.0);
+  int calls = 0;
+  improveQuality(told, 3, 3.0, [&] { return ++calls > 0; });
+  EXPECT_GE(calls, 2);
+  EXPECT_EQ(told.tetCount(), plain.tetCount());
+  for (Index v = 0; v < plain.vertexCapacity(); ++v) {
+    if (plain.isAlive(Vertex(v))) {
+      ASSERT_EQ(told.position(Vertex(v)), plain.position(Vertex(v)));
+    }
+  }
+  int stops = 0;
+  improveQuality(stopped, 3, 3.0, [&] { return ++stops > 1; });
+  EXPECT_EQ(stops, 1);
+  ASSERT_TRUE(isValid(stopped));
+}
+
 }  // namespace dsc::test

@@ -233,6 +233,36 @@ TEST(InitialComplex, RefinementStopsAtItsTetrahedronBound) {
   EXPECT_TRUE(validateComplex(cut).ok()) << validateComplex(cut).summary();
 }
 
+// The refinement shows signs of life after every round and every aliveSplits
+// bisections, and a false from the caller stops it with a valid complex.
+TEST(InitialComplex, RefinementCallsAliveAndStopsWhenTold) {
+  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
+  const Vec3 centre(20, 24, 26);
+  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  InitialMeshParameters ip;
+  ip.edgeLength = 1.5;
+  ip.coarseLevels = 2;
+  ip.aliveSplits = 100;
+  long calls = 0;
+  ip.alive = [&] { return ++calls > 0; };
+  InitialMeshStats all;
+  const Complex whole = buildInitialComplex(box, ip, classAt, {}, &all);
+  EXPECT_FALSE(all.cancelled);
+  ASSERT_GT(all.splits, 4 * ip.aliveSplits);
+  EXPECT_EQ(calls, all.rounds + all.splits / ip.aliveSplits);
+  // The first round ends before the 100th bisection (a call, true), the second call
+  // comes at that bisection, within the second round, and says stop.
+  long allowed = 2;
+  ip.alive = [&] { return --allowed > 0; };
+  InitialMeshStats stopped;
+  const Complex cut = buildInitialComplex(box, ip, classAt, {}, &stopped);
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_EQ(stopped.rounds, 2);
+  EXPECT_EQ(stopped.splits, ip.aliveSplits);
+  EXPECT_LT(cut.tetCount(), whole.tetCount());
+  EXPECT_TRUE(validateComplex(cut).ok()) << validateComplex(cut).summary();
+}
+
 PhantomParameters smallPhantom(int phases, double variance, int n = 48) {
   PhantomParameters p;
   p.size = {n, n, n};
@@ -532,11 +562,11 @@ TEST(Segmentation, RejectsBadParametersAndInput) {
       segmentIntensity(ph.image, sp, [](double, const IterationReport&) { return false; });
   EXPECT_TRUE(r.stats.aborted);
   EXPECT_EQ(r.stats.iterations, 0);
-  int calls = 0;
+  // And at the first report after the first iteration.
   const SegmentationResult later =
-      segmentIntensity(ph.image, sp, [&](double, const IterationReport&) { return ++calls < 4; });
+      segmentIntensity(ph.image, sp, [&](double, const IterationReport& it) { return it.iteration < 1; });
   EXPECT_TRUE(later.stats.aborted);
-  EXPECT_EQ(later.stats.iterations, 1);  // the fourth report (three in the set-up): after the first sub-step
+  EXPECT_EQ(later.stats.iterations, 1);
 }
 
 // The padding around a CT's reconstruction circle is found and masked out of the model:

@@ -321,7 +321,7 @@ RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const R
 
 }  // namespace
 
-RepairStats improveQuality(Complex& c, int passes, double blockSide) {
+RepairStats improveQuality(Complex& c, int passes, double blockSide, const std::function<bool()>& alive) {
   RepairParameters p;
   p.keepInterface = true;
   p.passes = passes;
@@ -341,6 +341,7 @@ RepairStats improveQuality(Complex& c, int passes, double blockSide) {
   } else {
     s = repairAll(c, p);
   }
+  if (alive && !alive()) return s;
   // The worst elements left sit on the interface: slide their interface vertices
   // within the tangent plane, then repair once more.
   std::vector<Vertex> touched;
@@ -360,6 +361,7 @@ RepairStats improveQuality(Complex& c, int passes, double blockSide) {
     }
     if (touched.empty()) break;
     s += repairStars(touched);
+    if (alive && !alive()) break;
   }
   return s;
 }

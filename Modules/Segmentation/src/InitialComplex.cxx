@@ -116,14 +116,21 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
       if (!c.isAlive(a) || !c.isAlive(b)) continue;
       const Vertex m = splitEdge(c, a, b, 0.5, 0.0);  // bisection keeps the lattice's shapes
       if (!m.isValid()) continue;  // no longer an edge: split through a neighbour already
-      ++s.splits;
+      if (++s.splits % std::max(1L, p.aliveSplits) == 0 && p.alive && !p.alive()) {
+        s.cancelled = true;
+        break;
+      }
       c.star(m, star);
       next.insert(next.end(), star.begin(), star.end());
     }
     std::sort(next.begin(), next.end());
     next.erase(std::unique(next.begin(), next.end()), next.end());
     candidates.swap(next);
-    if (s.overBudget) break;
+    if (s.overBudget || s.cancelled) break;
+    if (p.alive && !p.alive()) {
+      s.cancelled = true;
+      break;
+    }
   }
   if (stats) *stats = s;
   return c;

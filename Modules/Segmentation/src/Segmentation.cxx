@@ -93,7 +93,8 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 // (classAt, classes) is not uniform, labelled by `initialLabels`.
 Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, const MemoryBudget& budget,
                        const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
-                       const std::function<std::vector<Label>(const Complex&)>& initialLabels) {
+                       const std::function<std::vector<Label>(const Complex&)>& initialLabels,
+                       const ProgressCallback& progress) {
   const ImageField& grid = data.grid();
   InitialMeshParameters ip;
   ip.edgeLength = latticeEdge(p, grid);
@@ -104,6 +105,9 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   budget.require(MemoryStage::InitialMesh, lattice, ip.edgeLength, "the initial lattice");
   budget.require(MemoryStage::Iterations, lattice, ip.edgeLength, "the iterations on the initial lattice");
   ip.maxTetrahedra = budget.maxTetrahedra();
+  // Signs of life at 0 while the mesh is refined; a cancel stops the refinement, and the
+  // run, which asks again first, ends there.
+  if (progress) ip.alive = [&] { return progress(0.0, IterationReport{}); };
   InitialMeshStats stats;
   Complex c = buildInitialComplex(
       grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
@@ -332,7 +336,12 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   }
   if (p.finalQualityPass && !r.stats.aborted) {
     t0 = Clock::now();
-    improveQuality(c);
+    bool stopped = false;
+    improveQuality(c, 3, kDefaultBlockSide, [&] {  // signs of life; the caller may stop here
+      stopped = !report(reported);
+      return !stopped;
+    });
+    if (stopped) r.stats.aborted = true;
     r.stats.secondsQualityPass = since(t0);
     r.stats.secondsMesh += since(t0);
   }
@@ -540,7 +549,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
       });
       return labels;
     };
-    initial = initialComplex(data, q, budget, classAt, classes, init);
+    initial = initialComplex(data, q, budget, classAt, classes, init, progress);
   }
   const double secondsStart = since(started);
   SegmentationResult r = run(std::move(initial), data, q, budget, progress);
@@ -608,7 +617,7 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
   Complex initial;
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
-    initial = initialComplex(data, q, budget, classAt, classes, init);
+    initial = initialComplex(data, q, budget, classAt, classes, init, progress);
   }
   const double secondsStart = since(started);
   SegmentationResult r = run(std::move(initial), data, q, budget, progress);

@@ -21,11 +21,17 @@ struct InitialMeshParameters {
   // The refinement stops once the complex holds this many tetrahedra (0 = no bound);
   // InitialMeshStats::overBudget then says so.
   std::uint64_t maxTetrahedra = 0;
+  // Called after each round of bisections and after every aliveSplits bisections, so
+  // that a caller can show signs of life; false stops the refinement
+  // (InitialMeshStats::cancelled). Empty: not called.
+  std::function<bool()> alive;
+  long aliveSplits = 1 << 14;
 };
 
 struct InitialMeshStats {
   long latticeTetrahedra = 0, splits = 0, rounds = 0;
   bool overBudget = false;
+  bool cancelled = false;
 };
 
 // The tetrahedra of the coarse lattice buildInitialComplex starts from (6 per cube),
