@@ -297,6 +297,14 @@ TEST(Segmentation, AMeshBeyondTheMemoryLimitIsRefused) {
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("would need about"), std::string::npos) << e.what();
   }
+  // A limit that holds the lattice but not its refinement near the interfaces.
+  sp.memoryLimitMB = 105.0;
+  try {
+    segmentIntensity(ph.image, sp);
+    ADD_FAILURE() << "no error";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("its refinement stopped at"), std::string::npos) << e.what();
+  }
   // Under a limit that holds it, the run reports its estimate, which the limit bounds.
   sp.edgeLength = 0.0;
   sp.memoryLimitMB = 300.0;

@@ -66,10 +66,20 @@ void MemoryBudget::require(MemoryStage stage, double tetrahedra, double edgeLeng
     std::snprintf(mesh, sizeof mesh, ", %.3g tetrahedra at edge length %.3g mm", tetrahedra, edgeLength);
   char text[400];
   std::snprintf(text, sizeof text,
-                "%s would need about %.1f GB (%.3g voxels%s), more than the %.1f GB available to this run; %s",
-                what, need / 1e9, static_cast<double>(voxels), mesh, static_cast<double>(limitBytes) / 1e9,
+                "%s would need about %.0f MB (%.3g voxels%s), more than the %.0f MB available to this run; %s",
+                what, need / 1e6, static_cast<double>(voxels), mesh, static_cast<double>(limitBytes) / 1e6,
                 tetrahedra > 0.0 ? "choose a larger edge length or a higher memory limit"
                                  : "crop or downsample the image, or raise the memory limit");
+  throw ParameterError(text);
+}
+
+void MemoryBudget::refuseGrowth(double tetrahedra, double edgeLength, const char* what) const {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%s would need more than the %.0f MB available to this run: its refinement stopped at %.3g "
+                "tetrahedra (edge length %.3g mm, %.3g voxels) with more to refine; choose a larger edge length or "
+                "a higher memory limit",
+                what, static_cast<double>(limitBytes) / 1e6, tetrahedra, edgeLength, static_cast<double>(voxels));
   throw ParameterError(text);
 }
 

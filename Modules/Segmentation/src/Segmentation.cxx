@@ -111,12 +111,8 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   InitialMeshStats stats;
   Complex c = buildInitialComplex(
       grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
-  if (stats.overBudget) {
-    const double growing = static_cast<double>(c.tetCount()) * 1.5;
-    budget.require(MemoryStage::InitialMesh, growing, ip.edgeLength, "the initial mesh (still refining)");
-    budget.require(MemoryStage::Iterations, growing, ip.edgeLength,
-                   "the iterations on the initial mesh (still refining)");
-  }
+  // The refinement stopped at the largest mesh that fits: the whole one does not.
+  if (stats.overBudget) budget.refuseGrowth(static_cast<double>(c.tetCount()), ip.edgeLength, "the initial mesh");
   c.setAllLabels(initialLabels(c));
   c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   return c;

@@ -47,9 +47,12 @@ struct MemoryBudget {
   // The largest mesh that fits both the initial mesh and the iterations (0 when there is
   // no limit): the initial mesh enters the first iteration whole.
   std::uint64_t maxTetrahedra() const;
-  // Throws ParameterError("<what> would need about X GB (...), more than the Y GB ...")
+  // Throws ParameterError("<what> would need about X MB (...), more than the Y MB ...")
   // when `stage` with a mesh of `tetrahedra` does not fit.
   void require(MemoryStage stage, double tetrahedra, double edgeLength, const char* what) const;
+  // Throws ParameterError("<what> would need more than the Y MB ...") for a mesh whose
+  // refinement stopped at maxTetrahedra() with more to refine.
+  [[noreturn]] void refuseGrowth(double tetrahedra, double edgeLength, const char* what) const;
 };
 
 }  // namespace dsc
