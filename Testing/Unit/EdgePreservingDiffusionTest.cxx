@@ -73,6 +73,16 @@ TEST(EdgePreservingDiffusion, TheSameForAnyThreadCount) {
   EXPECT_EQ(one.voxels, four.voxels);
 }
 
+// afterStep comes once per step and changes nothing.
+TEST(EdgePreservingDiffusion, CallsAfterStepOncePerStep) {
+  const dsc::FloatVolume noisy = layerVolume(0.03);
+  dsc::DiffusionParameters p;
+  int steps = 0;
+  p.afterStep = [&] { ++steps; };
+  EXPECT_EQ(dsc::edgePreservingDiffusion(noisy, p).voxels, dsc::edgePreservingDiffusion(noisy).voxels);
+  EXPECT_EQ(steps, p.iterations);
+}
+
 TEST(EdgePreservingDiffusion, RefusesUnstableOrAbsurdParameters) {
   const dsc::FloatVolume v = layerVolume(0.0);
   dsc::DiffusionParameters p;

@@ -143,8 +143,8 @@ TEST(MeshQualityPass, InBlocksOnSeveralThreadsIsValidAndIdentical) {
 
 }  // namespace
 
-// The pass calls alive after each of its repairs; a false ends it there with a valid
-// complex, and a pass told to go on ends as the one without a callback.
+// The pass calls alive within and after each of its repairs; a false ends it after the
+// repair with a valid complex, and a pass told to go on ends as the one without a callback.
 TEST(MeshQualityPass, CallsAliveAndStopsWhenTold) {
   const Complex start = jiggledBall();
   Complex plain = start, told = start, stopped = start;
@@ -159,8 +159,9 @@ TEST(MeshQualityPass, CallsAliveAndStopsWhenTold) {
     }
   }
   int stops = 0;
-  improveQuality(stopped, 3, 3.0, [&] { return ++stops > 1; });
-  EXPECT_EQ(stops, 1);
+  improveQuality(stopped, 3, 3.0, [&] { return ++stops < 0; });
+  EXPECT_GE(stops, 1);
+  EXPECT_LT(stops, calls) << "ended after its first repair";
   ASSERT_TRUE(isValid(stopped));
 }
 

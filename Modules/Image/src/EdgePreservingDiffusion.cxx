@@ -80,6 +80,7 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
           }
     });
     out.voxels.swap(next);
+    if (p.afterStep) p.afterStep();
   }
   return out;
 }

@@ -279,7 +279,9 @@ namespace {
 // repairAround(seeds) by blocks: the stars of the seeds, repaired in the blocks of the
 // grid and of two shifted grids on all threads (BlockPartition.h), what no block could
 // repair on this thread after them.
-RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const RepairParameters& p, double side) {
+// afterShift (optional): called after each grid shift, for signs of life.
+RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const RepairParameters& p, double side,
+                           const std::function<void()>& afterShift = {}) {
   DeferredRepair deferred;
   deferred.seeds = seeds;
   RepairStats s;
@@ -313,6 +315,7 @@ RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const R
       deferred.append(left[static_cast<std::size_t>(b)]);
     }
     deferred.sortUnique();
+    if (afterShift) afterShift();
   }
   std::vector<Vertex> none;
   if (!deferred.empty()) s += repairAround(c, none, p, nullptr, &deferred);
@@ -329,8 +332,10 @@ RepairStats improveQuality(Complex& c, int passes, double blockSide, const std::
   p.lowQuality = 0.4;
   // Large sets of stars are repaired in blocks.
   const auto repairStars = [&](std::vector<Vertex>& seeds) {
-    return blockSide > 0.0 && seeds.size() >= kMinBlockWork ? repairInBlocks(c, seeds, p, blockSide * c.edgeLength())
-                                                           : repairAround(c, seeds, p);
+    if (blockSide <= 0.0 || seeds.size() < kMinBlockWork) return repairAround(c, seeds, p);
+    return repairInBlocks(c, seeds, p, blockSide * c.edgeLength(), [&] {
+      if (alive) alive();  // a stop takes effect after this repair
+    });
   };
   RepairStats s;
   if (blockSide > 0.0 && static_cast<std::size_t>(c.vertexCount()) >= kMinBlockWork) {

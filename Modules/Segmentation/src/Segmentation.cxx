@@ -234,11 +234,20 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       break;
     }
 
+    // Signs of life between the iteration's passes; the caller may stop at each.
+    auto alive = [&] {
+      if (!report(reported)) r.stats.aborted = true;
+      return !r.stats.aborted;
+    };
     // Relabelling.
     if (p.relabelInterval > 0 && it % p.relabelInterval == 0) {
       t0 = Clock::now();
       r.stats.relabelled += relabelTets(c, data, rp);
       r.stats.secondsRelabel += since(t0);
+      if (!alive()) {
+        r.stats.iterations = it;
+        break;
+      }
     }
     if (p.coarseningInterval > 0 && it % p.coarseningInterval == 0) {
       t0 = Clock::now();
@@ -249,6 +258,10 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       r.stats.interfaceCollapses += cs.interfaceCollapses;
       r.stats.secondsCoarsening += since(t0);
       r.stats.secondsMesh += since(t0);
+      if (!alive()) {
+        r.stats.iterations = it;
+        break;
+      }
     }
     if (it % 10 == 0) {
       t0 = Clock::now();
@@ -334,7 +347,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
     t0 = Clock::now();
     bool stopped = false;
     improveQuality(c, 3, kDefaultBlockSide, [&] {  // signs of life; the caller may stop here
-      stopped = !report(reported);
+      stopped = stopped || !report(reported);
       return !stopped;
     });
     if (stopped) r.stats.aborted = true;
@@ -437,11 +450,14 @@ FloatVolume oneVoxelGaussian(const FloatVolume& rescaled) {
   return gaussianBlur(rescaled, std::cbrt(s[0] * s[1] * s[2]));
 }
 
-// The image the start is made on: the edge-preserving diffusion (default) or a Gaussian
-// of one voxel.
-FloatVolume startImage(const FloatVolume& rescaled, const SegmentationParameters& p) {
-  return p.startSmoothing == StartSmoothing::EdgePreserving ? edgePreservingDiffusion(rescaled, p.startDiffusion)
-                                                            : oneVoxelGaussian(rescaled);
+// The image the start is made on: the edge-preserving diffusion (default), which
+// reports 0 after each step, or a Gaussian of one voxel.
+FloatVolume startImage(const FloatVolume& rescaled, const SegmentationParameters& p,
+                       const ProgressCallback& progress = {}) {
+  if (p.startSmoothing != StartSmoothing::EdgePreserving) return oneVoxelGaussian(rescaled);
+  DiffusionParameters dp = p.startDiffusion;
+  if (progress) dp.afterStep = [&] { progress(0.0, IterationReport{}); };
+  return edgePreservingDiffusion(rescaled, dp);
 }
 
 PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
@@ -462,7 +478,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters p = given;
   const long excludedCount = fillExcludedVoxels(rescaled, excluded);
   if (excludedCount == 0) excluded.clear();
-  std::optional<FloatVolume> smoothed = startImage(rescaled, p);
+  std::optional<FloatVolume> smoothed = startImage(rescaled, p, progress);
   if (progress) progress(0.0, IterationReport{});
   // One histogram of the smoothed image serves the phase count and the thresholds.
   const IntensityHistogram startHistogram = histogramInside(*smoothed, excluded);
@@ -484,6 +500,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   };
   std::vector<double> thresholds;
   std::vector<std::uint8_t> voxelClass = classify(*smoothed, startHistogram, thresholds);
+  if (progress) progress(0.0, IterationReport{});
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
   // the edge rule) were calibrated on: the start's own classes when it is that smoothing.

@@ -4,6 +4,8 @@
 // it). The segmentation's first classification is made on its output.
 #pragma once
 
+#include <functional>
+
 #include "dsc/image/Volume.h"
 
 namespace dsc {
@@ -20,6 +22,8 @@ struct DiffusionParameters {
   // in noisy images: a difference of K diffuses at half the rate, steps much larger than
   // K hardly. Smaller values keep fainter steps and also more of the noise.
   double conductance = 1.0;
+  // Called after each step (signs of life on a large volume); empty: not called.
+  std::function<void()> afterStep;
 };
 
 // Throws ParameterError for iterations outside 0..1000, a time step outside (0, 1/6]

@@ -64,8 +64,9 @@ RepairStats repairAll(Complex& c, const RepairParameters& p);
 // repairs of many stars (the whole complex, then the stars around the interface vertices
 // it slides) run in spatial blocks of blockSide (times L) on all threads when there are
 // at least kMinBlockWork of them (0: on one thread); the result depends on blockSide,
-// not on the thread count. alive (optional) is called after each of those repairs, for
-// signs of life; false ends the pass there (the complex stays valid).
+// not on the thread count. alive (optional) is called after each of those repairs and
+// within them, for signs of life; false ends the pass after the repair (the complex stays
+// valid).
 RepairStats improveQuality(Complex& c, int passes = 3, double blockSide = kDefaultBlockSide,
                            const std::function<bool()>& alive = {});
 
