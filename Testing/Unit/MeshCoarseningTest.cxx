@@ -36,6 +36,30 @@ TEST(MeshCoarsening, InternalCollapsesKeepEveryPhaseExactly) {
   EXPECT_GT(qualityStats(c).minQuality, 0.3 - 1e-9);
 }
 
+// alive comes after each grid of blocks and changes nothing.
+TEST(MeshCoarsening, CallsAliveInBlocksAndChangesNothing) {
+  auto lattice = [] {
+    return buildLatticeComplex(unitBox(), 1.0 / 12, [](const Vec3& p) { return Label(p.x() < 0.5 ? 0 : 1); });
+  };
+  Complex plain = lattice(), told = lattice();
+  CoarseningParameters p;
+  p.blockSide = 3.0;
+  p.minBlockVertices = 1;
+  coarsen(plain, p);
+  int calls = 0;
+  p.alive = [&] { ++calls; };
+  coarsen(told, p);
+  EXPECT_GE(calls, 1);
+  ASSERT_TRUE(isValid(told));
+  ASSERT_EQ(told.tetCount(), plain.tetCount());
+  for (Index v = 0; v < plain.vertexCapacity(); ++v) {
+    ASSERT_EQ(told.isAlive(Vertex(v)), plain.isAlive(Vertex(v)));
+    if (plain.isAlive(Vertex(v))) {
+      ASSERT_EQ(told.position(Vertex(v)), plain.position(Vertex(v)));
+    }
+  }
+}
+
 TEST(MeshCoarsening, FlatInterfacesCoarsenCurvedOnesStay) {
   // A plane (flat) and a small ball (curvature 1/0.12 >> bound).
   Complex c = buildLatticeComplex(unitBox(), 1.0 / 16, [](const Vec3& p) {

@@ -107,7 +107,8 @@ void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& bu
 }
 
 std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Vertex>& vertices,
-                                  const std::function<bool(Vertex, BlockGuard&)>& visit) {
+                                  const std::function<bool(Vertex, BlockGuard&)>& visit,
+                                  const std::function<void()>& afterGrid) {
   std::vector<Vertex> pending = vertices;
   BlockPartition partition;
   std::vector<std::vector<Vertex>> lists, left;
@@ -132,6 +133,7 @@ std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Ver
     pending.clear();
     for (int b : busy) pending.insert(pending.end(), left[b].begin(), left[b].end());
     std::sort(pending.begin(), pending.end());
+    if (afterGrid) afterGrid();
   }
   return pending;
 }

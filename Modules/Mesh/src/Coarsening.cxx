@@ -89,12 +89,14 @@ CoarseningStats coarsen(Complex& c, const CoarseningParameters& p, CoarseningMem
       internal += one.internalCollapses;
       interface += one.interfaceCollapses;
       return handled;
-    });
+    }, p.alive);
     s.internalCollapses = internal;
     s.interfaceCollapses = interface;
   }
-  for (Vertex v : order)
-    if (c.isAlive(v)) sweep.at(c, v, s, nullptr);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (c.isAlive(order[k])) sweep.at(c, order[k], s, nullptr);
+    if (p.alive && (k + 1) % 65536 == 0) p.alive();
+  }
   return s;
 }
 

@@ -114,6 +114,7 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   // The refinement stopped at the largest mesh that fits: the whole one does not.
   if (stats.overBudget) budget.refuseGrowth(static_cast<double>(c.tetCount()), ip.edgeLength, "the initial mesh");
   c.setAllLabels(initialLabels(c));
+  if (progress) progress(0.0, IterationReport{});
   c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   return c;
 }
@@ -253,6 +254,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       t0 = Clock::now();
       CoarseningParameters cp = p.coarsening;
       cp.maxMeanCurvature = p.coarsening.maxMeanCurvature / s0;
+      cp.alive = [&] { report(reported); };  // a cancel is heard after the sweep
       const CoarseningStats cs = coarsen(c, cp, &coarseningMemory);
       r.stats.internalCollapses += cs.internalCollapses;
       r.stats.interfaceCollapses += cs.interfaceCollapses;
@@ -282,6 +284,10 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       lastMove.swap(m2);
       wasInterface.swap(w2);
       r.stats.secondsMesh += since(t0);
+      if (!alive()) {
+        r.stats.iterations = it;
+        break;
+      }
     }
 
     // Labels and means for the next iteration, and the energy.
@@ -513,6 +519,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
       const FloatVolume gaussian = oneVoxelGaussian(rescaled);
       std::vector<double> gaussianThresholds;
       gaussianClasses = classify(gaussian, histogramInside(gaussian, excluded), gaussianThresholds);
+      if (progress) progress(0.0, IterationReport{});
     }
     for (std::size_t i = 0; i < excluded.size(); ++i)
       if (excluded[i]) gaussianClasses[i] = 255;  // no class: not measured

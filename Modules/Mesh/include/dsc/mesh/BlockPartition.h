@@ -135,8 +135,10 @@ inline void fillBlockArena(Complex& c, Complex::Arena& arena, std::size_t work) 
 // on the thread of its block, if it is inside its block, for the grids of blocks of
 // side `side` (kBlockGridShifts); visit returns false, having changed nothing, to leave v
 // to a later grid. Returns the vertices no grid took, in their order, for the caller
-// to visit on its own thread. Visits may collapse but not create elements.
+// to visit on its own thread. Visits may collapse but not create elements. afterGrid
+// (optional) is called on this thread after each grid, for signs of life.
 std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Vertex>& vertices,
-                                  const std::function<bool(Vertex, BlockGuard&)>& visit);
+                                  const std::function<bool(Vertex, BlockGuard&)>& visit,
+                                  const std::function<void()>& afterGrid = {});
 
 }  // namespace dsc

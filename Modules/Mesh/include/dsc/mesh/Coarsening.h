@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dsc/mesh/BlockPartition.h"
@@ -28,6 +29,9 @@ struct CoarseningParameters {
   // depends on these, not on the thread count.
   double blockSide = kDefaultBlockSide;
   std::size_t minBlockVertices = kMinBlockWork;
+  // Called after each grid of blocks and every 65,536 vertices of the rest, for signs of
+  // life on a large mesh; empty: not called.
+  std::function<void()> alive;
 };
 
 struct CoarseningStats {
