@@ -182,10 +182,15 @@ TEST(VoxelClasses, AUniformBoxHoldsOnlyThatClassAtEverySample) {
   EXPECT_EQ(classes.uniformIn(Vec3(0, 0, 27), Vec3(2, 2, 28)), 0);
 }
 
+// The first classification of the initial-complex tests: a ball of radius 11 in a box of
+// 48 voxels.
+const Vec3 kSphereCentre(20, 24, 26);
+Box sphereBox() { return Box{Vec3::Constant(-0.5), Vec3::Constant(47.5)}; }
+int classAt(const Vec3& p) { return (p - kSphereCentre).norm() < 11.0 ? 1 : 0; }
+
 TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
-  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
-  const Vec3 centre(20, 24, 26);
-  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  const Box box = sphereBox();
+  const Vec3& centre = kSphereCentre;
   InitialMeshParameters ip;
   ip.edgeLength = 3.0;
   ip.coarseLevels = 2;
@@ -216,9 +221,7 @@ TEST(InitialComplex, FineNearTheClassBoundaryCoarseElsewhereAndValid) {
 // The refinement stops at its tetrahedron bound (and says so); the lattice count is the
 // coarse lattice's.
 TEST(InitialComplex, RefinementStopsAtItsTetrahedronBound) {
-  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
-  const Vec3 centre(20, 24, 26);
-  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  const Box box = sphereBox();
   InitialMeshParameters ip;
   ip.edgeLength = 1.5;
   ip.coarseLevels = 2;
@@ -236,9 +239,7 @@ TEST(InitialComplex, RefinementStopsAtItsTetrahedronBound) {
 // The refinement shows signs of life after every round and every aliveSplits
 // bisections, and a false from the caller stops it with a valid complex.
 TEST(InitialComplex, RefinementCallsAliveAndStopsWhenTold) {
-  const Box box{Vec3::Constant(-0.5), Vec3::Constant(47.5)};
-  const Vec3 centre(20, 24, 26);
-  auto classAt = [&](const Vec3& p) { return (p - centre).norm() < 11.0 ? 1 : 0; };
+  const Box box = sphereBox();
   InitialMeshParameters ip;
   ip.edgeLength = 1.5;
   ip.coarseLevels = 2;
@@ -290,21 +291,17 @@ TEST(Segmentation, AMeshBeyondTheMemoryLimitIsRefused) {
   const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.01, 32));
   SegmentationParameters sp;
   sp.edgeLength = 1.0;
-  sp.memoryLimitMB = 101.0;  // the fixed part and the voxels fit, the lattice does not
-  try {
-    segmentIntensity(ph.image, sp);
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("would need about"), std::string::npos) << e.what();
-  }
-  // A limit that holds the lattice but not its refinement near the interfaces.
-  sp.memoryLimitMB = 105.0;
-  try {
-    segmentIntensity(ph.image, sp);
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("its refinement stopped at"), std::string::npos) << e.what();
-  }
+  auto refusedWith = [&](double limitMB, const std::string& words) {
+    sp.memoryLimitMB = limitMB;
+    try {
+      segmentIntensity(ph.image, sp);
+      ADD_FAILURE() << "no error under " << limitMB << " MB";
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refusedWith(101.0, "the initial lattice would need about");  // the start fits, the lattice does not
+  refusedWith(105.0, "its refinement stopped at");  // the lattice fits, its refinement does not
   // Under a limit that holds it, the run reports its estimate, which the limit bounds.
   sp.edgeLength = 0.0;
   sp.memoryLimitMB = 300.0;
