@@ -250,10 +250,10 @@ TEST(InitialComplex, RefinementCallsAliveAndStopsWhenTold) {
   const Complex whole = buildInitialComplex(box, ip, classAt, {}, &all);
   EXPECT_FALSE(all.cancelled);
   ASSERT_GT(all.splits, 4 * ip.aliveSplits);
-  EXPECT_EQ(calls, all.rounds + all.splits / ip.aliveSplits);
-  // The first round ends before the 100th bisection (a call, true), the second call
-  // comes at that bisection, within the second round, and says stop.
-  long allowed = 2;
+  EXPECT_EQ(calls, 1 + all.rounds + all.splits / ip.aliveSplits);  // the lattice, then the rounds
+  // The lattice (a call, true), the first round, which ends before the 100th bisection
+  // (true), then that bisection, within the second round, which says stop.
+  long allowed = 3;
   ip.alive = [&] { return --allowed > 0; };
   InitialMeshStats stopped;
   const Complex cut = buildInitialComplex(box, ip, classAt, {}, &stopped);

@@ -76,31 +76,39 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
   c.setEdgeLength(p.edgeLength);  // repair thresholds refer to the fine edge
   InitialMeshStats s;
   s.latticeTetrahedra = c.tetCount();
+  if (p.alive && !p.alive()) s.cancelled = true;  // a large lattice takes seconds
 
   // Edges up to 1.8 L are fine: the Kuhn lattice of edge L has diagonals of sqrt(3) L.
   const double limit2 = 3.24 * p.edgeLength * p.edgeLength;
   std::vector<Tet> candidates, next, star;
   for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
   std::vector<std::pair<Index, Index>> edges, split;
-  while (!candidates.empty() && s.rounds < 4 * (p.coarseLevels + 2)) {
+  while (!candidates.empty() && !s.cancelled && s.rounds < 4 * (p.coarseLevels + 2)) {
     if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
       s.overBudget = true;
       break;
     }
     ++s.rounds;
-    // Which candidates to bisect, on all threads (the tests only read), then their edges
-    // in candidate order.
+    // Which candidates to bisect, on all threads (the tests only read), in chunks with
+    // signs of life between them (a large lattice's first round tests millions), then
+    // their edges in candidate order.
     split.assign(candidates.size(), {kNoIndex, kNoIndex});
-    parallelFor(candidates.size(), 256, [&](std::size_t begin, std::size_t end) {
-      static thread_local std::vector<Vec3> pts;
-      static thread_local std::vector<int> counts;
-      for (std::size_t k = begin; k < end; ++k) {
-        const Tet t = candidates[k];
-        if (!c.isAlive(t)) continue;
-        const auto e = longestEdge(c, t);
-        if (e.second > limit2 && isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
-      }
-    });
+    constexpr std::size_t kTestChunk = std::size_t{1} << 20;
+    for (std::size_t first = 0; first < candidates.size() && !s.cancelled; first += kTestChunk) {
+      const std::size_t last = std::min(candidates.size(), first + kTestChunk);
+      parallelFor(last - first, 256, [&](std::size_t begin, std::size_t end) {
+        static thread_local std::vector<Vec3> pts;
+        static thread_local std::vector<int> counts;
+        for (std::size_t k = first + begin; k < first + end; ++k) {
+          const Tet t = candidates[k];
+          if (!c.isAlive(t)) continue;
+          const auto e = longestEdge(c, t);
+          if (e.second > limit2 && isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
+        }
+      });
+      if (last < candidates.size() && p.alive && !p.alive()) s.cancelled = true;
+    }
+    if (s.cancelled) break;
     edges.clear();
     for (const auto& e : split)
       if (e.first != kNoIndex) edges.push_back(e);

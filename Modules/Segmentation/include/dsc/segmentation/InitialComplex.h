@@ -21,9 +21,10 @@ struct InitialMeshParameters {
   // The refinement stops once the complex holds this many tetrahedra (0 = no bound);
   // InitialMeshStats::overBudget then says so.
   std::uint64_t maxTetrahedra = 0;
-  // Called after each round of bisections and after every aliveSplits bisections, so
-  // that a caller can show signs of life; false stops the refinement
-  // (InitialMeshStats::cancelled). Empty: not called.
+  // Called once the lattice is built, between chunks of a round's tests, after each
+  // round of bisections and after every aliveSplits bisections, so that a caller can show
+  // signs of life; false stops the refinement (InitialMeshStats::cancelled). Empty: not
+  // called.
   std::function<bool()> alive;
   long aliveSplits = 1 << 14;
 };
