@@ -10,9 +10,7 @@
 
 namespace dsc {
 
-namespace {
-
-MemoryBudget withLimit(double limitMB, std::uint64_t voxels) {
+MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) {
   if (!inRange(ranges::memoryLimitMB, limitMB))
     throw ParameterError("memory limit must be in " + rangeText(ranges::memoryLimitMB) + " (0 = what is available)");
   MemoryBudget b;
@@ -25,17 +23,12 @@ MemoryBudget withLimit(double limitMB, std::uint64_t voxels) {
   return b;
 }
 
-}  // namespace
-
-MemoryBudget MemoryBudget::forRun(double limitMB, std::uint64_t voxels) { return withLimit(limitMB, voxels); }
-
 MemoryBudget MemoryBudget::forProbabilityRun(double limitMB, std::uint64_t voxels, int maps) {
-  MemoryBudget b = withLimit(limitMB, voxels);
-  // The maps, the arg-max classes and the voxel labels, per voxel.
+  MemoryBudget b = forRun(limitMB, voxels);
+  // The maps, the arg-max classes and the voxel labels, per voxel; the mesh costs as in
+  // the intensity model.
   const double held = 4.0 * std::max(maps, 1) + 3.0;
-  b.start = {held, 0.0};
-  b.initialMesh = {held, b.initialMesh.bytesPerTetrahedron};
-  b.iterations = {held, b.iterations.bytesPerTetrahedron};
+  b.start.bytesPerVoxel = b.initialMesh.bytesPerVoxel = b.iterations.bytesPerVoxel = held;
   return b;
 }
 
@@ -50,11 +43,10 @@ const MemoryStageCost& MemoryBudget::cost(MemoryStage stage) const {
 
 std::uint64_t MemoryBudget::maxTetrahedra() const {
   if (limitBytes == 0) return 0;
-  double most = -1.0;
-  for (MemoryStage stage : {MemoryStage::InitialMesh, MemoryStage::Iterations}) {
-    const double room = (static_cast<double>(limitBytes) - peakBytes(stage, 0.0)) / cost(stage).bytesPerTetrahedron;
-    most = most < 0.0 ? room : std::min(most, room);
-  }
+  auto room = [&](MemoryStage stage) {
+    return (static_cast<double>(limitBytes) - peakBytes(stage, 0.0)) / cost(stage).bytesPerTetrahedron;
+  };
+  const double most = std::min(room(MemoryStage::InitialMesh), room(MemoryStage::Iterations));
   return most >= 1.0 ? static_cast<std::uint64_t>(most) : 1;
 }
 

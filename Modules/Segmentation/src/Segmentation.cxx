@@ -89,6 +89,10 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
   return L;
 }
 
+// A sign of life during the set-up (progress 0, no iteration yet); false when the caller
+// asks to stop.
+bool setUpAlive(const ProgressCallback& progress) { return !progress || progress(0.0, IterationReport{}); }
+
 // The first complex of both models: the lattice, fine where the first classification
 // (classAt, classes) is not uniform, labelled by `initialLabels`.
 Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, const MemoryBudget& budget,
@@ -107,14 +111,14 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   ip.maxTetrahedra = budget.maxTetrahedra();
   // Signs of life at 0 while the mesh is refined; a cancel stops the refinement, and the
   // run, which asks again first, ends there.
-  if (progress) ip.alive = [&] { return progress(0.0, IterationReport{}); };
+  if (progress) ip.alive = [&] { return setUpAlive(progress); };
   InitialMeshStats stats;
   Complex c = buildInitialComplex(
       grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
   // The refinement stopped at the largest mesh that fits: the whole one does not.
   if (stats.overBudget) budget.refuseGrowth(static_cast<double>(c.tetCount()), ip.edgeLength, "the initial mesh");
   c.setAllLabels(initialLabels(c));
-  if (progress) progress(0.0, IterationReport{});
+  setUpAlive(progress);
   c.compact(Complex::Order::Spatial);  // the refinement appended its tetrahedra at the end
   return c;
 }
@@ -235,20 +239,20 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       break;
     }
 
-    // Signs of life between the iteration's passes; the caller may stop at each.
+    // Signs of life between the iteration's passes; the caller may stop at each (this
+    // iteration then counts).
     auto alive = [&] {
-      if (!report(reported)) r.stats.aborted = true;
-      return !r.stats.aborted;
+      if (report(reported)) return true;
+      r.stats.aborted = true;
+      r.stats.iterations = it;
+      return false;
     };
     // Relabelling.
     if (p.relabelInterval > 0 && it % p.relabelInterval == 0) {
       t0 = Clock::now();
       r.stats.relabelled += relabelTets(c, data, rp);
       r.stats.secondsRelabel += since(t0);
-      if (!alive()) {
-        r.stats.iterations = it;
-        break;
-      }
+      if (!alive()) break;
     }
     if (p.coarseningInterval > 0 && it % p.coarseningInterval == 0) {
       t0 = Clock::now();
@@ -260,10 +264,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       r.stats.interfaceCollapses += cs.interfaceCollapses;
       r.stats.secondsCoarsening += since(t0);
       r.stats.secondsMesh += since(t0);
-      if (!alive()) {
-        r.stats.iterations = it;
-        break;
-      }
+      if (!alive()) break;
     }
     if (it % 10 == 0) {
       t0 = Clock::now();
@@ -284,10 +285,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       lastMove.swap(m2);
       wasInterface.swap(w2);
       r.stats.secondsMesh += since(t0);
-      if (!alive()) {
-        r.stats.iterations = it;
-        break;
-      }
+      if (!alive()) break;
     }
 
     // Labels and means for the next iteration, and the energy.
@@ -462,7 +460,7 @@ FloatVolume startImage(const FloatVolume& rescaled, const SegmentationParameters
                        const ProgressCallback& progress = {}) {
   if (p.startSmoothing != StartSmoothing::EdgePreserving) return oneVoxelGaussian(rescaled);
   DiffusionParameters dp = p.startDiffusion;
-  if (progress) dp.afterStep = [&] { progress(0.0, IterationReport{}); };
+  if (progress) dp.afterStep = [&] { setUpAlive(progress); };
   return edgePreservingDiffusion(rescaled, dp);
 }
 
@@ -485,13 +483,13 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   const long excludedCount = fillExcludedVoxels(rescaled, excluded);
   if (excludedCount == 0) excluded.clear();
   std::optional<FloatVolume> smoothed = startImage(rescaled, p, progress);
-  if (progress) progress(0.0, IterationReport{});
+  setUpAlive(progress);
   // One histogram of the smoothed image serves the phase count and the thresholds.
   const IntensityHistogram startHistogram = histogramInside(*smoothed, excluded);
   PhaseCountChoice choice;
   if (p.phases == kAutoPhases) {
     choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p), [&] {
-      if (progress) progress(0.0, IterationReport{});
+      setUpAlive(progress);
     });
     p.phases = choice.phases;
   }
@@ -506,7 +504,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   };
   std::vector<double> thresholds;
   std::vector<std::uint8_t> voxelClass = classify(*smoothed, startHistogram, thresholds);
-  if (progress) progress(0.0, IterationReport{});
+  setUpAlive(progress);
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
   // the edge rule) were calibrated on: the start's own classes when it is that smoothing.
@@ -519,13 +517,13 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
       const FloatVolume gaussian = oneVoxelGaussian(rescaled);
       std::vector<double> gaussianThresholds;
       gaussianClasses = classify(gaussian, histogramInside(gaussian, excluded), gaussianThresholds);
-      if (progress) progress(0.0, IterationReport{});
+      setUpAlive(progress);
     }
     for (std::size_t i = 0; i < excluded.size(); ++i)
       if (excluded[i]) gaussianClasses[i] = 255;  // no class: not measured
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
-  if (progress) progress(0.0, IterationReport{});
+  setUpAlive(progress);
   auto classOf = [&](double value) { return thresholdClass(thresholds, value); };
 
   // The defaults the image decides: its sampling and the edge length.
