@@ -1,7 +1,12 @@
 // The complex itself: lattice construction, adjacency queries, flags, compaction.
+#include <algorithm>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "MeshTestUtilities.h"
+#include "dsc/mesh/EdgeCollapse.h"
+#include "dsc/mesh/EdgeSplit.h"
 #include "dsc/mesh/Measures.h"
 
 namespace dsc::test {
@@ -133,6 +138,62 @@ TEST(MeshComplex, SpatialCompactionIsAPermutationAlongTheMortonCurve) {
     sumStepBefore += (before.position(Vertex(v)) - before.position(Vertex(v - 1))).norm();
   }
   EXPECT_LT(sumStep, sumStepBefore);
+}
+
+// Every alive vertex's star, as the thread remembers it, is what a fresh walk gives, in
+// the same order, and exactly the tetrahedra that contain the vertex.
+void expectStarsCurrent(const Complex& c, const std::string& after) {
+  std::vector<std::vector<Tet>> containing(static_cast<std::size_t>(c.vertexCapacity()));
+  for (Index t = 0; t < c.tetCapacity(); ++t)
+    if (c.isAlive(Tet(t)))
+      for (Index v : c.tetVertices(Tet(t))) containing[static_cast<std::size_t>(v)].push_back(Tet(t));
+  std::vector<Tet> remembered, walked;
+  for (Index v = 0; v < c.vertexCapacity(); ++v) {
+    if (!c.isAlive(Vertex(v))) continue;
+    c.star(Vertex(v), remembered);
+    c.walkStar(Vertex(v), walked);
+    ASSERT_EQ(remembered, walked) << after << ": vertex " << v;
+    std::sort(walked.begin(), walked.end());
+    ASSERT_EQ(walked, containing[static_cast<std::size_t>(v)]) << after << ": vertex " << v;
+  }
+}
+
+// The stars a thread remembers follow splits, collapses, moves and compaction, and a copy
+// keeps stars of its own.
+TEST(MeshComplex, RememberedStarsFollowEveryChange) {
+  Complex c = makeComplex(0.2, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
+  expectStarsCurrent(c, "construction");
+  expectStarsCurrent(c, "asking again");
+  auto splitSome = [](Complex& m, Index first) {
+    int splits = 0;
+    for (Index t = first; t < first + 40 && t < m.tetCapacity(); ++t) {
+      if (!m.isAlive(Tet(t))) continue;
+      const auto v = m.tetVertices(Tet(t));
+      splits += splitEdge(m, Vertex(v[0]), Vertex(v[1])).isValid();
+    }
+    return splits;
+  };
+  EXPECT_GT(splitSome(c, 0), 0);
+  expectStarsCurrent(c, "splits");
+  int collapses = 0;
+  for (Index t = 100; t < 200; t += 3) {
+    if (!c.isAlive(Tet(t))) continue;
+    const auto v = c.tetVertices(Tet(t));
+    collapses += collapseEdgeBest(c, Vertex(v[0]), Vertex(v[1]), CollapseParameters{}).isValid();
+  }
+  EXPECT_GT(collapses, 0);
+  expectStarsCurrent(c, "collapses");
+  const Vertex moved = c.tetVertex(Tet(300), 0);
+  c.setPosition(moved, c.position(moved));
+  expectStarsCurrent(c, "a move");
+  const Complex copy = c;
+  c.compact(Complex::Order::Spatial);
+  expectStarsCurrent(c, "compaction");
+  expectStarsCurrent(copy, "the copy");
+  EXPECT_GT(splitSome(c, 0), 0);
+  expectStarsCurrent(copy, "the copy after the original changed");
+  expectStarsCurrent(c, "splits after compaction");
+  EXPECT_TRUE(isValid(c));
 }
 
 TEST(MeshComplex, AFailedImprovementStandsUntilItsStarsChange) {

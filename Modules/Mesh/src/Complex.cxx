@@ -1,6 +1,7 @@
 #include "dsc/mesh/Complex.h"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <numeric>
 #include <type_traits>
@@ -131,6 +132,7 @@ std::uint8_t Complex::boxMaskOf(const Vec3& p) const {
 
 void Complex::buildAdjacency() {
   if (tv_.size() >= (std::size_t{1} << 30)) throw ParameterError("Complex: more than 2^30 tetrahedra");
+  layout_.renew();
   if (!matchFaces(tv_, pos_.size(), &talive_, tn_))
     throw InternalError("Complex: a face is shared by more than two tetrahedra");
   for (Index t = 0; t < tetCapacity(); ++t)
@@ -210,7 +212,31 @@ Vec3 Complex::barycentre(Tet t) const {
   return 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]);
 }
 
+std::uint64_t Complex::LayoutStamp::fresh() {
+  static std::atomic<std::uint64_t> last{0};
+  return last.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
 namespace {
+
+constexpr std::size_t kSmallStar = 48;  // stars up to this size are walked on the stack and remembered
+
+// The stars this thread computed last, one per slot of a table indexed by the vertex: the
+// repairs ask for the same few stars again and again between changes. A star is valid
+// while its vertex's version (bumped by every change of the star) and the complex's
+// layout stamp are those it was computed at, and it then equals what the walk gives, in
+// the same order.
+struct StarMemo {
+  static constexpr std::size_t kSlots = 8192;  // 1.8 MB per thread
+  struct Slot {
+    std::uint64_t layout = 0, version = 0;
+    Index vertex = kNoIndex;
+    std::uint32_t size = 0;
+    Tet tets[kSmallStar];
+  };
+  std::vector<Slot> slots = std::vector<Slot>(kSlots);
+  Slot& at(Index v) { return slots[static_cast<std::size_t>(v) & (kSlots - 1)]; }
+};
 
 // The star of a vertex with more tetrahedra than Complex::star's stack table takes, by
 // a traversal that uses the thread's VisitedSet.
@@ -233,12 +259,30 @@ namespace {
 }  // namespace
 
 void Complex::star(Vertex v, std::vector<Tet>& out) const {
+  static thread_local StarMemo memo;
+  StarMemo::Slot& remembered = memo.at(v.idx());
+  const std::uint64_t version = vversion_[v.idx()];
+  if (remembered.vertex == v.idx() && remembered.version == version && remembered.layout == layout_.value() &&
+      vtet_[v.idx()] != kNoIndex) {
+    out.assign(remembered.tets, remembered.tets + remembered.size);
+    return;
+  }
+  walkStar(v, out);
+  if (out.empty() || out.size() > kSmallStar) return;
+  remembered.layout = layout_.value();
+  remembered.version = version;
+  remembered.vertex = v.idx();
+  remembered.size = static_cast<std::uint32_t>(out.size());
+  std::copy(out.begin(), out.end(), remembered.tets);
+}
+
+void Complex::walkStar(Vertex v, std::vector<Tet>& out) const {
   out.clear();
   const Index seed = vtet_[v.idx()];
   if (seed == kNoIndex) return;
-  // Most stars have fewer than kSmall tetrahedra: a table on the stack holds them
-  // (half full at most), and largeStar takes the others.
-  constexpr std::size_t kSmall = 48, kSlots = 128;
+  // Most stars have at most kSmallStar tetrahedra: a table on the stack holds them (half
+  // full at most), and largeStar takes the others.
+  constexpr std::size_t kSlots = 128;
   Index table[kSlots];
   std::fill(table, table + kSlots, kNoIndex);
   out.push_back(Tet(seed));
@@ -254,7 +298,7 @@ void Complex::star(Vertex v, std::vector<Tet>& out) const {
       std::size_t h = (indexHash(n) >> 9) & (kSlots - 1);
       while (table[h] != kNoIndex && table[h] != n) h = (h + 1) & (kSlots - 1);
       if (table[h] == n) continue;
-      if (out.size() == kSmall) return largeStar(v.idx(), seed, tv_, tn_, out);
+      if (out.size() == kSmallStar) return largeStar(v.idx(), seed, tv_, tn_, out);
       table[h] = n;
       out.push_back(Tet(n));
     }
@@ -649,6 +693,7 @@ void assignOrder(std::vector<Index>& map, const std::vector<std::pair<std::uint3
 }  // namespace
 
 std::vector<Index> Complex::compact(Order order) {
+  layout_.renew();
   std::vector<Index> vmap(pos_.size(), kNoIndex), tmap(tv_.size(), kNoIndex);
   std::vector<std::pair<std::uint32_t, Index>> keyed;
   keyed.reserve(std::max(pos_.size(), tv_.size()));

@@ -98,7 +98,7 @@ ValidationReport validateComplex(const Complex& c, const ValidationParameters& p
     fail("volume sum " + std::to_string(r.volumeSum) + " differs from box volume " +
          std::to_string(boxVolume));
 
-  std::vector<Tet> star;
+  std::vector<Tet> star, remembered;
   for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
     const Vertex v(vi);
     if (!c.isAlive(v)) continue;
@@ -113,10 +113,13 @@ ValidationReport validateComplex(const Complex& c, const ValidationParameters& p
       continue;
     }
     // The star must be one face-connected piece (a ball or half-ball), not a pinch.
-    c.star(v, star);
+    c.walkStar(v, star);
     if (static_cast<int>(star.size()) != used[vi])
       fail(name + ": star not connected (" + std::to_string(star.size()) + " of " +
            std::to_string(used[vi]) + " tetrahedra reachable)");
+    // What this thread remembers of the star must be what the walk gives.
+    c.star(v, remembered);
+    if (remembered != star) fail(name + ": the remembered star differs from its walk");
     const Vec3& x = c.position(v);
     if (((x - box.lo).array() < -tol).any() || ((x - box.hi).array() > tol).any())
       fail(name + ": outside the box");

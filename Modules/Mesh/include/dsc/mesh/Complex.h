@@ -156,8 +156,13 @@ class Complex {
   }
 
   // --- adjacency queries; results go into caller-owned vectors (cleared first) ---
-  // Tetrahedra containing v. O(|star(v)|).
+  // Tetrahedra containing v. O(|star(v)|). Each thread remembers the stars it walked
+  // last and returns one again, in the same order, while v's version is unchanged: the
+  // repairs ask for the same stars many times between two changes.
   void star(Vertex v, std::vector<Tet>& out) const;
+  // The same, walked from v's incident tetrahedron without the thread's memory (the
+  // validator checks one against the other).
+  void walkStar(Vertex v, std::vector<Tet>& out) const;
   // Vertices joined to v by an edge. O(|star(v)|).
   void adjacentVertices(Vertex v, std::vector<Vertex>& out) const;
   // Both of the above in one traversal.
@@ -262,8 +267,28 @@ class Complex {
     std::atomic<std::uint64_t> value_{0};
   };
 
+  // Names this complex's numbering for the stars each thread remembers (Complex.cxx): a
+  // fresh value for every complex and copy and after every rebuild or renumbering, since
+  // the vertex versions alone repeat across copies and compactions.
+  class LayoutStamp {
+   public:
+    LayoutStamp() : value_(fresh()) {}
+    LayoutStamp(const LayoutStamp&) : value_(fresh()) {}
+    LayoutStamp& operator=(const LayoutStamp&) {
+      value_ = fresh();
+      return *this;
+    }
+    void renew() { value_ = fresh(); }
+    std::uint64_t value() const { return value_; }
+
+   private:
+    static std::uint64_t fresh();
+    std::uint64_t value_;
+  };
+
   Box box_;
   double edgeLength_ = 1.0;
+  LayoutStamp layout_;
 
   std::vector<Vec3> pos_;
   std::vector<Index> vtet_;
