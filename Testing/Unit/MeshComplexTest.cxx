@@ -158,8 +158,8 @@ void expectStarsCurrent(const Complex& c, const std::string& after) {
   }
 }
 
-// The stars a thread remembers follow splits, collapses, moves and compaction, and a copy
-// keeps stars of its own.
+// The stars a thread remembers follow splits, collapses, moves, relabelling and
+// compaction, and a copy keeps stars of its own.
 TEST(MeshComplex, RememberedStarsFollowEveryChange) {
   Complex c = makeComplex(0.2, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
   expectStarsCurrent(c, "construction");
@@ -186,6 +186,8 @@ TEST(MeshComplex, RememberedStarsFollowEveryChange) {
   const Vertex moved = c.tetVertex(Tet(300), 0);
   c.setPosition(moved, c.position(moved));
   expectStarsCurrent(c, "a move");
+  c.setLabel(Tet(300), c.label(Tet(300)) == 0 ? 1 : 0);
+  expectStarsCurrent(c, "a relabelling");
   const Complex copy = c;
   c.compact(Complex::Order::Spatial);
   expectStarsCurrent(c, "compaction");

@@ -162,7 +162,9 @@ void Complex::setLabel(Tet t, Label l) {
   tlabel_[t.idx()] = l;
   for (Index v : tv_[t.idx()]) {
     updateVertexFlags(Vertex(v));
+    const std::uint64_t before = vversion_[v];
     vversion_[v] = version_.next();
+    keepRememberedStar(Vertex(v), before);  // a label changes no tetrahedron
   }
 }
 
@@ -256,11 +258,21 @@ struct StarMemo {
   }
 }
 
+StarMemo& threadStarMemo() {
+  static thread_local StarMemo memo;
+  return memo;
+}
+
 }  // namespace
 
+void Complex::keepRememberedStar(Vertex v, std::uint64_t before) const {
+  StarMemo::Slot& remembered = threadStarMemo().at(v.idx());
+  if (remembered.vertex == v.idx() && remembered.version == before && remembered.layout == layout_.value())
+    remembered.version = vversion_[v.idx()];
+}
+
 void Complex::star(Vertex v, std::vector<Tet>& out) const {
-  static thread_local StarMemo memo;
-  StarMemo::Slot& remembered = memo.at(v.idx());
+  StarMemo::Slot& remembered = threadStarMemo().at(v.idx());
   const std::uint64_t version = vversion_[v.idx()];
   if (remembered.vertex == v.idx() && remembered.version == version && remembered.layout == layout_.value() &&
       vtet_[v.idx()] != kNoIndex) {

@@ -88,10 +88,13 @@ class Complex {
   // The target length L that scale-free thresholds refer to (> 0).
   void setEdgeLength(double L);
   const Vec3& position(Vertex v) const { return pos_[v.idx()]; }
-  // Moves a vertex; its box mask stays (motion is constrained to its box planes).
+  // Moves a vertex; its box mask stays (motion is constrained to its box planes). The
+  // star this thread remembers for v stays valid: a move changes no tetrahedron.
   void setPosition(Vertex v, const Vec3& p) {
     pos_[v.idx()] = p;
+    const std::uint64_t before = vversion_[v.idx()];
     vversion_[v.idx()] = version_.next();
+    keepRememberedStar(v, before);
   }
   // Moves a vertex anywhere in the box and recomputes its box mask (used by collapses).
   void relocate(Vertex v, const Vec3& p) {
@@ -245,6 +248,9 @@ class Complex {
   std::uint8_t boxMaskOf(const Vec3& p) const;
 
  private:
+  // The star this thread remembers for v at version `before`, if any, now holds for
+  // v's current version.
+  void keepRememberedStar(Vertex v, std::uint64_t before) const;
   Index allocTet();
   void freeTet(Index t);
   // Capacity for n elements in every array of the kind, grown by at least a quarter.
