@@ -223,11 +223,12 @@ namespace {
 
 constexpr std::size_t kSmallStar = 48;  // stars up to this size are walked on the stack and remembered
 
-// The stars this thread computed last, one per slot of a table indexed by the vertex: the
+// The stars this thread walked last, one per slot of a table indexed by the vertex: the
 // repairs ask for the same few stars again and again between changes. A star is valid
 // while its vertex's version (bumped by every change of the star) and the complex's
-// layout stamp are those it was computed at, and it then equals what the walk gives, in
-// the same order.
+// layout stamp are those it was walked at, and it then equals what the walk gives, in
+// the same order. A move or a relabelling bumps the version but changes no tetrahedron:
+// keepRememberedStar carries the star over.
 struct StarMemo {
   static constexpr std::size_t kSlots = 8192;  // 1.8 MB per thread
   struct Slot {
