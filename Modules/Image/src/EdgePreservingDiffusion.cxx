@@ -31,17 +31,21 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
   // summed per z slice and then in slice order: the same for any thread count.
   std::vector<double> sliceSum(nz, 0.0), sliceCount(nz, 0.0);
   parallelFor(nz, 1, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k)
+    for (std::size_t k = k0; k < k1; ++k) {
+      double sum = 0.0, count = 0.0;  // in registers: the sums of the slice, in its order
       for (std::size_t j = 0; j < ny; ++j)
         for (std::size_t i = 0; i < nx; ++i) {
           const std::size_t v = i + nx * (j + ny * k);
           const std::size_t at[3] = {i, j, k};
           for (int a = 0; a < 3; ++a) {
             if (at[a] + 1 >= extent[a]) continue;
-            sliceSum[k] += std::abs(volume.voxels[v + stride[a]] - volume.voxels[v]) / h[a];
-            sliceCount[k] += 1.0;
+            sum += std::abs(volume.voxels[v + stride[a]] - volume.voxels[v]) / h[a];
+            count += 1.0;
           }
         }
+      sliceSum[k] = sum;
+      sliceCount[k] = count;
+    }
   });
   double sum = 0.0, count = 0.0;
   for (std::size_t k = 0; k < nz; ++k) {
@@ -53,31 +57,54 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
   const double invK2 = 1.0 / (K * K);
   const double dt = p.timeStep * hMin * hMin;
 
+  const double w[3] = {1.0 / (h[0] * h[0]), 1.0 / (h[1] * h[1]), 1.0 / (h[2] * h[2])};
+  // The flux from a neighbour that differs by d along axis a.
+  auto flux = [&](double d, int a) {
+    const double g = d / h[a];
+    return w[a] * d / (1.0 + g * g * invK2);
+  };
   std::vector<float> next(out.voxels.size());
   for (int it = 0; it < p.iterations; ++it) {
-    const std::vector<float>& u = out.voxels;
+    const float* u = out.voxels.data();
+    float* un = next.data();
     parallelFor(nz, 1, [&](std::size_t k0, std::size_t k1) {
       for (std::size_t k = k0; k < k1; ++k)
-        for (std::size_t j = 0; j < ny; ++j)
-          for (std::size_t i = 0; i < nx; ++i) {
-            const std::size_t v = i + nx * (j + ny * k);
+        for (std::size_t j = 0; j < ny; ++j) {
+          const std::size_t row = nx * (j + ny * k);
+          // Zero flux across the border (the edge voxel mirrored).
+          auto atBorder = [&](std::size_t i) {
+            const std::size_t v = row + i;
             const std::size_t at[3] = {i, j, k};
             const double c = u[v];
-            double flux = 0.0;
+            double f = 0.0;
             for (int a = 0; a < 3; ++a) {
-              const double w = 1.0 / (h[a] * h[a]);
-              // Zero flux across the border (the edge voxel mirrored).
-              if (at[a] > 0) {
-                const double d = u[v - stride[a]] - c, g = d / h[a];
-                flux += w * d / (1.0 + g * g * invK2);
-              }
-              if (at[a] + 1 < extent[a]) {
-                const double d = u[v + stride[a]] - c, g = d / h[a];
-                flux += w * d / (1.0 + g * g * invK2);
-              }
+              if (at[a] > 0) f += flux(u[v - stride[a]] - c, a);
+              if (at[a] + 1 < extent[a]) f += flux(u[v + stride[a]] - c, a);
             }
-            next[v] = static_cast<float>(c + dt * flux);
+            un[v] = static_cast<float>(c + dt * f);
+          };
+          if (j == 0 || j + 1 == ny || k == 0 || k + 1 == nz || nx < 3) {
+            for (std::size_t i = 0; i < nx; ++i) atBorder(i);
+            continue;
           }
+          atBorder(0);
+          // Away from the border: the same sum in the same order, without its tests.
+          const float* r = u + row;
+          const float *below = r - stride[1], *above = r + stride[1];
+          const float *back = r - stride[2], *front = r + stride[2];
+          for (std::size_t i = 1; i + 1 < nx; ++i) {
+            const double c = r[i];
+            double f = 0.0;
+            f += flux(r[i - 1] - c, 0);
+            f += flux(r[i + 1] - c, 0);
+            f += flux(below[i] - c, 1);
+            f += flux(above[i] - c, 1);
+            f += flux(back[i] - c, 2);
+            f += flux(front[i] - c, 2);
+            un[row + i] = static_cast<float>(c + dt * f);
+          }
+          atBorder(nx - 1);
+        }
     });
     out.voxels.swap(next);
     if (p.afterStep) p.afterStep();
