@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dsc/Error.h"
+#include "dsc/HugePages.h"
 #include "dsc/Parallel.h"
 
 namespace dsc {
@@ -17,7 +18,10 @@ void checkDiffusionParameters(const DiffusionParameters& p) {
 
 FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionParameters& p) {
   checkDiffusionParameters(p);
-  FloatVolume out = volume;
+  FloatVolume out;
+  out.geometry = volume.geometry;
+  resizeOnHugePages(out.voxels, volume.voxels.size());
+  std::copy(volume.voxels.begin(), volume.voxels.end(), out.voxels.begin());
   if (p.iterations == 0 || volume.voxels.empty()) return out;
   const auto& size = volume.geometry.size;
   const auto& h = volume.geometry.spacing;
@@ -63,7 +67,8 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
     const double g = d / h[a];
     return w[a] * d / (1.0 + g * g * invK2);
   };
-  std::vector<float> next(out.voxels.size());
+  std::vector<float> next;
+  resizeOnHugePages(next, out.voxels.size());
   for (int it = 0; it < p.iterations; ++it) {
     const float* u = out.voxels.data();
     float* un = next.data();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "dsc/HugePages.h"
 #include "dsc/Parallel.h"
 
 namespace dsc {
@@ -90,8 +91,8 @@ void convolveAxis(const std::vector<float>& in, std::vector<float>& out, const s
 
 void convolveSeparable(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
                        const std::array<int, 3>& size, const std::array<std::vector<double>, 3>& taps) {
-  out.resize(in.size());
-  tmp.resize(in.size());
+  resizeOnHugePages(out, in.size());
+  resizeOnHugePages(tmp, in.size());
   const auto used = [&](int axis) {
     return size[static_cast<std::size_t>(axis)] > 1 && !taps[static_cast<std::size_t>(axis)].empty();
   };

@@ -1,0 +1,29 @@
+#pragma once
+// Large arrays backed by the kernel's huge pages. The first touch of a fresh page costs a
+// page fault, on one thread, and a volume of 256^3 floats is 16,384 pages of 4 KB: asked
+// for before the first touch, transparent huge pages (Linux, "madvise" mode) make that
+// 32 faults of 2 MB. Elsewhere, or where the kernel declines, nothing changes.
+
+#include <cstddef>
+#include <vector>
+
+namespace dsc {
+
+// Advises the kernel to back [data, data + bytes) with huge pages; a no-op below a few
+// huge pages or where not supported.
+void adviseHugePages(void* data, std::size_t bytes);
+
+// v.resize(n), its storage advised for huge pages before the new elements are written.
+template <class T>
+void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T> fresh;
+    fresh.reserve(n);
+    adviseHugePages(fresh.data(), n * sizeof(T));
+    fresh.assign(v.begin(), v.end());
+    v.swap(fresh);
+  }
+  v.resize(n);
+}
+
+}  // namespace dsc
