@@ -28,6 +28,7 @@ target_link_libraries(dscseg_itk_for_tests INTERFACE ${ITK_LIBRARIES})
 
 dscseg_add_gtest(StagedOutputTest SOURCES StagedOutputTest.cxx LIBS dsccommon)
 dscseg_add_gtest(ParallelTest SOURCES ParallelTest.cxx LIBS dsccommon)
+dscseg_add_gtest(HugePagesTest SOURCES HugePagesTest.cxx LIBS dsccommon)
 dscseg_add_gtest(RunEstimateTest SOURCES RunEstimateTest.cxx LIBS dscsegmentation)
 dscseg_add_gtest(PhantomTest SOURCES PhantomTest.cxx LIBS dscphantom)
 dscseg_add_gtest(OrientationTest SOURCES OrientationTest.cxx LIBS dscorientation dscphantom)
