@@ -40,6 +40,62 @@ TEST(MeshOperations, SplitInteriorEdge) {
   EXPECT_TRUE(isValid(c));
 }
 
+// The halves of every tetrahedron around (a, b), made the general way: replaceTets
+// matches their faces.
+Vertex splitByFaceMatching(Complex& c, Vertex a, Vertex b) {
+  std::vector<Tet> ring;
+  std::vector<Vertex> rv;
+  if (!c.edgeRing(a, b, ring, rv)) return Vertex();
+  const Vertex m = c.addVertex(0.5 * (c.position(a) + c.position(b)));
+  std::vector<TetSpec> halves;
+  for (Tet r : ring)
+    for (int replaced : {c.localIndex(r, a), c.localIndex(r, b)}) {
+      TetSpec s{c.tetVertices(r), c.label(r)};
+      s.v[replaced] = m.idx();
+      halves.push_back(s);
+    }
+  c.replaceTets(ring, halves, nullptr, Complex::FlagUpdate::None);
+  c.updateVertexFlags(m);
+  return m;
+}
+
+TEST(MeshOperations, BisectionEqualsTheGeneralReplacement) {
+  // Edges of a labelled lattice split one after another, inside and on the box: the
+  // bisection's shortcut and replaceTets give the same complex, slot for slot.
+  Complex fast = lattice(0.25, [](const Vec3& x) { return Label(x[0] + 0.3 * x[1] > 0.55 ? 1 : 0); });
+  Complex general = fast;
+  std::mt19937 rng(5);
+  int splits = 0;
+  for (int round = 0; round < 300; ++round) {
+    const Tet t(static_cast<Index>(rng() % static_cast<unsigned>(fast.tetCapacity())));
+    if (!fast.isAlive(t)) continue;
+    const auto& tv = fast.tetVertices(t);
+    const int i = static_cast<int>(rng() % 4), j = (i + 1 + static_cast<int>(rng() % 3)) % 4;
+    const Vertex a(tv[i]), b(tv[j]);
+    // A quality bound keeps the complex valid; where it refuses, neither splits.
+    const Vertex m1 = splitEdge(fast, a, b, 0.5, 0.1);
+    if (!m1.isValid()) continue;
+    ASSERT_EQ(m1, splitByFaceMatching(general, a, b));
+    ++splits;
+  }
+  EXPECT_GT(splits, 100);
+  ASSERT_EQ(fast.tetCapacity(), general.tetCapacity());
+  ASSERT_EQ(fast.vertexCapacity(), general.vertexCapacity());
+  for (Index t = 0; t < fast.tetCapacity(); ++t) {
+    ASSERT_EQ(fast.isAlive(Tet(t)), general.isAlive(Tet(t)));
+    if (!fast.isAlive(Tet(t))) continue;
+    EXPECT_EQ(fast.tetVertices(Tet(t)), general.tetVertices(Tet(t))) << t;
+    EXPECT_EQ(fast.label(Tet(t)), general.label(Tet(t))) << t;
+    for (int f = 0; f < 4; ++f) EXPECT_EQ(fast.neighbour(Tet(t), f), general.neighbour(Tet(t), f)) << t;
+  }
+  for (Index v = 0; v < fast.vertexCapacity(); ++v) {
+    EXPECT_EQ(fast.incidentTet(Vertex(v)), general.incidentTet(Vertex(v))) << v;
+    EXPECT_EQ(fast.isInterface(Vertex(v)), general.isInterface(Vertex(v))) << v;
+  }
+  EXPECT_TRUE(isValid(fast));
+  EXPECT_TRUE(isValid(general));
+}
+
 TEST(MeshOperations, SplitBoxEdgeKeepsTheNewVertexOnTheBox) {
   Complex c = lattice(0.25);
   const Vertex a = vertexAt(c, Vec3(0, 0, 0)), b = vertexAt(c, Vec3(0.25, 0, 0));

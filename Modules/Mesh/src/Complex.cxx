@@ -666,6 +666,78 @@ void Complex::replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec
     for (Index t : newSlots) created->push_back(Tet(t));
 }
 
+void Complex::bisectRing(const std::vector<Tet>& ring, Vertex a, Vertex b, Vertex m) {
+  // What the halves need of each old tetrahedron, read before any slot is reused.
+  struct Old {
+    std::array<Index, 4> v, nb;
+    int la, lb;
+    int across[4];  // the ring position of the neighbour across each face, or -1
+    int back[4];    // for a neighbour outside the ring, its face towards this one
+    Label label;
+  };
+  static thread_local std::vector<Old> old;
+  static thread_local std::vector<Index> slots;
+  const std::size_t n = ring.size();
+  old.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const Index t = ring[q].idx();
+    Old& o = old[q];
+    o.v = tv_[t];
+    o.nb = tn_[t];
+    o.la = localIndex(ring[q], a);
+    o.lb = localIndex(ring[q], b);
+    o.label = tlabel_[t];
+    for (int i = 0; i < 4; ++i) {
+      o.across[i] = -1;
+      o.back[i] = -1;
+      const Index nb = o.nb[i];
+      if (nb < 0) continue;
+      if (i == o.la || i == o.lb) {  // the faces without a or b lead out of the ring
+        for (int j = 0; j < 4; ++j)
+          if (tn_[nb][j] == t) o.back[i] = j;
+      } else {  // those with both lead to a tetrahedron of the ring
+        for (std::size_t p = 0; p < n; ++p)
+          if (ring[p].idx() == nb) o.across[i] = static_cast<int>(p);
+        if (o.across[i] < 0) throw InternalError("bisectRing: the ring misses a tetrahedron around the edge");
+      }
+    }
+  }
+  // The slots as replaceTets gives them: the old ones in order, then new ones.
+  slots.clear();
+  for (std::size_t k = 0; k < 2 * n; ++k) slots.push_back(k < n ? ring[k].idx() : allocTet());
+  // Half h of ring[q]: h = 0 has a replaced by m (it keeps b), h = 1 has b replaced.
+  auto half = [&](std::size_t q, int h) { return slots[2 * q + static_cast<std::size_t>(h)]; };
+  for (std::size_t q = 0; q < n; ++q) {
+    const Old& o = old[q];
+    for (int h = 0; h < 2; ++h) {
+      const Index t = half(q, h);
+      const int replaced = h == 0 ? o.la : o.lb, kept = h == 0 ? o.lb : o.la;
+      tv_[t] = o.v;
+      tv_[t][replaced] = m.idx();
+      tlabel_[t] = o.label;
+      talive_[t] = 1;
+      for (int i = 0; i < 4; ++i) {
+        Index nb = kNoIndex;
+        if (i == kept) {
+          nb = half(q, 1 - h);  // across (m, c, d), the other half
+        } else if (i == replaced) {
+          nb = o.nb[i];  // the old face without the replaced vertex, and who lies across it
+          if (nb >= 0) tn_[nb][o.back[i]] = t;
+        } else if (o.across[i] >= 0) {
+          nb = half(static_cast<std::size_t>(o.across[i]), h);  // the same half of the ring neighbour
+        }  // else a face on the box
+        tn_[t][i] = nb;
+      }
+    }
+  }
+  const std::uint64_t version = version_.next();
+  for (Index t : slots)
+    for (Index v : tv_[t]) {
+      vtet_[v] = t;
+      vversion_[v] = version;
+    }
+}
+
 void Complex::removeVertex(Vertex v) {
   vflags_[v.idx()] = 0;
   vtet_[v.idx()] = kNoIndex;

@@ -197,6 +197,13 @@ class Complex {
   enum class FlagUpdate { All, InterfaceOnly, None };
   void replaceTets(const std::vector<Tet>& old, const std::vector<TetSpec>& fresh,
                    std::vector<Tet>* created = nullptr, FlagUpdate flags = FlagUpdate::All);
+  // The bisection of edge (a, b) at the new vertex m (added, at its position, by the
+  // caller): every tetrahedron of `ring`, all those around the edge, becomes its half with
+  // a replaced by m and then its half with b replaced by m. The complex then is exactly
+  // what replaceTets(ring, those halves, nullptr, FlagUpdate::None) makes of it, slots and
+  // order included; here the halves' neighbours are known without matching faces.
+  // O(|ring|^2), |ring| being a handful.
+  void bisectRing(const std::vector<Tet>& ring, Vertex a, Vertex b, Vertex m);
   // Removes a vertex that no tetrahedron uses any more (after a collapse).
   void removeVertex(Vertex v);
   // Recomputes the interface/junction flags of v from its star.
