@@ -65,6 +65,7 @@ endif()
 dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)
 dscseg_add_gtest(ImageModelTest SOURCES ImageModelTest.cxx LIBS dscsegmentation dscphantom)
 dscseg_add_gtest(DataTermTest SOURCES DataTermTest.cxx LIBS dscsegmentation)
+dscseg_add_gtest(RelabellingTest SOURCES RelabellingTest.cxx LIBS dscsegmentation dscphantom)
 dscseg_add_gtest(PhaseWarningsTest SOURCES PhaseWarningsTest.cxx LIBS dscsegmentation dscphantom)
 
 # Mesh export (Modules/Export): every format read back by a third-party reader (meshio

@@ -168,6 +168,24 @@ void Complex::setLabel(Tet t, Label l) {
   }
 }
 
+void Complex::setLabelKeepingFlags(Tet t, Label l) {
+  if (tlabel_[t.idx()] == l) return;
+  tlabel_[t.idx()] = l;
+  for (Index v : tv_[t.idx()]) {  // the versions as setLabel gives them
+    const std::uint64_t before = vversion_[v];
+    vversion_[v] = version_.next();
+    keepRememberedStar(Vertex(v), before);
+  }
+}
+
+bool Complex::hasMixedStar(Vertex v) const {
+  static thread_local std::vector<Tet> st;
+  star(v, st);
+  for (Tet t : st)
+    if (tlabel_[t.idx()] != tlabel_[st[0].idx()]) return true;
+  return false;
+}
+
 bool Complex::failedImprovementStands(Tet t) const {
   const std::uint64_t at = tfailed_[t.idx()];
   if (at == 0) return false;
@@ -475,6 +493,12 @@ std::uint8_t Complex::computeVertexFlags(Vertex v) const {
 
 void Complex::updateVertexFlags(Vertex v) {
   vflags_[v.idx()] = computeVertexFlags(v);
+}
+
+void Complex::updateVertexFlags(const std::vector<Vertex>& vertices) {
+  parallelFor(vertices.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) updateVertexFlags(vertices[k]);
+  });
 }
 
 Index Complex::allocTet() {

@@ -72,11 +72,16 @@ void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& c
 long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   const int n = data.phases();
   const double voxelArea = p.voxelLength * p.voxelLength;
+  // The vertex flags are recomputed once, on all threads, after the sweep; meanwhile the
+  // interface at a vertex of a relabelled tetrahedron is read from its star.
+  std::vector<unsigned char> touched(static_cast<std::size_t>(c.vertexCapacity()), 0);
+  std::vector<Vertex> relabelledVertices;
+  auto onInterface = [&](Index v) { return touched[v] ? c.hasMixedStar(Vertex(v)) : c.isInterface(Vertex(v)); };
   auto candidate = [&](Tet t) {
     if (!c.isAlive(t)) return false;
     if (!p.interfaceOnly) return true;
     for (Index v : c.tetVertices(t))
-      if (c.isInterface(Vertex(v))) return true;
+      if (onInterface(v)) return true;
     return false;
   };
   // The data costs do not depend on the labels: those of the next block of candidates
@@ -138,10 +143,16 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
     for (int l = 0; l < n; ++l)
       if (cost[l] < cost[best] - 1e-12) best = l;
     if (best != current) {
-      c.setLabel(t, best);
+      c.setLabelKeepingFlags(t, best);
+      for (Index v : c.tetVertices(t))
+        if (!touched[v]) {
+          touched[v] = 1;
+          relabelledVertices.push_back(Vertex(v));
+        }
       ++changed;
     }
   }
+  c.updateVertexFlags(relabelledVertices);
   return changed;
 }
 

@@ -133,6 +133,14 @@ class Complex {
   Label label(Tet t) const { return tlabel_[t.idx()]; }
   // Relabelling changes the interface: flags of the four vertices are updated. O(stars).
   void setLabel(Tet t, Label l);
+  // The same with the vertex flags left as they were, for a caller that relabels many
+  // tetrahedra in a row: it asks hasMixedStar for the interface meanwhile and then
+  // recomputes the flags of every vertex it touched with updateVertexFlags(vertices).
+  // Until then the flags (and the validator) are behind the labels.
+  void setLabelKeepingFlags(Tet t, Label l);
+  // Whether the tetrahedra around v carry more than one label: what isInterface(v) will
+  // say once the flags are recomputed. O(|star(v)|).
+  bool hasMixedStar(Vertex v) const;
   // Sets every tetrahedron's label (indexed by tet index; dead slots ignored) and
   // recomputes all vertex flags. O(n).
   void setAllLabels(const std::vector<Label>& labels);
@@ -208,6 +216,8 @@ class Complex {
   void removeVertex(Vertex v);
   // Recomputes the interface/junction flags of v from its star.
   void updateVertexFlags(Vertex v);
+  // The same for distinct vertices, on all threads (each reads its star, writes its flags).
+  void updateVertexFlags(const std::vector<Vertex>& vertices);
 
   // Renumbers vertices and tetrahedra densely. Index: in index order. Spatial: along a
   // Morton (Z-order) curve of the positions, so that the stars walked by the mesh
