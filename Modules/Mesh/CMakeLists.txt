@@ -9,6 +9,7 @@ add_library(dscmesh
   src/EdgeSplit.cxx
   src/FaceMatching.cxx
   src/Geometry.cxx
+  src/InterfaceFaces.cxx
   src/InterfaceFairing.cxx
   src/InterfaceFan.cxx
   src/Lattice.cxx

@@ -156,6 +156,8 @@ int resolveThreads(int requested) {
 
 int usableThreads(int requested) { return std::min(resolveThreads(requested), availableCores()); }
 
+int currentThreads() { return threadLimit() > 0 ? std::min(threadLimit(), availableCores()) : availableCores(); }
+
 void withThreads(int threads, const std::function<void()>& f) {
   struct Scope {  // the outer limit comes back however f ends
     int outer = threadLimit();

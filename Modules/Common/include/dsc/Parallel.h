@@ -21,6 +21,10 @@ int resolveThreads(int requested);
 // How many threads a loop actually runs on for `requested` (at most the cores).
 int usableThreads(int requested);
 
+// How many threads a loop started here runs on: the enclosing withThreads limit, or
+// every core (at most the cores).
+int currentThreads();
+
 // Runs f with at most resolveThreads(threads) workers for every parallel loop inside it
 // (nested calls keep the outer limit when they ask for 0). Exceptions thrown by f or by
 // a loop body reach the caller.
