@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "dsc/Error.h"
+#include "dsc/HugePages.h"
 #include "dsc/Parallel.h"
 #include "VisitedSet.h"
 
@@ -793,10 +794,63 @@ std::uint32_t mortonCode(const Box& box, const Vec3& p) {
   return interleave3(q[0], q[1], q[2]);
 }
 
-// New index of every alive element: in index order, or sorted by key (ties by index).
-void assignOrder(std::vector<Index>& map, const std::vector<std::pair<std::uint32_t, Index>>& keyed) {
-  Index next = 0;
-  for (const auto& k : keyed) map[k.second] = next++;
+using KeyedIndex = std::pair<std::uint32_t, Index>;
+
+// keyOf(i) for the items of [0, n) that `take` accepts, in index order, found on all threads.
+template <class Take, class Key>
+std::vector<KeyedIndex> keyedItems(std::size_t n, Take&& take, Key&& keyOf) {
+  constexpr std::size_t kChunk = std::size_t{1} << 15;
+  std::vector<std::vector<KeyedIndex>> found(chunkCount(n, kChunk));
+  parallelChunks(n, kChunk, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (take(i)) found[chunk].emplace_back(keyOf(i), static_cast<Index>(i));
+  });
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
+  std::vector<KeyedIndex> keyed;
+  keyed.reserve(total);
+  for (auto& f : found) {
+    keyed.insert(keyed.end(), f.begin(), f.end());
+    f = {};
+  }
+  return keyed;
+}
+
+// Sorts distinct pairs: pieces sorted on all threads, then merged pairwise. The pairs are
+// distinct, so the result is the one order whatever the pieces.
+void sortKeyed(std::vector<KeyedIndex>& keyed) {
+  const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(currentThreads()), keyed.size() / 4096 + 1);
+  if (pieces <= 1) {
+    std::sort(keyed.begin(), keyed.end());
+    return;
+  }
+  std::vector<std::size_t> bound(pieces + 1);
+  for (std::size_t k = 0; k <= pieces; ++k) bound[k] = keyed.size() * k / pieces;
+  parallelFor(pieces, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bound[k]), keyed.begin() + static_cast<std::ptrdiff_t>(bound[k + 1]));
+  });
+  std::vector<KeyedIndex> merged(keyed.size());
+  for (std::size_t width = 1; width < pieces; width *= 2) {
+    const std::size_t pairs = (pieces + 2 * width - 1) / (2 * width);
+    parallelFor(pairs, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t q = begin; q < end; ++q) {
+        const std::size_t lo = bound[2 * q * width], mid = bound[std::min(pieces, (2 * q + 1) * width)],
+                          hi = bound[std::min(pieces, (2 * q + 2) * width)];
+        std::merge(keyed.begin() + static_cast<std::ptrdiff_t>(lo), keyed.begin() + static_cast<std::ptrdiff_t>(mid),
+                   keyed.begin() + static_cast<std::ptrdiff_t>(mid), keyed.begin() + static_cast<std::ptrdiff_t>(hi),
+                   merged.begin() + static_cast<std::ptrdiff_t>(lo));
+      }
+    });
+    keyed.swap(merged);
+  }
+}
+
+// New index of every alive element: its place in `keyed`.
+void assignOrder(std::vector<Index>& map, const std::vector<KeyedIndex>& keyed) {
+  parallelFor(keyed.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) map[keyed[k].second] = static_cast<Index>(k);
+  });
 }
 
 }  // namespace
@@ -804,25 +858,21 @@ void assignOrder(std::vector<Index>& map, const std::vector<std::pair<std::uint3
 std::vector<Index> Complex::compact(Order order) {
   layout_.renew();
   std::vector<Index> vmap(pos_.size(), kNoIndex), tmap(tv_.size(), kNoIndex);
-  std::vector<std::pair<std::uint32_t, Index>> keyed;
-  keyed.reserve(std::max(pos_.size(), tv_.size()));
   const bool spatial = order == Order::Spatial;
-  for (Index v = 0; v < vertexCapacity(); ++v)
-    if (vflags_[v] & kAlive) keyed.emplace_back(spatial ? mortonCode(box_, pos_[v]) : 0u, v);
-  if (spatial) std::sort(keyed.begin(), keyed.end());
+  std::vector<KeyedIndex> keyed = keyedItems(
+      pos_.size(), [&](std::size_t v) { return (vflags_[v] & kAlive) != 0; },
+      [&](std::size_t v) { return spatial ? mortonCode(box_, pos_[v]) : 0u; });
+  if (spatial) sortKeyed(keyed);
   assignOrder(vmap, keyed);
   const Index nv = static_cast<Index>(keyed.size());
-  keyed.clear();
-  for (Index t = 0; t < tetCapacity(); ++t) {
-    if (!talive_[t]) continue;
-    std::uint32_t code = 0;
-    if (spatial) {
-      const auto& v = tv_[t];
-      code = mortonCode(box_, 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]));
-    }
-    keyed.emplace_back(code, t);
-  }
-  if (spatial) std::sort(keyed.begin(), keyed.end());
+  keyed = keyedItems(
+      tv_.size(), [&](std::size_t t) { return talive_[t] != 0; },
+      [&](std::size_t t) {
+        if (!spatial) return 0u;
+        const auto& v = tv_[t];
+        return mortonCode(box_, 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]));
+      });
+  if (spatial) sortKeyed(keyed);
   assignOrder(tmap, keyed);
   const Index nt = static_cast<Index>(keyed.size());
 
@@ -832,9 +882,12 @@ std::vector<Index> Complex::compact(Order order) {
   // one array at a time: at most one fresh array lives beside the old ones, which bounds
   // the peak memory of a large mesh's compaction.
   auto permute = [](auto& array, const std::vector<Index>& map, Index size, auto&& valueAt) {
-    std::remove_reference_t<decltype(array)> fresh(static_cast<std::size_t>(size));
-    for (std::size_t i = 0; i < map.size(); ++i)
-      if (map[i] != kNoIndex) fresh[static_cast<std::size_t>(map[i])] = valueAt(static_cast<Index>(i));
+    std::remove_reference_t<decltype(array)> fresh;
+    resizeOnHugePages(fresh, static_cast<std::size_t>(size));
+    parallelFor(map.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (map[i] != kNoIndex) fresh[static_cast<std::size_t>(map[i])] = valueAt(static_cast<Index>(i));
+    });
     array.swap(fresh);
   };
   permute(pos_, vmap, nv, [&](Index v) { return pos_[v]; });
