@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "dsc/Parallel.h"
 #include "dsc/mesh/InterfaceFaces.h"
 
 namespace dsc {
@@ -129,26 +130,47 @@ std::vector<int> componentsPerLabel(const Complex& c) {
 }
 
 QualityStats qualityStats(const Complex& c) {
+  // Chunks of tetrahedra on all threads, their sums added in chunk order.
+  struct Partial {
+    double minQuality = 1.0, minDihedral = 180.0, maxDihedral = 0.0, sumQ = 0.0, sumD = 0.0;
+    std::array<long, 18> histogram{};
+    long tetrahedra = 0;
+  };
+  constexpr std::size_t kChunk = 8192;
+  const std::size_t n = static_cast<std::size_t>(c.tetCapacity());
+  std::vector<Partial> part(chunkCount(n, kChunk));
+  parallelChunks(n, kChunk, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    Partial& s = part[chunk];
+    for (std::size_t ti = begin; ti < end; ++ti) {
+      const Tet t(static_cast<Index>(ti));
+      if (!c.isAlive(t)) continue;
+      const auto& v = c.tetVertices(t);
+      const double q = c.quality(t);
+      s.minQuality = std::min(s.minQuality, q);
+      s.sumQ += q;
+      for (double a : tetDihedralAngles(c.position(Vertex(v[0])), c.position(Vertex(v[1])),
+                                        c.position(Vertex(v[2])), c.position(Vertex(v[3])))) {
+        const double deg = a * 180.0 / kPi;
+        s.minDihedral = std::min(s.minDihedral, deg);
+        s.maxDihedral = std::max(s.maxDihedral, deg);
+        s.sumD += deg;
+        ++s.histogram[std::min(17, static_cast<int>(deg / 10.0))];
+      }
+      ++s.tetrahedra;
+    }
+  });
   QualityStats s;
   s.minQuality = 1.0;
   s.minDihedral = 180.0;
   double sumQ = 0.0, sumD = 0.0;
-  for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    const Tet t(ti);
-    if (!c.isAlive(t)) continue;
-    const auto& v = c.tetVertices(t);
-    const double q = c.quality(t);
-    s.minQuality = std::min(s.minQuality, q);
-    sumQ += q;
-    for (double a : tetDihedralAngles(c.position(Vertex(v[0])), c.position(Vertex(v[1])),
-                                      c.position(Vertex(v[2])), c.position(Vertex(v[3])))) {
-      const double deg = a * 180.0 / kPi;
-      s.minDihedral = std::min(s.minDihedral, deg);
-      s.maxDihedral = std::max(s.maxDihedral, deg);
-      sumD += deg;
-      ++s.dihedralHistogram[std::min(17, static_cast<int>(deg / 10.0))];
-    }
-    ++s.tetrahedra;
+  for (const Partial& p : part) {
+    s.minQuality = std::min(s.minQuality, p.minQuality);
+    s.minDihedral = std::min(s.minDihedral, p.minDihedral);
+    s.maxDihedral = std::max(s.maxDihedral, p.maxDihedral);
+    sumQ += p.sumQ;
+    sumD += p.sumD;
+    for (std::size_t b = 0; b < s.dihedralHistogram.size(); ++b) s.dihedralHistogram[b] += p.histogram[b];
+    s.tetrahedra += p.tetrahedra;
   }
   if (s.tetrahedra > 0) {
     s.meanQuality = sumQ / s.tetrahedra;
