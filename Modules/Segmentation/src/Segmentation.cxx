@@ -161,6 +161,9 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   std::vector<double> dtFactor, energyHistory;
   std::vector<Vec3> lastMove;
   std::vector<unsigned char> wasInterface;
+  // Per vertex of an iteration: the step's length, or one of these.
+  constexpr double kNotOnInterface = -1.0, kFrozen = -2.0;
+  std::vector<double> moveLength;
   CoarseningMemory coarseningMemory;
   RelabelParameters rp;
   rp.alpha = p.alpha;
@@ -186,40 +189,51 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
     lastMove.resize(nv, Vec3::Zero());
     wasInterface.resize(nv, 0);
     Destinations dest(c);
+    // Each vertex's step on all threads (each writes its own entries); the sums after,
+    // in index order.
+    moveLength.assign(nv, kNotOnInterface);
+    parallelFor(nv, 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t vi = begin; vi < end; ++vi) {
+        const Vertex v(static_cast<Index>(vi));
+        if (!c.isAlive(v) || !c.isInterface(v) || forces.area[vi] <= 0.0) {
+          wasInterface[vi] = 0;
+          continue;
+        }
+        if (!wasInterface[vi]) {  // new on the interface: a topological event
+          dtFactor[vi] = 1.0;
+          lastMove[vi] = Vec3::Zero();
+          wasInterface[vi] = 1;
+        }
+        Vec3 internal = forces.internal[vi];
+        if (!c.isJunction(v)) {  // away from junctions only the normal part smooths
+          const double nn = forces.normal[vi].norm();
+          if (nn > 0.0) {
+            const Vec3 n = forces.normal[vi] / nn;
+            internal = internal.dot(n) * n;
+          }
+        }
+        Vec3 move = -(p.timeStep * L * dtFactor[vi]) * (forces.external[vi] + internal);
+        const double len = move.norm();
+        if (len > p.maxDisplacement * L) move *= p.maxDisplacement * L / len;
+        // Adaptive step: grow while the direction holds, shrink when it reverses.
+        const double turn = move.dot(lastMove[vi]);
+        if (turn > 0.0) dtFactor[vi] = std::min(3.0, dtFactor[vi] * 1.1);
+        else if (turn < 0.0) dtFactor[vi] = std::max(0.1, dtFactor[vi] * 0.9);
+        lastMove[vi] = move;
+        moveLength[vi] = kFrozen;
+        if (move.norm() < freeze) continue;
+        moveLength[vi] = move.norm();
+        dest.set(v, c.position(v) + move);
+      }
+    });
     double sumMove = 0.0;
     long moving = 0, interfaceVertices = 0;
-    for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
-      const Vertex v(vi);
-      if (!c.isAlive(v) || !c.isInterface(v) || forces.area[vi] <= 0.0) {
-        wasInterface[vi] = 0;
-        continue;
-      }
-      if (!wasInterface[vi]) {  // new on the interface: a topological event
-        dtFactor[vi] = 1.0;
-        lastMove[vi] = Vec3::Zero();
-        wasInterface[vi] = 1;
-      }
-      Vec3 internal = forces.internal[vi];
-      if (!c.isJunction(v)) {  // away from junctions only the normal part smooths
-        const double nn = forces.normal[vi].norm();
-        if (nn > 0.0) {
-          const Vec3 n = forces.normal[vi] / nn;
-          internal = internal.dot(n) * n;
-        }
-      }
-      Vec3 move = -(p.timeStep * L * dtFactor[vi]) * (forces.external[vi] + internal);
-      const double len = move.norm();
-      if (len > p.maxDisplacement * L) move *= p.maxDisplacement * L / len;
-      // Adaptive step: grow while the direction holds, shrink when it reverses.
-      const double turn = move.dot(lastMove[vi]);
-      if (turn > 0.0) dtFactor[vi] = std::min(3.0, dtFactor[vi] * 1.1);
-      else if (turn < 0.0) dtFactor[vi] = std::max(0.1, dtFactor[vi] * 0.9);
-      lastMove[vi] = move;
+    for (const double m : moveLength) {
+      if (m == kNotOnInterface) continue;
       ++interfaceVertices;
-      if (move.norm() < freeze) continue;
-      sumMove += move.norm();
+      if (m == kFrozen) continue;
+      sumMove += m;
       ++moving;
-      dest.set(v, c.position(v) + move);
     }
     r.stats.secondsForces += since(t0);
 
