@@ -78,24 +78,17 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
         }
       }
     });
-    for (std::size_t j = 0; j < count; ++j) out.interfaceArea += force[j].area;
-    // Each thread takes a range of vertices and adds, in face order, what the block's
-    // faces give them: every vertex's sums in the serial order, for any thread count.
-    const std::size_t ranges = static_cast<std::size_t>(currentThreads());
-    parallelFor(n, (n + ranges - 1) / ranges, [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t j = 0; j < count; ++j) {
-        const FaceForce& ff = force[j];
-        if (ff.area <= 0.0) continue;
-        for (int k = 0; k < 3; ++k) {
-          const std::size_t v = static_cast<std::size_t>(ff.v[k]);
-          if (v < lo || v >= hi) continue;
-          out.external[v] += ff.external[k];
-          out.internal[v] += ff.internal[k];
-          out.normal[v] += ff.areaNormal;
-          out.area[v] += ff.area / 3.0;
-        }
+    for (std::size_t j = 0; j < count; ++j) {
+      const FaceForce& ff = force[j];
+      if (ff.area <= 0.0) continue;
+      out.interfaceArea += ff.area;
+      for (int k = 0; k < 3; ++k) {
+        out.external[ff.v[k]] += ff.external[k];
+        out.internal[ff.v[k]] += ff.internal[k];
+        out.normal[ff.v[k]] += ff.areaNormal;
+        out.area[ff.v[k]] += ff.area / 3.0;
       }
-    });
+    }
   }
   parallelFor(n, 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k)
