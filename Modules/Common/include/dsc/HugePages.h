@@ -1,8 +1,9 @@
 #pragma once
-// Large arrays backed by the kernel's huge pages. The first touch of a fresh page costs a
-// page fault, on one thread, and a volume of 256^3 floats is 16,384 pages of 4 KB: asked
-// for before the first touch, transparent huge pages (Linux, "madvise" mode) make that
-// 32 faults of 2 MB. Elsewhere, or where the kernel declines, nothing changes.
+// Large arrays backed by the kernel's huge pages. Resizing a vector touches each fresh
+// page on the calling thread, one page fault each, and a volume of 256^3 floats is 16,384
+// pages of 4 KB: asked for before the first touch, transparent huge pages (Linux,
+// "madvise" or "always" mode) make that 32 faults of 2 MB. Elsewhere, or where the
+// kernel declines, nothing changes.
 
 #include <cstddef>
 #include <vector>
