@@ -1,4 +1,4 @@
-// Arrays resized on huge pages hold what plain resizing gives them.
+// Arrays reserved or resized on huge pages hold what plain reserving and resizing give them.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -19,4 +19,15 @@ TEST(HugePages, ResizingKeepsTheElementsAndZeroesTheNewOnes) {
     ASSERT_EQ(v.size(), 10u);
     EXPECT_EQ(v[9], 9.5f);
   }
+}
+
+TEST(HugePages, ReservingKeepsTheElementsAndTheSize) {
+  std::vector<double> v = {1.5, 2.5, 3.5};
+  dsc::reserveOnHugePages(v, std::size_t{3} << 20);  // 24 MB: advised
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_GE(v.capacity(), std::size_t{3} << 20);
+  EXPECT_EQ(v, (std::vector<double>{1.5, 2.5, 3.5}));
+  const double* data = v.data();
+  dsc::reserveOnHugePages(v, 10);  // within the capacity: nothing moves
+  EXPECT_EQ(v.data(), data);
 }

@@ -85,10 +85,11 @@ namespace {
 // A vector outgrowing its capacity doubles it. The element arrays grow by a quarter
 // instead: the first deformation after a compaction takes its slots at the ends, and
 // doubled arrays of tens of millions of tetrahedra would hold as many empty slots again
-// (beside the old arrays while they are copied).
+// (beside the old arrays while they are copied). The new storage is on huge pages: the
+// copy touches all of it on this thread.
 template <class Array>
 void reserveGrowth(Array& a, std::size_t needed) {
-  if (needed > a.capacity()) a.reserve(std::max(needed, a.capacity() + a.capacity() / 4 + 256));
+  if (needed > a.capacity()) reserveOnHugePages(a, std::max(needed, a.capacity() + a.capacity() / 4 + 256));
 }
 
 }  // namespace

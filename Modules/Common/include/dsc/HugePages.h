@@ -14,16 +14,21 @@ namespace dsc {
 // huge pages or where not supported.
 void adviseHugePages(void* data, std::size_t bytes);
 
+// v.reserve(n), new storage advised for huge pages before the elements are copied in.
+template <class T>
+void reserveOnHugePages(std::vector<T>& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  std::vector<T> fresh;
+  fresh.reserve(n);
+  adviseHugePages(fresh.data(), n * sizeof(T));
+  fresh.assign(v.begin(), v.end());
+  v.swap(fresh);
+}
+
 // v.resize(n), its storage advised for huge pages before the new elements are written.
 template <class T>
 void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
-  if (n > v.capacity()) {
-    std::vector<T> fresh;
-    fresh.reserve(n);
-    adviseHugePages(fresh.data(), n * sizeof(T));
-    fresh.assign(v.begin(), v.end());
-    v.swap(fresh);
-  }
+  reserveOnHugePages(v, n);
   v.resize(n);
 }
 
