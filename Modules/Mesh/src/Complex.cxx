@@ -161,22 +161,17 @@ int Complex::localIndex(Tet t, Vertex v) const {
 
 void Complex::setLabel(Tet t, Label l) {
   if (tlabel_[t.idx()] == l) return;
-  tlabel_[t.idx()] = l;
-  for (Index v : tv_[t.idx()]) {
-    updateVertexFlags(Vertex(v));
-    const std::uint64_t before = vversion_[v];
-    vversion_[v] = version_.next();
-    keepRememberedStar(Vertex(v), before);  // a label changes no tetrahedron
-  }
+  setLabelKeepingFlags(t, l);
+  for (Index v : tv_[t.idx()]) updateVertexFlags(Vertex(v));
 }
 
 void Complex::setLabelKeepingFlags(Tet t, Label l) {
   if (tlabel_[t.idx()] == l) return;
   tlabel_[t.idx()] = l;
-  for (Index v : tv_[t.idx()]) {  // the versions as setLabel gives them
+  for (Index v : tv_[t.idx()]) {
     const std::uint64_t before = vversion_[v];
     vversion_[v] = version_.next();
-    keepRememberedStar(Vertex(v), before);
+    keepRememberedStar(Vertex(v), before);  // a label changes no tetrahedron
   }
 }
 
@@ -800,21 +795,11 @@ using KeyedIndex = std::pair<std::uint32_t, Index>;
 // keyOf(i) for the items of [0, n) that `take` accepts, in index order, found on all threads.
 template <class Take, class Key>
 std::vector<KeyedIndex> keyedItems(std::size_t n, Take&& take, Key&& keyOf) {
-  constexpr std::size_t kChunk = std::size_t{1} << 15;
-  std::vector<std::vector<KeyedIndex>> found(chunkCount(n, kChunk));
-  parallelChunks(n, kChunk, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      if (take(i)) found[chunk].emplace_back(keyOf(i), static_cast<Index>(i));
-  });
-  std::size_t total = 0;
-  for (const auto& f : found) total += f.size();
-  std::vector<KeyedIndex> keyed;
-  keyed.reserve(total);
-  for (auto& f : found) {
-    keyed.insert(keyed.end(), f.begin(), f.end());
-    f = {};
-  }
-  return keyed;
+  return collectInChunks<KeyedIndex>(n, std::size_t{1} << 15,
+                                     [&](std::size_t begin, std::size_t end, std::vector<KeyedIndex>& out) {
+                                       for (std::size_t i = begin; i < end; ++i)
+                                         if (take(i)) out.emplace_back(keyOf(i), static_cast<Index>(i));
+                                     });
 }
 
 // Sorts distinct pairs: pieces sorted on all threads, then merged pairwise. The pairs are

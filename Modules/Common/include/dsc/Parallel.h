@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace dsc {
 
@@ -45,6 +46,23 @@ inline std::size_t chunkCount(std::size_t n, std::size_t grain) {
 inline void parallelFor(std::size_t n, std::size_t grain,
                         const std::function<void(std::size_t begin, std::size_t end)>& body) {
   parallelChunks(n, grain, [&](std::size_t, std::size_t b, std::size_t e) { body(b, e); });
+}
+
+// What body(begin, end, out) appends to `out` for each chunk of [0, n), found in parallel
+// and joined in chunk order: the list one serial walk over [0, n) would make.
+template <class T, class Body>
+std::vector<T> collectInChunks(std::size_t n, std::size_t grain, Body&& body) {
+  std::vector<std::vector<T>> found(chunkCount(n, grain));
+  parallelChunks(n, grain, [&](std::size_t chunk, std::size_t b, std::size_t e) { body(b, e, found[chunk]); });
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
+  std::vector<T> all;
+  all.reserve(total);
+  for (auto& f : found) {
+    all.insert(all.end(), f.begin(), f.end());
+    f = {};  // each chunk's list released as it is joined
+  }
+  return all;
 }
 
 }  // namespace dsc
