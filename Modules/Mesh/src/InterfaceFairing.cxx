@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/mesh/Geometry.h"
 #include "dsc/mesh/InterfaceFaces.h"
 
@@ -56,13 +57,20 @@ void checkFairingParameters(const InterfaceFairingParameters& p) {
 InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters& p) {
   checkFairingParameters(p);
   InterfaceFairingStats stats;
-  std::vector<Triangle> tris;
-  forEachInterfaceFace(c, [&](Tet t, int i) {
-    const auto& tv = c.tetVertices(t);
-    const auto& f = kFaceVertex[i];
-    tris.push_back({{tv[f[0]], tv[f[1]], tv[f[2]]}, pairKey(c.label(t), c.label(c.neighbour(t, i)))});
+  // Every loop below writes only its own entries and reads what the loop before wrote,
+  // so that it runs on all threads with the serial result.
+  constexpr std::size_t kGrain = 4096;
+  const std::vector<InterfaceFace> faces = interfaceFaces(c);
+  const Index nt = static_cast<Index>(faces.size());
+  std::vector<Triangle> tris(faces.size());
+  parallelFor(faces.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Tet t(faces[i].tet);
+      const auto& tv = c.tetVertices(t);
+      const auto& f = kFaceVertex[faces[i].face];
+      tris[i] = {{tv[f[0]], tv[f[1]], tv[f[2]]}, pairKey(c.label(t), c.label(c.neighbour(t, faces[i].face)))};
+    }
   });
-  const Index nt = static_cast<Index>(tris.size());
   stats.triangles = nt;
   if (nt == 0) return stats;
   const Index nv = c.vertexCapacity();
@@ -73,84 +81,104 @@ InterfaceFairingStats fairInterface(Complex& c, const InterfaceFairingParameters
   const double tinyArea = 1e-12 * L * L;
   std::vector<Vec3> centroid(nt), normal(nt);
   std::vector<double> area(nt);
-  for (Index i = 0; i < nt; ++i) {
-    const Vec3& a = c.position(Vertex(tris[i].v[0]));
-    const Vec3& b = c.position(Vertex(tris[i].v[1]));
-    const Vec3& d = c.position(Vertex(tris[i].v[2]));
-    const Vec3 an = triangleAreaNormal(a, b, d);
-    area[i] = 0.5 * an.norm();
-    normal[i] = area[i] > tinyArea ? Vec3(an.normalized()) : Vec3::Zero();
-    centroid[i] = (a + b + d) / 3.0;
-  }
+  parallelFor(static_cast<std::size_t>(nt), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& a = c.position(Vertex(tris[i].v[0]));
+      const Vec3& b = c.position(Vertex(tris[i].v[1]));
+      const Vec3& d = c.position(Vertex(tris[i].v[2]));
+      const Vec3 an = triangleAreaNormal(a, b, d);
+      area[i] = 0.5 * an.norm();
+      normal[i] = area[i] > tinyArea ? Vec3(an.normalized()) : Vec3::Zero();
+      centroid[i] = (a + b + d) / 3.0;
+    }
+  });
 
-  // Bilateral normal filtering over the triangles sharing a vertex with the same pair.
+  // Bilateral normal filtering over the triangles sharing a vertex with the same pair,
+  // each neighbour once, in the order the triangle's vertices list them.
   const double s = p.spatialScale * L;
   const double spatial = 1.0 / (2.0 * s * s);
   const double range = 1.0 / (2.0 * p.normalRange * p.normalRange);
   std::vector<Vec3> filtered(nt);
-  std::vector<Index> seen(nt, -1);  // stamp: neighbour j already summed for triangle i
   for (int pass = 0; pass < p.normalIterations; ++pass) {
-    for (Index i = 0; i < nt; ++i) {
-      if (area[i] <= tinyArea) {
-        filtered[i] = normal[i];
-        continue;
-      }
-      Vec3 sum = Vec3::Zero();
-      for (Index v : tris[i].v)
-        for (Index k = inc.begin(v); k < inc.end(v); ++k) {
-          const Index j = inc.triangle[k];
-          if (seen[j] == i || tris[j].pair != tris[i].pair) continue;
-          seen[j] = i;
-          const double w = area[j] * std::exp(-(centroid[i] - centroid[j]).squaredNorm() * spatial -
-                                              (normal[i] - normal[j]).squaredNorm() * range);
-          sum += w * normal[j];
+    parallelFor(static_cast<std::size_t>(nt), kGrain, [&](std::size_t begin, std::size_t end) {
+      static thread_local std::vector<Index> summed;
+      for (std::size_t ii = begin; ii < end; ++ii) {
+        const Index i = static_cast<Index>(ii);
+        if (area[i] <= tinyArea) {
+          filtered[i] = normal[i];
+          continue;
         }
-      const double len = sum.norm();
-      filtered[i] = len > 0.0 ? Vec3(sum / len) : normal[i];
-    }
+        summed.clear();
+        Vec3 sum = Vec3::Zero();
+        for (Index v : tris[i].v)
+          for (Index k = inc.begin(v); k < inc.end(v); ++k) {
+            const Index j = inc.triangle[k];
+            if (tris[j].pair != tris[i].pair || std::find(summed.begin(), summed.end(), j) != summed.end()) continue;
+            summed.push_back(j);
+            const double w = area[j] * std::exp(-(centroid[i] - centroid[j]).squaredNorm() * spatial -
+                                                (normal[i] - normal[j]).squaredNorm() * range);
+            sum += w * normal[j];
+          }
+        const double len = sum.norm();
+        filtered[i] = len > 0.0 ? Vec3(sum / len) : normal[i];
+      }
+    });
     normal.swap(filtered);
-    std::fill(seen.begin(), seen.end(), -1);
   }
 
   // Sheet vertices: on the interface, no junction, not on the box. (Two phase pairs
   // around a vertex mean three labels in its star, which the complex flags a junction.)
-  std::vector<unsigned char> movable(nv, 0);
-  for (Index v = 0; v < nv; ++v)
-    movable[v] = inc.begin(v) != inc.end(v) && !c.isJunction(Vertex(v)) && !c.isBoxVertex(Vertex(v));
   // Sheets meet at a junction at the angles the data and the area term set there;
   // fairing the ring around a junction vertex would sharpen the wedges between its sheets
   // into slivers the FEM pass cannot mend, and move voxels to the wrong phase. The ring
-  // stays.
-  for (Index v = 0; v < nv; ++v)
-    if (inc.begin(v) != inc.end(v) && c.isJunction(Vertex(v)))
-      for (Index k = inc.begin(v); k < inc.end(v); ++k)
-        for (Index u : tris[inc.triangle[k]].v) movable[u] = 0;
-  std::vector<Index> sheet;
-  for (Index v = 0; v < nv; ++v)
-    if (movable[v]) sheet.push_back(v);
+  // (every vertex of a triangle at a junction vertex) stays.
+  const auto onInterface = [&](Index v) { return inc.begin(v) != inc.end(v); };
+  const auto nearJunction = [&](Index v) {
+    for (Index k = inc.begin(v); k < inc.end(v); ++k)
+      for (Index u : tris[inc.triangle[k]].v)
+        if (c.isJunction(Vertex(u))) return true;
+    return false;
+  };
+  const std::vector<Index> sheet =
+      collectInChunks<Index>(static_cast<std::size_t>(nv), kGrain, [&](std::size_t begin, std::size_t end, std::vector<Index>& out) {
+        for (std::size_t vi = begin; vi < end; ++vi) {
+          const Index v = static_cast<Index>(vi);
+          if (onInterface(v) && !c.isJunction(Vertex(v)) && !c.isBoxVertex(Vertex(v)) && !nearJunction(v))
+            out.push_back(v);
+        }
+      });
 
   // Vertex update (Jacobi sweeps): each vertex moves by the mean of its triangles'
   // offsets along their filtered normals, x += n n.(c - x), the least-squares fit of the
   // triangles' planes to the filtered normals through their current centroids.
   std::vector<Vec3> x(nv, Vec3::Zero());
-  for (Index v = 0; v < nv; ++v)
-    if (inc.begin(v) != inc.end(v)) x[v] = c.position(Vertex(v));
+  parallelFor(static_cast<std::size_t>(nv), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+      if (onInterface(static_cast<Index>(v))) x[v] = c.position(Vertex(static_cast<Index>(v)));
+  });
   std::vector<Vec3> next(sheet.size());
   for (int sweep = 0; sweep < p.vertexIterations; ++sweep) {
-    for (Index i = 0; i < nt; ++i) centroid[i] = (x[tris[i].v[0]] + x[tris[i].v[1]] + x[tris[i].v[2]]) / 3.0;
-    for (std::size_t k = 0; k < sheet.size(); ++k) {
-      const Index v = sheet[k];
-      Vec3 d = Vec3::Zero();
-      int used = 0;
-      for (Index e = inc.begin(v); e < inc.end(v); ++e) {
-        const Index j = inc.triangle[e];
-        if (area[j] <= tinyArea) continue;
-        d += normal[j] * normal[j].dot(centroid[j] - x[v]);
-        ++used;
+    parallelFor(static_cast<std::size_t>(nt), kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        centroid[i] = (x[tris[i].v[0]] + x[tris[i].v[1]] + x[tris[i].v[2]]) / 3.0;
+    });
+    parallelFor(sheet.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        const Index v = sheet[k];
+        Vec3 d = Vec3::Zero();
+        int used = 0;
+        for (Index e = inc.begin(v); e < inc.end(v); ++e) {
+          const Index j = inc.triangle[e];
+          if (area[j] <= tinyArea) continue;
+          d += normal[j] * normal[j].dot(centroid[j] - x[v]);
+          ++used;
+        }
+        next[k] = used ? Vec3(x[v] + d / used) : x[v];
       }
-      next[k] = used ? Vec3(x[v] + d / used) : x[v];
-    }
-    for (std::size_t k = 0; k < sheet.size(); ++k) x[sheet[k]] = next[k];
+    });
+    parallelFor(sheet.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) x[sheet[k]] = next[k];
+    });
   }
 
   Destinations dest(c);
