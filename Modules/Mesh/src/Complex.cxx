@@ -802,36 +802,6 @@ std::vector<KeyedIndex> keyedItems(std::size_t n, Take&& take, Key&& keyOf) {
                                      });
 }
 
-// Sorts distinct pairs: pieces sorted on all threads, then merged pairwise. The pairs are
-// distinct, so the result is the one order whatever the pieces.
-void sortKeyed(std::vector<KeyedIndex>& keyed) {
-  const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(currentThreads()), keyed.size() / 4096 + 1);
-  if (pieces <= 1) {
-    std::sort(keyed.begin(), keyed.end());
-    return;
-  }
-  std::vector<std::size_t> bound(pieces + 1);
-  for (std::size_t k = 0; k <= pieces; ++k) bound[k] = keyed.size() * k / pieces;
-  parallelFor(pieces, 1, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k)
-      std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(bound[k]), keyed.begin() + static_cast<std::ptrdiff_t>(bound[k + 1]));
-  });
-  std::vector<KeyedIndex> merged(keyed.size());
-  for (std::size_t width = 1; width < pieces; width *= 2) {
-    const std::size_t pairs = (pieces + 2 * width - 1) / (2 * width);
-    parallelFor(pairs, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t q = begin; q < end; ++q) {
-        const std::size_t lo = bound[2 * q * width], mid = bound[std::min(pieces, (2 * q + 1) * width)],
-                          hi = bound[std::min(pieces, (2 * q + 2) * width)];
-        std::merge(keyed.begin() + static_cast<std::ptrdiff_t>(lo), keyed.begin() + static_cast<std::ptrdiff_t>(mid),
-                   keyed.begin() + static_cast<std::ptrdiff_t>(mid), keyed.begin() + static_cast<std::ptrdiff_t>(hi),
-                   merged.begin() + static_cast<std::ptrdiff_t>(lo));
-      }
-    });
-    keyed.swap(merged);
-  }
-}
-
 // New index of every alive element: its place in `keyed`.
 void assignOrder(std::vector<Index>& map, const std::vector<KeyedIndex>& keyed) {
   parallelFor(keyed.size(), 1 << 16, [&](std::size_t begin, std::size_t end) {
@@ -848,7 +818,7 @@ std::vector<Index> Complex::compact(Order order) {
   std::vector<KeyedIndex> keyed = keyedItems(
       pos_.size(), [&](std::size_t v) { return (vflags_[v] & kAlive) != 0; },
       [&](std::size_t v) { return spatial ? mortonCode(box_, pos_[v]) : 0u; });
-  if (spatial) sortKeyed(keyed);
+  if (spatial) sortOnThreads(keyed);  // distinct pairs: one order
   assignOrder(vmap, keyed);
   const Index nv = static_cast<Index>(keyed.size());
   keyed = keyedItems(
@@ -858,7 +828,7 @@ std::vector<Index> Complex::compact(Order order) {
         const auto& v = tv_[t];
         return mortonCode(box_, 0.25 * (pos_[v[0]] + pos_[v[1]] + pos_[v[2]] + pos_[v[3]]));
       });
-  if (spatial) sortKeyed(keyed);
+  if (spatial) sortOnThreads(keyed);  // distinct pairs: one order
   assignOrder(tmap, keyed);
   const Index nt = static_cast<Index>(keyed.size());
 

@@ -8,13 +8,33 @@
 
 namespace dsc {
 
+namespace {
+
+constexpr std::size_t kGrain = 1 << 15;
+
+// f(i, out) for every i of [0, n) on all threads, each writing out[i]: the per-item
+// values whose sums the callers then take in index order, as a serial loop would.
+template <class T, class F>
+std::vector<T> perItem(std::size_t n, F&& f) {
+  std::vector<T> out(n);
+  parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) f(i, out[i]);
+  });
+  return out;
+}
+
+}  // namespace
+
 std::vector<double> labelVolumes(const Complex& c) {
+  const std::vector<double> volume = perItem<double>(static_cast<std::size_t>(c.tetCapacity()), [&](std::size_t t, double& v) {
+    v = c.isAlive(Tet(static_cast<Index>(t))) ? c.volume(Tet(static_cast<Index>(t))) : 0.0;
+  });
   std::vector<double> vol;
   for (Index t = 0; t < c.tetCapacity(); ++t) {
     if (!c.isAlive(Tet(t))) continue;
     const Label l = c.label(Tet(t));
     if (static_cast<std::size_t>(l) >= vol.size()) vol.resize(l + 1, 0.0);
-    vol[l] += c.volume(Tet(t));
+    vol[l] += volume[t];
   }
   return vol;
 }
@@ -31,14 +51,19 @@ double faceArea(const Complex& c, Tet t, int i) {
 }  // namespace
 
 std::vector<InterfacePatch> interfaceAreas(const Complex& c) {
+  const std::vector<InterfaceFace> faces = interfaceFaces(c);
+  const std::vector<double> area = perItem<double>(faces.size(), [&](std::size_t k, double& a) {
+    a = faceArea(c, Tet(faces[k].tet), faces[k].face);
+  });
   std::vector<InterfacePatch> out;
-  forEachInterfaceFace(c, [&](Tet t, int i) {
-    const Label a = c.label(t), b = c.label(c.neighbour(t, i));
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const Tet t(faces[k].tet);
+    const Label a = c.label(t), b = c.label(c.neighbour(t, faces[k].face));
     auto it = std::find_if(out.begin(), out.end(),
                            [&](const InterfacePatch& p) { return p.a == a && p.b == b; });
-    if (it == out.end()) out.push_back({a, b, faceArea(c, t, i)});
-    else it->area += faceArea(c, t, i);
-  });
+    if (it == out.end()) out.push_back({a, b, area[k]});
+    else it->area += area[k];
+  }
   std::sort(out.begin(), out.end(), [](const InterfacePatch& x, const InterfacePatch& y) {
     return x.a < y.a || (x.a == y.a && x.b < y.b);
   });
@@ -52,17 +77,22 @@ double totalInterfaceArea(const Complex& c) {
 }
 
 std::vector<JunctionEdge> junctionEdges(const Complex& c) {
-  std::vector<std::pair<Index, Index>> edges;
-  forEachInterfaceFace(c, [&](Tet t, int i) {
-    const auto& v = c.tetVertices(t);
-    const auto& f = kFaceVertex[i];
-    for (int k = 0; k < 3; ++k) {
-      Index a = v[f[k]], b = v[f[(k + 1) % 3]];
-      if (a > b) std::swap(a, b);
-      edges.emplace_back(a, b);
+  // Every interface triangle's three edges; an edge that three or more of them share is
+  // on a junction. Equal pairs are indistinguishable, so the sort has one result.
+  const std::vector<InterfaceFace> faces = interfaceFaces(c);
+  std::vector<std::pair<Index, Index>> edges(3 * faces.size());
+  parallelFor(faces.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      const auto& v = c.tetVertices(Tet(faces[n].tet));
+      const auto& f = kFaceVertex[faces[n].face];
+      for (int k = 0; k < 3; ++k) {
+        Index a = v[f[k]], b = v[f[(k + 1) % 3]];
+        if (a > b) std::swap(a, b);
+        edges[3 * n + static_cast<std::size_t>(k)] = {a, b};
+      }
     }
   });
-  std::sort(edges.begin(), edges.end());
+  sortOnThreads(edges);
   std::vector<JunctionEdge> out;
   for (std::size_t k = 0; k < edges.size();) {
     std::size_t e = k + 1;
@@ -81,20 +111,28 @@ double junctionLength(const Complex& c) {
 }
 
 std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c) {
+  // Each edge's phases and length on all threads; the lengths added in edge order.
+  struct EdgeLine {
+    std::vector<Label> labels;  // empty: no ring (cannot happen for a live edge)
+    double length = 0.0;
+  };
+  const std::vector<JunctionEdge> edges = junctionEdges(c);
+  const std::vector<EdgeLine> lines = perItem<EdgeLine>(edges.size(), [&](std::size_t k, EdgeLine& line) {
+    static thread_local std::vector<Tet> tets;
+    static thread_local std::vector<Vertex> ring;
+    const JunctionEdge& e = edges[k];
+    if (!c.edgeRing(e.a, e.b, tets, ring)) return;
+    for (Tet t : tets) line.labels.push_back(c.label(t));
+    std::sort(line.labels.begin(), line.labels.end());
+    line.labels.erase(std::unique(line.labels.begin(), line.labels.end()), line.labels.end());
+    line.length = (c.position(e.a) - c.position(e.b)).norm();
+  });
   std::vector<JunctionLine> out;
-  std::vector<Tet> tets;
-  std::vector<Vertex> ring;
-  std::vector<Label> labels;
-  for (const JunctionEdge& e : junctionEdges(c)) {
-    if (!c.edgeRing(e.a, e.b, tets, ring)) continue;  // cannot happen for a live edge
-    labels.clear();
-    for (Tet t : tets) labels.push_back(c.label(t));
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    const double len = (c.position(e.a) - c.position(e.b)).norm();
-    auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) { return j.labels == labels; });
-    if (it == out.end()) out.push_back({labels, len});
-    else it->length += len;
+  for (const EdgeLine& line : lines) {
+    if (line.labels.empty()) continue;
+    auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) { return j.labels == line.labels; });
+    if (it == out.end()) out.push_back({line.labels, line.length});
+    else it->length += line.length;
   }
   std::sort(out.begin(), out.end(),
             [](const JunctionLine& x, const JunctionLine& y) { return x.labels < y.labels; });

@@ -5,8 +5,10 @@
 // pool per process) live in Parallel.cxx.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <iterator>
 #include <vector>
 
 namespace dsc {
@@ -63,6 +65,36 @@ std::vector<T> collectInChunks(std::size_t n, std::size_t grain, Body&& body) {
     f = {};  // each chunk's list released as it is joined
   }
   return all;
+}
+
+// Sorts `items` ascending: pieces sorted on all threads, then merged pairwise. For items
+// whose equal values are indistinguishable (distinct pairs, plain numbers or tuples of
+// them) the result is the one sorted sequence, whatever the pieces.
+template <class T>
+void sortOnThreads(std::vector<T>& items) {
+  const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(currentThreads()), items.size() / 4096 + 1);
+  if (pieces <= 1) {
+    std::sort(items.begin(), items.end());
+    return;
+  }
+  const auto at = [&](std::vector<T>& v, std::size_t k) { return v.begin() + static_cast<std::ptrdiff_t>(k); };
+  std::vector<std::size_t> bound(pieces + 1);
+  for (std::size_t k = 0; k <= pieces; ++k) bound[k] = items.size() * k / pieces;
+  parallelFor(pieces, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) std::sort(at(items, bound[k]), at(items, bound[k + 1]));
+  });
+  std::vector<T> merged(items.size());
+  for (std::size_t width = 1; width < pieces; width *= 2) {
+    const std::size_t pairs = (pieces + 2 * width - 1) / (2 * width);
+    parallelFor(pairs, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t q = begin; q < end; ++q) {
+        const std::size_t lo = bound[2 * q * width], mid = bound[std::min(pieces, (2 * q + 1) * width)],
+                          hi = bound[std::min(pieces, (2 * q + 2) * width)];
+        std::merge(at(items, lo), at(items, mid), at(items, mid), at(items, hi), at(merged, lo));
+      }
+    });
+    items.swap(merged);
+  }
 }
 
 }  // namespace dsc
