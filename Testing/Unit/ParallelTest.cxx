@@ -4,8 +4,10 @@
 // reaches the caller.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "dsc/Parallel.h"
@@ -59,3 +61,26 @@ TEST(Parallel, NestedLoopsRunOnTheirCallingThread) {
 }
 
 }  // namespace
+
+TEST(Parallel, SortOnThreadsGivesTheSortedSequenceForAnyThreadCount) {
+  // Pairs with many repeats (as the junction edges' are), more than one piece per thread.
+  std::vector<std::pair<int, int>> items;
+  unsigned x = 12345;
+  for (int i = 0; i < 100000; ++i) {
+    x = x * 1103515245u + 12345u;
+    items.emplace_back(static_cast<int>((x >> 8) % 5000), static_cast<int>((x >> 20) % 3));
+  }
+  std::vector<std::pair<int, int>> expected = items;
+  std::sort(expected.begin(), expected.end());
+  for (const int threads : {1, 2, 3, 4, 7}) {
+    std::vector<std::pair<int, int>> sorted = items;
+    dsc::withThreads(threads, [&] { dsc::sortOnThreads(sorted); });
+    EXPECT_EQ(sorted, expected) << threads << " threads";
+  }
+  const std::vector<std::pair<int, int>> ten(10, {1, 2});
+  std::vector<std::pair<int, int>> few = ten, none;
+  dsc::sortOnThreads(few);
+  dsc::sortOnThreads(none);
+  EXPECT_EQ(few, ten);
+  EXPECT_TRUE(none.empty());
+}
