@@ -7,6 +7,7 @@
 #include <set>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/export/PhasePalette.h"
 #include "dsc/mesh/Geometry.h"
 
@@ -23,6 +24,28 @@ double orientation(const std::array<double, 3>& p0, const std::array<double, 3>&
 
 }  // namespace
 
+namespace {
+
+// The first i of [0, n) for which `bad` holds, or n; chunks on all threads, the first
+// chunk that has one decides, so the answer is the serial loop's.
+template <class Bad>
+std::size_t firstBad(std::size_t n, Bad&& bad) {
+  constexpr std::size_t kGrain = 1 << 15;
+  std::vector<std::size_t> first(chunkCount(n, kGrain), n);
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (bad(i)) {
+        first[chunk] = i;
+        return;
+      }
+  });
+  for (std::size_t f : first)
+    if (f < n) return f;
+  return n;
+}
+
+}  // namespace
+
 void requireExportableMesh(const TetMesh& mesh, const std::string& context) {
   const auto fail = [&](const std::string& what) { throw ParameterError(context + ": " + what); };
   if (mesh.tets.empty()) fail("the mesh has no tetrahedra");
@@ -30,25 +53,27 @@ void requireExportableMesh(const TetMesh& mesh, const std::string& context) {
     fail("the mesh has " + std::to_string(mesh.labels.size()) + " labels for " + std::to_string(mesh.tets.size()) +
          " tetrahedra");
   }
-  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-    for (double x : mesh.points[i]) {
-      if (!std::isfinite(x)) fail("point " + std::to_string(i) + " has a non-finite coordinate");
-    }
-  }
+  const std::size_t badPoint = firstBad(mesh.points.size(), [&](std::size_t i) {
+    const auto& x = mesh.points[i];
+    return !(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
+  });
+  if (badPoint < mesh.points.size()) fail("point " + std::to_string(badPoint) + " has a non-finite coordinate");
   const int n = static_cast<int>(mesh.points.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+  // What is wrong with tetrahedron t, checked in this order; nullptr when nothing is.
+  const auto problem = [&](std::size_t t) -> const char* {
     const auto& v = mesh.tets[t];
     for (int k = 0; k < 4; ++k) {
-      if (v[k] < 0 || v[k] >= n) fail("tetrahedron " + std::to_string(t) + " refers to a point out of range");
-      for (int m = 0; m < k; ++m) {
-        if (v[k] == v[m]) fail("tetrahedron " + std::to_string(t) + " repeats a vertex");
-      }
+      if (v[k] < 0 || v[k] >= n) return " refers to a point out of range";
+      for (int m = 0; m < k; ++m)
+        if (v[k] == v[m]) return " repeats a vertex";
     }
-    if (mesh.labels[t] < 0) fail("tetrahedron " + std::to_string(t) + " has a negative label");
-    if (!(orientation(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]) > 0.0)) {
-      fail("tetrahedron " + std::to_string(t) + " is not positively oriented");
-    }
-  }
+    if (mesh.labels[t] < 0) return " has a negative label";
+    if (!(orientation(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]) > 0.0))
+      return " is not positively oriented";
+    return nullptr;
+  };
+  const std::size_t badTet = firstBad(mesh.tets.size(), [&](std::size_t t) { return problem(t) != nullptr; });
+  if (badTet < mesh.tets.size()) fail("tetrahedron " + std::to_string(badTet) + problem(badTet));
 }
 
 std::string phaseIdentifier(const std::string& name) {
