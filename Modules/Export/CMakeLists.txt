@@ -6,6 +6,7 @@ add_library(dscexport
   src/PhasePalette.cxx
   src/MeshExport.cxx
   src/VtkGridWriters.cxx
+  src/ParallelZLibCompressor.cxx
   src/GmshWriter.cxx
   src/AbaqusWriter.cxx
   src/MeditWriter.cxx
@@ -18,9 +19,10 @@ add_library(dscexport
   src/ColourTable.cxx
 )
 dscseg_library(dscexport Export)
+find_package(ZLIB REQUIRED)  # the .vtu blocks deflated on all threads (ParallelZLibCompressor.cxx)
 target_link_libraries(dscexport
   PUBLIC dscimage dsccommon
-  PRIVATE dscmesh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  PRIVATE dscmesh VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::IOLegacy ZLIB::ZLIB)
 
 # HDF5 for the XDMF heavy data (Debian: libhdf5-dev, a VTK/ITK dependency). Without it
 # .xdmf is still written, with the arrays inline (XdmfHeavyData::Xml).

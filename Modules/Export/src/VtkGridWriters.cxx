@@ -3,6 +3,7 @@
 // other format (and VTK's writers never touch the destination themselves).
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -14,36 +15,56 @@
 #include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dsc/StagedFile.h"
+#include "ParallelZLibCompressor.h"
 #include "Writers.h"
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/export/PhasePalette.h"
 
 namespace dsc::detail {
 namespace {
 
+// The arrays filled through their pointers on all threads: a 512^3 scan's mesh has
+// tens of millions of tetrahedra, and VTK's per-element setters are calls each.
 vtkNew<vtkUnstructuredGrid> makeGrid(const TetMesh& mesh) {
+  constexpr std::size_t kGrain = 1 << 15;
+  const std::size_t np = mesh.points.size(), nt = mesh.tets.size();
   vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkDoubleArray> xyz;  // LPS mm, full precision
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(static_cast<vtkIdType>(np));
+  double* px = xyz->GetPointer(0);
+  parallelFor(np, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      for (int a = 0; a < 3; ++a) px[3 * i + static_cast<std::size_t>(a)] = mesh.points[i][static_cast<std::size_t>(a)];
+  });
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();  // LPS mm, full precision
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
-  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
-  }
+  points->SetData(xyz);
   grid->SetPoints(points);
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(static_cast<vtkIdType>(mesh.tets.size()), static_cast<vtkIdType>(4 * mesh.tets.size()));
-  for (const auto& t : mesh.tets) {
-    const vtkIdType ids[4] = {t[0], t[1], t[2], t[3]};
-    cells->InsertNextCell(4, ids);
-  }
-  grid->SetCells(VTK_TETRA, cells);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(nt + 1));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * nt));
+  vtkIdType* po = offsets->GetPointer(0);
+  vtkIdType* pc = connectivity->GetPointer(0);
   vtkNew<vtkIntArray> labels;
   labels->SetName("labels");
   labels->SetNumberOfValues(static_cast<vtkIdType>(mesh.labels.size()));
-  for (std::size_t i = 0; i < mesh.labels.size(); ++i) labels->SetValue(static_cast<vtkIdType>(i), mesh.labels[i]);
+  int* pl = labels->GetPointer(0);
+  parallelFor(nt, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      po[t] = static_cast<vtkIdType>(4 * t);
+      for (std::size_t k = 0; k < 4; ++k) pc[4 * t + k] = mesh.tets[t][k];
+      if (t < mesh.labels.size()) pl[t] = mesh.labels[t];
+    }
+  });
+  po[nt] = static_cast<vtkIdType>(4 * nt);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  grid->SetCells(VTK_TETRA, cells);
   grid->GetCellData()->SetScalars(labels);  // active scalars: Slicer colours by them
   return grid;
 }
@@ -61,11 +82,12 @@ void writeVtu(const TetMesh& mesh, const Phases& phases, const std::string& path
   colors->SetName("colors");
   colors->SetNumberOfComponents(4);
   colors->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+  unsigned char* rgbaOf = colors->GetPointer(0);
   for (const ExportPhase& p : phases) {
     const unsigned char rgba[4] = {toByte(p.rgba[0]), toByte(p.rgba[1]), toByte(p.rgba[2]), toByte(p.rgba[3])};
-    for (int t : p.tets) {
-      for (int c = 0; c < 4; ++c) colors->SetTypedComponent(t, c, rgba[c]);
-    }
+    parallelFor(p.tets.size(), std::size_t{1} << 15, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) std::copy(rgba, rgba + 4, rgbaOf + 4 * static_cast<std::size_t>(p.tets[k]));
+    });
   }
   grid->GetCellData()->AddArray(colors);
   if (options.slicerSpaceField) {
@@ -79,7 +101,11 @@ void writeVtu(const TetMesh& mesh, const Phases& phases, const std::string& path
   writer->SetWriteToOutputString(true);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw bytes: a third smaller than base64
-  writer->SetCompressorTypeToZLib();
+  // zlib, deflated on all threads in blocks large enough to give every thread pieces.
+  vtkNew<ParallelZLibCompressor> zlib;
+  zlib->SetCompressionLevel(writer->GetCompressionLevel());  // the writer's default, 5
+  writer->SetCompressor(zlib);
+  writer->SetBlockSize(std::size_t{1} << 25);
   if (writer->Write() != 1) throw OutputError(path + ": VTK could not serialise the mesh");
   const std::string text = writer->GetOutputString();
   writeFileAtomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
