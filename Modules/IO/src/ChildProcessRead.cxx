@@ -19,6 +19,7 @@
 #include <itkMultiThreaderBase.h>
 
 #include "dsc/Error.h"
+#include "dsc/HugePages.h"
 #include "dsc/SystemMemory.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -239,7 +240,7 @@ LoadedImage receive(int fd, const std::string& what, const ChildLimits& limits) 
   head.clear();
   head.shrink_to_fit();
 
-  out.volume.voxels.resize(static_cast<std::size_t>(count));
+  resizeOnHugePages(out.volume.voxels, static_cast<std::size_t>(count));
   char* dst = reinterpret_cast<char*>(out.volume.voxels.data());
   constexpr std::size_t kPiece = std::size_t{64} << 20;
   for (std::size_t done = 0; done < count * sizeof(float);) {

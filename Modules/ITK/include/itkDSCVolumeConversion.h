@@ -7,6 +7,7 @@
 #include <itkImage.h>
 #include <itkImageRegionConstIterator.h>
 
+#include "dsc/HugePages.h"
 #include "dsc/image/Volume.h"
 
 namespace itk::dsc_detail {
@@ -30,16 +31,22 @@ template <typename TImage>
   ::dsc::FloatVolume v;
   v.geometry = geometryOf(image);
   const auto region = image.GetLargestPossibleRegion();
-  v.voxels.reserve(v.geometry.voxelCount());
-  for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it)
-    v.voxels.push_back(static_cast<float>(it.Get()));
+  ::dsc::resizeOnHugePages(v.voxels, v.geometry.voxelCount());
+  if (image.GetBufferedRegion() == region) {  // the whole image in memory: x fastest, as ours
+    const auto* buffer = image.GetBufferPointer();
+    std::transform(buffer, buffer + v.voxels.size(), v.voxels.begin(), [](auto x) { return static_cast<float>(x); });
+    return v;
+  }
+  std::size_t n = 0;
+  for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it) v.voxels[n++] = static_cast<float>(it.Get());
   return v;
 }
 
 // Fills `out` (its information already set to the volume's grid) with the voxels.
 inline void copyVoxels(const ::dsc::FloatVolume& volume, Image<float, 3>& out) {
   out.SetBufferedRegion(out.GetLargestPossibleRegion());
-  out.Allocate();
+  out.Allocate();  // not initialised: the copy is the first touch, on huge pages
+  ::dsc::adviseHugePages(out.GetBufferPointer(), volume.voxels.size() * sizeof(float));
   std::copy(volume.voxels.begin(), volume.voxels.end(), out.GetBufferPointer());
 }
 

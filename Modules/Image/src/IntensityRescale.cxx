@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "dsc/Error.h"
+#include "dsc/HugePages.h"
+#include "dsc/Parallel.h"
 #include "dsc/image/VolumeStatistics.h"
 
 namespace dsc {
@@ -69,12 +71,14 @@ IntensityWindow rescaleWindow(const FloatVolume& volume, const RescaleSettings& 
 FloatVolume applyWindow(const FloatVolume& volume, const IntensityWindow& window) {
   FloatVolume out;
   out.geometry = volume.geometry;
-  out.voxels.resize(volume.voxels.size());
+  resizeOnHugePages(out.voxels, volume.voxels.size());
   const double scale = 1.0 / (window.high - window.low);
-  for (std::size_t n = 0; n < volume.voxels.size(); ++n) {
-    const double v = (static_cast<double>(volume.voxels[n]) - window.low) * scale;
-    out.voxels[n] = static_cast<float>(std::clamp(v, 0.0, 1.0));
-  }
+  parallelFor(volume.voxels.size(), std::size_t{1} << 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      const double v = (static_cast<double>(volume.voxels[n]) - window.low) * scale;
+      out.voxels[n] = static_cast<float>(std::clamp(v, 0.0, 1.0));
+    }
+  });
   return out;
 }
 

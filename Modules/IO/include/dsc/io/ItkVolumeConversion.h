@@ -7,6 +7,7 @@
 
 #include <itkImage.h>
 
+#include "dsc/HugePages.h"
 #include "dsc/image/Volume.h"
 
 namespace dsc::detail {
@@ -29,7 +30,8 @@ typename itk::Image<T, 3>::Pointer toItk(const Volume<T>& volume) {
   image->SetSpacing(spacing);
   image->SetOrigin(origin);
   image->SetDirection(direction);
-  image->Allocate();
+  image->Allocate();  // not initialised: the copy is the first touch, on huge pages
+  adviseHugePages(image->GetBufferPointer(), volume.voxels.size() * sizeof(T));
   std::copy(volume.voxels.begin(), volume.voxels.end(), image->GetBufferPointer());
   return image;
 }
