@@ -4,7 +4,12 @@
 #include <itkHistogram.h>
 #include <itkOtsuMultipleThresholdsCalculator.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
+#include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/OtsuThresholds.h"
 #include "dsc/phantom/GeneratePhantom.h"
 
@@ -116,4 +121,22 @@ TEST(Otsu, InvalidRequestsAreRefused) {
   empty.counts.assign(16, 0);
   EXPECT_THROW(dsc::otsuThresholds(empty, 3), dsc::InputError);
   EXPECT_THROW(dsc::computeHistogram(phantomImage(2, 0.0), 1), dsc::ParameterError);
+}
+
+TEST(IntensityHistogram, CountsEveryVoxelInItsBinOnAnyThreadCount) {
+  // Several chunks of voxels, values below, inside and above the range.
+  dsc::FloatVolume v;
+  v.geometry.size = {160, 160, 130};
+  v.voxels.resize(v.geometry.voxelCount());
+  for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<float>((i * 7919) % 1201) / 1000.0f - 0.1f;
+  std::vector<std::uint64_t> expected(50, 0);
+  for (const float x : v.voxels) {
+    const double b = (static_cast<double>(x) - 0.0) * 50.0;
+    ++expected[b <= 0.0 ? 0 : (b >= 50.0 ? 49 : static_cast<std::size_t>(b))];
+  }
+  for (const int threads : {1, 2, 4}) {
+    dsc::IntensityHistogram h;
+    dsc::withThreads(threads, [&] { h = dsc::computeHistogram(v, 50); });
+    EXPECT_EQ(h.counts, expected) << threads << " threads";
+  }
 }
