@@ -2,6 +2,7 @@
 // itk::OrientationProbabilityImageFilter in front of it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -9,7 +10,9 @@
 #include <vector>
 
 #include <itkCommand.h>
+#include <itkAbsImageAdaptor.h>
 #include <itkImage.h>
+#include <itkImageRegionIterator.h>
 
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/phantom/GeneratePhantom.h"
@@ -320,4 +323,24 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   constant->SetInput(toItk(flat));
   constant->SetNumberOfDirections(2);
   EXPECT_THROW(constant->Update(), itk::ExceptionObject);
+}
+
+TEST(ITKFilter, AdaptedInputsAreReadThroughTheirAdaptor) {
+  // An image adaptor converts its pixels on access; its buffer holds the raw ones.
+  using Raw = itk::Image<short, 3>;
+  auto raw = Raw::New();
+  Raw::SizeType size;
+  size.Fill(4);
+  raw->SetRegions(size);
+  raw->Allocate();
+  short value = -30;
+  for (itk::ImageRegionIterator<Raw> it(raw, raw->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it) it.Set(value++);
+  using Abs = itk::AbsImageAdaptor<Raw, float>;
+  auto adaptor = Abs::New();
+  adaptor->SetImage(raw);
+  const dsc::FloatVolume v = itk::dsc_detail::toFloatVolume(*adaptor);
+  ASSERT_EQ(v.voxels.size(), 64u);
+  for (std::size_t i = 0; i < v.voxels.size(); ++i) EXPECT_EQ(v.voxels[i], std::abs(-30.0f + static_cast<float>(i))) << i;
+  const dsc::FloatVolume plain = itk::dsc_detail::toFloatVolume(*raw);
+  for (std::size_t i = 0; i < plain.voxels.size(); ++i) EXPECT_EQ(plain.voxels[i], -30.0f + static_cast<float>(i)) << i;
 }

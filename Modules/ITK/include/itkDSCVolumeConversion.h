@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 
 #include <itkImage.h>
 #include <itkImageRegionConstIterator.h>
@@ -32,10 +33,14 @@ template <typename TImage>
   v.geometry = geometryOf(image);
   const auto region = image.GetLargestPossibleRegion();
   ::dsc::resizeOnHugePages(v.voxels, v.geometry.voxelCount());
-  if (image.GetBufferedRegion() == region) {  // the whole image in memory: x fastest, as ours
-    const auto* buffer = image.GetBufferPointer();
-    std::transform(buffer, buffer + v.voxels.size(), v.voxels.begin(), [](auto x) { return static_cast<float>(x); });
-    return v;
+  // A plain image held whole: its buffer is in our order (x fastest). Adaptors convert
+  // their pixels on access, so they go through the iterator.
+  if constexpr (std::is_same_v<TImage, Image<typename TImage::PixelType, 3>>) {
+    if (image.GetBufferedRegion() == region) {
+      const auto* buffer = image.GetBufferPointer();
+      std::transform(buffer, buffer + v.voxels.size(), v.voxels.begin(), [](auto x) { return static_cast<float>(x); });
+      return v;
+    }
   }
   std::size_t n = 0;
   for (ImageRegionConstIterator<TImage> it(&image, region); !it.IsAtEnd(); ++it) v.voxels[n++] = static_cast<float>(it.Get());
