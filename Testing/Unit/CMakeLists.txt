@@ -75,7 +75,8 @@ set(DSCSEG_EXPORT_TEST_DEFS
   DSCSEG_MESHCHECK_SCRIPT="${CMAKE_SOURCE_DIR}/../shared/tools/meshcheck.py")
 dscseg_add_gtest(ExportRoundTripTest SOURCES ExportRoundTripTest.cxx LIBS dscexport)
 dscseg_add_gtest(ExportVtuTest SOURCES ExportVtuTest.cxx LIBS dscexport VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
-dscseg_add_gtest(ParallelZLibCompressorTest SOURCES ParallelZLibCompressorTest.cxx LIBS dscexport VTK::CommonCore VTK::IOCore)
+find_package(ZLIB REQUIRED)  # the test inflates with zlib itself too
+dscseg_add_gtest(ParallelZLibCompressorTest SOURCES ParallelZLibCompressorTest.cxx LIBS dscexport VTK::CommonCore VTK::IOCore ZLIB::ZLIB)
 target_include_directories(ParallelZLibCompressorTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Export/src)
 dscseg_add_gtest(ExportSurfaceTest SOURCES ExportSurfaceTest.cxx LIBS dscexport)
 dscseg_add_gtest(ExportRasterizeTest SOURCES ExportRasterizeTest.cxx LIBS dscexport)

@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkZLibDataCompressor.h>
+#include <zlib.h>
 
 #include <cstdint>
 #include <random>
@@ -39,6 +40,15 @@ std::vector<unsigned char> deflated(const std::vector<unsigned char>& data, int 
   return out;
 }
 
+// zlib's own one-shot inflate, which checks the header and the Adler-32 trailer; Z_OK
+// only for a whole, valid stream of exactly `size` bytes.
+int inflateStatus(const std::vector<unsigned char>& z, std::size_t size) {
+  std::vector<unsigned char> out(size + 1);
+  uLongf n = static_cast<uLongf>(out.size());
+  const int status = uncompress(out.data(), &n, z.data(), static_cast<uLong>(z.size()));
+  return status == Z_OK && n != size ? Z_DATA_ERROR : status;
+}
+
 std::vector<unsigned char> inflatedByVtk(const std::vector<unsigned char>& z, std::size_t size) {
   vtkNew<vtkZLibDataCompressor> vtkZlib;
   std::vector<unsigned char> out(size + 1, 0xAB);
@@ -53,6 +63,7 @@ TEST(ParallelZLibCompressor, VtksZlibInflatesEveryBlockSizeBack) {
                               3 * kPiece + kPiece / 2, 5 * kPiece}) {
     const std::vector<unsigned char> data = block(n, static_cast<unsigned>(n));
     const std::vector<unsigned char> z = deflated(data, 2);
+    EXPECT_EQ(inflateStatus(z, n), Z_OK) << n << " bytes";
     EXPECT_EQ(inflatedByVtk(z, n), data) << n << " bytes";
     if (n > 100000) {
       EXPECT_LT(z.size(), n / 2) << n << " bytes: the pieces must go on from each other's dictionary";
