@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsc/HugePages.h"
 #include "dsc/Parallel.h"
 
 namespace dsc {
@@ -147,7 +148,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
 
   // Counting sort of the crossings by column, then by height within each column.
   for (std::size_t k = 0; k < columns; ++k) offset[k + 1] += offset[k];
-  sorted.resize(offset[columns]);
+  resizeOnHugePages(sorted, static_cast<std::size_t>(offset[columns]));
   fill.assign(offset.begin(), offset.end() - 1);
   for (std::size_t k = 0; k < chunks; ++k)
     for (const Crossing& x : parts[k].crossings) sorted[fill[x.column]++] = x;
@@ -192,7 +193,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
   sorted = std::vector<Crossing>{};
   std::size_t total = 0;
   for (const RunPart& part : runParts) total += part.runs.size();
-  out.runs.reserve(total);
+  reserveOnHugePages(out.runs, total);
   out.inconsistentCrossings = 0;
   for (RunPart& part : runParts) {
     out.runs.insert(out.runs.end(), part.runs.begin(), part.runs.end());
@@ -200,7 +201,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
     part.runs = std::vector<VoxelRun>{};
   }
   if (fillVoxels) {
-    out.labels.resize(columns * static_cast<std::size_t>(nz));
+    resizeOnHugePages(out.labels, columns * static_cast<std::size_t>(nz));
     parallelFor(out.runs.size(), 4096, [&](std::size_t begin, std::size_t end) {
       for (std::size_t j = begin; j < end; ++j) {
         const VoxelRun& r = out.runs[j];

@@ -11,6 +11,8 @@
 #include <iterator>
 #include <vector>
 
+#include "dsc/HugePages.h"
+
 namespace dsc {
 
 // The largest thread count accepted anywhere (CLI, ITK filter, Python).
@@ -59,7 +61,7 @@ std::vector<T> collectInChunks(std::size_t n, std::size_t grain, Body&& body) {
   std::size_t total = 0;
   for (const auto& f : found) total += f.size();
   std::vector<T> all;
-  all.reserve(total);
+  reserveOnHugePages(all, total);
   for (auto& f : found) {
     all.insert(all.end(), f.begin(), f.end());
     f = {};  // each chunk's list released as it is joined

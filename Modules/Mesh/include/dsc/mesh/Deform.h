@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "dsc/HugePages.h"
 #include "dsc/mesh/Complex.h"
 #include "dsc/mesh/Repair.h"
 
@@ -19,8 +20,11 @@ struct Destinations {
   std::vector<Vec3> target;
   std::vector<unsigned char> active;
 
-  explicit Destinations(const Complex& c)
-      : target(c.vertexCapacity(), Vec3::Zero()), active(c.vertexCapacity(), 0) {}
+  explicit Destinations(const Complex& c) {  // a fresh one per iteration: on huge pages
+    reserveOnHugePages(target, static_cast<std::size_t>(c.vertexCapacity()));
+    target.assign(static_cast<std::size_t>(c.vertexCapacity()), Vec3::Zero());
+    active.assign(static_cast<std::size_t>(c.vertexCapacity()), 0);
+  }
   void set(Vertex v, const Vec3& p) {
     target[v.idx()] = p;
     active[v.idx()] = 1;
