@@ -131,9 +131,10 @@ py::dict measurementsOf(const dsc::Complex& c) {
   for (const dsc::InterfacePatch& p : dsc::interfaceAreas(c)) areas.append(py::make_tuple(p.a, p.b, p.area));
   m["interface_areas"] = areas;  // (a, b, mm^2), a < b
   py::list junctions;
-  for (const dsc::JunctionLine& j : dsc::junctionLengthsByLabels(c)) junctions.append(py::make_tuple(j.labels, j.length));
+  const std::vector<dsc::JunctionEdge> edges = dsc::junctionEdges(c);  // one sort for both
+  for (const dsc::JunctionLine& j : dsc::junctionLengthsByLabels(c, edges)) junctions.append(py::make_tuple(j.labels, j.length));
   m["junction_lengths"] = junctions;  // (labels meeting, mm)
-  m["junction_length"] = dsc::junctionLength(c);
+  m["junction_length"] = dsc::junctionLength(c, edges);
   m["components"] = dsc::componentsPerLabel(c);
   return m;
 }

@@ -130,8 +130,9 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   m.interfaceAreas = ::dsc::interfaceAreas(r.complex);
   m.components = ::dsc::componentsPerLabel(r.complex);
   m.components.resize(m.volumes.size(), 0);
-  m.junctionLength = ::dsc::junctionLength(r.complex);
-  m.junctionLines = ::dsc::junctionLengthsByLabels(r.complex);
+  const std::vector<::dsc::JunctionEdge> junctions = ::dsc::junctionEdges(r.complex);  // one sort for both
+  m.junctionLength = ::dsc::junctionLength(r.complex, junctions);
+  m.junctionLines = ::dsc::junctionLengthsByLabels(r.complex, junctions);
   m.quality = ::dsc::qualityStats(r.complex);
   for (::dsc::Index t = 0; t < r.complex.tetCapacity(); ++t)
     for (int i = 0; i < 4; ++i)

@@ -104,19 +104,24 @@ std::vector<JunctionEdge> junctionEdges(const Complex& c) {
   return out;
 }
 
-double junctionLength(const Complex& c) {
+double junctionLength(const Complex& c) { return junctionLength(c, junctionEdges(c)); }
+
+double junctionLength(const Complex& c, const std::vector<JunctionEdge>& edges) {
   double sum = 0.0;
-  for (const auto& e : junctionEdges(c)) sum += (c.position(e.a) - c.position(e.b)).norm();
+  for (const auto& e : edges) sum += (c.position(e.a) - c.position(e.b)).norm();
   return sum;
 }
 
 std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c) {
+  return junctionLengthsByLabels(c, junctionEdges(c));
+}
+
+std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c, const std::vector<JunctionEdge>& edges) {
   // Each edge's phases and length on all threads; the lengths added in edge order.
   struct EdgeLine {
     std::vector<Label> labels;  // empty: no ring (cannot happen for a live edge)
     double length = 0.0;
   };
-  const std::vector<JunctionEdge> edges = junctionEdges(c);
   const std::vector<EdgeLine> lines = perItem<EdgeLine>(edges.size(), [&](std::size_t k, EdgeLine& line) {
     static thread_local std::vector<Tet> tets;
     static thread_local std::vector<Vertex> ring;

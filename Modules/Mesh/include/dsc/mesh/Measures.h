@@ -27,6 +27,8 @@ struct JunctionEdge {
 };
 std::vector<JunctionEdge> junctionEdges(const Complex& c);
 double junctionLength(const Complex& c);
+// The same from junctionEdges(c) found once, for callers that also want the lines below.
+double junctionLength(const Complex& c, const std::vector<JunctionEdge>& edges);
 
 // Junction (triple line) length per set of phases meeting there: for every junction edge
 // of junctionEdges(), the distinct labels of the tetrahedra around it, sorted ascending
@@ -38,6 +40,7 @@ struct JunctionLine {
   double length;
 };
 std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c);
+std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c, const std::vector<JunctionEdge>& edges);
 
 // Face-connected components of each label's tetrahedra, indexed by label.
 std::vector<int> componentsPerLabel(const Complex& c);
