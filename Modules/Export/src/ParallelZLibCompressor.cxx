@@ -51,13 +51,13 @@ size_t ParallelZLibCompressor::CompressBuffer(unsigned char const* data, size_t 
     for (size_t k = begin; k < end; ++k) {
       const size_t lo = k * kPiece, n = std::min(kPiece, size - lo);
       const bool last = k + 1 == pieces;
-      std::vector<unsigned char>& buffer = deflated[k];
-      buffer.resize(pieceBound(n, level));
       z_stream z{};
       if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
         failed[k] = 1;
         continue;
       }
+      std::vector<unsigned char>& buffer = deflated[k];
+      buffer.resize(deflateBound(&z, static_cast<uLong>(n)) + kFlushMarker + kGrowth);  // as pieceBound
       if (k > 0) {
         const size_t d = std::min(kDictionary, lo);
         deflateSetDictionary(&z, data + lo - d, static_cast<uInt>(d));
