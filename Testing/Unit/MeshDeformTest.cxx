@@ -4,9 +4,11 @@
 
 #include <limits>
 #include <random>
+#include <set>
 
 #include "MeshTestUtilities.h"
 #include "dsc/Parallel.h"
+#include "dsc/mesh/BlockPartition.h"
 #include "dsc/mesh/Coarsening.h"
 #include "dsc/mesh/Measures.h"
 
@@ -258,6 +260,31 @@ TEST(MeshDeform, BlocksOnSeveralThreadsKeepTheComplexValidAndIdentical) {
       ASSERT_EQ(one.label(Tet(t)), many.label(Tet(t))) << threads << " threads";
     }
   }
+}
+
+// The blocks along an axis: the whole number nearest extent / side, but two where that
+// is one on an axis at least one side long (so that a small volume's grid has blocks to
+// run side by side), one on a shorter axis; a shifted grid has one more.
+TEST(MeshDeform, BlockCountsPerAxis) {
+  Complex c = makeComplex(1.0 / 10.0, [&](const Vec3& p) { return (p - kCentre).norm() < 0.25; });
+  BlockPartition partition;
+  const struct {
+    double side, shift;
+    int blocks;
+  } cases[] = {{2.0, 0.0, 1}, {1.0, 0.0, 8}, {0.8, 0.0, 8}, {0.7, 0.0, 8}, {0.4, 0.0, 27},
+               {0.8, 0.5, 27}, {2.0, 0.5, 8}};
+  for (const auto& k : cases) {
+    partition.assign(c, k.side, k.shift);
+    EXPECT_EQ(partition.blockCount(), k.blocks) << "side " << k.side << ", shift " << k.shift;
+  }
+  // Two halves along each axis at side 0.8: the octants' vertices in eight blocks.
+  partition.assign(c, 0.8, 0.0);
+  std::set<int> owners;
+  for (Index v = 0; v < c.vertexCapacity(); ++v) {
+    const Vec3& p = c.position(Vertex(v));
+    if (c.isAlive(Vertex(v)) && ((p.array() - 0.5).abs() > 0.2).all()) owners.insert(partition.owner(Vertex(v)));
+  }
+  EXPECT_EQ(owners.size(), 8u);
 }
 
 // A block side far below an edge (or not a length at all) is no error: the grids keep at

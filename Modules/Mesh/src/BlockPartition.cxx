@@ -26,9 +26,12 @@ void BlockPartition::assign(const Complex& c, double side, double shift) {
   // Along each axis a whole number of equal blocks near `side`; a shift adds a block.
   double sides[3];
   for (int a = 0; a < 3; ++a) {
-    // At most kMaxBlocksPerAxis, whatever side is asked (a tiny or invalid one too).
+    // At most kMaxBlocksPerAxis, whatever side is asked (a tiny or invalid one too). An
+    // axis one to one and a half sides long gets two blocks, not one: a small volume's
+    // grid then has blocks to run side by side.
     const double wanted = box.extent()[a] / side;
-    const int whole = wanted >= 1.0 ? static_cast<int>(std::lround(std::min(wanted, double(kMaxBlocksPerAxis)))) : 1;
+    const int whole =
+        wanted >= 1.0 ? std::max(2, static_cast<int>(std::lround(std::min(wanted, double(kMaxBlocksPerAxis))))) : 1;
     sides[a] = box.extent()[a] / whole;
     blocks_[a] = whole + (shift > 0.0 ? 1 : 0);
   }

@@ -27,7 +27,8 @@ namespace dsc {
 class BlockPartition {
  public:
   // Gives every vertex the block of its position in a grid of boxes: along each axis a
-  // whole number (1 to 64) of equal blocks whose side is nearest `side`, shifted by
+  // whole number (1 to 64) of equal blocks whose side is nearest `side` (at least two
+  // along an axis at least `side` long; one along a shorter axis), shifted by
   // `shift` (in [0, 1)) times that side (the shifted grid has one block more per axis,
   // the first and last shortened). O(vertices), parallel.
   void assign(const Complex& c, double side, double shift);
