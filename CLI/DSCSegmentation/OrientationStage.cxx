@@ -40,6 +40,7 @@ OrientationParameters orientationParameters(const SegmentationOptions& o, const 
   }
   p.sigmaMm = o.orientationSigma;
   p.rhoMm = o.orientationRho;
+  p.averagingMm = o.orientationAveraging;
   p.memoryLimitMB = o.memoryLimit;
   try {
     p.matrix = matrixPhaseNamed(o.matrixPhase);
@@ -91,7 +92,8 @@ OrientationMaps makeOrientationMaps(const SegmentationOptions& o, const FloatVol
     throw InputError(o.input + ": " + e.what());
   }
   if (!o.quiet) {
-    std::cerr << "DSCSegmentation: fibre directions (sigma " << maps.sigmaMm << " mm, rho " << maps.rhoMm << " mm):";
+    std::cerr << "DSCSegmentation: fibre directions (sigma " << maps.sigmaMm << " mm, rho " << maps.rhoMm
+              << " mm, averaging " << maps.averagingMm << " mm):";
     for (std::size_t k = 0; k < maps.directions.size(); ++k)
       std::cerr << (k ? "; " : " ") << "phase " << k + (maps.matrixMap == 0 ? 1 : 0) << " "
                 << describeDirection(maps.directions[k], rescaled.geometry);

@@ -166,9 +166,11 @@ std::vector<ParameterSpec> buildTable() {
                       "", "D1,D2,..."));
   t.push_back(flagged("orientation", K::DoubleVector, "orientationScales", "orientation-scales",
                       "Orientation scales (mm)",
-                      "sigma,rho of the structure tensor in mm: the gradient scale (about the noise) and the "
-                      "integration scale (above the fibre spacing); default 1 and 4 voxel lengths",
-                      "", "sigma,rho"));
+                      "sigma,rho[,averaging] in mm: the structure tensor's gradient scale (about the noise) "
+                      "and integration scale (above the fibre spacing), and the scale over which the "
+                      "directions' costs are averaged among the fibres (0 = off); default 1, 3 and 4 voxel "
+                      "lengths",
+                      "", "sigma,rho[,averaging]"));
   t.push_back(choice("orientation", "matrixPhase", "matrix-phase", "Matrix phase",
                      "A phase for the matrix (resin) besides the fibre directions: none, intensity (darker than "
                      "the fibres) or anisotropy (no preferred direction); it is label 0",

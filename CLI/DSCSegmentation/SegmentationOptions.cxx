@@ -120,11 +120,18 @@ void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
   }
   if (!o.probability.empty()) throw ParameterError("--orientation makes the probability maps: --probability excludes it");
   if (a.isSet("orientationScales") && !a.text("orientationScales").empty()) {
-    const auto v = parseDoubles(a.text("orientationScales"), 2, "--orientation-scales");
+    const auto v = parseDoubles(a.text("orientationScales"), 0, "--orientation-scales");
+    if (v.size() != 2 && v.size() != 3)
+      throw ParameterError("--orientation-scales: give sigma,rho or sigma,rho,averaging in mm");
     if (!(v[0] > 0.0 && v[1] > 0.0 && v[0] < 1e4 && v[1] < 1e4))
       throw ParameterError("--orientation-scales: sigma and rho must be lengths in mm, > 0");
     o.orientationSigma = v[0];
     o.orientationRho = v[1];
+    if (v.size() == 3) {
+      if (!(v[2] >= 0.0 && v[2] < 1e4))
+        throw ParameterError("--orientation-scales: the averaging scale must be a length in mm, >= 0 (0: off)");
+      o.orientationAveraging = v[2];
+    }
   }
   o.matrixPhase = a.text("matrixPhase");
   o.probabilityOutput = a.text("probabilityOutput");

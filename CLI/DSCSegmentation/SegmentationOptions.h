@@ -9,6 +9,7 @@
 
 #include "dsc/fem/FemRemeshParameters.h"
 #include "dsc/image/IntensityRescale.h"
+#include "dsc/orientation/OrientationMaps.h"
 #include "dsc/segmentation/Segmentation.h"
 
 namespace dsc::cli {
@@ -41,6 +42,7 @@ struct SegmentationOptions {
   int orientationClasses = 0;                      // --orientation K: directions to find
   std::vector<std::string> orientationDirections;  // --orientation-directions: angles or x:y:z
   double orientationSigma = 0.0, orientationRho = 0.0;  // --orientation-scales, mm (0 = default)
+  double orientationAveraging = kDefaultAveraging;       // its third value, mm (0 = off)
   std::string matrixPhase = "none";                // --matrix-phase none|intensity|anisotropy
   std::string probabilityOutput;                   // --probability-output PREFIX
   bool orientation() const { return orientationClasses > 0 || !orientationDirections.empty(); }

@@ -162,6 +162,8 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
   expectError(run + "--orientation 2 --matrix-phase resin", "resin");
   expectError(run + "--orientation 2 --orientation-scales 0,4", "--orientation-scales");
   expectError(run + "--orientation 2 --orientation-scales 1", "--orientation-scales");
+  expectError(run + "--orientation 2 --orientation-scales 1,3,-1", "the averaging scale must be a length");
+  expectError(run + "--orientation 2 --orientation-scales 1,3,4,5", "sigma,rho or sigma,rho,averaging");
   expectError(run + "--orientation-directions 0,0.5", "less than 1 degree apart");
   expectError(run + "--orientation-directions 1:0", "neither an angle");
   expectError(run + "--orientation-directions 0:0:0,90", "zero");

@@ -9,6 +9,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/GaussianBlur.h"
 #include "dsc/orientation/OrientationMaps.h"
 #include "dsc/orientation/StructureTensor.h"
 #include "dsc/phantom/GeneratePhantom.h"
@@ -163,6 +164,47 @@ TEST(Orientation, IsotropicNoiseSharesTheMembership) {
   EXPECT_GT(fibres - noise, 0.2);
 }
 
+// The averaging is a Gaussian smoothing of the costs (no matrix phase: every voxel has
+// fibre weight 1). The memberships depend only on the costs' differences, which the
+// smoothing carries over: for two directions d_1 - d_0 = T ln(P_0 / P_1) of the maps
+// without averaging, smoothed, gives the averaged maps. Fibres along the first axis in
+// one half of the volume, along the second in the other.
+TEST(Orientation, AveragingSmoothsTheCostsDifferences) {
+  constexpr int n = 40;
+  const FloatVolume x = straightFibres(n, {1, 0, 0}), y = straightFibres(n, {0, 1, 0});
+  FloatVolume v = x;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = n / 2; i < n; ++i) v.at(i, j, k) = y.at(i, j, k);
+  dsc::OrientationParameters p;
+  p.directions = {{1, 0, 0}, {0, 1, 0}};
+  p.averagingMm = 0.0;
+  const dsc::OrientationMaps own = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(own.averagingMm, 0.0);
+  p.averagingMm = 3.0;
+  const dsc::OrientationMaps averaged = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(averaged.averagingMm, 3.0);
+  EXPECT_LT(sumOfMapsDeviation(averaged), 1e-5);
+
+  FloatVolume difference = own.maps[0];
+  for (std::size_t i = 0; i < difference.voxels.size(); ++i)
+    difference.voxels[i] =
+        static_cast<float>(p.temperature * std::log(static_cast<double>(own.maps[0].voxels[i]) / own.maps[1].voxels[i]));
+  const FloatVolume smoothed = dsc::gaussianBlur(difference, 3.0);
+  double worst = 0.0, changed = 0.0;
+  for (std::size_t i = 0; i < smoothed.voxels.size(); ++i) {
+    const double expected = 1.0 / (1.0 + std::exp(-smoothed.voxels[i] / p.temperature));
+    worst = std::max(worst, std::abs(expected - averaged.maps[0].voxels[i]));
+    changed = std::max(changed, std::abs(static_cast<double>(own.maps[0].voxels[i]) - averaged.maps[0].voxels[i]));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(changed, 0.1);  // the averaging did change the maps
+  // Each half keeps its direction: the averaging reaches across the boundary by about
+  // its scale only.
+  EXPECT_GT(averaged.maps[0].at(5, 20, 20), 0.9f);
+  EXPECT_GT(averaged.maps[1].at(34, 20, 20), 0.9f);
+}
+
 TEST(Orientation, DegenerateInputGetsAClearError) {
   FloatVolume constant;
   constant.geometry.size = {10, 10, 10};
@@ -237,6 +279,13 @@ TEST(Orientation, BadParametersAreRefused) {
   p.kmeansRounds = 101;
   refused(p);
   p.kmeansRounds = 10;
+  p.averagingMm = -0.5;  // neither off, a scale, nor the default
+  refused(p);
+  p.averagingMm = std::nan("");
+  refused(p);
+  p.averagingMm = 0;  // off
+  dsc::validate(p);
+  p.averagingMm = dsc::kDefaultAveraging;
   p.memoryLimitMB = -1;
   refused(p);
   p.memoryLimitMB = 0;

@@ -305,7 +305,7 @@ py::dict rangeDict(const dsc::ParameterRange& r) {
 // The orientation-filter maps of a grey image (OrientationMaps.h), for segment().
 py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<double, 3>>& directions,
                          const std::vector<double>& angles, int classes, double sigma, double rho,
-                         const std::string& matrix, double temperature, std::array<double, 3> spacing,
+                         double averaging, const std::string& matrix, double temperature, std::array<double, 3> spacing,
                          std::array<double, 3> origin, std::array<double, 9> direction, int threads,
                          double memoryLimitMB, const std::optional<py::function>& progress) {
   const dsc::FloatVolume v = volumeOf(image, geometryOf(spacing, origin, direction), "image");
@@ -317,6 +317,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   p.classes = classes;
   p.sigmaMm = sigma;
   p.rhoMm = rho;
+  p.averagingMm = averaging;
   p.temperature = temperature;
   p.memoryLimitMB = memoryLimitMB;
   try {
@@ -351,6 +352,7 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   out["fractions"] = maps.fractions;
   out["sigma"] = maps.sigmaMm;
   out["rho"] = maps.rhoMm;
+  out["averaging"] = maps.averagingMm;
   return out;
 }
 
@@ -397,7 +399,8 @@ PYBIND11_MODULE(dscseg, m) {
         segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
-        py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0, py::arg("matrix") = "none",
+        py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0,
+        py::arg("averaging") = dsc::kDefaultAveraging, py::arg("matrix") = "none",
         py::arg("temperature") = dsc::OrientationParameters{}.temperature,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("threads") = 0,
@@ -407,10 +410,11 @@ PYBIND11_MODULE(dscseg, m) {
         "angles in degrees in the plane of the image's first two axes (angles), or `classes`\n"
         "directions found from the data; matrix = none, intensity or anisotropy adds a matrix\n"
         "(resin) map first. sigma and rho: the gradient and integration scales in mm (0 = one\n"
-        "and four voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in\n"
+        "and three voxel lengths); averaging: the scale in mm over which the directions' costs\n"
+        "are averaged among the fibres (0 = off; default four voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in\n"
         "every voxel; pass it to segment()), directions (LPS unit vectors, one per fibre map),\n"
         "matrix_map (0 or -1), fractions (share of voxels whose largest map is each), sigma,\n"
-        "rho. memory_limit_mb: what the maps may take (0 = what the machine has free; more is\n"
+        "rho, averaging. memory_limit_mb: what the maps may take (0 = what the machine has free; more is\n"
         "refused at once). progress(fraction) is called as the work goes and stops it by\n"
         "returning False (raising dscseg.Cancelled); Ctrl-C stops it too (KeyboardInterrupt).\n"
         "Raises ValueError on bad input (a constant image, fewer directions than asked) or\n"

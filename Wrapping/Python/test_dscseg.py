@@ -194,13 +194,17 @@ def check_orientation_maps():
     axes = sorted(int(np.argmax(np.abs(d))) for d in found["directions"])
     assert axes == [0, 1], found["directions"]
     given = dscseg.orientation_maps(image, angles=[0, 90], threads=1)
+    assert given["averaging"] == 4.0 and given["rho"] == 3.0, (given["rho"], given["averaging"])
+    own = dscseg.orientation_maps(image, angles=[0, 90], averaging=0.0)
+    assert own["averaging"] == 0.0 and not np.array_equal(own["maps"][0], given["maps"][0]), "averaging 0 turns it off"
     assert np.array_equal(dscseg.orientation_maps(image, angles=[0, 90], threads=2)["maps"][1], given["maps"][1])
     out = dscseg.segment(given["maps"])
     assert out["phases"] == 2
     correct = float(np.mean(out["labelmap"] == truth))
     assert correct > 0.9, f"bundles: {correct:.3f} correct"
     for kwargs in [{"classes": 0}, {"classes": 10}, {"angles": [0, 0.5]}, {"classes": 2, "angles": [0, 90]},
-                   {"classes": 2, "matrix": "resin"}, {"classes": 2, "sigma": -1.0}]:
+                   {"classes": 2, "matrix": "resin"}, {"classes": 2, "sigma": -1.0},
+                   {"classes": 2, "averaging": -0.5}]:
         try:
             dscseg.orientation_maps(image, **kwargs)
             raise AssertionError(f"bad orientation parameters must be refused ({kwargs})")

@@ -50,11 +50,16 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   void AddInPlaneDirection(double degrees);
   itkGetConstMacro(NumberOfDirections, unsigned);
 
-  // Structure-tensor scales in mm; 0 = one and four voxel lengths.
+  // Structure-tensor scales in mm; 0 = one and three voxel lengths.
   itkSetMacro(Sigma, double);
   itkGetConstMacro(Sigma, double);
   itkSetMacro(Rho, double);
   itkGetConstMacro(Rho, double);
+  // The scale in mm over which the directions' costs are averaged among the fibres
+  // (OrientationParameters::averagingMm): 0 = off, dsc::kDefaultAveraging = four voxel
+  // lengths.
+  itkSetMacro(Averaging, double);
+  itkGetConstMacro(Averaging, double);
   itkSetMacro(Temperature, double);
   itkGetConstMacro(Temperature, double);
   void SetMatrixPhase(MatrixPhaseEnum m);
@@ -92,6 +97,7 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   unsigned m_NumberOfDirections = 0;
   double m_Sigma = 0.0;
   double m_Rho = 0.0;
+  double m_Averaging = ::dsc::kDefaultAveraging;
   double m_Temperature = ::dsc::OrientationParameters{}.temperature;
   MatrixPhaseEnum m_MatrixPhase = MatrixPhaseEnum::None;
   unsigned m_NumberOfThreads = 0;

@@ -101,6 +101,7 @@ void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
   else p.classes = static_cast<int>(m_NumberOfDirections);
   p.sigmaMm = m_Sigma;
   p.rhoMm = m_Rho;
+  p.averagingMm = m_Averaging;
   p.temperature = m_Temperature;
   p.matrix = m_MatrixPhase;
   p.memoryLimitMB = m_MemoryLimit;
@@ -134,7 +135,9 @@ void OrientationProbabilityImageFilter<TInputImage>::PrintSelf(std::ostream& os,
   Superclass::PrintSelf(os, indent);
   os << indent << "Directions: " << m_Directions.size() << (m_DirectionsGiven ? " given" : " found") << "\n"
      << indent << "NumberOfDirections: " << m_NumberOfDirections << "\n"
-     << indent << "Sigma: " << m_Sigma << " mm, Rho: " << m_Rho << " mm (0 = 1 and 4 voxel lengths)\n"
+     << indent << "Sigma: " << m_Sigma << " mm, Rho: " << m_Rho << " mm (0 = 1 and 3 voxel lengths)\n"
+     << indent << "Averaging: " << m_Averaging << " mm (0 = off, " << ::dsc::kDefaultAveraging
+     << " = 4 voxel lengths)\n"
      << indent << "Temperature: " << m_Temperature << "\n"
      << indent << "MatrixPhase: "
      << (m_MatrixPhase == MatrixPhaseEnum::Intensity    ? "Intensity"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -15,6 +16,7 @@
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/OtsuThresholds.h"
+#include "dsc/image/SeparableFilter.h"
 #include "dsc/orientation/StructureTensor.h"
 
 namespace dsc {
@@ -284,6 +286,45 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
   });
   return axes;
 }
+
+// The costs averaged over a Gaussian neighbourhood of `scaleMm`, weighted by each voxel's
+// fibre weight f: d_k <- G * (f d_k) / G * f (a normalised convolution). Where the voxel's
+// own tensor is weak its cost is small for every direction, so its neighbours of clear
+// orientation decide; the matrix does not vote. Where the neighbourhood holds almost no
+// fibre the voxel keeps its own costs. Three arrays of scratch.
+void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<float>& matrix, double scaleMm) {
+  const ImageGeometry& geometry = out.maps[offset].geometry;
+  const std::size_t n = geometry.voxelCount();
+  std::array<int, 3> size{};
+  std::array<std::vector<double>, 3> taps;
+  for (std::size_t a = 0; a < 3; ++a) {
+    size[a] = geometry.size[a];
+    taps[a] = gaussianKernel(scaleMm / geometry.spacing[a]);
+  }
+  std::vector<float> smoothed(n), fibre, tmp;
+  parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) smoothed[v] = static_cast<float>(fibreWeightOf(matrix, v));
+  });
+  convolveSeparable(smoothed, fibre, tmp, size, taps);
+  // Below this share of a fibre voxel the neighbourhood is matrix: the quotient would be noise.
+  constexpr float kNoFibre = 1e-3f;
+  for (std::size_t c = offset; c < out.maps.size(); ++c) {
+    std::vector<float>& cost = out.maps[c].voxels;  // f d_k while it is smoothed
+    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) cost[v] *= static_cast<float>(fibreWeightOf(matrix, v));
+    });
+    convolveSeparable(cost, smoothed, tmp, size, taps);
+    parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) {
+        const double f = fibreWeightOf(matrix, v);
+        if (fibre[v] > kNoFibre)
+          cost[v] = smoothed[v] / fibre[v];
+        else
+          cost[v] = f > 0.0 ? static_cast<float>(cost[v] / f) : 0.0f;
+      }
+    });
+  }
+}
 }  // namespace
 
 MatrixPhase matrixPhaseNamed(const std::string& name) {
@@ -312,10 +353,12 @@ void validate(const OrientationParameters& p) {
     }
   }
   if (!(std::isfinite(p.sigmaMm) && p.sigmaMm >= 0.0)) throw ParameterError("orientation: sigma must be > 0 mm (0: one voxel)");
-  if (!(std::isfinite(p.rhoMm) && p.rhoMm >= 0.0)) throw ParameterError("orientation: rho must be > 0 mm (0: four voxels)");
+  if (!(std::isfinite(p.rhoMm) && p.rhoMm >= 0.0)) throw ParameterError("orientation: rho must be > 0 mm (0: three voxels)");
   if (!(std::isfinite(p.temperature) && p.temperature > 0.0 && p.temperature <= 10.0))
     throw ParameterError("orientation: the temperature must be in (0, 10]");
   if (p.kmeansRounds < 0 || p.kmeansRounds > 100) throw ParameterError("orientation: k-means rounds must be 0..100");
+  if (!(std::isfinite(p.averagingMm) && (p.averagingMm >= 0.0 || p.averagingMm == kDefaultAveraging)))
+    throw ParameterError("orientation: the averaging scale must be >= 0 mm (0: off)");
   if (!(std::isfinite(p.matrixScaleMm) && p.matrixScaleMm >= 0.0))
     throw ParameterError("orientation: the matrix scale must be >= 0 mm");
   if (!(std::isfinite(p.memoryLimitMB) && p.memoryLimitMB >= 0.0))
@@ -325,7 +368,8 @@ void validate(const OrientationParameters& p) {
 double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembership membership) {
   // Tensor field 24 + gradients 12 + a product, its smoothing and scratch 12; then the
   // directions 16, the matrix and its smoothed grey value 8 and the maps, beside the
-  // tensors when the membership reads them.
+  // tensors when the membership reads them. The costs' averaging comes after the
+  // directions and the tensors are freed: its three arrays fit in their place.
   const double building = 48.0;
   const double mapping = 16.0 + 8.0 + 4.0 * maps + (membership == OrientationMembership::Tensor ? 24.0 : 0.0);
   return 40e6 + static_cast<double>(voxels) * std::max(building, mapping);
@@ -391,7 +435,9 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
   OrientationMaps out;
   out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
-  out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 4.0 * voxel;
+  out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 3.0 * voxel;
+  out.averagingMm = p.averagingMm == kDefaultAveraging ? 4.0 * voxel : p.averagingMm;
+  const double averaging = out.averagingMm;
   // Shares of the run's time, as measured at the defaults: the tensor's convolutions most.
   constexpr double kTensorDone = 0.75, kEigenDone = 0.82, kMatrixDone = 0.86, kDirectionsDone = 0.93;
   auto report = [&](double fraction) {
@@ -441,37 +487,43 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     m.geometry = geometry;
     m.voxels.resize(n);
   }
-  const double temperature = p.temperature;
+  // Each voxel's cost d_k per direction, held in its map's array until the memberships
+  // replace it; equal costs where there is no gradient.
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
-    std::array<double, kMaxClasses> cost{}, weight{};
     for (std::size_t v = b; v < e; ++v) {
-      const double fibre = fibreWeightOf(matrix, v);
-      if (offset) out.maps[0].voxels[v] = matrix[v];
-      double least = 1.0;
       if (p.membership == OrientationMembership::Direction) {  // no gradient: a = 0, all equal
         const Dir u = directionOf(own[v]);
         const double a = anisotropyOf(own[v]);
         for (std::size_t c = 0; c < k; ++c) {
           const double cosine = dot(u, axes[c]);
-          cost[c] = a * (1.0 - cosine * cosine);
-          least = std::min(least, cost[c]);
+          out.maps[c + offset].voxels[v] = static_cast<float>(a * (1.0 - cosine * cosine));
         }
       } else {
         const double tr = trace(tensors[v]);
-        if (!(tr > noGradient)) {
-          for (std::size_t c = 0; c < k; ++c)
-            out.maps[c + offset].voxels[v] = static_cast<float>(fibre / static_cast<double>(k));
-          continue;
-        }
-        for (std::size_t c = 0; c < k; ++c) {
-          cost[c] = directionalEnergy(tensors[v], axes[c]) / tr;
-          least = std::min(least, cost[c]);
-        }
+        for (std::size_t c = 0; c < k; ++c)
+          out.maps[c + offset].voxels[v] =
+              tr > noGradient ? static_cast<float>(directionalEnergy(tensors[v], axes[c]) / tr) : 0.0f;
+      }
+    }
+  });
+  std::vector<VoxelDirection>().swap(own);  // the costs hold what the rest needs
+  field = StructureTensorField{};
+  if (averaging > 0.0) averageCosts(out, offset, matrix, averaging);
+  const double temperature = p.temperature;
+  parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
+    std::array<double, kMaxClasses> cost{}, weight{};
+    for (std::size_t v = b; v < e; ++v) {
+      const double fibre = fibreWeightOf(matrix, v);
+      double least = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < k; ++c) {
+        cost[c] = out.maps[c + offset].voxels[v];
+        least = std::min(least, cost[c]);
       }
       double sum = 0.0;
       for (std::size_t c = 0; c < k; ++c) sum += weight[c] = std::exp(-(cost[c] - least) / temperature);
       for (std::size_t c = 0; c < k; ++c)
         out.maps[c + offset].voxels[v] = static_cast<float>(fibre * weight[c] / sum);
+      if (offset) out.maps[0].voxels[v] = matrix[v];
     }
   });
   for (const Dir& u : axes) out.directions.push_back(canonicalSign(normalised(axesToLps(u, geometry.direction))));

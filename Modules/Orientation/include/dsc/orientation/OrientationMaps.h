@@ -4,7 +4,8 @@
 //
 // The membership of a voxel to direction u_k is a softmax of a distance d_k
 // (OrientationMembership below: by default d_k = a (1 - (u_k . v)^2) on the voxel's own
-// fibre direction v and its anisotropy a = 1 - lambda_1 / lambda_2):
+// fibre direction v and its anisotropy a = 1 - lambda_1 / lambda_2), averaged over the
+// fibres around the voxel (OrientationParameters::averagingMm):
 //   P_k = exp(-(d_k - min_j d_j) / T) / sum_j exp(-(d_j - min_j d_j) / T)
 // with the temperature T. An isotropic neighbourhood (resin, noise) has the same d_k for
 // every k and shares its membership evenly; a voxel without any gradient gets 1/K each.
@@ -34,6 +35,9 @@ enum class MatrixPhase { None, Intensity, Anisotropy };
 // The most fibre directions one set of maps holds (OrientationParameters::classes).
 inline constexpr int kMaxOrientationClasses = 9;
 
+// OrientationParameters::averagingMm's default: four voxel lengths (the smallest spacing).
+inline constexpr double kDefaultAveraging = -1.0;
+
 // The rule called `name`: "none", "intensity" or "anisotropy" (the spelling of the
 // command line, the Slicer panel and Python). ParameterError naming the choices otherwise.
 MatrixPhase matrixPhaseNamed(const std::string& name);
@@ -55,9 +59,17 @@ struct OrientationParameters {
   // axes counted from -22.5 degrees (a 0/45/90/-45 lay-up comes in that order).
   int classes = 0;
   double sigmaMm = 0.0;      // gradient scale; 0: one voxel length (the smallest spacing)
-  double rhoMm = 0.0;        // integration scale, above the fibre spacing; 0: four voxel lengths
+  double rhoMm = 0.0;        // integration scale, about the fibre spacing; 0: three voxel lengths
   OrientationMembership membership = OrientationMembership::Direction;
   double temperature = 0.05; // T of the membership, > 0; smaller is harder
+  // The costs d_k averaged over a Gaussian neighbourhood of this standard deviation (mm)
+  // before the memberships, each voxel weighted by its fibre weight f (1 - the matrix
+  // probability; 1 without a matrix phase): d_k <- G * (f d_k) / G * f. A voxel whose
+  // tensor has no clear direction (tow interiors where the fibres are not resolved) has
+  // small costs for every direction, so the fibres of clear direction around it decide.
+  // Larger than rho: rho resolves the fibres, this spans a bundle's weak parts. 0: off;
+  // kDefaultAveraging: four voxel lengths.
+  double averagingMm = kDefaultAveraging;
   int kmeansRounds = 10;     // refinement rounds of found directions, 0..100
   MatrixPhase matrix = MatrixPhase::None;
   double matrixScaleMm = 0.0;  // Intensity: smoothing of the grey value; 0: rhoMm / 2
@@ -72,7 +84,8 @@ double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembershi
 
 // Throws ParameterError with a one-line message naming the first invalid field (no
 // directions and no classes, classes outside 1..9, a zero or non-finite direction, two
-// directions less than 1 degree apart, scales or temperature not > 0, rounds outside
+// directions less than 1 degree apart, scales or temperature not > 0, an averaging scale
+// neither >= 0 nor kDefaultAveraging, rounds outside
 // 0..100, a negative or non-finite memory limit).
 void validate(const OrientationParameters& parameters);
 
@@ -83,6 +96,7 @@ struct OrientationMaps {
   int matrixMap = -1;                             // index of the matrix map, or -1
   std::vector<double> fractions;                  // share of voxels whose largest map is each
   double sigmaMm = 0.0, rhoMm = 0.0;              // the scales used
+  double averagingMm = 0.0;                       // the costs' averaging scale used; 0: none
 };
 
 // The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
@@ -92,7 +106,8 @@ struct OrientationMaps {
 // how many were found), ParameterError when the maps would need more memory than the
 // limit (naming both). Deterministic for any thread count. Memory while it runs: about
 // 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
-// (tensors and each voxel's direction) plus 4 per map.
+// (tensors and each voxel's direction) plus 4 per map, and 16 more while the costs are
+// averaged.
 // progress, when given, receives the fraction done (rising, 0..1) after each step of the
 // work (the tensor's convolutions, the directions, the maps), on the calling thread; it
 // may throw to stop the computation (the ITK filter's abort does).
