@@ -167,7 +167,7 @@ std::vector<ParameterSpec> buildTable() {
   t.push_back(flagged("orientation", K::DoubleVector, "orientationScales", "orientation-scales",
                       "Orientation scales (mm)",
                       "sigma,rho[,averaging] in mm: the structure tensor's gradient scale (about the noise) "
-                      "and integration scale (above the fibre spacing), and the scale over which the "
+                      "and integration scale (about the fibre spacing), and the scale over which the "
                       "directions' costs are averaged among the fibres (0 = off); default 1, 3 and 4 voxel "
                       "lengths",
                       "", "sigma,rho[,averaging]"));

@@ -106,8 +106,8 @@ struct OrientationMaps {
 // how many were found), ParameterError when the maps would need more memory than the
 // limit (naming both). Deterministic for any thread count. Memory while it runs: about
 // 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
-// (tensors and each voxel's direction) plus 4 per map, and 16 more while the costs are
-// averaged.
+// (tensors and each voxel's direction) plus 4 per map; the costs' averaging runs after
+// those 40 are freed and takes 12.
 // progress, when given, receives the fraction done (rising, 0..1) after each step of the
 // work (the tensor's convolutions, the directions, the maps), on the calling thread; it
 // may throw to stop the computation (the ITK filter's abort does).
