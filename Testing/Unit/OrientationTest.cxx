@@ -203,6 +203,34 @@ TEST(Orientation, AveragingSmoothsTheCostsDifferences) {
   // its scale only.
   EXPECT_GT(averaged.maps[0].at(5, 20, 20), 0.9f);
   EXPECT_GT(averaged.maps[1].at(34, 20, 20), 0.9f);
+
+  // With a matrix phase the fibre weight f = 1 - M weights the average: the matrix between
+  // the fibres does not vote. The differences' average is G * (f (d_1 - d_0)) / G * f.
+  p.matrix = dsc::MatrixPhase::Intensity;
+  p.averagingMm = 0.0;
+  const dsc::OrientationMaps ownM = dsc::orientationProbabilityMaps(v, p);
+  p.averagingMm = 3.0;
+  const dsc::OrientationMaps averagedM = dsc::orientationProbabilityMaps(v, p);
+  ASSERT_EQ(averagedM.matrixMap, 0);
+  FloatVolume weight = ownM.maps[0], weighted = ownM.maps[0];
+  for (std::size_t i = 0; i < weight.voxels.size(); ++i) {
+    const double f = 1.0 - static_cast<double>(ownM.maps[0].voxels[i]);
+    weight.voxels[i] = static_cast<float>(f);
+    const double p0 = ownM.maps[1].voxels[i], p1 = ownM.maps[2].voxels[i];
+    weighted.voxels[i] = f > 1e-6 ? static_cast<float>(f * p.temperature * std::log(p0 / p1)) : 0.0f;
+  }
+  const FloatVolume num = dsc::gaussianBlur(weighted, 3.0), den = dsc::gaussianBlur(weight, 3.0);
+  double worstM = 0.0;
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < num.voxels.size(); ++i) {
+    const double f = weight.voxels[i];
+    if (!(den.voxels[i] > 1e-2 && f > 1e-2)) continue;  // the matrix: its fibre maps are near 0
+    const double expected = f / (1.0 + std::exp(-(num.voxels[i] / den.voxels[i]) / p.temperature));
+    worstM = std::max(worstM, std::abs(expected - averagedM.maps[1].voxels[i]) / f);
+    ++compared;
+  }
+  EXPECT_GT(compared, num.voxels.size() / 4);
+  EXPECT_LT(worstM, 2e-3);
 }
 
 TEST(Orientation, DegenerateInputGetsAClearError) {
