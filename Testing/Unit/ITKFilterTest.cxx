@@ -15,6 +15,7 @@
 #include <itkImageRegionIterator.h>
 
 #include "dsc/io/ItkVolumeConversion.h"
+#include "dsc/orientation/OrientationMaps.h"
 #include "dsc/phantom/GeneratePhantom.h"
 #include "dsc/phantom/LaminatePhantom.h"
 #include "itkDSCSegmentationImageFilter.h"
@@ -284,6 +285,27 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   long ok = 0;
   for (std::size_t v = 0; v < n; ++v) ok += labels[v] == ph.labels.voxels[v];
   EXPECT_GT(static_cast<double>(ok) / static_cast<double>(n), 0.85);
+
+  // SetAveraging reaches the library: the maps are orientationProbabilityMaps' with the
+  // same averaging, and 0 (off) gives other maps than the default.
+  auto own = Orientation::New();
+  own->SetInput(image);
+  for (const double angle : {0.0, 45.0, 90.0, -45.0}) own->AddInPlaneDirection(angle);
+  own->SetMatrixPhase(Orientation::MatrixPhaseEnum::Intensity);
+  own->SetAveraging(0.0);
+  own->Update();
+  dsc::OrientationParameters op;
+  for (const double angle : {0.0, 45.0, 90.0, -45.0}) op.directions.push_back(dsc::inPlaneDirection(angle, ph.image.geometry));
+  op.matrix = dsc::MatrixPhase::Intensity;
+  op.averagingMm = 0.0;
+  const dsc::OrientationMaps library = dsc::orientationProbabilityMaps(ph.image, op);
+  bool same = true, differs = false;
+  for (std::size_t v = 0; v < n; ++v) {
+    same = same && own->GetOutput(1)->GetBufferPointer()[v] == library.maps[1].voxels[v];
+    differs = differs || own->GetOutput(1)->GetBufferPointer()[v] != orientation->GetOutput(1)->GetBufferPointer()[v];
+  }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differs);
 
   auto found = Orientation::New();
   found->SetInput(image);
