@@ -19,5 +19,7 @@ TEST(PhaseWarnings, MeansCloserThanTheNoiseAreReported) {
   const auto w = dsc::phaseWarnings(labels, 3, {0.1, 0.50, 0.52}, 0.1);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("phases 1 and 2"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("try 2 phases"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("a smaller alpha"), std::string::npos) << w[0];  // the other reading: a thin phase lost
   EXPECT_TRUE(dsc::phaseWarnings(labels, 3, {}, 0.0).empty());  // probability maps: volumes only
 }

@@ -44,8 +44,9 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
                     format(" have means %.3f and %.3f, %.2f noise sigmas apart (sigma %.3f)",
                            means[static_cast<std::size_t>(k)], means[static_cast<std::size_t>(k) + 1],
                            gap / noiseSigma, noiseSigma) +
-                    ": they may be one phase split by shading or noise (try " + std::to_string(phases - 1) + " phases" +
-                    ")");
+                    ": they may be one phase split by shading or noise (try " + std::to_string(phases - 1) +
+                    " phases), or share what was a thin phase that the area weight took in (a smaller alpha "
+                    "keeps more of it)");
     }
   return out;
 }
