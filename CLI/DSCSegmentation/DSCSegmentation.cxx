@@ -61,7 +61,7 @@ void writeReturnParameters(const std::string& path, const dsc::cli::LoadedInput&
     return os.str();
   };
   std::vector<double> means(static_cast<std::size_t>(options.phases), 0.0);
-  if (options.probability.empty())
+  if (!options.probabilityModel())
     for (std::size_t k = 0; k < means.size() && k < out.means.size(); ++k)
       means[k] = input.window.low + out.means[k] * (input.window.high - input.window.low);
   std::vector<double> volumes = out.measures.volumes;
@@ -209,7 +209,7 @@ int run(int argc, char** argv) {
     step();
   }
   if (!options.stats.empty()) {
-    writeStatsJson(options.stats, options, out);
+    writeStatsJson(options.stats, options, out, options.orientation() ? &orientation : nullptr);
     step();
   }
   if (!options.measurements.empty()) {

@@ -46,6 +46,8 @@ struct SegmentationOptions {
   std::string matrixPhase = "none";                // --matrix-phase none|intensity|anisotropy
   std::string probabilityOutput;                   // --probability-output PREFIX
   bool orientation() const { return orientationClasses > 0 || !orientationDirections.empty(); }
+  // The probability model: maps given (--probability) or made (--orientation); no phase means.
+  bool probabilityModel() const { return !probability.empty() || orientation(); }
   std::string labelmap;         // optional label map output (.nrrd, .nii, .mha)
   std::string stats;            // optional JSON statistics
   std::string measurements;     // optional CSV of the materials measurements

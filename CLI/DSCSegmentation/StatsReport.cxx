@@ -35,22 +35,38 @@ std::string phaseName(const SegmentationOptions& o, int k) {
 
 }  // namespace
 
-void writeStatsJson(const std::string& path, const SegmentationOptions& o, const SegmentationOutput& out) {
+void writeStatsJson(const std::string& path, const SegmentationOptions& o, const SegmentationOutput& out,
+                    const OrientationMaps* orientation) {
   const itk::DSCMeshMeasures& m = out.measures;
   const PhaseMeasurements pm = phaseMeasurements(o.phases, m);
   std::ostringstream js;
   js << "{\n  \"input\": " << quoted(o.input) << ",\n";
-  js << "  \"model\": " << quoted(o.probability.empty() ? "intensity" : "probability") << ",\n";
+  js << "  \"model\": " << quoted(o.probabilityModel() ? "probability" : "intensity") << ",\n";
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(initialisationName(o.initialisation))
      << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(samplingName(o.sampling))
      << ", \"threads\": " << usableThreads(o.threads) << "},\n";
+  if (orientation) {  // what the orientation filter used and found
+    const int first = orientation->matrixMap == 0 ? 1 : 0;
+    js << "  \"orientation\": {\"sigma_mm\": " << num(orientation->sigmaMm) << ", \"rho_mm\": " << num(orientation->rhoMm)
+       << ", \"averaging_mm\": " << num(orientation->averagingMm)
+       << ", \"matrix_label\": " << (orientation->matrixMap == 0 ? "0" : "null") << ", \"directions\": [";
+    for (std::size_t k = 0; k < orientation->directions.size(); ++k) {
+      const auto& d = orientation->directions[k];
+      const auto component = [](double x) { return num(x + 0.0); };  // -0 as 0
+      js << (k ? ", " : "") << "{\"label\": " << first + static_cast<int>(k) << ", \"lps\": [" << component(d[0])
+         << ", " << component(d[1]) << ", " << component(d[2]) << "]}";
+    }
+    js << "], \"arg_max_fractions\": [";
+    for (std::size_t k = 0; k < orientation->fractions.size(); ++k) js << (k ? ", " : "") << num(orientation->fractions[k]);
+    js << "]},\n";
+  }
   js << "  \"total_volume_mm3\": " << num(pm.totalVolume) << ",\n";
   js << "  \"phases\": [\n";
   for (int k = 0; k < o.phases; ++k) {
     js << "    {\"label\": " << k << ", \"name\": " << quoted(phaseName(o, k))
-       << ", \"mean\": " << (k < static_cast<int>(out.means.size()) && o.probability.empty() ? num(out.means[k]) : "null")
+       << ", \"mean\": " << (k < static_cast<int>(out.means.size()) && !o.probabilityModel() ? num(out.means[k]) : "null")
        << ", \"volume_mm3\": " << num(pm.volume[k]) << ", \"volume_fraction\": " << num(pm.volumeFraction[k])
        << ", \"interface_area_mm2\": " << num(pm.interfaceArea[k])
        << ", \"specific_surface_area_per_phase_volume_per_mm\": " << num(pm.specificSurfacePerPhaseVolume[k])

@@ -111,7 +111,9 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) +
                               // Slicer's spelling of the flags, as the module passes them.
                               " --orientation_directions 0,45,90,-45 --matrix_phase intensity --labelmap " +
-                              quote(labels) + " --probability_output " + quote(dir.file("p")) + " --quiet");
+                              quote(labels) + " --probability_output " + quote(dir.file("p")) + " --stats " +
+                              quote(dir.file("plies.json")) + " --returnparameterfile " +
+                              quote(dir.file("return.txt")) + " --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   std::vector<dsc::LoadedImage> maps;
   for (int k = 1; k <= 5; ++k) maps.push_back(dsc::readImage(dir.file("p" + std::to_string(k) + ".nrrd")));
@@ -128,6 +130,22 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   long ok = 0;
   for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) ok += lab.volume.voxels[v] == gt.volume.voxels[v];
   EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.85);
+  // The stats name the probability model (no phase means) and what the filter used: its
+  // scales and the directions, the first the image's first axis, (0, -1, 0) LPS here.
+  std::ifstream js(dir.file("plies.json"));
+  const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"model\": \"probability\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"mean\": null"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"mean\": 0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"orientation\": {\"sigma_mm\": 1, \"rho_mm\": 3, \"averaging_mm\": 4, \"matrix_label\": 0"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("{\"label\": 1, \"lps\": [0, 1, 0]}"), std::string::npos) << text;
+  EXPECT_NE(text.find("{\"label\": 4, \"lps\": ["), std::string::npos) << text;
+  // Slicer's return parameters: probability maps have no phase means (0 each).
+  std::ifstream rp(dir.file("return.txt"));
+  const std::string returned((std::istreambuf_iterator<char>(rp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(returned.find("phaseMeans = 0,0,0,0,0\n"), std::string::npos) << returned;
 }
 
 // A 24^3 phantom of low noise (sharp), segmented with `options`; returns --stats' JSON.
