@@ -1,8 +1,10 @@
 #include "InfoReport.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 
+#include "OrientationStage.h"
 #include "dsc/image/VolumeStatistics.h"
 #include "dsc/segmentation/RunEstimate.h"
 
@@ -47,11 +49,28 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
     os << ")";
   }
   os << "\n";
-  os << "otsu:      ";
-  for (const double t : thresholds) os << " " << t;
-  os << " (rescaled);";
-  for (const double t : thresholds) os << " " << input.window.low + t * (input.window.high - input.window.low);
-  os << " (input units)\n";
+  if (options.orientation()) {  // the phases are fibre directions: what the maps will be made of
+    const OrientationParameters op = orientationParameters(options, g);
+    const OrientationScales scales = orientationScales(op, g);
+    os << "orientation: ";
+    if (op.directions.empty()) {
+      os << op.classes << " fibre direction" << (op.classes == 1 ? "" : "s") << " to find";
+    } else {
+      os << op.directions.size() << " fibre direction" << (op.directions.size() == 1 ? "" : "s") << ":";
+      for (const auto& d : op.directions) os << " [" << describeDirection(d, g) << "]";
+    }
+    os << "; matrix phase " << options.matrixPhase << "; sigma " << scales.sigmaMm << ", rho " << scales.rhoMm
+       << ", averaging " << scales.averagingMm << " mm; the maps take up to "
+       << std::llround(orientationMemoryBytes(input.image.volume.voxels.size(), orientationPhaseCount(options),
+                                              op.membership) / 1e6)
+       << " MB while they are made\n";
+  } else {
+    os << "otsu:      ";
+    for (const double t : thresholds) os << " " << t;
+    os << " (rescaled);";
+    for (const double t : thresholds) os << " " << input.window.low + t * (input.window.high - input.window.low);
+    os << " (input units)\n";
+  }
   // What a run would take, for a scheduler's request (an upper bound, RunEstimate.h).
   const double minSpacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
   const double edgeVoxels = options.edgeVoxels > 0.0 ? options.edgeVoxels

@@ -1,4 +1,5 @@
-// The --info report: what was read, and the Otsu thresholds that initialise the phases.
+// The --info report: what was read, and the Otsu thresholds that initialise the phases
+// (with --orientation: the directions and scales the probability maps will be made of).
 #pragma once
 
 #include <ostream>

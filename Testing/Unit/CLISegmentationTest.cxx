@@ -146,6 +146,14 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   std::ifstream rp(dir.file("return.txt"));
   const std::string returned((std::istreambuf_iterator<char>(rp)), std::istreambuf_iterator<char>());
   EXPECT_NE(returned.find("phaseMeans = 0,0,0,0,0\n"), std::string::npos) << returned;
+  // --info names what the maps will be made of, not the intensity thresholds.
+  const auto info = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(mesh) +
+                               " --orientation-directions 0,45,90,-45 --matrix-phase intensity --info");
+  ASSERT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("orientation: 4 fibre directions: [0.0 deg in the i-j plane]"), std::string::npos)
+      << info.output;
+  EXPECT_NE(info.output.find("matrix phase intensity; sigma 1, rho 3, averaging 4 mm"), std::string::npos) << info.output;
+  EXPECT_EQ(info.output.find("otsu:"), std::string::npos) << info.output;
 }
 
 // A 24^3 phantom of low noise (sharp), segmented with `options`; returns --stats' JSON.

@@ -370,3 +370,22 @@ TEST(Orientation, InPlaneAnglesFollowTheImageAxes) {
   EXPECT_NEAR(ninety[0], -1.0, 1e-12);
   EXPECT_EQ(dsc::describeDirection(dsc::inPlaneDirection(45.0, g), g), "45.0 deg in the i-j plane");
 }
+
+// The scales used: the given ones, or 1, 3 and 4 lengths of the smallest voxel side.
+TEST(Orientation, ScalesDefaultToVoxelLengths) {
+  dsc::ImageGeometry g;
+  g.size = {8, 8, 8};
+  g.spacing = {0.5, 0.7, 2.0};
+  dsc::OrientationParameters p;
+  dsc::OrientationScales s = dsc::orientationScales(p, g);
+  EXPECT_DOUBLE_EQ(s.sigmaMm, 0.5);
+  EXPECT_DOUBLE_EQ(s.rhoMm, 1.5);
+  EXPECT_DOUBLE_EQ(s.averagingMm, 2.0);
+  p.sigmaMm = 0.8;
+  p.rhoMm = 2.5;
+  p.averagingMm = 0.0;  // off stays off
+  s = dsc::orientationScales(p, g);
+  EXPECT_DOUBLE_EQ(s.sigmaMm, 0.8);
+  EXPECT_DOUBLE_EQ(s.rhoMm, 2.5);
+  EXPECT_DOUBLE_EQ(s.averagingMm, 0.0);
+}

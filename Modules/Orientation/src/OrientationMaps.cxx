@@ -375,6 +375,15 @@ double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembershi
   return 40e6 + static_cast<double>(voxels) * std::max(building, mapping);
 }
 
+OrientationScales orientationScales(const OrientationParameters& p, const ImageGeometry& geometry) {
+  const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
+  OrientationScales s;
+  s.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
+  s.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 3.0 * voxel;
+  s.averagingMm = p.averagingMm == kDefaultAveraging ? 4.0 * voxel : p.averagingMm;
+  return s;
+}
+
 Dir inPlaneDirection(double degrees, const ImageGeometry& geometry) {
   const double a = degrees * kDegree;
   return axesToLps({std::cos(a), std::sin(a), 0.0}, geometry.direction);
@@ -432,11 +441,11 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
       throw ParameterError(text);
     }
   }
-  const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
   OrientationMaps out;
-  out.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
-  out.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 3.0 * voxel;
-  out.averagingMm = p.averagingMm == kDefaultAveraging ? 4.0 * voxel : p.averagingMm;
+  const OrientationScales scales = orientationScales(p, geometry);
+  out.sigmaMm = scales.sigmaMm;
+  out.rhoMm = scales.rhoMm;
+  out.averagingMm = scales.averagingMm;
   const double averaging = out.averagingMm;
   // Shares of the run's time, as measured at the defaults: the tensor's convolutions most.
   constexpr double kTensorDone = 0.75, kEigenDone = 0.82, kMatrixDone = 0.86, kDirectionsDone = 0.93;

@@ -99,6 +99,13 @@ struct OrientationMaps {
   double averagingMm = 0.0;                       // the costs' averaging scale used; 0: none
 };
 
+// The scales the maps use on an image of `geometry`: the parameters' own, or their
+// defaults in voxel lengths of the smallest spacing (sigma 1, rho 3, averaging 4).
+struct OrientationScales {
+  double sigmaMm = 0.0, rhoMm = 0.0, averagingMm = 0.0;
+};
+OrientationScales orientationScales(const OrientationParameters& parameters, const ImageGeometry& geometry);
+
 // The maps of `image` (any intensity range). Throws ParameterError (validate), InputError
 // for an empty image, one of fewer than 4 voxels along an axis (a slice), a non-finite
 // voxel or an image without gradient (constant), and
