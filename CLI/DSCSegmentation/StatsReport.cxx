@@ -52,9 +52,9 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
     js << "  \"orientation\": {\"sigma_mm\": " << num(orientation->sigmaMm) << ", \"rho_mm\": " << num(orientation->rhoMm)
        << ", \"averaging_mm\": " << num(orientation->averagingMm)
        << ", \"matrix_label\": " << (orientation->matrixMap == 0 ? "0" : "null") << ", \"directions\": [";
+    const auto component = [](double x) { return num(x + 0.0); };  // -0 as 0
     for (std::size_t k = 0; k < orientation->directions.size(); ++k) {
       const auto& d = orientation->directions[k];
-      const auto component = [](double x) { return num(x + 0.0); };  // -0 as 0
       js << (k ? ", " : "") << "{\"label\": " << first + static_cast<int>(k) << ", \"lps\": [" << component(d[0])
          << ", " << component(d[1]) << ", " << component(d[2]) << "]}";
     }

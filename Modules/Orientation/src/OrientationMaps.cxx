@@ -446,7 +446,6 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   out.sigmaMm = scales.sigmaMm;
   out.rhoMm = scales.rhoMm;
   out.averagingMm = scales.averagingMm;
-  const double averaging = out.averagingMm;
   // Shares of the run's time, as measured at the defaults: the tensor's convolutions most.
   constexpr double kTensorDone = 0.75, kEigenDone = 0.82, kMatrixDone = 0.86, kDirectionsDone = 0.93;
   auto report = [&](double fraction) {
@@ -517,7 +516,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   });
   std::vector<VoxelDirection>().swap(own);  // the costs hold what the rest needs
   field = StructureTensorField{};
-  if (averaging > 0.0) averageCosts(out, offset, matrix, averaging);
+  if (out.averagingMm > 0.0) averageCosts(out, offset, matrix, out.averagingMm);
   const double temperature = p.temperature;
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     std::array<double, kMaxClasses> cost{}, weight{};
