@@ -345,6 +345,18 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   constant->SetInput(toItk(flat));
   constant->SetNumberOfDirections(2);
   EXPECT_THROW(constant->Update(), itk::ExceptionObject);
+
+  // An averaging scale that is neither a length nor the default is refused at Update().
+  auto badAveraging = Orientation::New();
+  badAveraging->SetInput(image);
+  badAveraging->SetNumberOfDirections(4);
+  badAveraging->SetAveraging(-0.5);
+  try {
+    badAveraging->Update();
+    ADD_FAILURE() << "a negative averaging scale must be refused";
+  } catch (const itk::ExceptionObject& e) {
+    EXPECT_NE(std::string(e.GetDescription()).find("averaging scale"), std::string::npos) << e.GetDescription();
+  }
 }
 
 TEST(ITKFilter, AdaptedInputsAreReadThroughTheirAdaptor) {
