@@ -6,6 +6,7 @@ add_library(dscimage
   src/OtsuThresholds.cxx
   src/SeparableFilter.cxx
   src/GaussianBlur.cxx
+  src/PlanarGaussian.cxx
   src/EdgePreservingDiffusion.cxx
   src/MixtureThresholds.cxx
   src/ThresholdClasses.cxx

@@ -33,6 +33,7 @@ dscseg_add_gtest(RunEstimateTest SOURCES RunEstimateTest.cxx LIBS dscsegmentatio
 dscseg_add_gtest(PhantomTest SOURCES PhantomTest.cxx LIBS dscphantom)
 dscseg_add_gtest(OrientationTest SOURCES OrientationTest.cxx LIBS dscorientation dscphantom)
 dscseg_add_gtest(RescaleTest SOURCES RescaleTest.cxx LIBS dscimage)
+dscseg_add_gtest(PlanarGaussianTest SOURCES PlanarGaussianTest.cxx LIBS dscimage)
 dscseg_add_gtest(EdgePreservingDiffusionTest SOURCES EdgePreservingDiffusionTest.cxx LIBS dscimage dscphantom)
 dscseg_add_gtest(PhaseCountTest SOURCES PhaseCountTest.cxx LIBS dscimage dscphantom)
 dscseg_add_gtest(PaddingMaskTest SOURCES PaddingMaskTest.cxx LIBS dscimage dscphantom)
