@@ -178,6 +178,7 @@ TEST(Orientation, AveragingSmoothsTheCostsDifferences) {
       for (int i = n / 2; i < n; ++i) v.at(i, j, k) = y.at(i, j, k);
   dsc::OrientationParameters p;
   p.directions = {{1, 0, 0}, {0, 1, 0}};
+  p.planeAlongMm = 0.0;  // the isotropic average (two directions share a plane)
   p.averagingMm = 0.0;
   const dsc::OrientationMaps own = dsc::orientationProbabilityMaps(v, p);
   EXPECT_EQ(own.averagingMm, 0.0);
@@ -231,6 +232,75 @@ TEST(Orientation, AveragingSmoothsTheCostsDifferences) {
   }
   EXPECT_GT(compared, num.voxels.size() / 4);
   EXPECT_LT(worstM, 2e-3);
+}
+
+// Layers of fibres along x and along y stacked along z, 8 voxels thick: the averaging
+// flattened to their plane (normal z) reaches far along a layer and little into the next,
+// so it gives more voxels their layer's direction than an isotropic one of the same
+// reach, and it is reported. Directions that share no plane are averaged isotropically.
+TEST(Orientation, PlaneAveragingKeepsStackedLayersApart) {
+  constexpr int n = 48, layer = 8;
+  const FloatVolume x = straightFibres(n, {1, 0, 0}, 0.2), y = straightFibres(n, {0, 1, 0}, 0.2);
+  FloatVolume v = x;
+  for (int k = 0; k < n; ++k)
+    if ((k / layer) % 2 == 1)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) v.at(i, j, k) = y.at(i, j, k);
+  const auto rightShare = [&](const dsc::OrientationMaps& m) {
+    std::size_t right = 0;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const bool alongY = m.maps[1].at(i, j, k) > m.maps[0].at(i, j, k);
+          right += alongY == ((k / layer) % 2 == 1);
+        }
+    return static_cast<double>(right) / static_cast<double>(v.voxels.size());
+  };
+  dsc::OrientationParameters p;
+  p.directions = {{1, 0, 0}, {0, 1, 0}};
+  p.averagingMm = 6.0;
+  p.planeAlongMm = 0.0;
+  const dsc::OrientationMaps isotropic = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(isotropic.planeAlongMm, 0.0);
+  EXPECT_EQ(isotropic.planeNormal, (Dir{0, 0, 0}));
+  p.planeAlongMm = 6.0;
+  p.planeAcrossMm = 1.5;
+  const dsc::OrientationMaps planar = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(planar.planeAlongMm, 6.0);
+  EXPECT_EQ(planar.planeAcrossMm, 1.5);
+  EXPECT_NEAR(std::abs(planar.planeNormal[2]), 1.0, 1e-9);
+  EXPECT_LT(sumOfMapsDeviation(planar), 1e-5);
+  const double isotropicRight = rightShare(isotropic), planarRight = rightShare(planar);
+  EXPECT_GT(planarRight, isotropicRight + 0.03) << isotropicRight << " " << planarRight;
+  EXPECT_GT(planarRight, 0.9);
+
+  // The defaults: 12 and 2 voxel lengths in the plane of the two directions.
+  p.planeAlongMm = dsc::kDefaultAveraging;
+  p.planeAcrossMm = dsc::kDefaultAveraging;
+  const dsc::OrientationMaps byDefault = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(byDefault.planeAlongMm, 12.0);
+  EXPECT_EQ(byDefault.planeAcrossMm, 2.0);
+
+  // Three orthogonal directions lie in no plane: the isotropic average, unreported.
+  p.directions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const dsc::OrientationMaps spread = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_EQ(spread.planeAlongMm, 0.0);
+  EXPECT_EQ(spread.planeNormal, (Dir{0, 0, 0}));
+  // Averaging off: no plane either.
+  p.directions = {{1, 0, 0}, {0, 1, 0}};
+  p.averagingMm = 0.0;
+  EXPECT_EQ(dsc::orientationProbabilityMaps(v, p).planeAlongMm, 0.0);
+
+  // An across scale above the along one, once the defaults are resolved, is refused.
+  p.averagingMm = dsc::kDefaultAveraging;
+  p.planeAlongMm = 1.0;  // the across default, 2 voxel lengths, is wider
+  try {
+    dsc::orientationProbabilityMaps(v, p);
+    ADD_FAILURE() << "not refused";
+  } catch (const dsc::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("across scale (2 mm) must not exceed its along scale (1 mm)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Orientation, DegenerateInputGetsAClearError) {
@@ -314,6 +384,19 @@ TEST(Orientation, BadParametersAreRefused) {
   p.averagingMm = 0;  // off
   dsc::validate(p);
   p.averagingMm = dsc::kDefaultAveraging;
+  p.planeAlongMm = -2;
+  refused(p);
+  p.planeAlongMm = std::nan("");
+  refused(p);
+  p.planeAlongMm = 5;
+  p.planeAcrossMm = 0;
+  refused(p);
+  p.planeAcrossMm = std::nan("");
+  refused(p);
+  p.planeAlongMm = 0;  // no plane: the across scale is not read
+  dsc::validate(p);
+  p.planeAlongMm = dsc::kDefaultAveraging;
+  p.planeAcrossMm = dsc::kDefaultAveraging;
   p.memoryLimitMB = -1;
   refused(p);
   p.memoryLimitMB = 0;
@@ -371,7 +454,8 @@ TEST(Orientation, InPlaneAnglesFollowTheImageAxes) {
   EXPECT_EQ(dsc::describeDirection(dsc::inPlaneDirection(45.0, g), g), "45.0 deg in the i-j plane");
 }
 
-// The scales used: the given ones, or 1, 3 and 4 lengths of the smallest voxel side.
+// The scales used: the given ones, or 1, 3 and 4 lengths of the smallest voxel side (12
+// and 2 in a plane).
 TEST(Orientation, ScalesDefaultToVoxelLengths) {
   dsc::ImageGeometry g;
   g.size = {8, 8, 8};
@@ -381,10 +465,14 @@ TEST(Orientation, ScalesDefaultToVoxelLengths) {
   EXPECT_DOUBLE_EQ(s.sigmaMm, 0.5);
   EXPECT_DOUBLE_EQ(s.rhoMm, 1.5);
   EXPECT_DOUBLE_EQ(s.averagingMm, 2.0);
+  EXPECT_DOUBLE_EQ(s.planeAlongMm, 6.0);
+  EXPECT_DOUBLE_EQ(s.planeAcrossMm, 1.0);
   p.sigmaMm = 0.8;
   p.rhoMm = 2.5;
   p.averagingMm = 0.0;  // off stays off
+  p.planeAlongMm = 0.0;
   s = dsc::orientationScales(p, g);
+  EXPECT_DOUBLE_EQ(s.planeAlongMm, 0.0);
   EXPECT_DOUBLE_EQ(s.sigmaMm, 0.8);
   EXPECT_DOUBLE_EQ(s.rhoMm, 2.5);
   EXPECT_DOUBLE_EQ(s.averagingMm, 0.0);

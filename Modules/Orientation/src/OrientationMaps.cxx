@@ -16,6 +16,7 @@
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/OtsuThresholds.h"
+#include "dsc/image/PlanarGaussian.h"
 #include "dsc/image/SeparableFilter.h"
 #include "dsc/orientation/StructureTensor.h"
 
@@ -287,12 +288,31 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
   return axes;
 }
 
-// The costs averaged over a Gaussian neighbourhood of `scaleMm`, weighted by each voxel's
-// fibre weight f: d_k <- G * (f d_k) / G * f (a normalised convolution). Where the voxel's
-// own tensor is weak its cost is small for every direction, so its neighbours of clear
-// orientation decide; the matrix does not vote. Where the neighbourhood holds almost no
-// fibre the voxel keeps its own costs. Three arrays of scratch.
-void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<float>& matrix, double scaleMm) {
+// The normal of the plane the directions (unit, on the image's axes) lie in: the axis of
+// their least spread, when every direction is within 20 degrees of the plane; else zero.
+Dir sharedPlaneNormal(const std::vector<Dir>& axes) {
+  if (axes.size() < 2) return {0.0, 0.0, 0.0};
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const Dir& u : axes) {
+    const Eigen::Vector3d e(u[0], u[1], u[2]);
+    spread += e * e.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(spread);
+  const Eigen::Vector3d n = eig.eigenvectors().col(0);
+  const Dir normal{n[0], n[1], n[2]};
+  for (const Dir& u : axes)
+    if (std::abs(dot(u, normal)) > std::sin(20.0 * kDegree)) return {0.0, 0.0, 0.0};
+  return canonicalSign(normal);
+}
+
+// The costs averaged over a Gaussian neighbourhood (isotropic of `scaleMm`, or flattened to
+// a plane), weighted by each voxel's fibre weight f: d_k <- G * (f d_k) / G * f (a
+// normalised convolution). Where the voxel's own tensor is weak its cost is small for
+// every direction, so its neighbours of clear orientation decide; the matrix does not
+// vote. Where the neighbourhood holds almost no fibre the voxel keeps its own costs.
+// Three arrays of scratch.
+void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<float>& matrix, double scaleMm,
+                  const PlanarKernel* plane) {
   const ImageGeometry& geometry = out.maps[offset].geometry;
   const std::size_t n = geometry.voxelCount();
   std::array<int, 3> size{};
@@ -301,11 +321,17 @@ void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<fl
     size[a] = geometry.size[a];
     taps[a] = gaussianKernel(scaleMm / geometry.spacing[a]);
   }
+  const auto smooth = [&](const std::vector<float>& in, std::vector<float>& result, std::vector<float>& scratch) {
+    if (plane)
+      convolvePlanarGaussian(in, result, scratch, size, geometry.spacing, *plane);
+    else
+      convolveSeparable(in, result, scratch, size, taps);
+  };
   std::vector<float> smoothed(n), fibre, tmp;
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     for (std::size_t v = b; v < e; ++v) smoothed[v] = static_cast<float>(fibreWeightOf(matrix, v));
   });
-  convolveSeparable(smoothed, fibre, tmp, size, taps);
+  smooth(smoothed, fibre, tmp);
   // Below this share of a fibre voxel the neighbourhood is matrix: the quotient would be noise.
   constexpr float kNoFibre = 1e-3f;
   for (std::size_t c = offset; c < out.maps.size(); ++c) {
@@ -313,7 +339,7 @@ void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<fl
     parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t v = b; v < e; ++v) cost[v] *= static_cast<float>(fibreWeightOf(matrix, v));
     });
-    convolveSeparable(cost, smoothed, tmp, size, taps);
+    smooth(cost, smoothed, tmp);
     parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t v = b; v < e; ++v) {
         const double f = fibreWeightOf(matrix, v);
@@ -359,6 +385,11 @@ void validate(const OrientationParameters& p) {
   if (p.kmeansRounds < 0 || p.kmeansRounds > 100) throw ParameterError("orientation: k-means rounds must be 0..100");
   if (!(std::isfinite(p.averagingMm) && (p.averagingMm >= 0.0 || p.averagingMm == kDefaultAveraging)))
     throw ParameterError("orientation: the averaging scale must be >= 0 mm (0: off)");
+  if (!(std::isfinite(p.planeAlongMm) && (p.planeAlongMm >= 0.0 || p.planeAlongMm == kDefaultAveraging)))
+    throw ParameterError("orientation: the plane's along scale must be >= 0 mm (0: no plane)");
+  if (p.planeAlongMm != 0.0 &&
+      !(std::isfinite(p.planeAcrossMm) && (p.planeAcrossMm > 0.0 || p.planeAcrossMm == kDefaultAveraging)))
+    throw ParameterError("orientation: the plane's across scale must be > 0 mm");
   if (!(std::isfinite(p.matrixScaleMm) && p.matrixScaleMm >= 0.0))
     throw ParameterError("orientation: the matrix scale must be >= 0 mm");
   if (!(std::isfinite(p.memoryLimitMB) && p.memoryLimitMB >= 0.0))
@@ -381,6 +412,8 @@ OrientationScales orientationScales(const OrientationParameters& p, const ImageG
   s.sigmaMm = p.sigmaMm > 0.0 ? p.sigmaMm : voxel;
   s.rhoMm = p.rhoMm > 0.0 ? p.rhoMm : 3.0 * voxel;
   s.averagingMm = p.averagingMm == kDefaultAveraging ? 4.0 * voxel : p.averagingMm;
+  s.planeAlongMm = p.planeAlongMm == kDefaultAveraging ? 12.0 * voxel : p.planeAlongMm;
+  s.planeAcrossMm = p.planeAcrossMm == kDefaultAveraging ? 2.0 * voxel : p.planeAcrossMm;
   return s;
 }
 
@@ -441,8 +474,14 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
       throw ParameterError(text);
     }
   }
-  OrientationMaps out;
   const OrientationScales scales = orientationScales(p, geometry);
+  if (scales.planeAlongMm > 0.0 && scales.planeAcrossMm > scales.planeAlongMm) {
+    char text[160];
+    std::snprintf(text, sizeof text, "orientation: the plane's across scale (%g mm) must not exceed its along scale (%g mm)",
+                  scales.planeAcrossMm, scales.planeAlongMm);
+    throw ParameterError(text);
+  }
+  OrientationMaps out;
   out.sigmaMm = scales.sigmaMm;
   out.rhoMm = scales.rhoMm;
   out.averagingMm = scales.averagingMm;
@@ -516,7 +555,18 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   });
   std::vector<VoxelDirection>().swap(own);  // the costs hold what the rest needs
   field = StructureTensorField{};
-  if (out.averagingMm > 0.0) averageCosts(out, offset, matrix, out.averagingMm);
+  if (out.averagingMm > 0.0) {
+    const Dir normal = scales.planeAlongMm > 0.0 ? sharedPlaneNormal(axes) : Dir{0.0, 0.0, 0.0};
+    if (norm(normal) > 0.0) {
+      const PlanarKernel plane{normal, scales.planeAlongMm, scales.planeAcrossMm};
+      averageCosts(out, offset, matrix, out.averagingMm, &plane);
+      out.planeNormal = canonicalSign(axesToLps(normal, geometry.direction));
+      out.planeAlongMm = scales.planeAlongMm;
+      out.planeAcrossMm = scales.planeAcrossMm;
+    } else {
+      averageCosts(out, offset, matrix, out.averagingMm, nullptr);
+    }
+  }
   const double temperature = p.temperature;
   parallelFor(n, kGrain, [&](std::size_t b, std::size_t e) {
     std::array<double, kMaxClasses> cost{}, weight{};

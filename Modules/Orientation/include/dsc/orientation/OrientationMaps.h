@@ -5,7 +5,8 @@
 // The membership of a voxel to direction u_k is a softmax of a distance d_k
 // (OrientationMembership below: by default d_k = a (1 - (u_k . v)^2) on the voxel's own
 // fibre direction v and its anisotropy a = 1 - lambda_1 / lambda_2), averaged over the
-// fibres around the voxel (OrientationParameters::averagingMm):
+// fibres around the voxel (OrientationParameters::averagingMm; flattened to the plane of
+// the directions where they share one, planeAlongMm):
 //   P_k = exp(-(d_k - min_j d_j) / T) / sum_j exp(-(d_j - min_j d_j) / T)
 // with the temperature T. An isotropic neighbourhood (resin, noise) has the same d_k for
 // every k and shares its membership evenly; a voxel without any gradient gets 1/K each.
@@ -35,7 +36,8 @@ enum class MatrixPhase { None, Intensity, Anisotropy };
 // The most fibre directions one set of maps holds (OrientationParameters::classes).
 inline constexpr int kMaxOrientationClasses = 9;
 
-// OrientationParameters::averagingMm's default: four voxel lengths (the smallest spacing).
+// The default of the averaging scales (OrientationParameters::averagingMm, planeAlongMm,
+// planeAcrossMm): 4, 12 and 2 voxel lengths (the smallest spacing).
 inline constexpr double kDefaultAveraging = -1.0;
 
 // The rule called `name`: "none", "intensity" or "anisotropy" (the spelling of the
@@ -70,6 +72,18 @@ struct OrientationParameters {
   // Larger than rho: rho resolves the fibres, this spans a bundle's weak parts. 0: off;
   // kDefaultAveraging: four voxel lengths.
   double averagingMm = kDefaultAveraging;
+  // Where the directions lie in one plane (two always do; the plies of a laminate, the
+  // tows of a 2D weave), bundles of one direction are sheets stacked across that plane,
+  // and the averaging is flattened to it: planeAlongMm within the plane, planeAcrossMm
+  // across it (PlanarGaussian.h), instead of averagingMm every way. A tow voxel then
+  // takes the direction of its own sheet from far along it without reaching into the
+  // sheet of the crossing tows above or below. The plane is the one normal to the least
+  // spread of the directions (the smallest eigenvector of sum_k u_k u_k^T), used when
+  // every direction is within 20 degrees of it. planeAlongMm 0: averagingMm everywhere;
+  // kDefaultAveraging: 12 and 2 voxel lengths. Both ignored when averagingMm is 0, the
+  // across scale when planeAlongMm is 0.
+  double planeAlongMm = kDefaultAveraging;
+  double planeAcrossMm = kDefaultAveraging;
   int kmeansRounds = 10;     // refinement rounds of found directions, 0..100
   MatrixPhase matrix = MatrixPhase::None;
   double matrixScaleMm = 0.0;  // Intensity: smoothing of the grey value; 0: rhoMm / 2
@@ -85,7 +99,8 @@ double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembershi
 // Throws ParameterError with a one-line message naming the first invalid field (no
 // directions and no classes, classes outside 1..9, a zero or non-finite direction, two
 // directions less than 1 degree apart, scales or temperature not > 0, an averaging scale
-// neither >= 0 nor kDefaultAveraging, rounds outside
+// neither >= 0 nor kDefaultAveraging, a plane's across scale of 0 or above its along
+// scale (once the defaults are resolved: orientationScales), rounds outside
 // 0..100, a negative or non-finite memory limit).
 void validate(const OrientationParameters& parameters);
 
@@ -97,12 +112,18 @@ struct OrientationMaps {
   std::vector<double> fractions;                  // share of voxels whose largest map is each
   double sigmaMm = 0.0, rhoMm = 0.0;              // the scales used
   double averagingMm = 0.0;                       // the costs' averaging scale used; 0: none
+  // The plane the averaging was flattened to: its unit normal (LPS) and scales; a zero
+  // normal and scales where the averaging was isotropic (or off).
+  std::array<double, 3> planeNormal{0.0, 0.0, 0.0};
+  double planeAlongMm = 0.0, planeAcrossMm = 0.0;
 };
 
 // The scales the maps use on an image of `geometry`: the parameters' own, or their
-// defaults in voxel lengths of the smallest spacing (sigma 1, rho 3, averaging 4).
+// defaults in voxel lengths of the smallest spacing (sigma 1, rho 3, averaging 4, in a
+// plane 12 along and 2 across; planeAlongMm 0 where the parameters turn the plane off).
 struct OrientationScales {
   double sigmaMm = 0.0, rhoMm = 0.0, averagingMm = 0.0;
+  double planeAlongMm = 0.0, planeAcrossMm = 0.0;
 };
 OrientationScales orientationScales(const OrientationParameters& parameters, const ImageGeometry& geometry);
 
