@@ -60,7 +60,11 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
       for (const auto& d : op.directions) os << " [" << describeDirection(d, g) << "]";
     }
     os << "; matrix phase " << options.matrixPhase << "; sigma " << scales.sigmaMm << ", rho " << scales.rhoMm
-       << ", averaging " << scales.averagingMm << " mm; the maps take up to "
+       << ", averaging " << scales.averagingMm << " mm";
+    if (scales.averagingMm > 0.0 && scales.planeAlongMm > 0.0)
+      os << " (" << scales.planeAlongMm << " along and " << scales.planeAcrossMm
+         << " mm across the directions' plane, if they share one)";
+    os << "; the maps take up to "
        << std::llround(orientationMemoryBytes(input.image.volume.voxels.size(), orientationPhaseCount(options),
                                               op.membership) / 1e6)
        << " MB while they are made\n";

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "CommaList.h"
 #include "dsc/Error.h"
@@ -17,6 +19,18 @@ double number(const std::string& text, const std::string& entry) {
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
     throw ParameterError("--orientation-directions: '" + entry + "' is neither an angle in degrees nor x:y:z");
   return v;
+}
+
+// The averaging the maps used, for the note on stderr.
+std::string averagingText(const OrientationMaps& maps) {
+  std::ostringstream text;
+  if (maps.planeAlongMm > 0.0)
+    text << maps.planeAlongMm << " mm along and " << maps.planeAcrossMm << " mm across the plane normal to ("
+         << std::setprecision(3) << maps.planeNormal[0] + 0.0 << ", " << maps.planeNormal[1] + 0.0 << ", "
+         << maps.planeNormal[2] + 0.0 << ") LPS";
+  else
+    text << maps.averagingMm << " mm";
+  return text.str();
 }
 
 }  // namespace
@@ -41,6 +55,8 @@ OrientationParameters orientationParameters(const SegmentationOptions& o, const 
   p.sigmaMm = o.orientationSigma;
   p.rhoMm = o.orientationRho;
   p.averagingMm = o.orientationAveraging;
+  p.planeAlongMm = o.orientationPlaneAlong;
+  p.planeAcrossMm = o.orientationPlaneAcross;
   p.memoryLimitMB = o.memoryLimit;
   try {
     p.matrix = matrixPhaseNamed(o.matrixPhase);
@@ -93,7 +109,7 @@ OrientationMaps makeOrientationMaps(const SegmentationOptions& o, const FloatVol
   }
   if (!o.quiet) {
     std::cerr << "DSCSegmentation: fibre directions (sigma " << maps.sigmaMm << " mm, rho " << maps.rhoMm
-              << " mm, averaging " << maps.averagingMm << " mm):";
+              << " mm, averaging " << averagingText(maps) << "):";
     for (std::size_t k = 0; k < maps.directions.size(); ++k)
       std::cerr << (k ? "; " : " ") << "phase " << k + (maps.matrixMap == 0 ? 1 : 0) << " "
                 << describeDirection(maps.directions[k], rescaled.geometry);

@@ -171,6 +171,12 @@ std::vector<ParameterSpec> buildTable() {
                       "directions' costs are averaged among the fibres (0 = off); default 1, 3 and 4 voxel "
                       "lengths",
                       "", "sigma,rho[,averaging]"));
+  t.push_back(flagged("orientation", K::DoubleVector, "orientationPlane", "orientation-plane",
+                      "Averaging in the fibres' plane (mm)",
+                      "along,across in mm: where the fibre directions lie in one plane (plies, woven tows), "
+                      "the costs are averaged over this much along the plane and this much across it instead "
+                      "of the averaging scale every way; 0 = no plane; default 12 and 2 voxel lengths",
+                      "", "along,across"));
   t.push_back(choice("orientation", "matrixPhase", "matrix-phase", "Matrix phase",
                      "A phase for the matrix (resin) besides the fibre directions: none, intensity (darker than "
                      "the fibres) or anisotropy (no preferred direction); it is label 0",

@@ -111,11 +111,13 @@ void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
     o.orientationDirections = splitList(a.text("orientationDirections"), "--orientation-directions");
   }
   // Slicer passes every parameter with its default: only other values need an orientation.
-  const bool any = (a.isSet("orientationScales") && !a.text("orientationScales").empty()) ||
+  const bool plane = a.isSet("orientationPlane") && !a.text("orientationPlane").empty();
+  const bool any = (a.isSet("orientationScales") && !a.text("orientationScales").empty()) || plane ||
                    a.text("matrixPhase") != "none" || !a.text("probabilityOutput").empty();
   if (!o.orientation()) {
-    if (any) throw ParameterError("--orientation-scales, --matrix-phase and --probability-output need --orientation K or "
-                                  "--orientation-directions");
+    if (any)
+      throw ParameterError("--orientation-scales, --orientation-plane, --matrix-phase and --probability-output need "
+                           "--orientation K or --orientation-directions");
     return;
   }
   if (!o.probability.empty()) throw ParameterError("--orientation makes the probability maps: --probability excludes it");
@@ -131,6 +133,18 @@ void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
       if (!(v[2] >= 0.0 && v[2] < 1e4))
         throw ParameterError("--orientation-scales: the averaging scale must be a length in mm, >= 0 (0: off)");
       o.orientationAveraging = v[2];
+    }
+  }
+  if (plane) {
+    const auto v = parseDoubles(a.text("orientationPlane"), 0, "--orientation-plane");
+    if (v.size() == 1 && v[0] == 0.0) {
+      o.orientationPlaneAlong = 0.0;
+    } else {
+      if (v.size() != 2) throw ParameterError("--orientation-plane: give along,across in mm, or 0 (no plane)");
+      if (!(v[0] > 0.0 && v[1] > 0.0 && v[0] < 1e4 && v[1] <= v[0]))
+        throw ParameterError("--orientation-plane: along and across must be lengths in mm, 0 < across <= along");
+      o.orientationPlaneAlong = v[0];
+      o.orientationPlaneAcross = v[1];
     }
   }
   o.matrixPhase = a.text("matrixPhase");

@@ -43,6 +43,8 @@ struct SegmentationOptions {
   std::vector<std::string> orientationDirections;  // --orientation-directions: angles or x:y:z
   double orientationSigma = 0.0, orientationRho = 0.0;  // --orientation-scales, mm (0 = default)
   double orientationAveraging = kDefaultAveraging;       // its third value, mm (0 = off)
+  // --orientation-plane along,across, mm (along 0 = no plane)
+  double orientationPlaneAlong = kDefaultAveraging, orientationPlaneAcross = kDefaultAveraging;
   std::string matrixPhase = "none";                // --matrix-phase none|intensity|anisotropy
   std::string probabilityOutput;                   // --probability-output PREFIX
   bool orientation() const { return orientationClasses > 0 || !orientationDirections.empty(); }

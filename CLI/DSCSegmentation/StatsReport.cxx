@@ -50,9 +50,17 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   if (orientation) {  // what the orientation filter used and found
     const int first = orientation->matrixMap == 0 ? 1 : 0;
     js << "  \"orientation\": {\"sigma_mm\": " << num(orientation->sigmaMm) << ", \"rho_mm\": " << num(orientation->rhoMm)
-       << ", \"averaging_mm\": " << num(orientation->averagingMm)
-       << ", \"matrix_label\": " << (orientation->matrixMap == 0 ? "0" : "null") << ", \"directions\": [";
+       << ", \"averaging_mm\": " << num(orientation->averagingMm) << ", \"plane\": ";
     const auto component = [](double x) { return num(x + 0.0); };  // -0 as 0
+    if (orientation->planeAlongMm > 0.0) {
+      const auto& n = orientation->planeNormal;
+      js << "{\"normal_lps\": [" << component(n[0]) << ", " << component(n[1]) << ", " << component(n[2])
+         << "], \"along_mm\": " << num(orientation->planeAlongMm) << ", \"across_mm\": " << num(orientation->planeAcrossMm)
+         << "}";
+    } else {
+      js << "null";
+    }
+    js << ", \"matrix_label\": " << (orientation->matrixMap == 0 ? "0" : "null") << ", \"directions\": [";
     for (std::size_t k = 0; k < orientation->directions.size(); ++k) {
       const auto& d = orientation->directions[k];
       js << (k ? ", " : "") << "{\"label\": " << first + static_cast<int>(k) << ", \"lps\": [" << component(d[0])

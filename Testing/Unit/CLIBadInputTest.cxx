@@ -164,6 +164,11 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
   expectError(run + "--orientation 2 --orientation-scales 1", "--orientation-scales");
   expectError(run + "--orientation 2 --orientation-scales 1,3,-1", "the averaging scale must be a length");
   expectError(run + "--orientation 2 --orientation-scales 1,3,4,5", "sigma,rho or sigma,rho,averaging");
+  expectError(run + "--orientation 2 --orientation-plane 5", "give along,across in mm, or 0");
+  expectError(run + "--orientation 2 --orientation-plane 2,3", "0 < across <= along");
+  expectError(run + "--orientation 2 --orientation-plane 4,0", "0 < across <= along");
+  expectError(run + "--orientation 2 --orientation-plane 4,x", "--orientation-plane");
+  expectError(run + "--orientation-plane 12,2", "need --orientation K");
   expectError(run + "--orientation-directions 0,0.5", "less than 1 degree apart");
   expectError(run + "--orientation-directions 1:0", "neither an angle");
   expectError(run + "--orientation-directions 0:0:0,90", "zero");

@@ -131,13 +131,15 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   for (std::size_t v = 0; v < gt.volume.voxels.size(); ++v) ok += lab.volume.voxels[v] == gt.volume.voxels[v];
   EXPECT_GE(static_cast<double>(ok) / gt.volume.voxels.size(), 0.85);
   // The stats name the probability model (no phase means) and what the filter used: its
-  // scales and the directions, the first the image's first axis, (0, -1, 0) LPS here.
+  // scales, the plane of the plies its averaging was flattened to (the image's i-j plane,
+  // normal to LPS z) and the directions, the first the image's first axis, (0, -1, 0) LPS here.
   std::ifstream js(dir.file("plies.json"));
   const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"model\": \"probability\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"mean\": null"), std::string::npos) << text;
   EXPECT_EQ(text.find("\"mean\": 0,"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"orientation\": {\"sigma_mm\": 1, \"rho_mm\": 3, \"averaging_mm\": 4, \"matrix_label\": 0"),
+  EXPECT_NE(text.find("\"orientation\": {\"sigma_mm\": 1, \"rho_mm\": 3, \"averaging_mm\": 4, \"plane\": "
+                      "{\"normal_lps\": [0, 0, 1], \"along_mm\": 12, \"across_mm\": 2}, \"matrix_label\": 0"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("{\"label\": 1, \"lps\": [0, 1, 0]}"), std::string::npos) << text;
@@ -152,7 +154,10 @@ TEST(CLISegmentation, OrientationMapsSegmentTheLaminatesPlies) {
   ASSERT_EQ(info.exitCode, 0) << info.output;
   EXPECT_NE(info.output.find("orientation: 4 fibre directions: [0.0 deg in the i-j plane]"), std::string::npos)
       << info.output;
-  EXPECT_NE(info.output.find("matrix phase intensity; sigma 1, rho 3, averaging 4 mm"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("matrix phase intensity; sigma 1, rho 3, averaging 4 mm (12 along and 2 mm across the "
+                             "directions' plane, if they share one)"),
+            std::string::npos)
+      << info.output;
   EXPECT_EQ(info.output.find("otsu:"), std::string::npos) << info.output;
 }
 

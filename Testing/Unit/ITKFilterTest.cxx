@@ -306,6 +306,29 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   }
   EXPECT_TRUE(same);
   EXPECT_TRUE(differs);
+  EXPECT_EQ(own->GetPlaneNormal(), (std::array<double, 3>{0, 0, 0}));  // no averaging, no plane
+  // The plies share a plane, which the default averaging is flattened to; SetPlaneAlong
+  // and SetPlaneAcross reach the library, and its normal comes back.
+  EXPECT_GT(std::abs(orientation->GetPlaneNormal()[2]), 0.999);
+  auto planar = Orientation::New();
+  planar->SetInput(image);
+  for (const double angle : {0.0, 45.0, 90.0, -45.0}) planar->AddInPlaneDirection(angle);
+  planar->SetMatrixPhase(Orientation::MatrixPhaseEnum::Intensity);
+  planar->SetPlaneAlong(6.0);
+  planar->SetPlaneAcross(1.5);
+  planar->Update();
+  op.averagingMm = dsc::kDefaultAveraging;
+  op.planeAlongMm = 6.0;
+  op.planeAcrossMm = 1.5;
+  const dsc::OrientationMaps libraryPlanar = dsc::orientationProbabilityMaps(ph.image, op);
+  EXPECT_EQ(planar->GetPlaneNormal(), libraryPlanar.planeNormal);
+  bool samePlanar = true, differsPlanar = false;
+  for (std::size_t v = 0; v < n; ++v) {
+    samePlanar = samePlanar && planar->GetOutput(1)->GetBufferPointer()[v] == libraryPlanar.maps[1].voxels[v];
+    differsPlanar = differsPlanar || planar->GetOutput(1)->GetBufferPointer()[v] != orientation->GetOutput(1)->GetBufferPointer()[v];
+  }
+  EXPECT_TRUE(samePlanar);
+  EXPECT_TRUE(differsPlanar);
 
   auto found = Orientation::New();
   found->SetInput(image);
@@ -356,6 +379,18 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
     ADD_FAILURE() << "a negative averaging scale must be refused";
   } catch (const itk::ExceptionObject& e) {
     EXPECT_NE(std::string(e.GetDescription()).find("averaging scale"), std::string::npos) << e.GetDescription();
+  }
+  auto badPlane = Orientation::New();
+  badPlane->SetInput(image);
+  badPlane->SetNumberOfDirections(4);
+  badPlane->SetPlaneAlong(3.0);
+  badPlane->SetPlaneAcross(4.0);
+  try {
+    badPlane->Update();
+    ADD_FAILURE() << "an across scale above the along one must be refused";
+  } catch (const itk::ExceptionObject& e) {
+    EXPECT_NE(std::string(e.GetDescription()).find("must not exceed its along scale"), std::string::npos)
+        << e.GetDescription();
   }
 }
 

@@ -305,7 +305,7 @@ py::dict rangeDict(const dsc::ParameterRange& r) {
 // The orientation-filter maps of a grey image (OrientationMaps.h), for segment().
 py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<double, 3>>& directions,
                          const std::vector<double>& angles, int classes, double sigma, double rho,
-                         double averaging, const std::string& matrix, double temperature, std::array<double, 3> spacing,
+                         double averaging, std::array<double, 2> plane, const std::string& matrix, double temperature, std::array<double, 3> spacing,
                          std::array<double, 3> origin, std::array<double, 9> direction, int threads,
                          double memoryLimitMB, const std::optional<py::function>& progress) {
   const dsc::FloatVolume v = volumeOf(image, geometryOf(spacing, origin, direction), "image");
@@ -318,6 +318,8 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   p.sigmaMm = sigma;
   p.rhoMm = rho;
   p.averagingMm = averaging;
+  p.planeAlongMm = plane[0];
+  p.planeAcrossMm = plane[1];
   p.temperature = temperature;
   p.memoryLimitMB = memoryLimitMB;
   try {
@@ -353,6 +355,10 @@ py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<d
   out["sigma"] = maps.sigmaMm;
   out["rho"] = maps.rhoMm;
   out["averaging"] = maps.averagingMm;
+  if (maps.planeAlongMm > 0.0)
+    out["plane"] = py::make_tuple(maps.planeNormal, maps.planeAlongMm, maps.planeAcrossMm);
+  else
+    out["plane"] = py::none();
   return out;
 }
 
@@ -400,7 +406,9 @@ PYBIND11_MODULE(dscseg, m) {
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
         py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0,
-        py::arg("averaging") = dsc::kDefaultAveraging, py::arg("matrix") = "none",
+        py::arg("averaging") = dsc::kDefaultAveraging,
+        py::arg("plane") = std::array<double, 2>{dsc::kDefaultAveraging, dsc::kDefaultAveraging},
+        py::arg("matrix") = "none",
         py::arg("temperature") = dsc::OrientationParameters{}.temperature,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
         py::arg("direction") = std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}, py::arg("threads") = 0,
@@ -411,10 +419,13 @@ PYBIND11_MODULE(dscseg, m) {
         "directions found from the data; matrix = none, intensity or anisotropy adds a matrix\n"
         "(resin) map first. sigma and rho: the gradient and integration scales in mm (0 = one\n"
         "and three voxel lengths); averaging: the scale in mm over which the directions' costs\n"
-        "are averaged among the fibres (0 = off; default four voxel lengths). Returns a dict:\n"
-        "maps (list of float arrays summing to 1 in every voxel; pass it to segment()),\n"
-        "directions (LPS unit vectors, one per fibre map), matrix_map (0 or -1), fractions\n"
-        "(share of voxels whose largest map is each), sigma, rho, averaging. memory_limit_mb:\n"
+        "are averaged among the fibres (0 = off; default four voxel lengths); plane = (along,\n"
+        "across): where the directions lie in one plane, the averaging over `along` mm within it\n"
+        "and `across` mm across it instead (along 0 = no plane; default 12 and 2 voxel\n"
+        "lengths). Returns a dict: maps (list of float arrays summing to 1 in every voxel; pass\n"
+        "it to segment()), directions (LPS unit vectors, one per fibre map), matrix_map (0 or\n"
+        "-1), fractions (share of voxels whose largest map is each), sigma, rho, averaging,\n"
+        "plane ((normal LPS, along, across) as used, or None). memory_limit_mb:\n"
         "what the maps may take (0 = what the machine has free; more is refused at once).\n"
         "progress(fraction) is called as the work goes and stops it by returning False\n"
         "(raising dscseg.Cancelled); Ctrl-C stops it too (KeyboardInterrupt).\n"

@@ -197,6 +197,11 @@ def check_orientation_maps():
     assert given["averaging"] == 4.0 and given["rho"] == 3.0, (given["rho"], given["averaging"])
     own = dscseg.orientation_maps(image, angles=[0, 90], averaging=0.0)
     assert own["averaging"] == 0.0 and not np.array_equal(own["maps"][0], given["maps"][0]), "averaging 0 turns it off"
+    assert own["plane"] is None, own["plane"]
+    normal, along, across = given["plane"]  # the two directions' plane, normal to the stacking axis
+    assert abs(abs(normal[2]) - 1.0) < 1e-9 and along == 12.0 and across == 2.0, given["plane"]
+    flat = dscseg.orientation_maps(image, angles=[0, 90], plane=(0.0, 0.0))
+    assert flat["plane"] is None and not np.array_equal(flat["maps"][0], given["maps"][0]), "plane 0: isotropic"
     assert np.array_equal(dscseg.orientation_maps(image, angles=[0, 90], threads=2)["maps"][1], given["maps"][1])
     out = dscseg.segment(given["maps"])
     assert out["phases"] == 2
@@ -204,7 +209,8 @@ def check_orientation_maps():
     assert correct > 0.9, f"bundles: {correct:.3f} correct"
     for kwargs in [{"classes": 0}, {"classes": 10}, {"angles": [0, 0.5]}, {"classes": 2, "angles": [0, 90]},
                    {"classes": 2, "matrix": "resin"}, {"classes": 2, "sigma": -1.0},
-                   {"classes": 2, "averaging": -0.5}]:
+                   {"classes": 2, "averaging": -0.5}, {"classes": 2, "plane": (3.0, 4.0)},
+                   {"classes": 2, "plane": (-0.5, 2.0)}]:
         try:
             dscseg.orientation_maps(image, **kwargs)
             raise AssertionError(f"bad orientation parameters must be refused ({kwargs})")

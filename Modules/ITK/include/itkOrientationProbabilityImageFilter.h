@@ -60,6 +60,15 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   // lengths.
   itkSetMacro(Averaging, double);
   itkGetConstMacro(Averaging, double);
+  // Where the directions lie in one plane, the averaging over PlaneAlong mm within it and
+  // PlaneAcross mm across it (OrientationParameters::planeAlongMm): PlaneAlong 0 = no
+  // plane, dsc::kDefaultAveraging = 12 and 2 voxel lengths. After Update(),
+  // GetPlaneNormal() is the plane's unit normal (LPS), or zero where there was none.
+  itkSetMacro(PlaneAlong, double);
+  itkGetConstMacro(PlaneAlong, double);
+  itkSetMacro(PlaneAcross, double);
+  itkGetConstMacro(PlaneAcross, double);
+  const Direction& GetPlaneNormal() const { return m_PlaneNormal; }
   itkSetMacro(Temperature, double);
   itkGetConstMacro(Temperature, double);
   void SetMatrixPhase(MatrixPhaseEnum m);
@@ -98,6 +107,9 @@ class OrientationProbabilityImageFilter : public ProcessObject {
   double m_Sigma = 0.0;
   double m_Rho = 0.0;
   double m_Averaging = ::dsc::kDefaultAveraging;
+  double m_PlaneAlong = ::dsc::kDefaultAveraging;
+  double m_PlaneAcross = ::dsc::kDefaultAveraging;
+  Direction m_PlaneNormal{0.0, 0.0, 0.0};
   double m_Temperature = ::dsc::OrientationParameters{}.temperature;
   MatrixPhaseEnum m_MatrixPhase = MatrixPhaseEnum::None;
   unsigned m_NumberOfThreads = 0;

@@ -102,6 +102,8 @@ void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
   p.sigmaMm = m_Sigma;
   p.rhoMm = m_Rho;
   p.averagingMm = m_Averaging;
+  p.planeAlongMm = m_PlaneAlong;
+  p.planeAcrossMm = m_PlaneAcross;
   p.temperature = m_Temperature;
   p.matrix = m_MatrixPhase;
   p.memoryLimitMB = m_MemoryLimit;
@@ -127,6 +129,7 @@ void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
   for (unsigned k = 0; k < maps.maps.size(); ++k) dsc_detail::copyVoxels(maps.maps[k], *GetOutput(k));
   if (!m_DirectionsGiven) m_Directions = maps.directions;
   m_Fractions = maps.fractions;
+  m_PlaneNormal = maps.planeNormal;
   this->UpdateProgress(1.0f);
 }
 
@@ -138,6 +141,8 @@ void OrientationProbabilityImageFilter<TInputImage>::PrintSelf(std::ostream& os,
      << indent << "Sigma: " << m_Sigma << " mm, Rho: " << m_Rho << " mm (0 = 1 and 3 voxel lengths)\n"
      << indent << "Averaging: " << m_Averaging << " mm (0 = off, " << ::dsc::kDefaultAveraging
      << " = 4 voxel lengths)\n"
+     << indent << "PlaneAlong: " << m_PlaneAlong << " mm, PlaneAcross: " << m_PlaneAcross << " mm (PlaneAlong 0 = no plane, "
+     << ::dsc::kDefaultAveraging << " = 12 and 2 voxel lengths)\n"
      << indent << "Temperature: " << m_Temperature << "\n"
      << indent << "MatrixPhase: "
      << (m_MatrixPhase == MatrixPhaseEnum::Intensity    ? "Intensity"
