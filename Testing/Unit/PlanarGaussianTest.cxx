@@ -82,15 +82,18 @@ TEST(PlanarGaussian, KeepsAConstant) {
   for (const float v : out) ASSERT_NEAR(v, 0.75f, 1e-5f);
 }
 
-// The impulse response's covariance is across^2 n n^T + along^2 (I - n n^T): within 3 % in
-// the plane, and across it no wider than the interpolation's half voxel allows.
+// The impulse response's covariance is across^2 n n^T + along^2 (I - n n^T), within 3 % and
+// the interpolation's share: at most 3/4 voxel^2 along the axis most aligned with the normal.
 TEST(PlanarGaussian, MomentsAreThePlanesCovariance) {
-  const std::array<int, 3> size{71, 71, 71};
   const double along = 5.0, across = 1.5;
-  for (const Vec& spacing : {Vec{1.0, 1.0, 1.0}, Vec{0.8, 1.0, 1.25}})
-    for (const Vec& normal : {Vec{0, 0, 1}, Vec{0.3, -0.95, 0.05}, Vec{1, 1, 1}, Vec{-0.5, 0.2, 0.9}}) {
+  // Strongly anisotropic voxels too, where the lattice directions of the plane are not the
+  // axes' (Selling's reduction has work to do).
+  for (const Vec& spacing : {Vec{1.0, 1.0, 1.0}, Vec{0.8, 1.0, 1.25}, Vec{1.0, 1.0, 3.0}, Vec{1.0, 1.0, 0.3}})
+    for (const Vec& normal : {Vec{0, 0, 1}, Vec{0.3, -0.95, 0.05}, Vec{1, 1, 1}, Vec{-0.5, 0.2, 0.9}, Vec{1, 0.5, 0.4}}) {
       SCOPED_TRACE(::testing::Message() << "normal " << normal[0] << "," << normal[1] << "," << normal[2] << " spacing "
                                         << spacing[0] << "," << spacing[1] << "," << spacing[2]);
+      std::array<int, 3> size{};  // five standard deviations each side
+      for (std::size_t a = 0; a < 3; ++a) size[a] = 2 * static_cast<int>(std::ceil(5.0 * along / spacing[a])) + 1;
       const Moments m = impulseMoments(size, spacing, {normal, along, across});
       EXPECT_NEAR(m.mass, 1.0, 1e-5);
       for (const double x : m.mean) EXPECT_NEAR(x, 0.0, 1e-3);
@@ -101,10 +104,17 @@ TEST(PlanarGaussian, MomentsAreThePlanesCovariance) {
                            n[0] * helper[1] - n[1] * helper[0]});
       const Vec e2{n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]};
       const Vec diagonal = unit({e1[0] + e2[0], e1[1] + e2[1], e1[2] + e2[2]});
-      for (const Vec& e : {e1, e2, diagonal}) EXPECT_NEAR(std::sqrt(quadratic(m, e)), along, 0.03 * along);
-      const double maxSpacing = std::max({spacing[0], spacing[1], spacing[2]});
+      // The interpolation's extra variance along the followed axis a, in mm^2 (an upper bound).
+      std::size_t a = 0;
+      for (std::size_t i = 1; i < 3; ++i)
+        if (std::abs(spacing[i] * n[i]) > std::abs(spacing[a] * n[a])) a = i;
+      const auto extra = [&](const Vec& e) { return 0.75 * spacing[a] * spacing[a] * e[a] * e[a]; };
+      for (const Vec& e : {e1, e2, diagonal}) {
+        EXPECT_GE(std::sqrt(quadratic(m, e)), 0.97 * along);
+        EXPECT_LE(std::sqrt(quadratic(m, e)), 1.03 * std::sqrt(along * along + extra(e)));
+      }
       EXPECT_GE(std::sqrt(quadratic(m, n)), 0.97 * across);
-      EXPECT_LE(std::sqrt(quadratic(m, n)), across + 0.5 * maxSpacing);
+      EXPECT_LE(std::sqrt(quadratic(m, n)), 1.03 * std::sqrt(across * across + extra(n)));
     }
 }
 
@@ -138,6 +148,18 @@ TEST(PlanarGaussian, BadKernelsAreRefused) {
   refused({{0, 0, 1}, 3.0, 0.0});
   refused({{0, 0, 1}, 1.0, 2.0});  // across wider than along
   refused({{0, 0, 1}, std::numeric_limits<double>::infinity(), 1.0});
+  refused({{0, 0, 1}, std::nan(""), 1.0});
+  refused({{0, 0, 1}, 2e4, 1.0});  // wider than 10^4 voxel lengths
+  EXPECT_THROW(dsc::convolvePlanarGaussian(in, out, tmp, size, {1, 0, 1}, {{0, 0, 1}, 3.0, 1.0}), dsc::ParameterError);
+  EXPECT_THROW(dsc::convolvePlanarGaussian(in, out, tmp, {5, 5, 4}, {1, 1, 1}, {{0, 0, 1}, 3.0, 1.0}),
+               dsc::ParameterError);  // in does not fill the grid
+  // A single voxel, and along = across (the separable part alone), are fine.
+  const std::vector<float> one{2.0f};
+  dsc::convolvePlanarGaussian(one, out, tmp, {1, 1, 1}, {1, 1, 1}, {{0.2, 0.3, 1}, 3.0, 1.0});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_FLOAT_EQ(out[0], 2.0f);
+  dsc::convolvePlanarGaussian(in, out, tmp, size, {1, 1, 1}, {{0.2, 0.3, 1}, 2.0, 2.0});
+  EXPECT_NEAR(out[62], 1.0f, 1e-6f);
 }
 
 TEST(PlanarGaussian, IdenticalForAnyThreadCount) {

@@ -17,16 +17,22 @@ struct PlanarKernel {
   double acrossMm = 0.0;  // standard deviation along the normal, > 0
 };
 
+// The largest scale accepted, in voxel lengths of the smallest spacing.
+inline constexpr double kMaxPlanarScaleVoxels = 1e4;
+
 // in convolved with the kernel into out, on a grid of `size` voxels of `spacing` mm, edge
 // voxels replicated beyond the border. The across part is a separable Gaussian on the
 // three axes; the rest of the in-plane part, of variance along^2 - across^2, is three
-// one-dimensional Gaussians along lattice directions in the plane (unit steps along the
+// one-dimensional Gaussians along lattice directions of the plane (whole steps along the
 // two axes least aligned with the normal, the third coordinate followed by linear
-// interpolation), whose variances add up to the plane's covariance exactly. The
-// interpolation widens the kernel across the plane by at most half a voxel in standard
-// deviation. Deterministic for any thread count. out and tmp are resized to in's size
-// and must not alias it. Throws ParameterError for a zero or non-finite normal, or scales
-// that are not finite with 0 < across <= along.
+// interpolation), chosen by Selling's decomposition so that their variances add up to
+// the plane's covariance for any normal and spacing. The interpolation adds up to a
+// quarter voxel^2 of variance along the followed axis per line (so across a plane of
+// across >= 1 voxel, at most about 0.4 voxel in standard deviation). Deterministic for
+// any thread count. out and tmp are resized to in's size and must not alias it. Throws
+// ParameterError for a zero or non-finite normal, a grid that in does not fill or of a
+// spacing not > 0, or scales that are not finite with 0 < across <= along <=
+// kMaxPlanarScaleVoxels voxel lengths.
 void convolvePlanarGaussian(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
                             const std::array<int, 3>& size, const std::array<double, 3>& spacing,
                             const PlanarKernel& kernel);
