@@ -168,8 +168,8 @@ std::vector<ParameterSpec> buildTable() {
                       "Orientation scales (mm)",
                       "sigma,rho[,averaging] in mm: the structure tensor's gradient scale (about the noise) "
                       "and integration scale (about the fibre spacing), and the scale over which the "
-                      "directions' costs are averaged among the fibres (0 = off); default 1, 3 and 4 voxel "
-                      "lengths",
+                      "directions' costs are averaged among the fibres (0 = off; where the directions share "
+                      "a plane, the plane's averaging replaces it); default 1, 3 and 4 voxel lengths",
                       "", "sigma,rho[,averaging]"));
   t.push_back(flagged("orientation", K::DoubleVector, "orientationPlane", "orientation-plane",
                       "Averaging in the fibres' plane (mm)",

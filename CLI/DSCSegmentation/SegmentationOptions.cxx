@@ -137,7 +137,7 @@ void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
   }
   if (plane) {
     const auto v = parseDoubles(a.text("orientationPlane"), 0, "--orientation-plane");
-    if (v.size() == 1 && v[0] == 0.0) {
+    if ((v.size() == 1 || v.size() == 2) && v[0] == 0.0) {  // no plane: an across scale is not read
       o.orientationPlaneAlong = 0.0;
     } else {
       if (v.size() != 2) throw ParameterError("--orientation-plane: give along,across in mm, or 0 (no plane)");

@@ -55,8 +55,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
     if (orientation->planeAlongMm > 0.0) {
       const auto& n = orientation->planeNormal;
       js << "{\"normal_lps\": [" << component(n[0]) << ", " << component(n[1]) << ", " << component(n[2])
-         << "], \"along_mm\": " << num(orientation->planeAlongMm) << ", \"across_mm\": " << num(orientation->planeAcrossMm)
-         << "}";
+         << "], \"along_mm\": " << num(orientation->planeAlongMm)
+         << ", \"across_mm\": " << num(orientation->planeAcrossMm) << "}";
     } else {
       js << "null";
     }

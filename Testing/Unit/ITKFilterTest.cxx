@@ -299,13 +299,17 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   op.matrix = dsc::MatrixPhase::Intensity;
   op.averagingMm = 0.0;
   const dsc::OrientationMaps library = dsc::orientationProbabilityMaps(ph.image, op);
-  bool same = true, differs = false;
-  for (std::size_t v = 0; v < n; ++v) {
-    same = same && own->GetOutput(1)->GetBufferPointer()[v] == library.maps[1].voxels[v];
-    differs = differs || own->GetOutput(1)->GetBufferPointer()[v] != orientation->GetOutput(1)->GetBufferPointer()[v];
-  }
-  EXPECT_TRUE(same);
-  EXPECT_TRUE(differs);
+  // The filter's first fibre map equals the library's, and differs from the default filter's.
+  const auto expectLibrarysMap = [&](Orientation* made, const dsc::OrientationMaps& maps) {
+    bool same = true, differs = false;
+    for (std::size_t v = 0; v < n; ++v) {
+      same = same && made->GetOutput(1)->GetBufferPointer()[v] == maps.maps[1].voxels[v];
+      differs = differs || made->GetOutput(1)->GetBufferPointer()[v] != orientation->GetOutput(1)->GetBufferPointer()[v];
+    }
+    EXPECT_TRUE(same);
+    EXPECT_TRUE(differs);
+  };
+  expectLibrarysMap(own, library);
   EXPECT_EQ(own->GetPlaneNormal(), (std::array<double, 3>{0, 0, 0}));  // no averaging, no plane
   // The plies share a plane, which the default averaging is flattened to; SetPlaneAlong
   // and SetPlaneAcross reach the library, and its normal comes back.
@@ -322,13 +326,7 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   op.planeAcrossMm = 1.5;
   const dsc::OrientationMaps libraryPlanar = dsc::orientationProbabilityMaps(ph.image, op);
   EXPECT_EQ(planar->GetPlaneNormal(), libraryPlanar.planeNormal);
-  bool samePlanar = true, differsPlanar = false;
-  for (std::size_t v = 0; v < n; ++v) {
-    samePlanar = samePlanar && planar->GetOutput(1)->GetBufferPointer()[v] == libraryPlanar.maps[1].voxels[v];
-    differsPlanar = differsPlanar || planar->GetOutput(1)->GetBufferPointer()[v] != orientation->GetOutput(1)->GetBufferPointer()[v];
-  }
-  EXPECT_TRUE(samePlanar);
-  EXPECT_TRUE(differsPlanar);
+  expectLibrarysMap(planar, libraryPlanar);
 
   auto found = Orientation::New();
   found->SetInput(image);

@@ -274,6 +274,16 @@ TEST(Orientation, PlaneAveragingKeepsStackedLayersApart) {
   EXPECT_GT(planarRight, isotropicRight + 0.03) << isotropicRight << " " << planarRight;
   EXPECT_GT(planarRight, 0.9);
 
+  // The same voxels with axes turned in LPS (the first along y, the second along z, the
+  // third along x): the same maps, and the normal reported in LPS, along x.
+  FloatVolume turned = v;
+  turned.geometry.direction = {0, 0, 1, 1, 0, 0, 0, 1, 0};
+  dsc::OrientationParameters q = p;
+  q.directions = {{0, 1, 0}, {0, 0, 1}};
+  const dsc::OrientationMaps turnedMaps = dsc::orientationProbabilityMaps(turned, q);
+  EXPECT_NEAR(std::abs(turnedMaps.planeNormal[0]), 1.0, 1e-9);
+  EXPECT_EQ(turnedMaps.maps[0].voxels, planar.maps[0].voxels);
+
   // The defaults: 12 and 2 voxel lengths in the plane of the two directions.
   p.planeAlongMm = dsc::kDefaultAveraging;
   p.planeAcrossMm = dsc::kDefaultAveraging;
@@ -301,6 +311,42 @@ TEST(Orientation, PlaneAveragingKeepsStackedLayersApart) {
     EXPECT_NE(std::string(e.what()).find("across scale (2 mm) must not exceed its along scale (1 mm)"), std::string::npos)
         << e.what();
   }
+}
+
+// Layers stacked along a tilted normal, fibres along two directions of their plane: the
+// flattened average finds that plane, and beats the isotropic one there too.
+TEST(Orientation, PlaneAveragingFollowsATiltedPlane) {
+  constexpr int n = 48;
+  const Dir normal = unit({0.0, 0.35, 1.0}), first{1, 0, 0};
+  const Dir second{normal[1] * first[2] - normal[2] * first[1], normal[2] * first[0] - normal[0] * first[2],
+                   normal[0] * first[1] - normal[1] * first[0]};
+  const FloatVolume a = straightFibres(n, first, 0.2), b = straightFibres(n, second, 0.2);
+  FloatVolume v = a;
+  std::vector<char> inSecond(v.voxels.size());
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double height = normal[0] * i + normal[1] * j + normal[2] * k;
+        const bool s = static_cast<int>(std::floor(height / 8.0)) % 2 == 1;
+        inSecond[static_cast<std::size_t>((k * n + j) * n + i)] = s;
+        if (s) v.at(i, j, k) = b.at(i, j, k);
+      }
+  const auto rightShare = [&](const dsc::OrientationMaps& m) {
+    std::size_t right = 0;
+    for (std::size_t x = 0; x < v.voxels.size(); ++x)
+      right += (m.maps[1].voxels[x] > m.maps[0].voxels[x]) == (inSecond[x] != 0);
+    return static_cast<double>(right) / static_cast<double>(v.voxels.size());
+  };
+  dsc::OrientationParameters p;
+  p.directions = {first, second};
+  p.averagingMm = 6.0;
+  p.planeAlongMm = 0.0;
+  const double isotropic = rightShare(dsc::orientationProbabilityMaps(v, p));
+  p.planeAlongMm = 6.0;
+  p.planeAcrossMm = 1.5;
+  const dsc::OrientationMaps planar = dsc::orientationProbabilityMaps(v, p);
+  EXPECT_LT(dsc::axialAngleDegrees(planar.planeNormal, normal), 1e-6);
+  EXPECT_GT(rightShare(planar), isotropic + 0.03) << isotropic << " " << rightShare(planar);
 }
 
 TEST(Orientation, DegenerateInputGetsAClearError) {
@@ -395,6 +441,16 @@ TEST(Orientation, BadParametersAreRefused) {
   refused(p);
   p.planeAlongMm = 0;  // no plane: the across scale is not read
   dsc::validate(p);
+  p.planeAlongMm = 3;
+  p.planeAcrossMm = 4;  // wider across than along
+  refused(p);
+  p.planeAlongMm = 2e4;  // beyond 10^4 mm
+  p.planeAcrossMm = 2;
+  refused(p);
+  p.planeAlongMm = dsc::kDefaultAveraging;
+  p.averagingMm = 2e4;
+  refused(p);
+  p.averagingMm = dsc::kDefaultAveraging;
   p.planeAlongMm = dsc::kDefaultAveraging;
   p.planeAcrossMm = dsc::kDefaultAveraging;
   p.memoryLimitMB = -1;

@@ -305,7 +305,8 @@ py::dict rangeDict(const dsc::ParameterRange& r) {
 // The orientation-filter maps of a grey image (OrientationMaps.h), for segment().
 py::dict orientationMaps(const FloatArray& image, const std::vector<std::array<double, 3>>& directions,
                          const std::vector<double>& angles, int classes, double sigma, double rho,
-                         double averaging, std::array<double, 2> plane, const std::string& matrix, double temperature, std::array<double, 3> spacing,
+                         double averaging, std::array<double, 2> plane, const std::string& matrix, double temperature,
+                         std::array<double, 3> spacing,
                          std::array<double, 3> origin, std::array<double, 9> direction, int threads,
                          double memoryLimitMB, const std::optional<py::function>& progress) {
   const dsc::FloatVolume v = volumeOf(image, geometryOf(spacing, origin, direction), "image");
@@ -421,8 +422,8 @@ PYBIND11_MODULE(dscseg, m) {
         "and three voxel lengths); averaging: the scale in mm over which the directions' costs\n"
         "are averaged among the fibres (0 = off; default four voxel lengths); plane = (along,\n"
         "across): where the directions lie in one plane, the averaging over `along` mm within it\n"
-        "and `across` mm across it instead (along 0 = no plane; default 12 and 2 voxel\n"
-        "lengths). Returns a dict: maps (list of float arrays summing to 1 in every voxel; pass\n"
+        "and `across` mm across it instead, `averaging` then only turning it on (along 0 = no\n"
+        "plane; default 12 and 2 voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in every voxel; pass\n"
         "it to segment()), directions (LPS unit vectors, one per fibre map), matrix_map (0 or\n"
         "-1), fractions (share of voxels whose largest map is each), sigma, rho, averaging,\n"
         "plane ((normal LPS, along, across) as used, or None). memory_limit_mb:\n"

@@ -96,6 +96,7 @@ void OrientationProbabilityImageFilter<TInputImage>::EnlargeOutputRequestedRegio
 
 template <typename TInputImage>
 void OrientationProbabilityImageFilter<TInputImage>::GenerateData() {
+  m_PlaneNormal = Direction{0.0, 0.0, 0.0};  // until this run has found one
   ::dsc::OrientationParameters p;
   if (m_DirectionsGiven) p.directions = m_Directions;
   else p.classes = static_cast<int>(m_NumberOfDirections);

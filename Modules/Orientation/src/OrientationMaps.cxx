@@ -29,6 +29,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 constexpr std::size_t kGrain = 1 << 16;
 constexpr int kMaxClasses = kMaxOrientationClasses;
+constexpr double kMaxScaleMm = 1e4;  // the averaging scales, as the command line's
 
 double dot(const Dir& a, const Dir& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(const Dir& a) { return std::sqrt(dot(a, a)); }
@@ -289,9 +290,13 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
 }
 
 // The normal of the plane the directions (unit, on the image's axes) lie in: the axis of
-// their least spread, when every direction is within 20 degrees of the plane; else zero.
+// their least spread, when every direction is within 20 degrees of the plane and two of
+// them are at least 20 degrees apart (nearer ones leave the plane to the noise); else zero.
 Dir sharedPlaneNormal(const std::vector<Dir>& axes) {
-  if (axes.size() < 2) return {0.0, 0.0, 0.0};
+  double widest = 0.0;
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) widest = std::max(widest, axialAngleDegrees(axes[i], axes[j]));
+  if (widest < 20.0) return {0.0, 0.0, 0.0};
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
   for (const Dir& u : axes) {
     const Eigen::Vector3d e(u[0], u[1], u[2]);
@@ -315,12 +320,10 @@ void averageCosts(OrientationMaps& out, std::size_t offset, const std::vector<fl
                   const PlanarKernel* plane) {
   const ImageGeometry& geometry = out.maps[offset].geometry;
   const std::size_t n = geometry.voxelCount();
-  std::array<int, 3> size{};
+  const std::array<int, 3> size = geometry.size;
   std::array<std::vector<double>, 3> taps;
-  for (std::size_t a = 0; a < 3; ++a) {
-    size[a] = geometry.size[a];
-    taps[a] = gaussianKernel(scaleMm / geometry.spacing[a]);
-  }
+  if (!plane)
+    for (std::size_t a = 0; a < 3; ++a) taps[a] = gaussianKernel(scaleMm / geometry.spacing[a]);
   const auto smooth = [&](const std::vector<float>& in, std::vector<float>& result, std::vector<float>& scratch) {
     if (plane)
       convolvePlanarGaussian(in, result, scratch, size, geometry.spacing, *plane);
@@ -383,13 +386,17 @@ void validate(const OrientationParameters& p) {
   if (!(std::isfinite(p.temperature) && p.temperature > 0.0 && p.temperature <= 10.0))
     throw ParameterError("orientation: the temperature must be in (0, 10]");
   if (p.kmeansRounds < 0 || p.kmeansRounds > 100) throw ParameterError("orientation: k-means rounds must be 0..100");
-  if (!(std::isfinite(p.averagingMm) && (p.averagingMm >= 0.0 || p.averagingMm == kDefaultAveraging)))
-    throw ParameterError("orientation: the averaging scale must be >= 0 mm (0: off)");
-  if (!(std::isfinite(p.planeAlongMm) && (p.planeAlongMm >= 0.0 || p.planeAlongMm == kDefaultAveraging)))
-    throw ParameterError("orientation: the plane's along scale must be >= 0 mm (0: no plane)");
-  if (p.planeAlongMm != 0.0 &&
-      !(std::isfinite(p.planeAcrossMm) && (p.planeAcrossMm > 0.0 || p.planeAcrossMm == kDefaultAveraging)))
-    throw ParameterError("orientation: the plane's across scale must be > 0 mm");
+  const auto scale = [](double mm, bool zero) {
+    return std::isfinite(mm) && ((zero ? mm >= 0.0 : mm > 0.0) || mm == kDefaultAveraging) && mm < kMaxScaleMm;
+  };
+  if (!scale(p.averagingMm, true))
+    throw ParameterError("orientation: the averaging scale must be >= 0 mm (0: off) and below 10^4 mm");
+  if (!scale(p.planeAlongMm, true))
+    throw ParameterError("orientation: the plane's along scale must be >= 0 mm (0: no plane) and below 10^4 mm");
+  if (p.planeAlongMm != 0.0 && !scale(p.planeAcrossMm, false))
+    throw ParameterError("orientation: the plane's across scale must be > 0 mm and below 10^4 mm");
+  if (p.planeAlongMm > 0.0 && p.planeAcrossMm > p.planeAlongMm)
+    throw ParameterError("orientation: the plane's across scale must not exceed its along scale");
   if (!(std::isfinite(p.matrixScaleMm) && p.matrixScaleMm >= 0.0))
     throw ParameterError("orientation: the matrix scale must be >= 0 mm");
   if (!(std::isfinite(p.memoryLimitMB) && p.memoryLimitMB >= 0.0))
@@ -475,7 +482,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     }
   }
   const OrientationScales scales = orientationScales(p, geometry);
-  if (scales.planeAlongMm > 0.0 && scales.planeAcrossMm > scales.planeAlongMm) {
+  if (scales.averagingMm > 0.0 && scales.planeAlongMm > 0.0 && scales.planeAcrossMm > scales.planeAlongMm) {
     char text[160];
     std::snprintf(text, sizeof text, "orientation: the plane's across scale (%g mm) must not exceed its along scale (%g mm)",
                   scales.planeAcrossMm, scales.planeAlongMm);

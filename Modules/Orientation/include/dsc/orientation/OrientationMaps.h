@@ -79,9 +79,10 @@ struct OrientationParameters {
   // takes the direction of its own sheet from far along it without reaching into the
   // sheet of the crossing tows above or below. The plane is the one normal to the least
   // spread of the directions (the smallest eigenvector of sum_k u_k u_k^T), used when
-  // every direction is within 20 degrees of it. planeAlongMm 0: averagingMm everywhere;
-  // kDefaultAveraging: 12 and 2 voxel lengths. Both ignored when averagingMm is 0, the
-  // across scale when planeAlongMm is 0.
+  // every direction is within 20 degrees of it and two are at least 20 degrees apart;
+  // averagingMm then only turns the average on (any value > 0). planeAlongMm 0:
+  // averagingMm everywhere; kDefaultAveraging: 12 and 2 voxel lengths. Both ignored when
+  // averagingMm is 0, the across scale when planeAlongMm is 0.
   double planeAlongMm = kDefaultAveraging;
   double planeAcrossMm = kDefaultAveraging;
   int kmeansRounds = 10;     // refinement rounds of found directions, 0..100
@@ -99,8 +100,8 @@ double orientationMemoryBytes(std::size_t voxels, int maps, OrientationMembershi
 // Throws ParameterError with a one-line message naming the first invalid field (no
 // directions and no classes, classes outside 1..9, a zero or non-finite direction, two
 // directions less than 1 degree apart, scales or temperature not > 0, an averaging scale
-// neither >= 0 nor kDefaultAveraging, a plane's across scale of 0 or above its along
-// scale (once the defaults are resolved: orientationScales), rounds outside
+// neither >= 0 nor kDefaultAveraging or not below 10^4 mm, a plane's across scale of 0 or
+// above its along scale, rounds outside
 // 0..100, a negative or non-finite memory limit).
 void validate(const OrientationParameters& parameters);
 
@@ -111,7 +112,8 @@ struct OrientationMaps {
   int matrixMap = -1;                             // index of the matrix map, or -1
   std::vector<double> fractions;                  // share of voxels whose largest map is each
   double sigmaMm = 0.0, rhoMm = 0.0;              // the scales used
-  double averagingMm = 0.0;                       // the costs' averaging scale used; 0: none
+  double averagingMm = 0.0;                       // the isotropic averaging scale; 0: none
+                                                  // (where a plane was used, only its sign counts)
   // The plane the averaging was flattened to: its unit normal (LPS) and scales; a zero
   // normal and scales where the averaging was isotropic (or off).
   std::array<double, 3> planeNormal{0.0, 0.0, 0.0};
@@ -132,7 +134,8 @@ OrientationScales orientationScales(const OrientationParameters& parameters, con
 // voxel or an image without gradient (constant), and
 // InputError when the data hold fewer distinct directions than `classes` asks (naming
 // how many were found), ParameterError when the maps would need more memory than the
-// limit (naming both). Deterministic for any thread count. Memory while it runs: about
+// limit (naming both) or, once the defaults are resolved (orientationScales), a plane's
+// across scale above its along scale. Deterministic for any thread count. Memory while it runs: about
 // 48 bytes per voxel for the tensor field and its scratch (StructureTensor.h), then 40
 // (tensors and each voxel's direction) plus 4 per map; the costs' averaging runs after
 // those 40 are freed and takes 12.
