@@ -117,27 +117,44 @@ std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c) {
 }
 
 std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c, const std::vector<JunctionEdge>& edges) {
-  // Each edge's phases and length on all threads; the lengths added in edge order.
-  struct EdgeLine {
-    std::vector<Label> labels;  // empty: no ring (cannot happen for a live edge)
-    double length = 0.0;
-  };
-  const std::vector<EdgeLine> lines = perItem<EdgeLine>(edges.size(), [&](std::size_t k, EdgeLine& line) {
+  // Each edge's distinct phases, on all threads, into one flat array (counted first, then
+  // written at their offsets); the lengths added in edge order.
+  const auto edgeLabels = [&](std::size_t k, std::vector<Label>& labels) {
     static thread_local std::vector<Tet> tets;
     static thread_local std::vector<Vertex> ring;
+    labels.clear();
     const JunctionEdge& e = edges[k];
-    if (!c.edgeRing(e.a, e.b, tets, ring)) return;
-    for (Tet t : tets) line.labels.push_back(c.label(t));
-    std::sort(line.labels.begin(), line.labels.end());
-    line.labels.erase(std::unique(line.labels.begin(), line.labels.end()), line.labels.end());
-    line.length = (c.position(e.a) - c.position(e.b)).norm();
+    if (!c.edgeRing(e.a, e.b, tets, ring)) return;  // no ring: cannot happen for a live edge
+    for (Tet t : tets) labels.push_back(c.label(t));
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  };
+  const std::vector<std::size_t> count = perItem<std::size_t>(edges.size(), [&](std::size_t k, std::size_t& n) {
+    static thread_local std::vector<Label> labels;
+    edgeLabels(k, labels);
+    n = labels.size();
+  });
+  std::vector<std::size_t> offset(edges.size() + 1, 0);
+  for (std::size_t k = 0; k < edges.size(); ++k) offset[k + 1] = offset[k] + count[k];
+  std::vector<Label> flat(offset.back());
+  parallelFor(edges.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    static thread_local std::vector<Label> labels;
+    for (std::size_t k = begin; k < end; ++k) {
+      edgeLabels(k, labels);
+      std::copy(labels.begin(), labels.end(), flat.begin() + static_cast<std::ptrdiff_t>(offset[k]));
+    }
   });
   std::vector<JunctionLine> out;
-  for (const EdgeLine& line : lines) {
-    if (line.labels.empty()) continue;
-    auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) { return j.labels == line.labels; });
-    if (it == out.end()) out.push_back({line.labels, line.length});
-    else it->length += line.length;
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (count[k] == 0) continue;
+    const auto first = flat.begin() + static_cast<std::ptrdiff_t>(offset[k]);
+    const auto last = first + static_cast<std::ptrdiff_t>(count[k]);
+    const double length = (c.position(edges[k].a) - c.position(edges[k].b)).norm();
+    auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) {
+      return j.labels.size() == count[k] && std::equal(first, last, j.labels.begin());
+    });
+    if (it == out.end()) out.push_back({std::vector<Label>(first, last), length});
+    else it->length += length;
   }
   std::sort(out.begin(), out.end(),
             [](const JunctionLine& x, const JunctionLine& y) { return x.labels < y.labels; });
