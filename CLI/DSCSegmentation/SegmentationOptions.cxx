@@ -142,7 +142,7 @@ void parseOrientationOptions(const TableArguments& a, SegmentationOptions& o) {
     } else {
       if (v.size() != 2) throw ParameterError("--orientation-plane: give along,across in mm, or 0 (no plane)");
       if (!(v[0] > 0.0 && v[1] > 0.0 && v[0] < 1e4 && v[1] <= v[0]))
-        throw ParameterError("--orientation-plane: along and across must be lengths in mm, 0 < across <= along");
+        throw ParameterError("--orientation-plane: along and across must be lengths in mm, 0 < across <= along < 10^4");
       o.orientationPlaneAlong = v[0];
       o.orientationPlaneAcross = v[1];
     }

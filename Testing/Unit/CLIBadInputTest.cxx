@@ -168,6 +168,7 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
   expectError(run + "--orientation 2 --orientation-plane 2,3", "0 < across <= along");
   expectError(run + "--orientation 2 --orientation-plane 4,0", "0 < across <= along");
   expectError(run + "--orientation 2 --orientation-plane 4,x", "--orientation-plane");
+  expectError(run + "--orientation 2 --orientation-plane 2e4,2", "along < 10^4");
   expectError(run + "--orientation-plane 12,2", "need --orientation K");
   expectError(run + "--orientation-directions 0,0.5", "less than 1 degree apart");
   expectError(run + "--orientation-directions 1:0", "neither an angle");
