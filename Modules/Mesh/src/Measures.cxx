@@ -117,37 +117,29 @@ std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c) {
 }
 
 std::vector<JunctionLine> junctionLengthsByLabels(const Complex& c, const std::vector<JunctionEdge>& edges) {
-  // Each edge's distinct phases, on all threads, into one flat array (counted first, then
-  // written at their offsets); the lengths added in edge order.
-  const auto edgeLabels = [&](std::size_t k, std::vector<Label>& labels) {
-    static thread_local std::vector<Tet> tets;
-    static thread_local std::vector<Vertex> ring;
-    labels.clear();
-    const JunctionEdge& e = edges[k];
-    if (!c.edgeRing(e.a, e.b, tets, ring)) return;  // no ring: cannot happen for a live edge
-    for (Tet t : tets) labels.push_back(c.label(t));
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-  };
-  const std::vector<std::size_t> count = perItem<std::size_t>(edges.size(), [&](std::size_t k, std::size_t& n) {
-    static thread_local std::vector<Label> labels;
-    edgeLabels(k, labels);
-    n = labels.size();
-  });
-  std::vector<std::size_t> offset(edges.size() + 1, 0);
-  for (std::size_t k = 0; k < edges.size(); ++k) offset[k + 1] = offset[k] + count[k];
-  std::vector<Label> flat(offset.back());
-  parallelFor(edges.size(), kGrain, [&](std::size_t begin, std::size_t end) {
-    static thread_local std::vector<Label> labels;
-    for (std::size_t k = begin; k < end; ++k) {
-      edgeLabels(k, labels);
-      std::copy(labels.begin(), labels.end(), flat.begin() + static_cast<std::ptrdiff_t>(offset[k]));
-    }
-  });
+  // Each edge's distinct phases, on all threads, one after the other in one flat array
+  // (joined in edge order), with their count per edge; the lengths added in edge order.
+  std::vector<std::size_t> count(edges.size(), 0);
+  const std::vector<Label> flat =
+      collectInChunks<Label>(edges.size(), kGrain, [&](std::size_t begin, std::size_t end, std::vector<Label>& labels) {
+        static thread_local std::vector<Tet> tets;
+        static thread_local std::vector<Vertex> ring;
+        for (std::size_t k = begin; k < end; ++k) {
+          const JunctionEdge& e = edges[k];
+          if (!c.edgeRing(e.a, e.b, tets, ring)) continue;  // no ring: cannot happen for a live edge
+          const std::size_t before = labels.size();
+          for (Tet t : tets) labels.push_back(c.label(t));
+          const auto own = labels.begin() + static_cast<std::ptrdiff_t>(before);
+          std::sort(own, labels.end());
+          labels.erase(std::unique(own, labels.end()), labels.end());
+          count[k] = labels.size() - before;
+        }
+      });
   std::vector<JunctionLine> out;
-  for (std::size_t k = 0; k < edges.size(); ++k) {
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < edges.size(); offset += count[k], ++k) {
     if (count[k] == 0) continue;
-    const auto first = flat.begin() + static_cast<std::ptrdiff_t>(offset[k]);
+    const auto first = flat.begin() + static_cast<std::ptrdiff_t>(offset);
     const auto last = first + static_cast<std::ptrdiff_t>(count[k]);
     const double length = (c.position(edges[k].a) - c.position(edges[k].b)).norm();
     auto it = std::find_if(out.begin(), out.end(), [&](const JunctionLine& j) {
