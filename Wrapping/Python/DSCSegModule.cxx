@@ -132,7 +132,8 @@ py::dict measurementsOf(const dsc::Complex& c) {
   m["interface_areas"] = areas;  // (a, b, mm^2), a < b
   py::list junctions;
   const std::vector<dsc::JunctionEdge> edges = dsc::junctionEdges(c);  // one sort for both
-  for (const dsc::JunctionLine& j : dsc::junctionLengthsByLabels(c, edges)) junctions.append(py::make_tuple(j.labels, j.length));
+  for (const dsc::JunctionLine& j : dsc::junctionLengthsByLabels(c, edges))
+    junctions.append(py::make_tuple(j.labels, j.length));
   m["junction_lengths"] = junctions;  // (labels meeting, mm)
   m["junction_length"] = dsc::junctionLength(c, edges);
   m["components"] = dsc::componentsPerLabel(c);
@@ -423,11 +424,12 @@ PYBIND11_MODULE(dscseg, m) {
         "are averaged among the fibres (0 = off; default four voxel lengths); plane = (along,\n"
         "across): where the directions lie in one plane, the averaging over `along` mm within it\n"
         "and `across` mm across it instead, `averaging` then only turning it on (along 0 = no\n"
-        "plane; default 12 and 2 voxel lengths). Returns a dict: maps (list of float arrays summing to 1 in every voxel; pass\n"
-        "it to segment()), directions (LPS unit vectors, one per fibre map), matrix_map (0 or\n"
-        "-1), fractions (share of voxels whose largest map is each), sigma, rho, averaging,\n"
-        "plane ((normal LPS, along, across) as used, or None). memory_limit_mb:\n"
-        "what the maps may take (0 = what the machine has free; more is refused at once).\n"
+        "plane; default 12 and 2 voxel lengths). Returns a dict: maps (list of float arrays\n"
+        "summing to 1 in every voxel; pass it to segment()), directions (LPS unit vectors, one\n"
+        "per fibre map), matrix_map (0 or -1), fractions (share of voxels whose largest map is\n"
+        "each), sigma, rho, averaging, plane ((normal LPS, along, across) as used, or None).\n"
+        "memory_limit_mb: what the maps may take (0 = what the machine has free; more is\n"
+        "refused at once).\n"
         "progress(fraction) is called as the work goes and stops it by returning False\n"
         "(raising dscseg.Cancelled); Ctrl-C stops it too (KeyboardInterrupt).\n"
         "Raises ValueError on bad input (a constant image, fewer directions than asked) or\n"

@@ -22,7 +22,6 @@ double orientation(const std::array<double, 3>& p0, const std::array<double, 3>&
   return orient3d(vec(p0), vec(p1), vec(p2), vec(p3));
 }
 
-
 // The first i of [0, n) for which `bad` holds, or n; chunks on all threads, the first
 // chunk that has one decides, so the answer is the serial loop's.
 template <class Bad>

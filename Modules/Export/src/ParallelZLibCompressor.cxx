@@ -23,11 +23,15 @@ constexpr size_t kGrowth = 64;       // per piece, beyond zlib's bound
 
 size_t pieceCount(size_t size) { return std::max<size_t>(1, (size + kPiece - 1) / kPiece); }
 
-// The bound zlib promises for a raw deflate of n bytes at `level`, plus the flush marker.
+// The bound zlib promises for n bytes through the open raw deflate stream z, plus the
+// flush marker and the growth allowance.
+size_t streamBound(z_stream& z, size_t n) { return deflateBound(&z, static_cast<uLong>(n)) + kFlushMarker + kGrowth; }
+
+// The same for a raw deflate of n bytes at `level`, from a stream opened only to ask.
 size_t pieceBound(size_t n, int level) {
   z_stream z{};
   if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return 0;
-  const size_t bound = deflateBound(&z, static_cast<uLong>(n)) + kFlushMarker + kGrowth;
+  const size_t bound = streamBound(z, n);
   deflateEnd(&z);
   return bound;
 }
@@ -57,7 +61,7 @@ size_t ParallelZLibCompressor::CompressBuffer(unsigned char const* data, size_t 
         continue;
       }
       std::vector<unsigned char>& buffer = deflated[k];
-      buffer.resize(deflateBound(&z, static_cast<uLong>(n)) + kFlushMarker + kGrowth);  // as pieceBound
+      buffer.resize(streamBound(z, n));
       if (k > 0) {
         const size_t d = std::min(kDictionary, lo);
         deflateSetDictionary(&z, data + lo - d, static_cast<uInt>(d));
