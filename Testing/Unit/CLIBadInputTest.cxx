@@ -187,6 +187,12 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
   expectError(quote(image) + " " + quote(output) + " --orientation 9 --probability-output " + quote(outDir.file("p")),
               "distinct fibre directions, not the 9 asked for");
   expectError(quote(image) + " " + quote(output) + " --orientation 4 --memory-limit 20", "more than the");
+  // Scales far wider than the image's voxels are refused before any work (they would
+  // run for hours on a large volume), in mm of this image.
+  expectError(quote(image) + " " + quote(output) + " --orientation 4 --orientation-scales 1,9000",
+              "rho (9000 mm) is wider than 64 voxel lengths (64 mm on this image)");
+  expectError(quote(image) + " " + quote(output) + " --orientation 4 --spacing 0.01,0.01,0.01 --orientation-plane 1,0.5",
+              "the plane's along scale (1 mm) is wider than 64 voxel lengths (0.64 mm on this image)");
 }
 
 TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
@@ -194,6 +200,11 @@ TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
                                      quote(outDir.file("l.nrrd")));
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_EQ(r.output.rfind("DSCPhantom: error: ", 0), 0u) << r.output;
+  EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
+  const CommandResult wide = runCommand(quote(kPhantom) + " --size 16 --blur 100 " + quote(outDir.file("i.nrrd")) +
+                                        " " + quote(outDir.file("l.nrrd")));
+  EXPECT_EQ(wide.exitCode, 2) << wide.output;
+  EXPECT_NE(wide.output.find("at most 64 voxel lengths"), std::string::npos) << wide.output;
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
 }
 

@@ -401,6 +401,44 @@ TEST(Orientation, MapsThatWouldNotFitAreRefusedAtOnce) {
   EXPECT_GE(dsc::orientationMemoryBytes(512ull * 512 * 512, 5, dsc::OrientationMembership::Direction), 6.0e9);
 }
 
+// A scale wider than the filter's kernels take is refused before any work, named and in
+// mm of the image; at the limit the maps are made.
+TEST(Orientation, ScalesWiderThanTheKernelsAreRefusedAtOnce) {
+  FloatVolume v = straightFibres(24, {1, 0, 0});
+  v.geometry.spacing = {0.5, 0.5, 0.25};  // 64 voxel lengths are 16 mm
+  const auto refusal = [&](const dsc::OrientationParameters& p) -> std::string {
+    try {
+      dsc::orientationProbabilityMaps(v, p);
+    } catch (const dsc::ParameterError& e) {
+      return e.what();
+    }
+    return "made";
+  };
+  dsc::OrientationParameters p;
+  p.classes = 1;
+  p.rhoMm = 16.5;
+  EXPECT_EQ(refusal(p), "orientation: rho (16.5 mm) is wider than 64 voxel lengths (16 mm on this image)");
+  p.rhoMm = 0.75;
+  p.sigmaMm = 17;
+  EXPECT_NE(refusal(p).find("sigma (17 mm)"), std::string::npos);
+  p.sigmaMm = 0.25;
+  p.averagingMm = 20;
+  EXPECT_NE(refusal(p).find("the averaging scale (20 mm)"), std::string::npos);
+  p.averagingMm = dsc::kDefaultAveraging;
+  p.planeAlongMm = 20;
+  p.planeAcrossMm = 1;
+  EXPECT_NE(refusal(p).find("the plane's along scale (20 mm)"), std::string::npos);
+  p.planeAlongMm = dsc::kDefaultAveraging;
+  p.planeAcrossMm = dsc::kDefaultAveraging;
+  p.matrix = dsc::MatrixPhase::Intensity;
+  p.matrixScaleMm = 17;
+  EXPECT_NE(refusal(p).find("the matrix scale (17 mm)"), std::string::npos);
+  p.matrixScaleMm = 16;
+  p.rhoMm = 16;
+  p.averagingMm = 16;
+  EXPECT_EQ(refusal(p), "made");
+}
+
 TEST(Orientation, BadParametersAreRefused) {
   const auto refused = [](const dsc::OrientationParameters& p) {
     EXPECT_THROW(dsc::validate(p), dsc::ParameterError);

@@ -9,6 +9,7 @@
 #include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GaussianNoise.h"
 #include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/phantom/PhantomParameters.h"
 
 namespace {
 
@@ -234,6 +235,12 @@ TEST(Phantom, InvalidParametersAreRefused) {
   p = {};
   p.noiseVariance = -1.0;
   EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
+  p = {};
+  p.spacing = {0.5, 1.0, 1.0};
+  p.blurSigma = 33.0;  // wider than 64 of the smallest voxel lengths
+  EXPECT_THROW(dsc::validate(p), dsc::ParameterError);
+  p.blurSigma = 32.0;
+  dsc::validate(p);
 }
 
 // The electrode layout: the volume shares of its description, a network that is thin

@@ -149,10 +149,11 @@ TEST(PlanarGaussian, BadKernelsAreRefused) {
   refused({{0, 0, 1}, 1.0, 2.0});  // across wider than along
   refused({{0, 0, 1}, std::numeric_limits<double>::infinity(), 1.0});
   refused({{0, 0, 1}, std::nan(""), 1.0});
-  refused({{0, 0, 1}, 2e4, 1.0});  // wider than 10^4 voxel lengths
+  refused({{0, 0, 1}, 64.5, 1.0});  // wider than kMaxGaussianScaleVoxels
   EXPECT_THROW(dsc::convolvePlanarGaussian(in, out, tmp, size, {1, 0, 1}, {{0, 0, 1}, 3.0, 1.0}), dsc::ParameterError);
   EXPECT_THROW(dsc::convolvePlanarGaussian(in, out, tmp, {5, 5, 4}, {1, 1, 1}, {{0, 0, 1}, 3.0, 1.0}),
                dsc::ParameterError);  // in does not fill the grid
+  dsc::convolvePlanarGaussian(in, out, tmp, size, {1, 1, 1}, {{0, 0, 1}, dsc::kMaxGaussianScaleVoxels, 1.0});
   // A single voxel, and along = across (the separable part alone), are fine.
   const std::vector<float> one{2.0f};
   dsc::convolvePlanarGaussian(one, out, tmp, {1, 1, 1}, {1, 1, 1}, {{0.2, 0.3, 1}, 3.0, 1.0});

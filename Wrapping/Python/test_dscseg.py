@@ -210,7 +210,7 @@ def check_orientation_maps():
     for kwargs in [{"classes": 0}, {"classes": 10}, {"angles": [0, 0.5]}, {"classes": 2, "angles": [0, 90]},
                    {"classes": 2, "matrix": "resin"}, {"classes": 2, "sigma": -1.0},
                    {"classes": 2, "averaging": -0.5}, {"classes": 2, "plane": (3.0, 4.0)},
-                   {"classes": 2, "plane": (-0.5, 2.0)}]:
+                   {"classes": 2, "plane": (-0.5, 2.0)}, {"classes": 2, "rho": 65.0}]:
         try:
             dscseg.orientation_maps(image, **kwargs)
             raise AssertionError(f"bad orientation parameters must be refused ({kwargs})")

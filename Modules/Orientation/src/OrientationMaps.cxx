@@ -488,6 +488,26 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
                   scales.planeAcrossMm, scales.planeAlongMm);
     throw ParameterError(text);
   }
+  {  // each scale a neighbourhood of the image, not a sweep over it (and its cost bounded)
+    const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
+    const double widest = kMaxGaussianScaleVoxels * voxel;
+    const std::pair<const char*, double> named[] = {
+        {"sigma", scales.sigmaMm},
+        {"rho", scales.rhoMm},
+        {"the averaging scale", scales.averagingMm},
+        {"the plane's along scale", scales.averagingMm > 0.0 ? scales.planeAlongMm : 0.0},
+        {"the matrix scale", p.matrix == MatrixPhase::Intensity
+                                 ? (p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * scales.rhoMm)
+                                 : 0.0}};
+    for (const auto& [name, mm] : named)
+      if (mm > widest) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "orientation: %s (%g mm) is wider than %g voxel lengths (%g mm on this image)", name, mm,
+                      kMaxGaussianScaleVoxels, widest);
+        throw ParameterError(text);
+      }
+  }
   OrientationMaps out;
   out.sigmaMm = scales.sigmaMm;
   out.rhoMm = scales.rhoMm;

@@ -17,9 +17,6 @@ struct PlanarKernel {
   double acrossMm = 0.0;  // standard deviation along the normal, > 0
 };
 
-// The largest scale accepted, in voxel lengths of the smallest spacing.
-inline constexpr double kMaxPlanarScaleVoxels = 1e4;
-
 // in convolved with the kernel into out, on a grid of `size` voxels of `spacing` mm, edge
 // voxels replicated beyond the border. The across part is a separable Gaussian on the
 // three axes; the rest of the in-plane part, of variance along^2 - across^2, is three
@@ -32,7 +29,7 @@ inline constexpr double kMaxPlanarScaleVoxels = 1e4;
 // any thread count. out and tmp are resized to in's size and must not alias it. Throws
 // ParameterError for a zero or non-finite normal, a grid that in does not fill or of a
 // spacing not > 0, or scales that are not finite with 0 < across <= along <=
-// kMaxPlanarScaleVoxels voxel lengths.
+// kMaxGaussianScaleVoxels (SeparableFilter.h) voxel lengths of the smallest spacing.
 void convolvePlanarGaussian(const std::vector<float>& in, std::vector<float>& out, std::vector<float>& tmp,
                             const std::array<int, 3>& size, const std::array<double, 3>& spacing,
                             const PlanarKernel& kernel);

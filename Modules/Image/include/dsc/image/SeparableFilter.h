@@ -7,6 +7,11 @@
 
 namespace dsc {
 
+// The widest Gaussian the image filters take, in voxel lengths (of the smallest spacing):
+// a kernel of 385 taps. Wider is no longer a local filter, and the cost grows with the
+// width: a scale of thousands of voxels would run for hours on a large volume.
+inline constexpr double kMaxGaussianScaleVoxels = 64.0;
+
 // A normalised Gaussian of standard deviation sigmaVoxels (> 0), taps for the offsets
 // -r..r with r = max(1, ceil(3 sigma)).
 std::vector<double> gaussianKernel(double sigmaVoxels);

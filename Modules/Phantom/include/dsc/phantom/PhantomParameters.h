@@ -26,7 +26,8 @@ struct PhantomParameters {
   // N strictly increasing values in [0,1]; empty: k/(N-1), for the electrode 0.15/0.55/0.85.
   // The laminate: two values, resin and fibre (default 0.3/0.7).
   std::vector<double> intensities;
-  double blurSigma = 0.0;           // mm, standard deviation of a Gaussian point spread; 0 = none
+  double blurSigma = 0.0;           // mm, standard deviation of a Gaussian point spread; 0 = none;
+                                    // at most kMaxGaussianScaleVoxels voxel lengths
   double noiseVariance = 0.0;       // variance of additive Gaussian noise (then clipped to [0,1])
   std::uint64_t seed = 1;           // noise seed; the same seed gives the same volume everywhere
   int supersampling = 1;            // s >= 1: intensity = mean over s^3 sub-voxel samples
