@@ -522,6 +522,51 @@ TEST(Segmentation, IdenticalForAnyThreadCount) {
   EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
 }
 
+// A given first labelling replaces the thresholds: the truth with its labels permuted
+// gives the truth back, ordered by mean, the same on any thread count; bad starts are
+// refused with what is wrong.
+TEST(Segmentation, StartsFromAGivenLabelling) {
+  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 32));
+  std::vector<std::uint8_t> start = ph.labels.voxels;
+  for (std::uint8_t& l : start) l = static_cast<std::uint8_t>((l + 1) % 3);  // not in mean order
+  SegmentationParameters sp;
+  sp.phases = kAutoPhases;
+  sp.threads = 1;
+  const SegmentationResult r = segmentIntensityFromLabels(FloatVolume(ph.image), start, {}, sp);
+  EXPECT_TRUE(validateComplex(r.complex).ok()) << validateComplex(r.complex).summary();
+  EXPECT_EQ(r.stats.phases, 3);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.985);
+  ASSERT_EQ(r.means.size(), 3u);
+  EXPECT_LT(r.means[0], r.means[1]);
+  EXPECT_LT(r.means[1], r.means[2]);
+  sp.threads = 2;
+  expectIdentical(r, segmentIntensityFromLabels(FloatVolume(ph.image), start, {}, sp), "2 threads, from labels");
+  sp.phases = 3;
+  EXPECT_NO_THROW(segmentIntensityFromLabels(FloatVolume(ph.image), start, {}, sp));
+
+  const auto refusal = [&](std::vector<std::uint8_t> labels, int phases) -> std::string {
+    SegmentationParameters q;
+    q.phases = phases;
+    try {
+      segmentIntensityFromLabels(FloatVolume(ph.image), std::move(labels), {}, q);
+    } catch (const ParameterError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(refusal(std::vector<std::uint8_t>(start.begin(), start.end() - 1), 3).find("voxels, the image"),
+            std::string::npos);
+  EXPECT_NE(refusal(start, 4).find("3 labels, not the 4 phases"), std::string::npos);
+  std::vector<std::uint8_t> gap = start;
+  for (std::uint8_t& l : gap) l = l == 1 ? 2 : l;
+  EXPECT_NE(refusal(gap, kAutoPhases).find("label 2 but no voxel of label 1"), std::string::npos);
+  EXPECT_NE(refusal(std::vector<std::uint8_t>(start.size(), 0), kAutoPhases).find("one label only"),
+            std::string::npos);
+  std::vector<std::uint8_t> high = start;
+  high[0] = 255;
+  EXPECT_NE(refusal(high, kAutoPhases).find("label 255"), std::string::npos);
+}
+
 TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
   // The active set leaves vertices at their noise floor where they are: fewer moves in
   // all, the same accuracy within a few voxels of 40^3.

@@ -485,9 +485,11 @@ PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
   return cp;
 }
 
-// `rescaled` becomes the data term's image.
+// `rescaled` becomes the data term's image. `start`: the first labelling (as
+// segmentIntensityFromLabels checks it), or empty for the thresholds of the smoothed image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
-                                             const ProgressCallback& progress, std::vector<std::uint8_t> excluded) {
+                                             const ProgressCallback& progress, std::vector<std::uint8_t> excluded,
+                                             std::vector<std::uint8_t> start = {}) {
   const auto started = Clock::now();
   // The memory this run may reach, fixed now, before the smoothed copies are made.
   const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
@@ -496,12 +498,17 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters p = given;
   const long excludedCount = fillExcludedVoxels(rescaled, excluded);
   if (excludedCount == 0) excluded.clear();
-  std::optional<FloatVolume> smoothed = startImage(rescaled, p, progress);
+  const bool fromLabels = !start.empty();
+  const ImageGeometry geometry = rescaled.geometry;
+  std::optional<FloatVolume> smoothed;
+  if (!fromLabels) smoothed = startImage(rescaled, p, progress);
   setUpAlive(progress);
   // One histogram of the smoothed image serves the phase count and the thresholds.
-  const IntensityHistogram startHistogram = histogramInside(*smoothed, excluded);
+  const IntensityHistogram startHistogram = fromLabels ? IntensityHistogram{} : histogramInside(*smoothed, excluded);
   PhaseCountChoice choice;
-  if (p.phases == kAutoPhases) {
+  if (fromLabels) {
+    p.phases = 1 + *std::max_element(start.begin(), start.end());
+  } else if (p.phases == kAutoPhases) {
     choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p), [&] {
       setUpAlive(progress);
     });
@@ -517,7 +524,8 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     return classes;
   };
   std::vector<double> thresholds;
-  std::vector<std::uint8_t> voxelClass = classify(*smoothed, startHistogram, thresholds);
+  std::vector<std::uint8_t> voxelClass =
+      fromLabels ? std::move(start) : classify(*smoothed, startHistogram, thresholds);
   setUpAlive(progress);
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
@@ -525,7 +533,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   ImageModelEstimate model;
   {
     std::vector<std::uint8_t> gaussianClasses;
-    if (p.startSmoothing == StartSmoothing::Gaussian) {
+    if (p.startSmoothing == StartSmoothing::Gaussian && !fromLabels) {
       gaussianClasses = voxelClass;
     } else {
       const FloatVolume gaussian = oneVoxelGaussian(rescaled);
@@ -550,19 +558,24 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded));
   Complex initial;
   {
-    const VoxelClasses classes(smoothed->geometry.size, smoothed->geometry.spacing, std::move(voxelClass));
-    // Where the smoothed image holds more than one class, the initial mesh is fine.
-    const ImageField smoothField(std::move(*smoothed));
-    smoothed.reset();
-    auto classAt = [&](const Vec3& x) { return classOf(smoothField.sample(x)); };
+    const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
+    // Where the first classification holds more than one class, the initial mesh is fine.
+    std::optional<ImageField> smoothField;
+    if (smoothed) {
+      smoothField.emplace(std::move(*smoothed));
+      smoothed.reset();
+    }
+    auto classAt = [&](const Vec3& x) { return fromLabels ? classes.nearest(x) : classOf(smoothField->sample(x)); };
     auto init = [&](const Complex& c) {
       // The thresholds on each tetrahedron's mean intensity in the smoothed image they
-      // were found on (sampled about once per voxel), or the class of its uniform
-      // surroundings there.
+      // were found on (sampled about once per voxel), or, from a given labelling, the
+      // label most of those samples' nearest voxels hold (the lowest of a tie); the
+      // class of its uniform surroundings where they have one.
       std::vector<Label> labels(c.tetCapacity(), 0);
       const ImageField& f = data.grid();
       parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
         static thread_local std::vector<Vec3> pts;
+        static thread_local std::vector<int> votes;
         for (std::size_t ti = begin; ti < end; ++ti) {
           const Tet t(static_cast<Index>(ti));
           if (!c.isAlive(t)) continue;
@@ -573,8 +586,14 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
             continue;
           }
           tetSamplePoints(c, t, f.voxelVolume(), pts);
+          if (fromLabels) {
+            votes.assign(static_cast<std::size_t>(p.phases), 0);
+            for (const Vec3& x : pts) ++votes[static_cast<std::size_t>(classes.nearest(x))];
+            labels[ti] = static_cast<Label>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+            continue;
+          }
           double mean = 0.0;
-          for (const Vec3& x : pts) mean += smoothField.sample(x);
+          for (const Vec3& x : pts) mean += smoothField->sample(x);
           mean /= static_cast<double>(pts.size());
           labels[ti] = static_cast<Label>(thresholdClass(thresholds, mean));
         }
@@ -702,6 +721,33 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uin
   SegmentationResult r;
   withThreads(p.threads, [&] {
     r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded));
+  });
+  return r;
+}
+
+SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vector<std::uint8_t> start,
+                                              std::vector<std::uint8_t> excluded, const SegmentationParameters& p,
+                                              const ProgressCallback& progress) {
+  validateParameters(p, rescaled.geometry);
+  if (start.size() != rescaled.geometry.voxelCount())
+    throw ParameterError("the initial labels hold " + std::to_string(start.size()) + " voxels, the image " +
+                         std::to_string(rescaled.geometry.voxelCount()));
+  std::vector<std::size_t> count(256, 0);
+  for (const std::uint8_t l : start) ++count[l];
+  if (count[255] > 0) throw ParameterError("the initial labels hold label 255: at most 255 phases, labels 0..254");
+  int phases = 0;
+  while (phases < 256 && count[static_cast<std::size_t>(phases)] > 0) ++phases;
+  for (int l = phases; l < 256; ++l)
+    if (count[static_cast<std::size_t>(l)] > 0)
+      throw ParameterError("the initial labels hold label " + std::to_string(l) + " but no voxel of label " +
+                           std::to_string(phases) + ": give labels 0..N-1, each on some voxel");
+  if (phases < 2) throw ParameterError("the initial labels hold one label only: a segmentation needs two phases");
+  if (p.phases != kAutoPhases && p.phases != phases)
+    throw ParameterError("the initial labels hold " + std::to_string(phases) + " labels, not the " +
+                         std::to_string(p.phases) + " phases asked for");
+  SegmentationResult r;
+  withThreads(p.threads, [&] {
+    r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded), std::move(start));
   });
   return r;
 }

@@ -195,6 +195,17 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, const SegmentationPa
 SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uint8_t> excluded,
                                     const SegmentationParameters& p, const ProgressCallback& progress = {});
 
+// The same started from a labelling instead of the thresholds: `start` holds one label
+// per voxel (x fastest), 0..N-1 with every label present, for N phases (p.phases must be
+// N or kAutoPhases): a previous segmentation, a label map drawn by hand, or a phantom's
+// truth (to see where the model's minimum lies near it). Each tetrahedron of the
+// initial mesh takes the label most of its samples' nearest voxels hold. The labels
+// come out ordered by their means, as always. ParameterError for a start of another
+// size, a label at or above p.phases (or 255), or a label without voxels.
+SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vector<std::uint8_t> start,
+                                              std::vector<std::uint8_t> excluded, const SegmentationParameters& p,
+                                              const ProgressCallback& progress = {});
+
 // The count phases = kAutoPhases chooses for this image and mask (as segmentIntensity
 // takes them), with every candidate's energy: what `--info` reports before a run.
 PhaseCountChoice automaticPhaseCount(FloatVolume rescaled, const std::vector<std::uint8_t>& excluded,

@@ -24,6 +24,8 @@ class VoxelClasses {
   // combinations (thresholds on one image, the arg-max of several): then every sample in
   // the box has that class too.
   int uniformIn(const Vec3& lo, const Vec3& hi) const;
+  // The class of the voxel nearest to x (clamped into the grid).
+  int nearest(const Vec3& x) const;
 
  private:
   static constexpr int kBlock = 4;
