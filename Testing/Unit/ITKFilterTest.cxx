@@ -146,6 +146,40 @@ TEST(ITKFilter, TheSameOutputsForAnyNumberOfThreads) {
   }
 }
 
+// An initial label image replaces the thresholds: the phantom's truth gives it back, in
+// mean order; one of another size, or with probability maps, is refused at Update().
+TEST(ITKFilter, StartsFromAnInitialLabelImage) {
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  dsc::LabelVolume start = ph.labels;
+  for (std::uint8_t& l : start.voxels) l = static_cast<std::uint8_t>(2 - l);  // reversed
+  auto filter = Filter::New();
+  filter->SetInput(toItk(ph.image));
+  filter->SetInitialLabelImage(dsc::detail::toItk(start));
+  filter->SetNumberOfPhases(0);  // the labels' count
+  filter->Update();
+  const auto* l = filter->GetLabelOutput();
+  std::size_t right = 0;
+  for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v) right += l->GetBufferPointer()[v] == ph.labels.voxels[v];
+  EXPECT_GE(static_cast<double>(right) / static_cast<double>(ph.labels.voxels.size()), 0.98);
+  EXPECT_EQ(filter->GetMeshOutput()->GetStats().phases, 3);
+
+  dsc::LabelVolume small;
+  small.geometry = start.geometry;
+  small.geometry.size[0] -= 1;
+  small.voxels.assign(small.geometry.voxelCount(), 0);
+  auto f2 = Filter::New();
+  f2->SetInput(toItk(ph.image));
+  f2->SetInitialLabelImage(dsc::detail::toItk(small));
+  EXPECT_THROW(f2->Update(), itk::ExceptionObject);
+  auto f3 = Filter::New();
+  f3->SetUseProbabilityInputs(true);
+  f3->SetInput(0, toItk(ph.image));
+  f3->SetInput(1, toItk(ph.image));
+  f3->SetInitialLabelImage(dsc::detail::toItk(start));
+  EXPECT_THROW(f3->Update(), itk::ExceptionObject);
+}
+
 // With ReleaseInputsBeforeRun the input is released once the engine has its copy,
 // before the iterations; the outputs are those of a run that keeps it.
 TEST(ITKFilter, InputsReleasedBeforeTheRunGiveTheSameOutputs) {

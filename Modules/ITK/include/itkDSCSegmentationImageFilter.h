@@ -54,6 +54,18 @@ class DSCSegmentationImageFilter : public ProcessObject {
     return dynamic_cast<const MaskImageType*>(this->ProcessObject::GetInput("MaskImage"));
   }
 
+  // Optional, on the intensity image's grid: the labelling to start from instead of the
+  // thresholds of the smoothed image (dsc::segmentIntensityFromLabels): labels 0..N-1,
+  // each on some voxel, N the number of phases (or NumberOfPhases 0: the labels' count).
+  // A previous segmentation, or one drawn by hand; the result's labels are ordered by
+  // their means. Intensity model only.
+  void SetInitialLabelImage(const LabelImageType* labels) {
+    this->ProcessObject::SetInput("InitialLabelImage", const_cast<LabelImageType*>(labels));
+  }
+  const LabelImageType* GetInitialLabelImage() const {
+    return dynamic_cast<const LabelImageType*>(this->ProcessObject::GetInput("InitialLabelImage"));
+  }
+
   DSCMeshObject* GetMeshOutput() { return dynamic_cast<DSCMeshObject*>(this->GetOutput(0)); }
   LabelImageType* GetLabelOutput() { return dynamic_cast<LabelImageType*>(this->GetOutput(1)); }
 
@@ -106,7 +118,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkGetConstMacro(UseProbabilityInputs, bool);
   itkBooleanMacro(UseProbabilityInputs);
 
-  // Release the inputs' (and the mask's) bulk data as soon as the engine has its copy,
+  // Release the inputs' (and the mask's and the initial labels') bulk data as soon as the engine has its copy,
   // before the iterations: the run then holds one copy of the volume instead of two
   // (0.5 GB of floats at 512^3). ITK's ReleaseDataFlag releases an input only after the
   // update. The inputs are empty after Update(); off by default.

@@ -16,6 +16,7 @@ template <typename TInputImage>
 DSCSegmentationImageFilter<TInputImage>::DSCSegmentationImageFilter() {
   this->SetNumberOfRequiredInputs(1);
   this->AddOptionalInputName("MaskImage");
+  this->AddOptionalInputName("InitialLabelImage");
   this->SetNumberOfRequiredOutputs(2);
   this->SetNthOutput(0, this->MakeOutput(0));
   this->SetNthOutput(1, this->MakeOutput(1));
@@ -45,6 +46,8 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateInputRequestedRegion() {
     if (in) in->SetRequestedRegionToLargestPossibleRegion();  // the model is global
   }
   if (auto* mask = const_cast<MaskImageType*>(this->GetMaskImage())) mask->SetRequestedRegionToLargestPossibleRegion();
+  if (auto* start = const_cast<LabelImageType*>(this->GetInitialLabelImage()))
+    start->SetRequestedRegionToLargestPossibleRegion();
 }
 
 template <typename TInputImage>
@@ -77,6 +80,8 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   ::dsc::SegmentationResult r;
   ::dsc::ImageGeometry geometry;
   try {
+    if (m_UseProbabilityInputs && this->GetInitialLabelImage())
+      itkExceptionMacro(<< "initial labels are for the intensity model; probability maps start from their arg-max");
     if (m_UseProbabilityInputs) {
       std::vector<::dsc::FloatVolume> maps;
       for (unsigned k = 0; k < this->GetNumberOfIndexedInputs(); ++k) {
@@ -106,8 +111,23 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
         for (ImageRegionConstIterator<MaskImageType> it(mask, mask->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
           excluded.push_back(it.Get() == 0 ? 1 : 0);
       }
+      std::vector<std::uint8_t> start;
+      if (const LabelImageType* labels = this->GetInitialLabelImage()) {
+        if (labels->GetDataReleased())
+          itkExceptionMacro(<< "the initial labels hold no data (released by an earlier run)");
+        if (labels->GetLargestPossibleRegion().GetSize() !=
+            this->GetInputImage(0)->GetLargestPossibleRegion().GetSize())
+          itkExceptionMacro(<< "the initial label image must have the intensity image's size");
+        start.reserve(image.voxels.size());
+        for (ImageRegionConstIterator<LabelImageType> it(labels, labels->GetLargestPossibleRegion()); !it.IsAtEnd();
+             ++it)
+          start.push_back(it.Get());
+      }
       this->ReleaseConvertedInputs();
-      r = ::dsc::segmentIntensity(std::move(image), std::move(excluded), p, progress);  // the copy becomes the model's
+      // The copy becomes the model's.
+      r = start.empty() ? ::dsc::segmentIntensity(std::move(image), std::move(excluded), p, progress)
+                        : ::dsc::segmentIntensityFromLabels(std::move(image), std::move(start), std::move(excluded),
+                                                            p, progress);
     }
   } catch (const ExceptionObject&) {
     throw;
@@ -157,6 +177,8 @@ void DSCSegmentationImageFilter<TInputImage>::ReleaseConvertedInputs() {
   }
   auto* mask = const_cast<MaskImageType*>(this->GetMaskImage());
   if (mask) mask->ReleaseData();
+  auto* start = const_cast<LabelImageType*>(this->GetInitialLabelImage());
+  if (start) start->ReleaseData();
 }
 
 template <typename TInputImage>
