@@ -4,6 +4,7 @@
 // label map, statistics, measurements, preview, and for 3D Slicer the return parameters. Every file is
 // written to a temporary name and renamed. `--xml` prints the Slicer module description;
 // SIGTERM/SIGINT/SIGHUP cancel (RunControl.h).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -131,10 +132,14 @@ int run(int argc, char** argv) {
                                                     : ProgressReporter::Mode::Human);
   if (!options.info)
     progress.start("Segmenting " + options.input + " into " +
-                   (options.phases == dsc::kAutoPhases ? std::string("auto") : std::to_string(options.phases)) +
+                   (options.phases != dsc::kAutoPhases ? std::to_string(options.phases)
+                    : options.initialLabels.empty()    ? std::string("auto")
+                                                       : std::string("the initial labels'")) +
                    " phases");
   progress.stage(0.0, 0.05, false);
   LoadedInput input = loadInput(options);
+  if (!input.initialLabels.voxels.empty())  // their count
+    options.phases = 1 + *std::max_element(input.initialLabels.voxels.begin(), input.initialLabels.voxels.end());
   const auto& series = input.image.info.allSeries;
   if (series.size() > 1 && options.seriesUid.empty() && !options.info && !options.quiet)
     std::cerr << "DSCSegmentation: note: " << series.size() << " series in " << options.input << "; segmenting "

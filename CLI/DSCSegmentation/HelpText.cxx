@@ -27,7 +27,8 @@ std::string optionLine(const ParameterSpec& p) {
 const std::vector<HelpSection>& helpSections() {
   static const std::vector<HelpSection> sections = {
       {"Input", {"info", "series-uid", "spacing", "rescale", "window", "percentiles", "probability"}},
-      {"Model", {"phases", "alpha", "init", "sampling", "no-fairing", "max-iterations", "relabel-interval"}},
+      {"Model",
+       {"phases", "alpha", "init", "initial-labels", "sampling", "no-fairing", "max-iterations", "relabel-interval"}},
       {"Fibre orientation",
        {"orientation", "orientation-directions", "orientation-scales", "orientation-plane", "matrix-phase",
         "probability-output"}},

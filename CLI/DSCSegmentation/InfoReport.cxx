@@ -41,6 +41,7 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
   os << "rescale:    " << rescaleMethodName(options.rescale.method) << ", [" << input.window.low << ", "
      << input.window.high << "] -> [0, 1]\n";
   os << "phases:     " << options.phases;
+  if (!options.initialLabels.empty()) os << " (the initial labels, " << options.initialLabels << ")";
   if (!options.phaseCountCandidates.empty()) {
     os << " (auto: the lowest energy at alpha " << options.alpha << ";";
     for (const PhaseCountCandidate& c : options.phaseCountCandidates)

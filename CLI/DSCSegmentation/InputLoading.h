@@ -13,11 +13,16 @@ struct LoadedInput {
   IntensityWindow window;  // input interval mapped onto [0,1]
   FloatVolume rescaled;    // intensities in [0,1], same geometry
   PaddingMask padding;     // the CT padding found (PaddingMask.h), left out of the window and the model
+  LabelVolume initialLabels;  // --initial-labels, checked (empty without)
 };
 
 // Reads options.input (series UID and spacing override applied) and rescales it; a
 // padding value (detectPadding) is left out of the rescaling window and maps to 0.
 // Throws InputError / ParameterError with one-line messages naming the input.
 LoadedInput loadInput(const SegmentationOptions& options);
+
+// The label map of --initial-labels: on the input's grid, whole values 0..N-1 with each
+// label on some voxel, N = phases unless that is kAutoPhases. InputError naming the file.
+LabelVolume readInitialLabels(const std::string& path, const ImageGeometry& geometry, int phases);
 
 }  // namespace dsc::cli

@@ -94,6 +94,13 @@ std::vector<ParameterSpec> buildTable() {
                                      "output", "label", "", "OUT.nrrd");
   labelmap.reference = "inputVolume";
   t.push_back(labelmap);
+  ParameterSpec start = fileParam("io", K::Image, "initialLabels", "initial-labels", "Initial labels",
+                                  "Label map on the input's grid to start from instead of the thresholds: labels "
+                                  "0..N-1, each on some voxel, N the phases (a previous segmentation, or one drawn "
+                                  "by hand); the result's labels are ordered by their means (intensity model)",
+                                  "input", "label", "", "LABELS.nrrd");
+  start.reference = "inputVolume";
+  t.push_back(start);
   for (int k = 1; k <= kProbabilitySlots; ++k) {
     const std::string n = std::to_string(k);
     ParameterSpec p;

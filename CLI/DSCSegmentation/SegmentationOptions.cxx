@@ -297,6 +297,16 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     o.phases = static_cast<int>(o.probability.size());
   }
   parseOrientationOptions(a, o);
+  o.initialLabels = a.text("initialLabels");
+  if (a.isSet("initialLabels")) {
+    if (o.initialLabels.empty()) throw ParameterError("--initial-labels: give a label map");
+    if (o.probabilityModel())
+      throw ParameterError("--initial-labels is for the intensity model; probability maps start from their arg-max");
+    // Slicer passes every parameter, --init mixture (the default) too: only another is refused.
+    if (o.initialisation != SegmentationParameters{}.initialisation)
+      throw ParameterError("--initial-labels replaces --init's thresholds: give one of them");
+    if (!a.isSet("phases")) o.phases = kAutoPhases;  // the labels' count
+  }
   o.labelmap = a.text("outputLabelMap");
   o.stats = a.text("statsFile");
   o.measurements = a.text("measurementsFile");

@@ -34,6 +34,7 @@ struct SegmentationOptions {
   double memoryLimit = SegmentationParameters{}.memoryLimitMB;  // MB; 0 = what the machine has free
   int relabelInterval = SegmentationParameters{}.relabelInterval;
   Initialisation initialisation = SegmentationParameters{}.initialisation;  // --init
+  std::string initialLabels;  // --initial-labels: the labelling to start from instead of --init
   bool fairing = SegmentationParameters{}.interfaceFairing;  // interface fairing at the end (--no-fairing turns it off)
   Sampling sampling = SegmentationParameters{}.sampling;  // --sampling (intensity model)
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)

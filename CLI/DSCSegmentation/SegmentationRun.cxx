@@ -62,7 +62,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   filter->SetSampling(o.sampling == Sampling::Linear    ? Filter::SamplingEnum::Linear
                       : o.sampling == Sampling::Nearest ? Filter::SamplingEnum::Nearest
                                                         : Filter::SamplingEnum::Auto);
-  itk::Image<unsigned char, 3>::Pointer mask;  // kept alive through Update()
+  itk::Image<unsigned char, 3>::Pointer mask, start;  // kept alive through Update()
   std::vector<FloatImage::Pointer> mapImages;
   // The filter releases its inputs once the engine has its copy, except maps to be given back.
   filter->SetReleaseInputsBeforeRun(!(computedMaps && returnMaps));
@@ -82,6 +82,11 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
       for (std::size_t i = 0; i < inside.voxels.size(); ++i) inside.voxels[i] = input.padding.padded[i] ? 0 : 1;
       mask = detail::toItk(inside);
       filter->SetMaskImage(mask);
+    }
+    if (!input.initialLabels.voxels.empty()) {
+      start = detail::toItk(input.initialLabels);
+      input.initialLabels = LabelVolume{};  // the filter holds its copy
+      filter->SetInitialLabelImage(start);
     }
   } else {
     filter->SetUseProbabilityInputs(true);

@@ -44,7 +44,9 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "  \"model\": " << quoted(o.probabilityModel() ? "probability" : "intensity") << ",\n";
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
      << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
-     << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": " << quoted(initialisationName(o.initialisation))
+     << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": "
+     << quoted(o.initialLabels.empty() ? initialisationName(o.initialisation) : "labels")
+     << ", \"initial_labels\": " << (o.initialLabels.empty() ? std::string("null") : quoted(o.initialLabels))
      << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(samplingName(o.sampling))
      << ", \"threads\": " << usableThreads(o.threads) << "},\n";
   if (orientation) {  // what the orientation filter used and found

@@ -195,6 +195,28 @@ TEST_F(CLIBadInput, OrientationOptionsOutOfRange) {
               "the plane's along scale (1 mm) is wider than 64 voxel lengths (0.64 mm on this image)");
 }
 
+TEST_F(CLIBadInput, InitialLabelsThatAreNotALabelling) {
+  const std::string image = smallPhantom();
+  const std::string run = quote(image) + " " + quote(output) + " --initial-labels ";
+  expectError(run + quote(dir.file("none.nrrd")), "none.nrrd");
+  expectError(run + quote(image), "is not a label (whole numbers 0..254)");
+  expectError(run + quote(dir.file("t.nrrd")) + " --phases 4", "t.nrrd: 3 labels, not the 4 phases of --phases");
+  expectError(run + quote(dir.file("t.nrrd")) + " --init otsu", "--initial-labels replaces --init's thresholds");
+  expectError(run + quote(dir.file("t.nrrd")) + " --probability " + quote(image) + "," + quote(image),
+              "for the intensity model");
+  expectError(run + "''", "--initial-labels: give a label map");
+  const std::string sizes = "dimension: 3\nsizes: 12 12 12";
+  std::vector<float> gap(12 * 12 * 12, 0.0f);
+  for (std::size_t v = 0; v < gap.size(); v += 3) gap[v] = 2.0f;
+  dsc::test::writeBytes(dir.file("gap.nrrd"), dsc::test::nrrd(sizes, dsc::test::rawFloats(gap)));
+  expectError(run + quote(dir.file("gap.nrrd")), "label 2 is on some voxel but label 1 on none");
+  dsc::test::writeBytes(dir.file("one.nrrd"), dsc::test::nrrd(sizes, dsc::test::rawFloats(std::vector<float>(gap.size(), 0.0f))));
+  expectError(run + quote(dir.file("one.nrrd")), "one label only");
+  dsc::test::writeBytes(dir.file("other.nrrd"), dsc::test::nrrd("dimension: 3\nsizes: 12 12 11",
+                                                     dsc::test::rawFloats(std::vector<float>(12 * 12 * 11, 0.0f))));
+  expectError(run + quote(dir.file("other.nrrd")), "do not share the input's geometry");
+}
+
 TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
   const CommandResult r = runCommand(quote(kPhantom) + " --phases 9 " + quote(outDir.file("i.nrrd")) + " " +
                                      quote(outDir.file("l.nrrd")));

@@ -223,6 +223,19 @@ TEST(CLISegmentation, UnwritableOutputFailsBeforeAnyWork) {
 
 }  // namespace
 
+// --initial-labels: the run starts from the label map (here the truth), takes its count
+// of phases and says so in the stats and --info.
+TEST_F(CLIStats, InitialLabelsStartTheRun) {
+  const std::string truth = dir.file("truth.nrrd");
+  const std::string text = statsOf("--initial-labels " + quote(truth));
+  EXPECT_NE(text.find("\"parameters\": {\"phases\": 3,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"init\": \"labels\", \"initial_labels\": \"" + truth + "\""), std::string::npos) << text;
+  const auto info = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                               " --initial-labels " + quote(truth) + " --info");
+  ASSERT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("phases:     3 (the initial labels, " + truth + ")"), std::string::npos) << info.output;
+}
+
 // --phases auto reads three phases off the three-phase phantom and says what it read.
 TEST_F(CLIStats, PhasesAutoFindsThePhantomsThreePhases) {
   const std::string text = statsOf("--phases auto");

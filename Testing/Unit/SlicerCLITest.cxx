@@ -458,6 +458,22 @@ TEST_F(SlicerCLI, DefaultCommandLineRunsEndToEnd) {
   EXPECT_TRUE(std::isfinite(std::stod(values.at("finalEnergy"))));
 }
 
+// Slicer passes every parameter, the default --init mixture and --phases 3 too: an
+// initial label map of three labels starts the run all the same.
+TEST_F(SlicerCLI, InitialLabelsFromSlicerFlags) {
+  const std::map<std::string, std::string> files = {
+      {"inputVolume", image},
+      {"outputMesh", outDir.file("mesh.vtu")},
+      {"initialLabels", dir.file("truth.nrrd")},
+      {"statsFile", outDir.file("stats.json")},
+  };
+  const std::string cmd = slicerCommandLine(description, outDir.file("return.params"), files, {});
+  ASSERT_NE(cmd.find("--init 'mixture'"), std::string::npos) << cmd;
+  const SplitResult r = runSplit(cmd, dir);
+  ASSERT_EQ(r.exitCode, 0) << cmd << "\n" << r.err;
+  EXPECT_NE(readFile(outDir.file("stats.json")).find("\"init\": \"labels\""), std::string::npos);
+}
+
 TEST_F(SlicerCLI, EveryOutputFromSlicerFlags) {
   const std::map<std::string, std::string> files = {
       {"inputVolume", image},
