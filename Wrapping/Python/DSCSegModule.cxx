@@ -167,7 +167,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
                  const py::object& rescale, const std::optional<std::array<double, 2>>& window,
                  const std::array<double, 2>& percentiles, const std::string& init, bool fairing,
                  const std::string& sampling, int threads, double memoryLimitMB,
-                 const std::optional<py::function>& progress) {
+                 const std::optional<py::function>& progress, const std::optional<py::array>& initialLabels) {
   const dsc::ImageGeometry g = geometryOf(spacing, origin, direction);
   // An array: intensities. A list or tuple of arrays: one probability map per phase.
   const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
@@ -206,6 +206,25 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
     throw dsc::ParameterError(std::string("sampling: ") + e.what());
   }
 
+  std::vector<std::uint8_t> start;  // initial_labels: whole numbers 0..254 on the image's grid
+  if (initialLabels) {
+    if (probabilities) throw dsc::ParameterError("initial_labels are for the intensity model, not probability maps");
+    if (initialLabels->dtype().kind() != 'i' && initialLabels->dtype().kind() != 'u')
+      throw dsc::ParameterError("initial_labels must be an integer array");
+    const auto labels = initialLabels->cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>();
+    if (labels.ndim() != 3 || labels.shape(0) != image.geometry.size[2] || labels.shape(1) != image.geometry.size[1] ||
+        labels.shape(2) != image.geometry.size[0])
+      throw dsc::ParameterError("initial_labels must have the image's shape");
+    start.reserve(static_cast<std::size_t>(labels.size()));
+    for (py::ssize_t i = 0; i < labels.size(); ++i) {
+      const long long l = labels.data()[i];
+      if (l < 0 || l > 254) throw dsc::ParameterError("initial_labels: " + std::to_string(l) + " is not a label 0..254");
+      start.push_back(static_cast<std::uint8_t>(l));
+    }
+    if (phases == kDefaults.phases) phases = dsc::kAutoPhases;  // the labels' count unless another is asked
+    p.phases = phases;
+  }
+
   PythonProgress heard(progress);
   const dsc::ProgressCallback report = [&](double fraction, const dsc::IterationReport& r) {
     return heard.goOn(fraction, r.iteration);
@@ -214,8 +233,10 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
   dsc::SegmentationResult r;
   {
     py::gil_scoped_release release;  // long-running and free of Python objects
-    r = probabilities ? dsc::segmentProbabilities(std::move(maps), p, report)  // the copies become the model's
-                      : dsc::segmentIntensity(std::move(image), p, report);  // the volume becomes the model's
+    // The copies (the volume) become the model's.
+    r = probabilities    ? dsc::segmentProbabilities(std::move(maps), p, report)
+        : start.empty() ? dsc::segmentIntensity(std::move(image), p, report)
+                        : dsc::segmentIntensityFromLabels(std::move(image), std::move(start), {}, p, report);
   }
   heard.raiseIfStopped(r.stats.aborted, "the segmentation was cancelled by the progress callback");
 
@@ -393,7 +414,10 @@ PYBIND11_MODULE(dscseg, m) {
       "memory the run may reach (0 = what the machine has free; a mesh needing more raises\n"
       "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
       "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
-      "too (KeyboardInterrupt). Raises ValueError on bad input.";
+      "too (KeyboardInterrupt); initial_labels = an integer array of the image's shape\n"
+      "to start from instead of init's thresholds, labels 0..N-1 each on some voxel (a\n"
+      "previous segmentation; phases then default to N; the result's labels are ordered\n"
+      "by their means). Raises ValueError on bad input.";
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
@@ -404,7 +428,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("init") = dsc::initialisationName(d.initialisation),
         py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = dsc::samplingName(d.sampling), py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
-        segmentDoc.c_str());
+        py::arg("initial_labels") = py::none(), segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
         py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0,
