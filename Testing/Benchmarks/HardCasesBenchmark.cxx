@@ -60,10 +60,57 @@ void row(const char* name, const PhantomParameters& pp) {
   std::fflush(stdout);
 }
 
+// The electrode segmented from a given start, its own truth (where the model's minimum
+// lies near the right answer) or the curvature diffusion + Otsu labels, for a blur, an
+// alpha and an edge (0: the default).
+void ceilingRow(bool fromTruth, double blur, double alpha, double edge) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Electrode;
+  pp.size = {128, 128, 128};
+  pp.blurSigma = blur;
+  pp.noiseVariance = 0.03;
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = 3;
+  sp.alpha = alpha;
+  sp.edgeLength = edge;
+  const std::vector<std::uint8_t> labels =
+      fromTruth ? ph.labels.voxels : baselines::curvatureDiffusionOtsuLabels(ph.image, 3).voxels;
+  const auto from = [&](const SegmentationParameters& q) {
+    return segmentIntensityFromLabels(FloatVolume(ph.image), labels, {}, q);
+  };
+  SegmentationParameters none = sp;
+  none.maxIterations = 0;
+  const double start = percentCorrect(from(none).voxels.labels, ph.labels);
+  const auto t0 = Clock::now();
+  const SegmentationResult r = from(sp);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n",
+              fromTruth ? "the truth" : "CurvDiff+Otsu", blur, alpha, r.stats.edgeLength,
+              start, percentCorrect(r.voxels.labels, ph.labels), fractions(ph.labels.voxels, 3).c_str(),
+              fractions(r.voxels.labels, 3).c_str(), r.stats.iterations, r.stats.converged ? "" : " (cap)", seconds,
+              validateComplex(r.complex).ok() ? "" : " INVALID");
+  std::fflush(stdout);
+}
+
+int ceilingTable() {
+  std::printf("| start | blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | DSCSeg fractions %% | "
+              "iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
+  ceilingRow(true, 0.4, 0.1, 0.0);
+  ceilingRow(true, 0.4, 0.1, 1.5);
+  ceilingRow(true, 0.4, 0.03, 1.5);
+  ceilingRow(true, 0.4, 0.01, 1.5);
+  ceilingRow(true, 0.0, 0.03, 1.5);
+  ceilingRow(false, 0.4, 0.1, 0.0);
+  ceilingRow(false, 0.4, 0.03, 1.5);
+  return 0;
+}
+
 }  // namespace
 
 int hardCasesBenchmark(int argc, char** argv) {
   const std::string cases = argc > 2 ? argv[2] : "electrode,five";
+  if (cases == "ceiling") return ceilingTable();
   const int size = argc > 3 ? std::atoi(argv[3]) : 0;
   if (size != 0 && (size < 32 || size > 512)) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 32..512\n");
