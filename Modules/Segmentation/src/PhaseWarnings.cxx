@@ -30,7 +30,8 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
     std::string s = "phase " + std::to_string(k) + " holds " + format("%.3g %% of the volume", 100.0 * share);
     if (intensity) s += format(" (mean %.3f)", means[static_cast<std::size_t>(k)]);
     s += ": the image may hold fewer than " + std::to_string(phases) +
-         " phases, or a phase too thin or too faint for the area weight (a smaller alpha keeps more of it)";
+         " phases, or a phase too thin or too faint for the area weight (a smaller alpha with a finer edge keeps "
+         "more of it)";
     out.push_back(s);
   }
   if (intensity && noiseSigma > 0.0)
@@ -45,8 +46,8 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
                            means[static_cast<std::size_t>(k)], means[static_cast<std::size_t>(k) + 1],
                            gap / noiseSigma, noiseSigma) +
                     ": they may be one phase split by shading or noise (try " + std::to_string(phases - 1) +
-                    " phases), or share what was a thin phase that the area weight took in (a smaller alpha "
-                    "keeps more of it)");
+                    " phases), or share what was a thin phase that the area weight took in (a smaller alpha with a "
+                    "finer edge keeps more of it)");
     }
   return out;
 }
