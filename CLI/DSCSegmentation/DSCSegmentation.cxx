@@ -101,6 +101,7 @@ int run(int argc, char** argv) {
   {
     std::vector<dsc::NamedPath> inputs{{"INPUT", options.input}}, outputs;
     for (const std::string& m : options.probability) inputs.push_back({"--probability", m});
+    if (!options.initialLabels.empty()) inputs.push_back({"--initial-labels", options.initialLabels});
     if (!options.info) outputs.push_back({"OUTPUT", options.output});
     for (const std::string& e : options.exports) outputs.push_back({"--export", e});
     if (!options.labelmap.empty()) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/segmentation/Segmentation.h"
 
 namespace dsc::cli {
 
@@ -41,7 +42,8 @@ LoadedInput loadInput(const SegmentationOptions& options) {
                        std::to_string(in.window.high) + "] leaves no voxel inside it (the image spans other values)");
   }
   if (!options.initialLabels.empty())
-    in.initialLabels = readInitialLabels(options.initialLabels, in.rescaled.geometry, options.phases);
+    in.initialLabels = readInitialLabels(options, in.rescaled.geometry, in.padding.found ? in.padding.padded
+                                                                                        : std::vector<std::uint8_t>{});
   if (!options.info) {  // only --info reads the input units again; the geometry stays
     in.image.volume.voxels.clear();
     in.image.volume.voxels.shrink_to_fit();
@@ -49,31 +51,28 @@ LoadedInput loadInput(const SegmentationOptions& options) {
   return in;
 }
 
-LabelVolume readInitialLabels(const std::string& path, const ImageGeometry& geometry, int phases) {
-  const LoadedImage read = readImage(path);
-  if (!(read.volume.geometry == geometry) || read.volume.voxels.size() != geometry.voxelCount())
-    throw InputError(path + ": the initial labels do not share the input's geometry");
+LabelVolume readInitialLabels(const SegmentationOptions& options, const ImageGeometry& geometry,
+                              const std::vector<std::uint8_t>& padded) {
+  const std::string& path = options.initialLabels;
+  ReadOptions read;
+  read.spacing = options.spacing;  // as the input's
+  const LoadedImage map = readImage(path, read);
+  if (!sameGrid(map.volume.geometry, geometry) || map.volume.voxels.size() != geometry.voxelCount())
+    throw InputError(path + ": the initial labels do not lie on the input's grid (size, spacing, origin, directions)");
   LabelVolume labels;
   labels.geometry = geometry;
-  labels.voxels.resize(read.volume.voxels.size());
-  std::vector<std::size_t> count(255, 0);
+  labels.voxels.resize(map.volume.voxels.size());
   for (std::size_t i = 0; i < labels.voxels.size(); ++i) {
-    const float v = read.volume.voxels[i];
-    if (!(v >= 0.0f && v <= 254.0f && v == std::floor(v)))
-      throw InputError(path + ": voxel value " + std::to_string(v) + " is not a label (whole numbers 0..254)");
+    const float v = map.volume.voxels[i];
+    if (!(v >= 0.0f && v <= 255.0f && v == std::floor(v)))
+      throw InputError(path + ": voxel value " + std::to_string(v) + " is not a label (whole numbers 0..255)");
     labels.voxels[i] = static_cast<std::uint8_t>(v);
-    ++count[labels.voxels[i]];
   }
-  int n = 0;
-  while (n < 255 && count[static_cast<std::size_t>(n)] > 0) ++n;
-  for (int l = n; l < 255; ++l)
-    if (count[static_cast<std::size_t>(l)] > 0)
-      throw InputError(path + ": label " + std::to_string(l) + " is on some voxel but label " + std::to_string(n) +
-                       " on none; give labels 0..N-1");
-  if (n < 2) throw InputError(path + ": one label only; a segmentation needs two phases");
-  if (phases != kAutoPhases && phases != n)
-    throw InputError(path + ": " + std::to_string(n) + " labels, not the " + std::to_string(phases) +
-                     " phases of --phases");
+  try {
+    prepareInitialLabels(labels.voxels, padded, options.phases);
+  } catch (const ParameterError& e) {
+    throw InputError(path + ": " + e.what());
+  }
   return labels;
 }
 

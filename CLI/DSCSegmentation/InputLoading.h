@@ -21,8 +21,11 @@ struct LoadedInput {
 // Throws InputError / ParameterError with one-line messages naming the input.
 LoadedInput loadInput(const SegmentationOptions& options);
 
-// The label map of --initial-labels: on the input's grid, whole values 0..N-1 with each
-// label on some voxel, N = phases unless that is kAutoPhases. InputError naming the file.
-LabelVolume readInitialLabels(const std::string& path, const ImageGeometry& geometry, int phases);
+// The label map of --initial-labels, read as the input is (--spacing), on its grid
+// (sameGrid), made ready by prepareInitialLabels (whole values, 0..N-1 or 1..N, each label
+// inside the model, N = --phases unless auto; `padded`: the CT padding, or empty).
+// InputError naming the file.
+LabelVolume readInitialLabels(const SegmentationOptions& options, const ImageGeometry& geometry,
+                              const std::vector<std::uint8_t>& padded);
 
 }  // namespace dsc::cli

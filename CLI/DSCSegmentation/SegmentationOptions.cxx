@@ -301,7 +301,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   if (a.isSet("initialLabels")) {
     if (o.initialLabels.empty()) throw ParameterError("--initial-labels: give a label map");
     if (o.probabilityModel())
-      throw ParameterError("--initial-labels is for the intensity model; probability maps start from their arg-max");
+      throw ParameterError("--initial-labels is for the intensity model, not with --probability or --orientation");
     // Slicer passes every parameter, --init mixture (the default) too: only another is refused.
     if (o.initialisation != SegmentationParameters{}.initialisation)
       throw ParameterError("--initial-labels replaces --init's thresholds: give one of them");

@@ -63,10 +63,10 @@ void row(const char* name, const PhantomParameters& pp) {
 // The electrode segmented from a given start, its own truth (where the model's minimum
 // lies near the right answer) or the curvature diffusion + Otsu labels, for a blur, an
 // alpha and an edge (0: the default).
-void ceilingRow(bool fromTruth, double blur, double alpha, double edge) {
+void ceilingRow(int size, bool fromTruth, double blur, double alpha, double edge) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Electrode;
-  pp.size = {128, 128, 128};
+  pp.size = {size, size, size};
   pp.blurSigma = blur;
   pp.noiseVariance = 0.03;
   const PhantomVolumes ph = generatePhantom(pp);
@@ -79,8 +79,10 @@ void ceilingRow(bool fromTruth, double blur, double alpha, double edge) {
   const auto from = [&](const SegmentationParameters& q) {
     return segmentIntensityFromLabels(FloatVolume(ph.image), labels, {}, q);
   };
-  SegmentationParameters none = sp;
+  SegmentationParameters none = sp;  // the initial mesh as it is
   none.maxIterations = 0;
+  none.interfaceFairing = false;
+  none.finalQualityPass = false;
   const double start = percentCorrect(from(none).voxels.labels, ph.labels);
   const auto t0 = Clock::now();
   const SegmentationResult r = from(sp);
@@ -93,16 +95,16 @@ void ceilingRow(bool fromTruth, double blur, double alpha, double edge) {
   std::fflush(stdout);
 }
 
-int ceilingTable() {
+int ceilingTable(int size) {
   std::printf("| start | blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | DSCSeg fractions %% | "
               "iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
-  ceilingRow(true, 0.4, 0.1, 0.0);
-  ceilingRow(true, 0.4, 0.1, 1.5);
-  ceilingRow(true, 0.4, 0.03, 1.5);
-  ceilingRow(true, 0.4, 0.01, 1.5);
-  ceilingRow(true, 0.0, 0.03, 1.5);
-  ceilingRow(false, 0.4, 0.1, 0.0);
-  ceilingRow(false, 0.4, 0.03, 1.5);
+  ceilingRow(size, true, 0.4, 0.1, 0.0);
+  ceilingRow(size, true, 0.4, 0.1, 1.5);
+  ceilingRow(size, true, 0.4, 0.03, 1.5);
+  ceilingRow(size, true, 0.4, 0.01, 1.5);
+  ceilingRow(size, true, 0.0, 0.03, 1.5);
+  ceilingRow(size, false, 0.4, 0.1, 0.0);
+  ceilingRow(size, false, 0.4, 0.03, 1.5);
   return 0;
 }
 
@@ -110,12 +112,12 @@ int ceilingTable() {
 
 int hardCasesBenchmark(int argc, char** argv) {
   const std::string cases = argc > 2 ? argv[2] : "electrode,five";
-  if (cases == "ceiling") return ceilingTable();
   const int size = argc > 3 ? std::atoi(argv[3]) : 0;
   if (size != 0 && (size < 32 || size > 512)) {
     std::fprintf(stderr, "DSCSegmentationBenchmark: error: size must be 32..512\n");
     return 2;
   }
+  if (cases == "ceiling") return ceilingTable(size ? size : 128);
   std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | "
               "true fractions %% | DSCSeg fractions %% | DSCSeg means | warnings | iterations | DSCSeg s |\n"
               "|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");

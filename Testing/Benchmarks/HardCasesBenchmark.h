@@ -1,4 +1,4 @@
-// DSCSegmentationBenchmark hard [cases] [size], or hard ceiling
+// DSCSegmentationBenchmark hard [cases] [size], or hard ceiling [size]
 //   cases  comma-separated: electrode, five (default both)
 //          electrode  the electrode phantom (ElectrodePhantom.h), blur 0.4 voxel, noise
 //                     variance 0.03, at size^3 (default 128)
@@ -7,7 +7,7 @@
 // Prints, per case: DSCSeg at its defaults beside multi-level Otsu, Gaussian smoothing +
 // Otsu, curvature diffusion + Otsu and the best Potts model; DSCSeg's volume fractions,
 // phase means, warnings and time.
-// ceiling: the electrode (128^3) segmented from its own truth
+// ceiling: the electrode (size^3, default 128) segmented from its own truth
 // (segmentIntensityFromLabels) at blur 0.4 / alpha 0.1, edge default and 1.5 mm; alpha
 // 0.03 and 0.01 at 1.5 mm; and without blur at alpha 0.03, 1.5 mm: the initial mesh's
 // share of right voxels and the run's, where the model's minimum near the truth lies;

@@ -234,6 +234,21 @@ TEST_F(CLIStats, InitialLabelsStartTheRun) {
                                " --initial-labels " + quote(truth) + " --info");
   ASSERT_EQ(info.exitCode, 0) << info.output;
   EXPECT_NE(info.output.find("phases:     3 (the initial labels, " + truth + ")"), std::string::npos) << info.output;
+  // The map is read as the input is (--spacing overrides both).
+  const auto spaced = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                                 " --spacing 0.7,0.7,0.9 --quiet --initial-labels " + quote(truth));
+  EXPECT_EQ(spaced.exitCode, 0) << spaced.output;
+  // A label map written as NIfTI (single precision) and read back lies on the same grid.
+  const std::string odd = dir.file("odd.nrrd"), nifti = dir.file("labels.nii.gz");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16 --spacing 0.7,0.3,1.1 --origin -12.3,4.1,100.7 " + quote(odd) +
+                       " " + quote(dir.file("odd_truth.nrrd"))).exitCode,
+            0);
+  const auto wrote = runCommand(quote(kSegmentation) + " " + quote(odd) + " " + quote(dir.file("out.vtu")) +
+                                " --quiet --labelmap " + quote(nifti));
+  ASSERT_EQ(wrote.exitCode, 0) << wrote.output;
+  const auto back = runCommand(quote(kSegmentation) + " " + quote(odd) + " " + quote(dir.file("out.vtu")) +
+                               " --quiet --initial-labels " + quote(nifti));
+  EXPECT_EQ(back.exitCode, 0) << back.output;
 }
 
 // --phases auto reads three phases off the three-phase phantom and says what it read.

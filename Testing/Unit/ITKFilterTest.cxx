@@ -168,10 +168,27 @@ TEST(ITKFilter, StartsFromAnInitialLabelImage) {
   small.geometry = start.geometry;
   small.geometry.size[0] -= 1;
   small.voxels.assign(small.geometry.voxelCount(), 0);
-  auto f2 = Filter::New();
-  f2->SetInput(toItk(ph.image));
-  f2->SetInitialLabelImage(dsc::detail::toItk(small));
-  EXPECT_THROW(f2->Update(), itk::ExceptionObject);
+  dsc::LabelVolume shifted = start;
+  shifted.geometry.origin[0] += 0.5;
+  for (const dsc::LabelVolume* other : {&small, &shifted}) {
+    auto f2 = Filter::New();
+    f2->SetInput(toItk(ph.image));
+    f2->SetInitialLabelImage(dsc::detail::toItk(*other));
+    f2->SetNumberOfPhases(0);
+    try {
+      f2->Update();
+      ADD_FAILURE() << "initial labels on another grid were taken";
+    } catch (const itk::ExceptionObject& e) {
+      EXPECT_NE(std::string(e.GetDescription()).find("must lie on the intensity image's grid"), std::string::npos)
+          << e.GetDescription();
+    }
+  }
+  auto otsu = Filter::New();  // the start replaces the thresholds
+  otsu->SetInput(toItk(ph.image));
+  otsu->SetInitialLabelImage(dsc::detail::toItk(start));
+  otsu->SetNumberOfPhases(0);
+  otsu->UseOtsuInitialisationOn();
+  EXPECT_THROW(otsu->Update(), itk::ExceptionObject);
   auto f3 = Filter::New();
   f3->SetUseProbabilityInputs(true);
   f3->SetInput(0, toItk(ph.image));

@@ -565,6 +565,26 @@ TEST(Segmentation, StartsFromAGivenLabelling) {
   std::vector<std::uint8_t> high = start;
   high[0] = 255;
   EXPECT_NE(refusal(high, kAutoPhases).find("label 255"), std::string::npos);
+  SegmentationParameters otsu;
+  otsu.phases = 3;
+  otsu.initialisation = Initialisation::Otsu;
+  EXPECT_THROW(segmentIntensityFromLabels(FloatVolume(ph.image), start, {}, otsu), ParameterError);
+
+  // Labels 1..N without a 0 (segments covering the image, as Slicer exports them) are
+  // 0..N-1 shifted: the same run.
+  std::vector<std::uint8_t> fromOne = start;
+  for (std::uint8_t& l : fromOne) ++l;
+  sp.threads = 1;
+  expectIdentical(r, segmentIntensityFromLabels(FloatVolume(ph.image), fromOne, {}, sp), "labels 1..3");
+  // A label only on voxels outside the model has no data to give it a mean.
+  std::vector<std::uint8_t> outside(start.size(), 0);
+  for (std::size_t v = 0; v < start.size(); ++v) outside[v] = start[v] == 2;
+  try {
+    segmentIntensityFromLabels(FloatVolume(ph.image), start, outside, sp);
+    ADD_FAILURE() << "a label only outside the model was taken";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("label 2 only on voxels outside the model"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {

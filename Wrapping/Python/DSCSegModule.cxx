@@ -221,7 +221,8 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
       if (l < 0 || l > 254) throw dsc::ParameterError("initial_labels: " + std::to_string(l) + " is not a label 0..254");
       start.push_back(static_cast<std::uint8_t>(l));
     }
-    if (phases == kDefaults.phases) phases = dsc::kAutoPhases;  // the labels' count unless another is asked
+    // The labels' count unless another is asked (3, the default, counts as not asked).
+    if (phases == kDefaults.phases) phases = dsc::kAutoPhases;
     p.phases = phases;
   }
 
@@ -415,9 +416,9 @@ PYBIND11_MODULE(dscseg, m) {
       "ValueError with its estimate); progress(fraction, iteration) is called as the run\n"
       "goes and stops it by returning False (raising dscseg.Cancelled); Ctrl-C stops it\n"
       "too (KeyboardInterrupt); initial_labels = an integer array of the image's shape\n"
-      "to start from instead of init's thresholds, labels 0..N-1 each on some voxel (a\n"
-      "previous segmentation; phases then default to N; the result's labels are ordered\n"
-      "by their means). Raises ValueError on bad input.";
+      "to start from instead of init's thresholds, labels 0..N-1 (or 1..N) each on some\n"
+      "voxel (a previous segmentation; phases left at 3 or 0 takes N; the result's labels\n"
+      "are ordered by their means). Raises ValueError on bad input.";
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},

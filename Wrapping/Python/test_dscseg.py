@@ -183,19 +183,20 @@ def check_probability_maps(truth, spacing):
 def check_initial_labels(image, truth, spacing):
     start = ((truth.astype(np.int64) + 1) % 3).astype(np.int32)  # the truth, labels out of mean order
     out = dscseg.segment(image, spacing=spacing, initial_labels=start)
-    assert out["phases"] == 3 and out["means"][0] < out["means"][1] < out["means"][2]
-    assert float(np.mean(out["labelmap"] == truth)) > 0.97, "started from the truth"
+    assert out["phases"] == 3
+    assert float(np.mean(out["labelmap"] == truth)) > 0.97, "started from the truth, back in mean order"
     for bad in [start.astype(np.float32), start[:-1], start * 0 + 300, np.zeros_like(start)]:
         try:
             dscseg.segment(image, spacing=spacing, initial_labels=bad)
             raise AssertionError("bad initial labels must be refused")
         except ValueError:
             pass
-    try:
-        dscseg.segment(image, phases=4, spacing=spacing, initial_labels=start)
-        raise AssertionError("initial labels of 3 phases with phases=4 must be refused")
-    except ValueError:
-        pass
+    for kwargs in [{"phases": 4}, {"init": "otsu"}]:
+        try:
+            dscseg.segment(image, spacing=spacing, initial_labels=start, **kwargs)
+            raise AssertionError(f"initial labels with {kwargs} must be refused")
+        except ValueError:
+            pass
 
 
 def check_orientation_maps():

@@ -115,9 +115,9 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
       if (const LabelImageType* labels = this->GetInitialLabelImage()) {
         if (labels->GetDataReleased())
           itkExceptionMacro(<< "the initial labels hold no data (released by an earlier run)");
-        if (labels->GetLargestPossibleRegion().GetSize() !=
-            this->GetInputImage(0)->GetLargestPossibleRegion().GetSize())
-          itkExceptionMacro(<< "the initial label image must have the intensity image's size");
+        if (!::dsc::sameGrid(dsc_detail::geometryOf(*labels), image.geometry))
+          itkExceptionMacro(<< "the initial label image must lie on the intensity image's grid (size, spacing, "
+                               "origin, directions)");
         start.reserve(image.voxels.size());
         for (ImageRegionConstIterator<LabelImageType> it(labels, labels->GetLargestPossibleRegion()); !it.IsAtEnd();
              ++it)

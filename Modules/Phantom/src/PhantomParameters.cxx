@@ -39,9 +39,12 @@ void validate(const PhantomParameters& p) {
   }
   if (!(std::isfinite(p.blurSigma) && p.blurSigma >= 0.0)) throw ParameterError("blur sigma must be >= 0");
   const double voxel = std::min({p.spacing[0], p.spacing[1], p.spacing[2]});
-  if (p.blurSigma > kMaxGaussianScaleVoxels * voxel)
-    throw ParameterError("blur sigma must be at most " + std::to_string(static_cast<int>(kMaxGaussianScaleVoxels)) +
-                         " voxel lengths");
+  if (p.blurSigma > kMaxGaussianScaleVoxels * voxel) {
+    std::ostringstream text;
+    text << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths (" << kMaxGaussianScaleVoxels * voxel
+         << " mm)";
+    throw ParameterError(text.str());
+  }
   if (!(std::isfinite(p.noiseVariance) && p.noiseVariance >= 0.0)) {
     throw ParameterError("noise variance must be >= 0");
   }

@@ -725,6 +725,36 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uin
   return r;
 }
 
+int prepareInitialLabels(std::vector<std::uint8_t>& labels, const std::vector<std::uint8_t>& excluded, int phases) {
+  if (!excluded.empty() && excluded.size() != labels.size())
+    throw ParameterError("the initial labels and the mask differ in size");
+  std::vector<std::size_t> count(256, 0), inside(256, 0);
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    ++count[labels[v]];
+    if (excluded.empty() || !excluded[v]) ++inside[labels[v]];
+  }
+  const int first = count[0] == 0 ? 1 : 0;  // 1..N: shifted down
+  if (count[255] > 0 && first == 0)
+    throw ParameterError("the initial labels hold label 255: at most 255 phases, labels 0..254");
+  int n = 0;
+  while (first + n < 256 && count[static_cast<std::size_t>(first + n)] > 0) ++n;
+  for (int l = first + n; l < 256; ++l)
+    if (count[static_cast<std::size_t>(l)] > 0)
+      throw ParameterError("the initial labels hold label " + std::to_string(l) + " but no voxel of label " +
+                           std::to_string(first + n) + ": give labels 0..N-1 (or 1..N), each on some voxel");
+  if (n < 2) throw ParameterError("the initial labels hold one label only: a segmentation needs two phases");
+  for (int l = first; l < first + n; ++l)
+    if (inside[static_cast<std::size_t>(l)] == 0)
+      throw ParameterError("the initial labels hold label " + std::to_string(l) +
+                           " only on voxels outside the model (the mask or the padding)");
+  if (phases != kAutoPhases && phases != n)
+    throw ParameterError("the initial labels hold " + std::to_string(n) + " labels, not the " +
+                         std::to_string(phases) + " phases asked for");
+  if (first == 1)
+    for (std::uint8_t& l : labels) --l;
+  return n;
+}
+
 SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vector<std::uint8_t> start,
                                               std::vector<std::uint8_t> excluded, const SegmentationParameters& p,
                                               const ProgressCallback& progress) {
@@ -732,19 +762,9 @@ SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vecto
   if (start.size() != rescaled.geometry.voxelCount())
     throw ParameterError("the initial labels hold " + std::to_string(start.size()) + " voxels, the image " +
                          std::to_string(rescaled.geometry.voxelCount()));
-  std::vector<std::size_t> count(256, 0);
-  for (const std::uint8_t l : start) ++count[l];
-  if (count[255] > 0) throw ParameterError("the initial labels hold label 255: at most 255 phases, labels 0..254");
-  int phases = 0;
-  while (phases < 256 && count[static_cast<std::size_t>(phases)] > 0) ++phases;
-  for (int l = phases; l < 256; ++l)
-    if (count[static_cast<std::size_t>(l)] > 0)
-      throw ParameterError("the initial labels hold label " + std::to_string(l) + " but no voxel of label " +
-                           std::to_string(phases) + ": give labels 0..N-1, each on some voxel");
-  if (phases < 2) throw ParameterError("the initial labels hold one label only: a segmentation needs two phases");
-  if (p.phases != kAutoPhases && p.phases != phases)
-    throw ParameterError("the initial labels hold " + std::to_string(phases) + " labels, not the " +
-                         std::to_string(p.phases) + " phases asked for");
+  if (p.initialisation == Initialisation::Otsu)
+    throw ParameterError("initial labels replace the thresholds of the Otsu initialisation: give one of them");
+  prepareInitialLabels(start, excluded, p.phases);
   SegmentationResult r;
   withThreads(p.threads, [&] {
     r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded), std::move(start));

@@ -23,6 +23,22 @@ struct ImageGeometry {
   }
 };
 
+// Whether two grids are the same up to the rounding of file formats (NIfTI keeps single
+// precision; a reader recomputes the spacing of oblique directions): the same size, and
+// spacing and origin within 1e-4 of the smallest voxel length, directions within 1e-4.
+inline bool sameGrid(const ImageGeometry& a, const ImageGeometry& b) {
+  if (a.size != b.size) return false;
+  double voxel = a.spacing[0];
+  for (double s : a.spacing) voxel = s < voxel ? s : voxel;
+  const double tolerance = 1e-4 * voxel;
+  const auto near = [](double x, double y, double t) { return x - y <= t && y - x <= t; };
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!near(a.spacing[i], b.spacing[i], tolerance) || !near(a.origin[i], b.origin[i], tolerance)) return false;
+  for (std::size_t i = 0; i < 9; ++i)
+    if (!near(a.direction[i], b.direction[i], 1e-4)) return false;
+  return true;
+}
+
 // Whether a row-major direction matrix (columns = axes) is a rotation or reflection:
 // D^T D = I within `tolerance` in every entry (false for NaN).
 inline bool isOrthonormal(const std::array<double, 9>& d, double tolerance) {

@@ -196,15 +196,23 @@ SegmentationResult segmentIntensity(FloatVolume&& rescaled, std::vector<std::uin
                                     const SegmentationParameters& p, const ProgressCallback& progress = {});
 
 // The same started from a labelling instead of the thresholds: `start` holds one label
-// per voxel (x fastest), 0..N-1 with every label present, for N phases (p.phases must be
+// per voxel (x fastest), as prepareInitialLabels takes it, for N phases (p.phases must be
 // N or kAutoPhases): a previous segmentation, a label map drawn by hand, or a phantom's
 // truth (to see where the model's minimum lies near it). Each tetrahedron of the
 // initial mesh takes the label most of its samples' nearest voxels hold. The labels
 // come out ordered by their means, as always. ParameterError for a start of another
-// size, a label at or above p.phases (or 255), or a label without voxels.
+// size, one prepareInitialLabels refuses, or with p.initialisation Otsu (the start
+// replaces the thresholds).
 SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vector<std::uint8_t> start,
                                               std::vector<std::uint8_t> excluded, const SegmentationParameters& p,
                                               const ProgressCallback& progress = {});
+
+// A start labelling made ready: labels 0..N-1, or 1..N where no voxel holds 0 (segments
+// that cover the image, as Slicer exports them), shifted down to 0..N-1; every label on
+// some voxel inside the model (excluded: one byte per voxel, nonzero outside, as
+// segmentIntensity's mask; or empty); N >= 2, and N = phases unless phases is
+// kAutoPhases. Returns N; ParameterError saying what is wrong otherwise.
+int prepareInitialLabels(std::vector<std::uint8_t>& labels, const std::vector<std::uint8_t>& excluded, int phases);
 
 // The count phases = kAutoPhases chooses for this image and mask (as segmentIntensity
 // takes them), with every candidate's energy: what `--info` reports before a run.
