@@ -91,7 +91,9 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   } else {
     filter->SetUseProbabilityInputs(true);
     std::vector<LoadedImage> maps;
-    for (const std::string& path : o.probability) maps.push_back(readImage(path));
+    ReadOptions read;
+    read.spacing = o.spacing;  // as the input's
+    for (const std::string& path : o.probability) maps.push_back(readImage(path, read));
     std::vector<const FloatVolume*> volumes;
     for (const LoadedImage& m : maps) volumes.push_back(&m.volume);
     const ProbabilityMapSummary summary = checkProbabilityMaps(volumes, input.image.volume.geometry, o.probability);
@@ -99,6 +101,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
       std::cerr << "DSCSegmentation: note: the probability maps do not sum to 1 at " << summary.voxelsOffOne << " of "
                 << summary.voxels << " voxels (mean sum " << summary.meanSum << ")" << std::endl;
     for (std::size_t k = 0; k < maps.size(); ++k) {
+      maps[k].volume.geometry = input.image.volume.geometry;  // the same grid up to the files' rounding
       filter->SetInput(static_cast<unsigned>(k), detail::toItk(maps[k].volume));
       maps[k] = LoadedImage{};  // the filter holds its copy
     }

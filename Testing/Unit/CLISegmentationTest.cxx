@@ -251,6 +251,31 @@ TEST_F(CLIStats, InitialLabelsStartTheRun) {
   EXPECT_EQ(back.exitCode, 0) << back.output;
 }
 
+// Probability maps written as NIfTI (single precision) on an odd grid are on the input's
+// grid, and are read as the input is (--spacing overrides both).
+TEST(CLISegmentation, ProbabilityMapsOnTheInputsGridUpToRounding) {
+  dsc::test::TempDir dir;
+  const std::string image = dir.file("odd.nrrd"), truth = dir.file("odd_truth.nrrd");
+  ASSERT_EQ(runCommand(quote(kPhantom) + " --size 16 --spacing 0.7,0.3,1.1 --origin -12.3,4.1,100.7 " + quote(image) +
+                       " " + quote(truth)).exitCode,
+            0);
+  const dsc::FloatVolume labels = dsc::readImage(truth).volume;
+  std::string list;
+  for (int k = 0; k < 3; ++k) {
+    dsc::FloatVolume map;
+    map.geometry = labels.geometry;
+    for (const float l : labels.voxels) map.voxels.push_back(l == static_cast<float>(k) ? 0.8f : 0.1f);
+    const std::string path = dir.file("p" + std::to_string(k) + ".nii.gz");
+    dsc::writeVolume(map, path);
+    list += (k ? "," : "") + path;
+  }
+  for (const char* extra : {"", " --spacing 1,1,1"}) {
+    const auto run = runCommand(quote(kSegmentation) + " " + quote(image) + " " + quote(dir.file("out.vtu")) +
+                                " --quiet --probability " + quote(list) + extra);
+    EXPECT_EQ(run.exitCode, 0) << extra << ": " << run.output;
+  }
+}
+
 // --phases auto reads three phases off the three-phase phantom and says what it read.
 TEST_F(CLIStats, PhasesAutoFindsThePhantomsThreePhases) {
   const std::string text = statsOf("--phases auto");

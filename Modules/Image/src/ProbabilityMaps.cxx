@@ -17,7 +17,7 @@ ProbabilityMapSummary checkProbabilityMaps(const std::vector<const FloatVolume*>
   std::vector<float> sums(s.voxels, 0.0f);
   for (std::size_t k = 0; k < maps.size(); ++k) {
     const FloatVolume& m = *maps[k];
-    if (!(m.geometry == geometry) || m.voxels.size() != s.voxels)
+    if (!sameGrid(m.geometry, geometry) || m.voxels.size() != s.voxels)
       throw InputError(name(k) + ": probability map does not share the input's geometry");
     for (std::size_t i = 0; i < s.voxels; ++i) {
       const float x = m.voxels[i];
