@@ -297,6 +297,35 @@ TEST(ITKFilter, DefaultsAndChecksAreTheLibrarys) {
 // as angles in the image plane of a rotated input, come out as phases; the maps sum to 1
 // and share the input's geometry; K directions found from the data; a constant image is
 // an ITK exception.
+// Probability inputs on one grid up to the rounding of file formats (a map read back from
+// NIfTI) are taken on input 0's grid; a map on another grid is refused.
+TEST(ITKFilter, ProbabilityInputsShareOneGridUpToRounding) {
+  using Filter = itk::DSCSegmentationImageFilter<ImageType>;
+  const dsc::PhantomVolumes ph = rotatedPhantom();
+  std::vector<dsc::FloatVolume> maps(3, ph.image);
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)
+      maps[k].voxels[v] = ph.labels.voxels[v] == k ? 0.8f : 0.1f;
+  maps[1].geometry.spacing[0] = static_cast<float>(maps[1].geometry.spacing[0]);  // single precision
+  maps[2].geometry.origin[2] = static_cast<float>(maps[2].geometry.origin[2]);
+  auto filter = Filter::New();
+  filter->SetUseProbabilityInputs(true);
+  for (unsigned k = 0; k < 3; ++k) filter->SetInput(k, toItk(maps[k]));
+  EXPECT_NO_THROW(filter->Update());
+  maps[2].geometry.spacing[1] *= 1.01;
+  auto other = Filter::New();
+  other->SetUseProbabilityInputs(true);
+  for (unsigned k = 0; k < 3; ++k) other->SetInput(k, toItk(maps[k]));
+  try {
+    other->Update();
+    ADD_FAILURE() << "a map on another grid was taken";
+  } catch (const itk::ExceptionObject& e) {
+    EXPECT_NE(std::string(e.GetDescription()).find("probability input 2 does not lie on input 0's grid"),
+              std::string::npos)
+        << e.GetDescription();
+  }
+}
+
 TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   dsc::PhantomParameters p;
   p.layout = dsc::PhantomLayout::Laminate;

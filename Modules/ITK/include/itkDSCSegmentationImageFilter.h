@@ -3,10 +3,10 @@
 //   reader -> rescale to [0, 1] -> DSCSegmentationImageFilter -> mesh / label image
 //
 // Input 0 is an intensity image in [0, 1] (or, with SetUseProbabilityInputs(true),
-// inputs 0..N-1 are probability maps of one grid). Output 0 is an itk::DSCMeshObject
-// (the labelled tetrahedral mesh in the input's physical space), output 1 the label
-// image (uint8, the input's geometry): every voxel centre gets the label of the
-// tetrahedron containing it. Progress events and AbortGenerateData are honoured.
+// inputs 0..N-1 are probability maps of one grid, up to the rounding of file formats).
+// Output 0 is an itk::DSCMeshObject (the labelled tetrahedral mesh in the input's
+// physical space), output 1 the label image (uint8, the input's geometry): every voxel
+// centre gets the label of the tetrahedron containing it. Progress events and AbortGenerateData are honoured.
 // The work is done by the ITK-free engine (dsc::segmentIntensity/segmentProbabilities);
 // this class only converts at the boundary.
 #pragma once

@@ -90,6 +90,11 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
         if (in->GetDataReleased())
           itkExceptionMacro(<< "probability input " << k << " holds no data (released by an earlier run)");
         maps.push_back(dsc_detail::toFloatVolume(*in));
+        // One grid, up to the rounding of the files the maps came from.
+        if (!::dsc::sameGrid(maps.back().geometry, maps.front().geometry))
+          itkExceptionMacro(<< "probability input " << k << " does not lie on input 0's grid (size, spacing, "
+                               "origin, directions)");
+        maps.back().geometry = maps.front().geometry;
       }
       geometry = maps[0].geometry;
       this->ReleaseConvertedInputs();
