@@ -92,7 +92,8 @@ std::string usage() {
     "are passed to every case as given; see DSCSegmentation --help. The outputs are\n"
     "DSCBatch's: --labelmap, --stats, --measurements, --preview, --export, --info,\n"
     "--probability-output and --returnparameterfile are refused, and so are probability\n"
-    "maps (--probability: they belong to one volume; --orientation makes them per case).\n"
+    "maps (--probability: they belong to one volume; --orientation makes them per case)\n"
+    "and --initial-labels (a label map of one volume).\n"
     "\n"
     "Examples:\n"
     "  DSCBatch /data/pacs-export /data/meshes --jobs 2 --phases 3\n"
@@ -195,6 +196,8 @@ Options parse(int argc, char** argv) {
       throw dsc::ParameterError(flag + ": DSCBatch writes each case's outputs itself (see --help)");
     else if (perVolume.count(dashed(flag)))
       throw dsc::ParameterError(flag + ": probability maps belong to one volume, not to every case of a batch");
+    else if (dashed(flag) == "--initial-labels")
+      throw dsc::ParameterError(flag + ": a label map belongs to one volume, not to every case of a batch");
     else if (flag.rfind("-", 0) != 0) throw dsc::ParameterError("unexpected argument '" + args[i] + "' (INPUT and OUTPUT_DIR come first)");
     else {
       o.segmentation.push_back(args[i]);  // with its value, if one follows

@@ -220,7 +220,7 @@ TEST_F(DSCBatch, RefusesAnOutputInsideTheInputAndUnknownOptions) {
 
   for (const char* bad : {"--jobs 0", "--jobs 257", "--min-slices x", "--memory-limit -5", "--export-formats png",
                           "--only", "--probability-output maps", "--probability_output maps", "--probability a,b",
-                          "--probability_1 a"}) {
+                          "--probability_1 a", "--initial-labels l.nrrd", "--initial_labels l.nrrd"}) {
     r = batch(bad);
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.output;
     EXPECT_EQ(r.output.rfind("DSCBatch: error: ", 0), 0u) << bad << ": " << r.output;
