@@ -47,8 +47,9 @@ PhantomCommandLine parse(int argc, char** argv) {
                                          "1,0,0,0,1,0,0,0,1", "d11,...,d33", cmd);
   TCLAP::ValueArg<std::string> intensities("", "intensities", "N increasing phase intensities in [0,1] (default k/(N-1); the laminate: resin,fibre, default 0.3,0.7)",
                                            false, "", "i0,...", cmd);
-  TCLAP::ValueArg<double> blur("", "blur", "Gaussian point spread, standard deviation in mm (default 0; at most 64 voxel lengths)", false, 0.0,
-                               "sigma", cmd);
+  TCLAP::ValueArg<double> blur("", "blur",
+                               "Gaussian point spread, standard deviation in mm (default 0; at most 64 voxel lengths)",
+                               false, 0.0, "sigma", cmd);
   TCLAP::ValueArg<double> noise("", "noise-variance", "Variance of Gaussian noise, clipped to [0,1] (default 0)", false,
                                 0.0, "var", cmd);
   TCLAP::ValueArg<unsigned long long> seed("", "seed", "Noise seed (default 1)", false, 1, "seed", cmd);

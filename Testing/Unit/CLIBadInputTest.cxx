@@ -200,7 +200,8 @@ TEST_F(CLIBadInput, InitialLabelsThatAreNotALabelling) {
   const std::string run = quote(image) + " " + quote(output) + " --initial-labels ";
   expectError(run + quote(dir.file("none.nrrd")), "none.nrrd: no such file");
   expectError(run + quote(image), "is not a label (whole numbers 0..255)");
-  expectError(run + quote(dir.file("t.nrrd")) + " --phases 4", "t.nrrd: the initial labels hold 3 labels, not the 4 phases asked for");
+  expectError(run + quote(dir.file("t.nrrd")) + " --phases 4",
+              "t.nrrd: the initial labels hold 3 labels, not the 4 phases asked for");
   expectError(run + quote(dir.file("t.nrrd")) + " --init otsu", "--initial-labels replaces --init's thresholds");
   expectError(run + quote(dir.file("t.nrrd")) + " --probability " + quote(image) + "," + quote(image),
               "for the intensity model, not with --probability or --orientation");
@@ -210,7 +211,8 @@ TEST_F(CLIBadInput, InitialLabelsThatAreNotALabelling) {
   for (std::size_t v = 0; v < gap.size(); v += 3) gap[v] = 2.0f;
   dsc::test::writeBytes(dir.file("gap.nrrd"), dsc::test::nrrd(sizes, dsc::test::rawFloats(gap)));
   expectError(run + quote(dir.file("gap.nrrd")), "gap.nrrd: the initial labels hold label 2 but no voxel of label 1");
-  dsc::test::writeBytes(dir.file("one.nrrd"), dsc::test::nrrd(sizes, dsc::test::rawFloats(std::vector<float>(gap.size(), 0.0f))));
+  dsc::test::writeBytes(dir.file("one.nrrd"),
+                        dsc::test::nrrd(sizes, dsc::test::rawFloats(std::vector<float>(gap.size(), 0.0f))));
   expectError(run + quote(dir.file("one.nrrd")), "one.nrrd: the initial labels hold one label only");
   dsc::test::writeBytes(dir.file("other.nrrd"), dsc::test::nrrd("dimension: 3\nsizes: 12 12 11",
                                                      dsc::test::rawFloats(std::vector<float>(12 * 12 * 11, 0.0f))));

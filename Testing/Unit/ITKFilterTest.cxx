@@ -27,6 +27,16 @@ using ImageType = itk::Image<float, 3>;
 
 ImageType::Pointer toItk(const dsc::FloatVolume& v) { return dsc::detail::toItk(v); }
 
+// The description of what Update() threw, or "" when it ran.
+std::string updateError(itk::ProcessObject& filter) {
+  try {
+    filter.Update();
+  } catch (const itk::ExceptionObject& e) {
+    return e.GetDescription();
+  }
+  return "";
+}
+
 dsc::PhantomVolumes rotatedPhantom() {
   dsc::PhantomParameters p;
   p.size = {36, 32, 30};
@@ -175,13 +185,9 @@ TEST(ITKFilter, StartsFromAnInitialLabelImage) {
     f2->SetInput(toItk(ph.image));
     f2->SetInitialLabelImage(dsc::detail::toItk(*other));
     f2->SetNumberOfPhases(0);
-    try {
-      f2->Update();
-      ADD_FAILURE() << "initial labels on another grid were taken";
-    } catch (const itk::ExceptionObject& e) {
-      EXPECT_NE(std::string(e.GetDescription()).find("must lie on the intensity image's grid"), std::string::npos)
-          << e.GetDescription();
-    }
+    const std::string error = updateError(*f2);
+    EXPECT_NE(error.find("must lie on the intensity image's grid"), std::string::npos)
+        << "initial labels on another grid: '" << error << "'";
   }
   auto otsu = Filter::New();  // the start replaces the thresholds
   otsu->SetInput(toItk(ph.image));
@@ -282,21 +288,13 @@ TEST(ITKFilter, DefaultsAndChecksAreTheLibrarys) {
            {[&] { filter->SetAlpha(0.1); filter->SetNumberOfPhases(1); }, "phases"},
            {[&] { filter->SetNumberOfPhases(3); filter->SetMemoryLimit(-5.0); }, "memory limit"}}) {
     set();
-    try {
-      filter->Update();
-      ADD_FAILURE() << "no exception for " << fragment;
-    } catch (const itk::ExceptionObject& e) {
-      EXPECT_NE(std::string(e.GetDescription()).find(fragment), std::string::npos) << e.GetDescription();
-    }
+    const std::string error = updateError(*filter);
+    EXPECT_NE(error.find(fragment), std::string::npos) << fragment << ": '" << error << "'";
   }
 }
 
 }  // namespace
 
-// The orientation filter in front of the segmentation filter: the laminate's plies, given
-// as angles in the image plane of a rotated input, come out as phases; the maps sum to 1
-// and share the input's geometry; K directions found from the data; a constant image is
-// an ITK exception.
 // Probability inputs on one grid up to the rounding of file formats (a map read back from
 // NIfTI) are taken on input 0's grid; a map on another grid is refused.
 TEST(ITKFilter, ProbabilityInputsShareOneGridUpToRounding) {
@@ -316,16 +314,15 @@ TEST(ITKFilter, ProbabilityInputsShareOneGridUpToRounding) {
   auto other = Filter::New();
   other->SetUseProbabilityInputs(true);
   for (unsigned k = 0; k < 3; ++k) other->SetInput(k, toItk(maps[k]));
-  try {
-    other->Update();
-    ADD_FAILURE() << "a map on another grid was taken";
-  } catch (const itk::ExceptionObject& e) {
-    EXPECT_NE(std::string(e.GetDescription()).find("probability input 2 does not lie on input 0's grid"),
-              std::string::npos)
-        << e.GetDescription();
-  }
+  const std::string error = updateError(*other);
+  EXPECT_NE(error.find("probability input 2 does not lie on input 0's grid"), std::string::npos)
+      << "a map on another grid: '" << error << "'";
 }
 
+// The orientation filter in front of the segmentation filter: the laminate's plies, given
+// as angles in the image plane of a rotated input, come out as phases; the maps sum to 1
+// and share the input's geometry; K directions found from the data; a constant image is
+// an ITK exception.
 TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   dsc::PhantomParameters p;
   p.layout = dsc::PhantomLayout::Laminate;
@@ -452,24 +449,17 @@ TEST(ITKFilter, OrientationMapsFeedTheProbabilityModel) {
   badAveraging->SetInput(image);
   badAveraging->SetNumberOfDirections(4);
   badAveraging->SetAveraging(-0.5);
-  try {
-    badAveraging->Update();
-    ADD_FAILURE() << "a negative averaging scale must be refused";
-  } catch (const itk::ExceptionObject& e) {
-    EXPECT_NE(std::string(e.GetDescription()).find("averaging scale"), std::string::npos) << e.GetDescription();
-  }
+  const std::string averagingError = updateError(*badAveraging);
+  EXPECT_NE(averagingError.find("averaging scale"), std::string::npos)
+      << "a negative averaging scale: '" << averagingError << "'";
   auto badPlane = Orientation::New();
   badPlane->SetInput(image);
   badPlane->SetNumberOfDirections(4);
   badPlane->SetPlaneAlong(3.0);
   badPlane->SetPlaneAcross(4.0);
-  try {
-    badPlane->Update();
-    ADD_FAILURE() << "an across scale above the along one must be refused";
-  } catch (const itk::ExceptionObject& e) {
-    EXPECT_NE(std::string(e.GetDescription()).find("must not exceed its along scale"), std::string::npos)
-        << e.GetDescription();
-  }
+  const std::string planeError = updateError(*badPlane);
+  EXPECT_NE(planeError.find("must not exceed its along scale"), std::string::npos)
+      << "an across scale above the along one: '" << planeError << "'";
 }
 
 TEST(ITKFilter, AdaptedInputsAreReadThroughTheirAdaptor) {

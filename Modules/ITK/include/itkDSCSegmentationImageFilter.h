@@ -6,9 +6,9 @@
 // inputs 0..N-1 are probability maps of one grid, up to the rounding of file formats).
 // Output 0 is an itk::DSCMeshObject (the labelled tetrahedral mesh in the input's
 // physical space), output 1 the label image (uint8, the input's geometry): every voxel
-// centre gets the label of the tetrahedron containing it. Progress events and AbortGenerateData are honoured.
-// The work is done by the ITK-free engine (dsc::segmentIntensity/segmentProbabilities);
-// this class only converts at the boundary.
+// centre gets the label of the tetrahedron containing it. Progress events and
+// AbortGenerateData are honoured. The work is done by the ITK-free engine
+// (dsc::segmentIntensity/segmentProbabilities); this class only converts at the boundary.
 #pragma once
 
 #include <cstdint>
@@ -118,10 +118,10 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkGetConstMacro(UseProbabilityInputs, bool);
   itkBooleanMacro(UseProbabilityInputs);
 
-  // Release the inputs' (and the mask's and the initial labels') bulk data as soon as the engine has its copy,
-  // before the iterations: the run then holds one copy of the volume instead of two
-  // (0.5 GB of floats at 512^3). ITK's ReleaseDataFlag releases an input only after the
-  // update. The inputs are empty after Update(); off by default.
+  // Release the inputs' (and the mask's and the initial labels') bulk data as soon as the
+  // engine has its copy, before the iterations: the run then holds one copy of the volume
+  // instead of two (0.5 GB of floats at 512^3). ITK's ReleaseDataFlag releases an input
+  // only after the update. The inputs are empty after Update(); off by default.
   itkSetMacro(ReleaseInputsBeforeRun, bool);
   itkGetConstMacro(ReleaseInputsBeforeRun, bool);
   itkBooleanMacro(ReleaseInputsBeforeRun);

@@ -166,14 +166,14 @@ double fibreWeightOf(const std::vector<float>& matrix, std::size_t v) {
   return matrix.empty() ? 1.0 : 1.0 - static_cast<double>(matrix[v]);
 }
 
-// The matrix probability per voxel (empty without a matrix phase); `range` is the image's.
+// The matrix probability per voxel (empty without a matrix phase); `range` is the image's,
+// `scaleMm` the grey value's smoothing (OrientationScales::matrixMm).
 std::vector<float> matrixProbability(const FloatVolume& image, double range, const std::vector<VoxelDirection>& own,
-                                     const OrientationParameters& p, double rhoMm) {
+                                     const OrientationParameters& p, double scaleMm) {
   const std::size_t n = image.voxels.size();
   std::vector<float> matrix;
   if (p.matrix == MatrixPhase::Intensity) {
-    const double scale = p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * rhoMm;
-    const FloatVolume g = gaussianBlur(image, scale);
+    const FloatVolume g = gaussianBlur(image, scaleMm);
     // The resin's grey level from the image itself (the darker of its two classes) and
     // the fibre-rich level from the smoothed image (the brighter of its two); the
     // threshold is their midpoint, where a blurred resin layer's edge lies. The smoothed
@@ -421,6 +421,7 @@ OrientationScales orientationScales(const OrientationParameters& p, const ImageG
   s.averagingMm = p.averagingMm == kDefaultAveraging ? 4.0 * voxel : p.averagingMm;
   s.planeAlongMm = p.planeAlongMm == kDefaultAveraging ? 12.0 * voxel : p.planeAlongMm;
   s.planeAcrossMm = p.planeAcrossMm == kDefaultAveraging ? 2.0 * voxel : p.planeAcrossMm;
+  s.matrixMm = p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * s.rhoMm;
   return s;
 }
 
@@ -496,9 +497,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
         {"rho", scales.rhoMm},
         {"the averaging scale", scales.averagingMm},
         {"the plane's along scale", scales.averagingMm > 0.0 ? scales.planeAlongMm : 0.0},
-        {"the matrix scale", p.matrix == MatrixPhase::Intensity
-                                 ? (p.matrixScaleMm > 0.0 ? p.matrixScaleMm : 0.5 * scales.rhoMm)
-                                 : 0.0}};
+        {"the matrix scale", p.matrix == MatrixPhase::Intensity ? scales.matrixMm : 0.0}};
     for (const auto& [name, mm] : named)
       if (mm > widest) {
         char text[200];
@@ -539,7 +538,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
   });
 
   report(kEigenDone);
-  const std::vector<float> matrix = matrixProbability(image, static_cast<double>(hi) - lo, own, p, out.rhoMm);
+  const std::vector<float> matrix = matrixProbability(image, static_cast<double>(hi) - lo, own, p, scales.matrixMm);
   report(kMatrixDone);
 
   // The directions on the image's axes.

@@ -41,8 +41,8 @@ void validate(const PhantomParameters& p) {
   const double voxel = std::min({p.spacing[0], p.spacing[1], p.spacing[2]});
   if (p.blurSigma > kMaxGaussianScaleVoxels * voxel) {
     std::ostringstream text;
-    text << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths (" << kMaxGaussianScaleVoxels * voxel
-         << " mm)";
+    text << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths ("
+         << kMaxGaussianScaleVoxels * voxel << " mm)";
     throw ParameterError(text.str());
   }
   if (!(std::isfinite(p.noiseVariance) && p.noiseVariance >= 0.0)) {

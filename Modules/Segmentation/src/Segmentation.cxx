@@ -485,8 +485,9 @@ PhaseCountParameters phaseCountParameters(const SegmentationParameters& p) {
   return cp;
 }
 
-// `rescaled` becomes the data term's image. `start`: the first labelling (as
-// segmentIntensityFromLabels checks it), or empty for the thresholds of the smoothed image.
+// `rescaled` becomes the data term's image. `start`: the first labelling, made ready by
+// prepareInitialLabels with given.phases its count, or empty for the thresholds of the
+// smoothed image.
 SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const SegmentationParameters& given,
                                              const ProgressCallback& progress, std::vector<std::uint8_t> excluded,
                                              std::vector<std::uint8_t> start = {}) {
@@ -506,9 +507,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   // One histogram of the smoothed image serves the phase count and the thresholds.
   const IntensityHistogram startHistogram = fromLabels ? IntensityHistogram{} : histogramInside(*smoothed, excluded);
   PhaseCountChoice choice;
-  if (fromLabels) {
-    p.phases = 1 + *std::max_element(start.begin(), start.end());
-  } else if (p.phases == kAutoPhases) {
+  if (!fromLabels && p.phases == kAutoPhases) {
     choice = choosePhaseCount(rescaled, *smoothed, startHistogram, excluded, phaseCountParameters(p), [&] {
       setUpAlive(progress);
     });
@@ -764,10 +763,11 @@ SegmentationResult segmentIntensityFromLabels(FloatVolume&& rescaled, std::vecto
                          std::to_string(rescaled.geometry.voxelCount()));
   if (p.initialisation == Initialisation::Otsu)
     throw ParameterError("initial labels replace the thresholds of the Otsu initialisation: give one of them");
-  prepareInitialLabels(start, excluded, p.phases);
+  SegmentationParameters q = p;
+  q.phases = prepareInitialLabels(start, excluded, p.phases);
   SegmentationResult r;
   withThreads(p.threads, [&] {
-    r = segmentIntensityOnThreads(std::move(rescaled), p, progress, std::move(excluded), std::move(start));
+    r = segmentIntensityOnThreads(std::move(rescaled), q, progress, std::move(excluded), std::move(start));
   });
   return r;
 }

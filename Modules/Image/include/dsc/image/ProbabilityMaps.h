@@ -20,8 +20,8 @@ struct ProbabilityMapSummary {
 };
 
 // Throws InputError, naming names[k] (or "probability map k+1"), when fewer than two maps
-// are given, a map's grid is not `geometry`'s (sameGrid: up to the rounding of file formats), a value is outside [0, 1] (NaN
-// included), or the maps are zero everywhere.
+// are given, a map's grid is not `geometry`'s (sameGrid: up to the rounding of file
+// formats), a value is outside [0, 1] (NaN included), or the maps are zero everywhere.
 ProbabilityMapSummary checkProbabilityMaps(const std::vector<const FloatVolume*>& maps, const ImageGeometry& geometry,
                                            const std::vector<std::string>& names = {});
 

@@ -122,10 +122,12 @@ struct OrientationMaps {
 
 // The scales the maps use on an image of `geometry`: the parameters' own, or their
 // defaults in voxel lengths of the smallest spacing (sigma 1, rho 3, averaging 4, in a
-// plane 12 along and 2 across; planeAlongMm 0 where the parameters turn the plane off).
+// plane 12 along and 2 across; planeAlongMm 0 where the parameters turn the plane off),
+// and the intensity matrix rule's smoothing of the grey value (default rho / 2).
 struct OrientationScales {
   double sigmaMm = 0.0, rhoMm = 0.0, averagingMm = 0.0;
   double planeAlongMm = 0.0, planeAcrossMm = 0.0;
+  double matrixMm = 0.0;
 };
 OrientationScales orientationScales(const OrientationParameters& parameters, const ImageGeometry& geometry);
 
