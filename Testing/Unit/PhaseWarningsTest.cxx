@@ -21,5 +21,8 @@ TEST(PhaseWarnings, MeansCloserThanTheNoiseAreReported) {
   EXPECT_NE(w[0].find("phases 1 and 2"), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("try 2 phases"), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("a smaller alpha"), std::string::npos) << w[0];  // the other reading: a thin phase lost
+  // Half a sigma is the bound: 0.4 sigma apart is reported, 0.6 is not.
+  EXPECT_EQ(dsc::phaseWarnings(labels, 3, {0.1, 0.50, 0.54}, 0.1).size(), 1u);
+  EXPECT_TRUE(dsc::phaseWarnings(labels, 3, {0.1, 0.50, 0.56}, 0.1).empty());
   EXPECT_TRUE(dsc::phaseWarnings(labels, 3, {}, 0.0).empty());  // probability maps: volumes only
 }

@@ -333,6 +333,24 @@ TEST(Segmentation, FivePhases) {
   EXPECT_TRUE(validateComplex(r.complex).ok());
 }
 
+// Never a phase lost in silence: on the electrode phantom (a network one to three voxels
+// thick, 1.7 noise sigmas from the particles) the run at the defaults either keeps the
+// network or says, with the evidence, that a phase went.
+TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Electrode;
+  pp.size = {64, 64, 64};
+  pp.blurSigma = 0.4;
+  pp.noiseVariance = 0.03;
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = 3;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  const double correct = correctFraction(r.voxels.labels, ph.labels);
+  EXPECT_TRUE(correct >= 0.9 || !r.stats.warnings.empty()) << correct;
+  EXPECT_TRUE(validateComplex(r.complex).ok());
+}
+
 // The sub-voxel figure in small: on a partial-volume phantom under strong noise the
 // interface fairing brings the interface vertices closer to the analytic surfaces
 // (mean of the nearer phase's |signed distance|) and moves the voxel labels by little

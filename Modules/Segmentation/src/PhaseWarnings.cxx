@@ -31,7 +31,7 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
     if (intensity) s += format(" (mean %.3f)", means[static_cast<std::size_t>(k)]);
     s += ": the image may hold fewer than " + std::to_string(phases) +
          " phases, or a phase too thin or too faint for the area weight (a smaller alpha with a finer edge keeps "
-         "more of it)";
+         "more of it, e.g. a third of the alpha and edges of 1.5 voxel lengths)";
     out.push_back(s);
   }
   if (intensity && noiseSigma > 0.0)
@@ -47,7 +47,7 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
                            gap / noiseSigma, noiseSigma) +
                     ": they may be one phase split by shading or noise (try " + std::to_string(phases - 1) +
                     " phases), or share what was a thin phase that the area weight took in (a smaller alpha with a "
-                    "finer edge keeps more of it)");
+                    "finer edge keeps more of it, e.g. a third of the alpha and edges of 1.5 voxel lengths)");
     }
   return out;
 }
