@@ -60,10 +60,27 @@ void row(const char* name, const PhantomParameters& pp) {
   std::fflush(stdout);
 }
 
-// The electrode segmented from a given start, its own truth (where the model's minimum
-// lies near the right answer) or the curvature diffusion + Otsu labels, for a blur, an
-// alpha and an edge (0: the default).
-void ceilingRow(int size, bool fromTruth, double blur, double alpha, double edge) {
+// Where a run on the electrode starts.
+enum class Start {
+  Truth,         // the phantom's own labels: where the model's minimum lies near the right answer
+  CurvDiffOtsu,  // the curvature diffusion + Otsu labels
+  Thresholds,    // DSCSeg's own start (the thresholds of the smoothed image)
+  Staged,        // DSCSeg's own start at 1.5 mm, then its result's labels at the row's edge
+};
+
+const char* startName(Start s) {
+  switch (s) {
+    case Start::Truth: return "the truth";
+    case Start::CurvDiffOtsu: return "CurvDiff+Otsu";
+    case Start::Thresholds: return "DSCSeg's own";
+    case Start::Staged: return "DSCSeg's own at 1.5 mm, then its labels";
+  }
+  return "";
+}
+
+// The electrode segmented from `start` for a blur, an alpha and an edge (0: the default).
+// "start %": the initial mesh's right voxels (for Staged: the first stage's result's).
+void ceilingRow(int size, Start from, double blur, double alpha, double edge) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Electrode;
   pp.size = {size, size, size};
@@ -74,37 +91,52 @@ void ceilingRow(int size, bool fromTruth, double blur, double alpha, double edge
   sp.phases = 3;
   sp.alpha = alpha;
   sp.edgeLength = edge;
-  const std::vector<std::uint8_t> labels =
-      fromTruth ? ph.labels.voxels : baselines::curvatureDiffusionOtsuLabels(ph.image, 3).voxels;
-  const auto from = [&](const SegmentationParameters& q) {
-    return segmentIntensityFromLabels(FloatVolume(ph.image), labels, {}, q);
-  };
   SegmentationParameters none = sp;  // the initial mesh as it is
   none.maxIterations = 0;
   none.interfaceFairing = false;
   none.finalQualityPass = false;
-  const double start = percentCorrect(from(none).voxels.labels, ph.labels);
+  std::vector<std::uint8_t> labels;
+  double start = 0.0, firstStage = 0.0;  // Staged: the first stage's seconds count too
+  if (from == Start::Truth) labels = ph.labels.voxels;
+  if (from == Start::CurvDiffOtsu) labels = baselines::curvatureDiffusionOtsuLabels(ph.image, 3).voxels;
+  if (from == Start::Staged) {
+    SegmentationParameters first = sp;
+    first.edgeLength = 1.5;
+    const auto t = Clock::now();
+    labels = segmentIntensity(ph.image, first).voxels.labels;
+    firstStage = std::chrono::duration<double>(Clock::now() - t).count();
+    start = percentCorrect(labels, ph.labels);
+  }
+  const auto run = [&](const SegmentationParameters& q) {
+    return from == Start::Thresholds ? segmentIntensity(ph.image, q)
+                                     : segmentIntensityFromLabels(FloatVolume(ph.image), labels, {}, q);
+  };
+  if (from != Start::Staged) start = percentCorrect(run(none).voxels.labels, ph.labels);
   const auto t0 = Clock::now();
-  const SegmentationResult r = from(sp);
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n",
-              fromTruth ? "the truth" : "CurvDiff+Otsu", blur, alpha, r.stats.edgeLength,
-              start, percentCorrect(r.voxels.labels, ph.labels), fractions(ph.labels.voxels, 3).c_str(),
-              fractions(r.voxels.labels, 3).c_str(), r.stats.iterations, r.stats.converged ? "" : " (cap)", seconds,
-              validateComplex(r.complex).ok() ? "" : " INVALID");
+  const SegmentationResult r = run(sp);
+  const double seconds = firstStage + std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n", startName(from), blur, alpha,
+              r.stats.edgeLength, start, percentCorrect(r.voxels.labels, ph.labels),
+              fractions(ph.labels.voxels, 3).c_str(), fractions(r.voxels.labels, 3).c_str(), r.stats.iterations,
+              r.stats.converged ? "" : " (cap)", seconds, validateComplex(r.complex).ok() ? "" : " INVALID");
   std::fflush(stdout);
 }
 
 int ceilingTable(int size) {
   std::printf("| start | blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | DSCSeg fractions %% | "
               "iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
-  ceilingRow(size, true, 0.4, 0.1, 0.0);
-  ceilingRow(size, true, 0.4, 0.1, 1.5);
-  ceilingRow(size, true, 0.4, 0.03, 1.5);
-  ceilingRow(size, true, 0.4, 0.01, 1.5);
-  ceilingRow(size, true, 0.0, 0.03, 1.5);
-  ceilingRow(size, false, 0.4, 0.1, 0.0);
-  ceilingRow(size, false, 0.4, 0.03, 1.5);
+  ceilingRow(size, Start::Truth, 0.4, 0.1, 0.0);
+  ceilingRow(size, Start::Truth, 0.4, 0.1, 1.5);
+  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.5);
+  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.0);
+  ceilingRow(size, Start::Truth, 0.4, 0.01, 1.5);
+  ceilingRow(size, Start::Truth, 0.0, 0.03, 1.5);
+  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.1, 0.0);
+  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.03, 1.5);
+  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.03, 1.0);
+  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.5);
+  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.0);
+  ceilingRow(size, Start::Staged, 0.4, 0.03, 1.0);
   return 0;
 }
 
