@@ -14,9 +14,9 @@ namespace dsc {
 // A phase holding less than this fraction of the voxels is reported as lost.
 constexpr double kLostPhaseFraction = 0.001;
 // Neighbouring means (intensity model) closer than this many noise sigmas are reported:
-// at half a sigma a voxel's intensity tells two such phases apart 60 % of the time. On
-// the phantoms and scans of Benchmarks.md the phases that are right lie 0.8 sigma apart
-// or more; a thin phase the area weight took in, 0.3.
+// at half a sigma a voxel's intensity tells two such phases apart 60 % of the time. Right
+// phases of the benchmark's phantoms and scans lie further apart, a thin phase that its
+// neighbour took in closer (Benchmarks.md, "Hard cases").
 constexpr double kIndistinctMeansSigmas = 0.5;
 
 // One sentence per finding, with its evidence (volume share and mean, the noise sigma).
