@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "dsc/Error.h"
+#include "dsc/segmentation/ImageField.h"
 
 namespace dsc {
 
@@ -57,14 +58,6 @@ int VoxelClasses::uniformIn(const Vec3& lo, const Vec3& hi) const {
   return found;
 }
 
-int VoxelClasses::nearest(const Vec3& x) const {
-  std::size_t index = 0;
-  for (int a = 2; a >= 0; --a) {
-    const double top = static_cast<double>(size_[a] - 1);
-    const auto i = static_cast<std::size_t>(std::lround(std::clamp(x[a] * inv_[a], 0.0, top)));
-    index = index * static_cast<std::size_t>(size_[a]) + i;
-  }
-  return classes_[index];
-}
+int VoxelClasses::nearest(const Vec3& x) const { return classes_[nearestVoxelIndex(size_, inv_, x)]; }
 
 }  // namespace dsc

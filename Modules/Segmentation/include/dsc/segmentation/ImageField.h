@@ -15,6 +15,19 @@
 
 namespace dsc {
 
+// The voxel of a grid of `size` voxels (1 / spacing: `inverseSpacing`) nearest to the
+// engine point p, clamped into the grid, as a linear index (x fastest).
+inline std::size_t nearestVoxelIndex(const std::array<int, 3>& size, const std::array<double, 3>& inverseSpacing,
+                                     const Vec3& p) {
+  std::size_t linear = 0, stride = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double x = std::clamp(p[a] * inverseSpacing[a], 0.0, static_cast<double>(size[a] - 1));
+    linear += stride * static_cast<std::size_t>(x + 0.5);
+    stride *= static_cast<std::size_t>(size[a]);
+  }
+  return linear;
+}
+
 class ImageField {
  public:
   enum class Interpolation { Linear, Nearest };
@@ -48,27 +61,11 @@ class ImageField {
   }
 
   // The voxel nearest to p (clamped to the grid), as a linear index.
-  std::size_t nearestVoxel(const Vec3& p) const {
-    std::size_t linear = 0, stride = 1;
-    for (int a = 0; a < 3; ++a) {
-      const double x = std::clamp(p[a] * inv_[a], 0.0, static_cast<double>(size_[a] - 1));
-      linear += stride * static_cast<std::size_t>(x + 0.5);
-      stride *= static_cast<std::size_t>(size_[a]);
-    }
-    return linear;
-  }
+  std::size_t nearestVoxel(const Vec3& p) const { return nearestVoxelIndex(size_, inv_, p); }
 
   // The image at engine point p. O(1).
   double sample(const Vec3& p) const {
-    if (interpolation_ == Interpolation::Nearest) {
-      std::size_t linear = 0, stride = 1;
-      for (int a = 0; a < 3; ++a) {
-        const double x = std::clamp(p[a] * inv_[a], 0.0, static_cast<double>(size_[a] - 1));
-        linear += stride * static_cast<std::size_t>(x + 0.5);
-        stride *= static_cast<std::size_t>(size_[a]);
-      }
-      return data_[linear];
-    }
+    if (interpolation_ == Interpolation::Nearest) return data_[nearestVoxel(p)];
     int i0[3];
     double f[3];
     for (int a = 0; a < 3; ++a) {
