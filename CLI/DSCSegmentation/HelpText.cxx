@@ -28,7 +28,8 @@ const std::vector<HelpSection>& helpSections() {
   static const std::vector<HelpSection> sections = {
       {"Input", {"info", "series-uid", "spacing", "rescale", "window", "percentiles", "probability"}},
       {"Model",
-       {"phases", "alpha", "init", "initial-labels", "sampling", "no-fairing", "max-iterations", "relabel-interval"}},
+       {"phases", "alpha", "blur", "init", "initial-labels", "sampling", "no-fairing", "max-iterations",
+        "relabel-interval"}},
       {"Fibre orientation",
        {"orientation", "orientation-directions", "orientation-scales", "orientation-plane", "matrix-phase",
         "probability-output"}},

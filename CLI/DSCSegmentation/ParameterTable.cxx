@@ -5,6 +5,7 @@
 #include "FemStage.h"
 #include "Version.h"
 #include "dsc/image/IntensityRescale.h"
+#include "dsc/image/SeparableFilter.h"
 #include "dsc/orientation/OrientationMaps.h"
 #include "dsc/segmentation/ParameterRanges.h"
 #include "dsc/segmentation/Segmentation.h"
@@ -134,6 +135,15 @@ std::vector<ParameterSpec> buildTable() {
                                   "): larger values give smoother, simpler interfaces",
                               numberText(defaults.alpha), "A"),
                       ranges::alpha, ranges::alpha.minimum, "0.01"));
+  t.push_back(bounded(flagged("segmentation", K::Double, "blur", "blur", "Scanner blur (mm)",
+                              "The scanner's blur: standard deviation of a Gaussian point-spread function (" +
+                                  rangeText(ranges::blurSigma) + ", at most " +
+                                  numberText(kMaxGaussianScaleVoxels) +
+                                  " voxel lengths; 0 = none). The image is compared with the segmentation "
+                                  "blurred by it, so that a phase thinner than the blur keeps its own mean "
+                                  "(intensity images)",
+                              numberText(defaults.blurSigma), "SIGMA"),
+                      ranges::blurSigma, ranges::blurSigma.minimum, "0.1"));
   t.push_back(bounded(flagged("segmentation", K::Double, "edgeVoxels", "edge-voxels", "Edge length (voxels)",
                               "Initial edge length in voxel lengths (cube root of the voxel volume; " +
                                   rangeText(ranges::edgeVoxels) +

@@ -245,6 +245,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
   }
   o.alpha = a.number("alpha");
   requireInRange(ranges::alpha, o.alpha, "--alpha", "");
+  o.blurSigma = a.number("blur");
+  requireInRange(ranges::blurSigma, o.blurSigma, "--blur", " (0 = none)");
   o.edgeLength = a.number("edgeLength");
   if (a.isSet("edgeLength") && !(o.edgeLength > 0.0 && inRange(ranges::edgeLength, o.edgeLength)))
     throw ParameterError("--edge-length: must be a length in (0, " + numberText(ranges::edgeLength.maximum) + "] mm");
@@ -297,6 +299,8 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     o.phases = static_cast<int>(o.probability.size());
   }
   parseOrientationOptions(a, o);
+  if (o.blurSigma > 0.0 && o.probabilityModel())
+    throw ParameterError("--blur is for the intensity model, not with --probability or --orientation");
   o.initialLabels = a.text("initialLabels");
   if (a.isSet("initialLabels")) {
     if (o.initialLabels.empty()) throw ParameterError("--initial-labels: give a label map");

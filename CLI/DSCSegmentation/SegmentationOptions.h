@@ -27,6 +27,7 @@ struct SegmentationOptions {
 
   // The segmentation (defaults: dsc::SegmentationParameters; the parser sets them all).
   double alpha = SegmentationParameters{}.alpha;            // interface weight, voxel units
+  double blurSigma = SegmentationParameters{}.blurSigma;    // the scanner's blur, mm; 0 = none
   double edgeLength = SegmentationParameters{}.edgeLength;  // mm; 0 = from the image (2 or 3 voxel lengths)
   double edgeVoxels = 0.0;      // --edge-voxels: edge length in voxel lengths (0 = not given)
   int maxIterations = SegmentationParameters{}.maxIterations;

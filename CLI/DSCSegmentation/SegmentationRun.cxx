@@ -52,6 +52,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   auto filter = Filter::New();
   filter->SetNumberOfPhases(static_cast<unsigned>(o.phases));
   filter->SetAlpha(o.alpha);
+  filter->SetBlurSigma(o.blurSigma);
   filter->SetEdgeLength(o.edgeLength);
   filter->SetMaximumNumberOfIterations(static_cast<unsigned>(o.maxIterations));
   filter->SetNumberOfThreads(static_cast<unsigned>(o.threads));

@@ -275,6 +275,9 @@ TEST(CLI, InfoDescribesAPhantomAndWritesNothing) {
 TEST_F(CLIBadInput, SegmentationOptionsOutOfRange) {
   const std::string in = quote(dir.file("x.nrrd")) + " " + quote(output);
   expectError(in + " --alpha -1", "--alpha");
+  expectError(in + " --blur -1", "--blur");
+  expectError(in + " --blur nan", "--blur");
+  expectError(in + " --blur 0.5 --orientation 2", "--blur is for the intensity model");
   expectError(in + " --edge-length 0", "--edge-length");
   expectError(in + " --max-iterations -5", "--max-iterations");
   expectError(in + " --threads -1", "--threads");
@@ -570,6 +573,12 @@ TEST_F(CLIBadInput, ProbabilityMapsWithAGapOrNoMassAreRefused) {
               "--probability-3 given without --probability-2");
   expectError(quote(image) + " " + quote(output) + " --quiet --probability " + quote(z) + "," + quote(z),
               "zero everywhere");
+}
+
+// A blur wider than the library takes, known only with the image's spacing.
+TEST_F(CLIBadInput, ABlurWiderThanSixtyFourVoxelsIsRefused) {
+  const std::string image = smallPhantom();
+  expectError(quote(image) + " " + quote(output) + " --quiet --blur 100", "blur sigma must be at most 64 voxel lengths");
 }
 
 // A header whose direction matrix shears or scales: refused (the mesh would be distorted).

@@ -1,5 +1,6 @@
 // The intensity data term's phase means and energy from voxel runs: the same as from the
-// labels voxel by voxel, with and without excluded voxels, for any thread count.
+// labels voxel by voxel, with and without excluded voxels, for any thread count; and the
+// blur model's energy and compensated image against a direct computation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/GaussianBlur.h"
 #include "dsc/segmentation/DataTerm.h"
 
 namespace dsc {
@@ -108,6 +110,70 @@ TEST(DataTerm, RunsThatDoNotTileTheImageAreRefused) {
   for (VoxelRun& r : skipped.runs) r.column += r.column >= 7 ? 1 : 0;  // no column 7
   EXPECT_THROW(d.updateMeansAndEnergy(skipped), InternalError);
   EXPECT_THROW(d.updateMeansAndEnergy(VoxelLabelling{}), InternalError);
+}
+
+// The blur model: after a mean update the energy is sum (I - G*u)^2 over the model's
+// voxels under the new means, and the field holds I' = I + u - G*u, so that each voxel's
+// cost under its own label is its residual squared.
+TEST(DataTerm, BlurModelEnergyIsTheResidualOfTheBlurredSegmentation) {
+  for (const bool masked : {false, true}) {
+    const Case c = randomCase({12, 9, 14}, 3, masked);
+    const double sigma = 0.8;
+    DataTerm d = DataTerm::intensity(ImageField(c.image), 3, c.excluded, sigma);
+    ASSERT_TRUE(d.needsVoxelLabels());
+    const double energy = d.updateMeansAndEnergy(c.labels);
+    // The means are those of the image as read (I' = I before the first update).
+    DataTerm plain = DataTerm::intensity(ImageField(c.image), 3, c.excluded);
+    plain.updateMeansAndEnergy(c.labels);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(d.means()[k], plain.means()[k], 1e-12);
+    FloatVolume u = c.image;
+    for (std::size_t v = 0; v < u.voxels.size(); ++v)
+      u.voxels[v] = masked && c.excluded[v] ? c.image.voxels[v] : static_cast<float>(d.means()[c.labels.labels[v]]);
+    const FloatVolume blurred = gaussianBlur(u, sigma);
+    double expected = 0.0;
+    for (std::size_t v = 0; v < u.voxels.size(); ++v) {
+      if (masked && c.excluded[v]) continue;
+      const double r = static_cast<double>(c.image.voxels[v]) - blurred.voxels[v];
+      expected += r * r;
+      EXPECT_NEAR(d.voxelCost(c.labels.labels[v], v), r * r, 1e-5) << v;
+    }
+    EXPECT_NEAR(energy, expected, 1e-9 * expected) << "masked " << masked;
+    // The iterations pass the runs beside the labels: the means from the runs, the same.
+    VoxelLabelling both = c.labels;
+    both.runs = c.runs.runs;
+    DataTerm withRuns = DataTerm::intensity(ImageField(c.image), 3, c.excluded, sigma);
+    EXPECT_NEAR(withRuns.updateMeansAndEnergy(both), energy, 1e-9 * energy);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(withRuns.means()[k], d.means()[k], 1e-12);
+  }
+}
+
+// Zero blur is the paper's model: the same means and energy, no voxel labels needed.
+TEST(DataTerm, ZeroBlurIsThePlainModel) {
+  const Case c = randomCase({10, 7, 9}, 2, false);
+  DataTerm zero = DataTerm::intensity(ImageField(c.image), 2, {}, 0.0);
+  DataTerm plain = DataTerm::intensity(ImageField(c.image), 2);
+  EXPECT_FALSE(zero.needsVoxelLabels());
+  EXPECT_EQ(zero.updateMeansAndEnergy(c.runs), plain.updateMeansAndEnergy(c.runs));
+  EXPECT_EQ(zero.means(), plain.means());
+  EXPECT_THROW(DataTerm::intensity(ImageField(c.image), 2, {}, -1.0), ParameterError);
+}
+
+TEST(DataTerm, BlurModelIsTheSameForAnyThreadCount) {
+  const Case c = randomCase({40, 33, 50}, 4, true);
+  std::vector<double> means[2];
+  double energy[2] = {0, 0};
+  int i = 0;
+  for (const int threads : {1, 3}) {
+    withThreads(threads, [&] {
+      DataTerm d = DataTerm::intensity(ImageField(c.image), 4, c.excluded, 1.2);
+      d.updateMeansAndEnergy(c.labels);
+      energy[i] = d.updateMeansAndEnergy(c.labels);  // the second on I'
+      means[i] = d.means();
+    });
+    ++i;
+  }
+  EXPECT_EQ(energy[0], energy[1]);
+  EXPECT_EQ(means[0], means[1]);
 }
 
 }  // namespace

@@ -282,10 +282,12 @@ TEST(ITKFilter, DefaultsAndChecksAreTheLibrarys) {
   EXPECT_EQ(filter->GetNumberOfPhases(), static_cast<unsigned>(defaults.phases));
   EXPECT_EQ(filter->GetMaximumNumberOfIterations(), static_cast<unsigned>(defaults.maxIterations));
   EXPECT_EQ(filter->GetInterfaceFairing(), defaults.interfaceFairing);
+  EXPECT_EQ(filter->GetBlurSigma(), defaults.blurSigma);
   filter->SetInput(toItk(rotatedPhantom().image));
   for (const auto& [set, fragment] : std::vector<std::pair<std::function<void()>, std::string>>{
            {[&] { filter->SetAlpha(-1.0); }, "alpha"},
-           {[&] { filter->SetAlpha(0.1); filter->SetNumberOfPhases(1); }, "phases"},
+           {[&] { filter->SetAlpha(0.1); filter->SetBlurSigma(-0.5); }, "blur sigma"},
+           {[&] { filter->SetBlurSigma(0.0); filter->SetNumberOfPhases(1); }, "phases"},
            {[&] { filter->SetNumberOfPhases(3); filter->SetMemoryLimit(-5.0); }, "memory limit"}}) {
     set();
     const std::string error = updateError(*filter);

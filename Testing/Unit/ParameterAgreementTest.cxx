@@ -31,6 +31,7 @@ std::vector<Ranged> rangedParameters() {
   namespace r = dsc::ranges;
   return {{"phases", &r::phases, static_cast<double>(kDefaults.phases)},
           {"alpha", &r::alpha, kDefaults.alpha},
+          {"blur", &r::blurSigma, kDefaults.blurSigma},
           {"edge-voxels", &r::edgeVoxels, kDefaults.edgeLength},
           {"max-iterations", &r::maxIterations, static_cast<double>(kDefaults.maxIterations)},
           {"relabel-interval", &r::relabelInterval, static_cast<double>(kDefaults.relabelInterval)},
@@ -74,6 +75,7 @@ TEST(ParameterAgreement, CommandLineDefaultsAreTheLibrarys) {
   const dsc::cli::SegmentationOptions o = dsc::cli::parseSegmentationOptions(3, argv).options;
   EXPECT_EQ(o.phases, kDefaults.phases);
   EXPECT_EQ(o.alpha, kDefaults.alpha);
+  EXPECT_EQ(o.blurSigma, kDefaults.blurSigma);
   EXPECT_EQ(o.edgeLength, kDefaults.edgeLength);
   EXPECT_EQ(o.maxIterations, kDefaults.maxIterations);
   EXPECT_EQ(o.relabelInterval, kDefaults.relabelInterval);
@@ -117,6 +119,9 @@ TEST(ParameterAgreement, LibraryRefusesOutsideTheRanges) {
   p.alpha = dsc::ranges::alpha.maximum * 1.5;
   refused(p, dsc::ranges::alpha);
   p = {};
+  p.blurSigma = -0.5;
+  refused(p, dsc::ranges::blurSigma);
+  p = {};
   p.edgeLength = -1;
   refused(p, dsc::ranges::edgeLength);
   p = {};
@@ -155,6 +160,7 @@ TEST(ParameterAgreement, ItkFilterStartsFromTheLibrarysDefaults) {
   auto f = Filter::New();
   EXPECT_EQ(static_cast<int>(f->GetNumberOfPhases()), kDefaults.phases);
   EXPECT_EQ(f->GetAlpha(), kDefaults.alpha);
+  EXPECT_EQ(f->GetBlurSigma(), kDefaults.blurSigma);
   EXPECT_EQ(f->GetEdgeLength(), kDefaults.edgeLength);
   EXPECT_EQ(static_cast<int>(f->GetMaximumNumberOfIterations()), kDefaults.maxIterations);
   EXPECT_EQ(static_cast<int>(f->GetRelabelInterval()), kDefaults.relabelInterval);

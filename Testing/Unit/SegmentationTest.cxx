@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "PaddedCtPhantom.h"
 #include "dsc/Error.h"
+#include "dsc/image/GaussianBlur.h"
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/image/PaddingMask.h"
 #include "dsc/mesh/Lattice.h"
@@ -349,6 +351,65 @@ TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
   const double correct = correctFraction(r.voxels.labels, ph.labels);
   EXPECT_TRUE(correct >= 0.9 || !r.stats.warnings.empty()) << correct;
   EXPECT_TRUE(validateComplex(r.complex).ok());
+}
+
+// The scanner's blur in the model: a bright slab two voxels thick, dimmed by a blur of
+// 0.7 voxel, comes out at its own intensity when the run knows the blur, and at the
+// dimmed one without; both keep its thickness, and the meshes stay valid.
+TEST(Segmentation, TheBlurModelGivesAThinBlurredSlabItsOwnMean) {
+  FloatVolume image;
+  image.geometry.size = {32, 32, 32};
+  image.voxels.assign(32 * 32 * 32, 0.3f);
+  for (std::size_t v = 0; v < image.voxels.size(); ++v) {
+    const std::size_t k = v / (32 * 32);
+    if (k == 14 || k == 15) image.voxels[v] = 0.8f;
+  }
+  image = gaussianBlur(image, 0.7);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  for (float& x : image.voxels) x += noise(rng);
+  SegmentationParameters sp;
+  sp.phases = 2;
+  auto slabVoxels = [](const SegmentationResult& r) {
+    long n = 0;
+    for (const std::uint8_t l : r.voxels.labels) n += l == 1;
+    return static_cast<double>(n) / (32 * 32);  // in voxel layers
+  };
+  const SegmentationResult plain = segmentIntensity(image, sp);
+  sp.blurSigma = 0.7;
+  const SegmentationResult blurred = segmentIntensity(image, sp);
+  EXPECT_NEAR(blurred.means[1], 0.8, 0.03);
+  EXPECT_NEAR(blurred.means[0], 0.3, 0.02);
+  EXPECT_LT(plain.means[1], 0.72);  // the blur's dimming, which the model then takes for the phase
+  EXPECT_NEAR(slabVoxels(blurred), 2.0, 0.2);
+  EXPECT_NEAR(slabVoxels(plain), 2.0, 0.2);
+  EXPECT_TRUE(validateComplex(blurred.complex).ok());
+  EXPECT_TRUE(validateComplex(plain.complex).ok());
+}
+
+// A blur the model cannot take: negative, or wider than 64 voxel lengths (a blur of that
+// width at every iteration), and with probability maps.
+TEST(Segmentation, AnAbsurdBlurIsRefused) {
+  FloatVolume v;
+  v.geometry.size = {8, 8, 8};
+  v.geometry.spacing = {0.5, 0.5, 0.5};
+  v.voxels.assign(512, 0.0f);
+  for (std::size_t i = 0; i < 256; ++i) v.voxels[i] = 1.0f;
+  SegmentationParameters sp;
+  sp.phases = 2;
+  sp.blurSigma = -0.1;
+  EXPECT_THROW(segmentIntensity(v, sp), ParameterError);
+  sp.blurSigma = 33.0;  // 66 voxel lengths
+  try {
+    segmentIntensity(v, sp);
+    ADD_FAILURE() << "accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 64 voxel lengths (32 mm"), std::string::npos) << e.what();
+  }
+  sp.blurSigma = 0.5;
+  FloatVolume other = v;
+  for (float& x : other.voxels) x = 1.0f - x;
+  EXPECT_THROW(segmentProbabilities({v, other}, sp), ParameterError);
 }
 
 // The sub-voxel figure in small: on a partial-volume phantom under strong noise the

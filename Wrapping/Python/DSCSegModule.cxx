@@ -167,7 +167,8 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
                  const py::object& rescale, const std::optional<std::array<double, 2>>& window,
                  const std::array<double, 2>& percentiles, const std::string& init, bool fairing,
                  const std::string& sampling, int threads, double memoryLimitMB,
-                 const std::optional<py::function>& progress, const std::optional<py::array>& initialLabels) {
+                 const std::optional<py::function>& progress, const std::optional<py::array>& initialLabels,
+                 double blurSigma) {
   const dsc::ImageGeometry g = geometryOf(spacing, origin, direction);
   // An array: intensities. A list or tuple of arrays: one probability map per phase.
   const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
@@ -190,6 +191,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
   dsc::SegmentationParameters p;
   p.phases = phases;
   p.alpha = alpha;
+  p.blurSigma = blurSigma;
   p.edgeLength = edgeLength;
   p.maxIterations = maxIterations;
   p.interfaceFairing = fairing;
@@ -418,7 +420,9 @@ PYBIND11_MODULE(dscseg, m) {
       "too (KeyboardInterrupt); initial_labels = an integer array of the image's shape\n"
       "to start from instead of init's thresholds, labels 0..N-1 (or 1..N) each on some\n"
       "voxel (a previous segmentation; phases left at 3 or 0 takes N; the result's labels\n"
-      "are ordered by their means). Raises ValueError on bad input.";
+      "are ordered by their means); blur = the scanner's blur, the standard deviation in mm\n"
+      "of a Gaussian point-spread function that the image is compared with the segmentation\n"
+      "blurred by (0 = none; intensities only). Raises ValueError on bad input.";
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
@@ -429,7 +433,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("init") = dsc::initialisationName(d.initialisation),
         py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = dsc::samplingName(d.sampling), py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
-        py::arg("initial_labels") = py::none(), segmentDoc.c_str());
+        py::arg("initial_labels") = py::none(), py::arg("blur") = d.blurSigma, segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
         py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0,
@@ -472,6 +476,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::dict out;
         out["phases"] = kDefaults.phases;
         out["alpha"] = kDefaults.alpha;
+        out["blur"] = kDefaults.blurSigma;
         out["edge_length"] = kDefaults.edgeLength;
         out["max_iterations"] = kDefaults.maxIterations;
         out["threads"] = kDefaults.threads;
@@ -486,6 +491,7 @@ PYBIND11_MODULE(dscseg, m) {
         py::dict out;
         out["phases"] = rangeDict(dsc::ranges::phases);
         out["alpha"] = rangeDict(dsc::ranges::alpha);
+        out["blur"] = rangeDict(dsc::ranges::blurSigma);
         out["edge_length"] = rangeDict(dsc::ranges::edgeLength);
         out["max_iterations"] = rangeDict(dsc::ranges::maxIterations);
         out["threads"] = rangeDict(dsc::ranges::threads);

@@ -119,6 +119,7 @@ def main():
     check_measurements_and_exports(out, box)
     check_probability_maps(truth, spacing)
     check_initial_labels(image, truth, spacing)
+    check_blur()
     check_orientation_maps()
     check_progress_and_interrupt(image, spacing)
     check_defaults_agree_with_the_command_line()
@@ -273,6 +274,36 @@ def check_progress_and_interrupt(image, spacing):
         timer.cancel()
 
 
+def check_blur():
+    """A bright slab two voxels thick, blurred by 0.7 voxel: its own mean with blur=0.7."""
+    image = np.full((32, 32, 32), 0.3, np.float32)
+    image[14:16] = 0.8
+    radius = 3
+    kernel = np.exp(-0.5 * (np.arange(-radius, radius + 1) / 0.7) ** 2)
+    kernel /= kernel.sum()
+    for axis in range(3):  # the library's blur: edge voxels replicated
+        padded = np.pad(image, [(radius, radius) if a == axis else (0, 0) for a in range(3)], mode="edge")
+        image = np.apply_along_axis(lambda v: np.convolve(v, kernel, "valid"), axis, padded).astype(np.float32)
+    image += np.random.default_rng(3).normal(0.0, 0.05, image.shape).astype(np.float32)
+    image = np.clip(image, 0.0, 1.0)  # taken as it is (rescale=False), so the means are in its units
+    blurred = dscseg.segment(image, phases=2, blur=0.7, rescale=False)
+    plain = dscseg.segment(image, phases=2, rescale=False)
+    assert abs(blurred["means"][1] - 0.8) < 0.03, blurred["means"]
+    assert plain["means"][1] < 0.72, plain["means"]
+    assert abs(int(np.sum(blurred["labelmap"] == 1)) / 32**2 - 2.0) < 0.2
+    for kwargs in [{"blur": -1.0}, {"blur": float("nan")}, {"blur": 100.0}]:
+        try:
+            dscseg.segment(image, phases=2, rescale=False, **kwargs)
+            raise AssertionError(f"blur {kwargs} must be refused")
+        except ValueError:
+            pass
+    try:
+        dscseg.segment([image, 1.0 - image], blur=0.7)
+        raise AssertionError("a blur with probability maps must be refused")
+    except ValueError:
+        pass
+
+
 def check_defaults_agree_with_the_command_line():
     """The Python signature, dscseg.defaults(), the CLI and its Slicer XML: one set of defaults."""
     signature = dscseg.segment.__doc__.splitlines()[0]
@@ -292,7 +323,7 @@ def check_defaults_agree_with_the_command_line():
     assert xml.findtext("version") == dscseg.__version__, xml.findtext("version")
     flags = {e.findtext("longflag"): e for e in xml.iter() if e.findtext("longflag")}
     ranges = dscseg.ranges()
-    for py_name, flag in [("phases", "phases"), ("alpha", "alpha"), ("max_iterations", "max_iterations"),
+    for py_name, flag in [("phases", "phases"), ("alpha", "alpha"), ("blur", "blur"), ("max_iterations", "max_iterations"),
                           ("threads", "threads"), ("memory_limit_mb", "memory_limit")]:
         e = flags[flag]
         assert float(e.findtext("default")) == float(defaults[py_name]), (flag, e.findtext("default"))

@@ -76,6 +76,10 @@ class DSCSegmentationImageFilter : public ProcessObject {
   // Weight of the interface area in voxel units (see the README on alpha).
   itkSetMacro(Alpha, double);
   itkGetConstMacro(Alpha, double);
+  // The scanner's blur, mm: the standard deviation of a Gaussian point-spread function
+  // the data term applies to the segmentation (0 = none; intensity input only).
+  itkSetMacro(BlurSigma, double);
+  itkGetConstMacro(BlurSigma, double);
   // Initial lattice edge in mm; 0 = from the image (dsc::defaultEdgeLength: 2 or 3
   // voxel lengths).
   itkSetMacro(EdgeLength, double);
@@ -145,6 +149,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   inline static const ::dsc::SegmentationParameters kDefaults{};
   unsigned m_NumberOfPhases = static_cast<unsigned>(kDefaults.phases);
   double m_Alpha = kDefaults.alpha;
+  double m_BlurSigma = kDefaults.blurSigma;
   double m_EdgeLength = kDefaults.edgeLength;
   unsigned m_MaximumNumberOfIterations = static_cast<unsigned>(kDefaults.maxIterations);
   unsigned m_NumberOfThreads = static_cast<unsigned>(kDefaults.threads);

@@ -61,6 +61,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   ::dsc::SegmentationParameters p;
   p.phases = static_cast<int>(m_NumberOfPhases);
   p.alpha = m_Alpha;
+  p.blurSigma = m_BlurSigma;
   p.edgeLength = m_EdgeLength;
   p.maxIterations = static_cast<int>(m_MaximumNumberOfIterations);
   p.threads = static_cast<int>(m_NumberOfThreads);
@@ -191,6 +192,7 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
   Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfPhases: " << m_NumberOfPhases << "\n"
      << indent << "Alpha: " << m_Alpha << "\n"
+     << indent << "BlurSigma: " << m_BlurSigma << "\n"
      << indent << "EdgeLength: " << m_EdgeLength << "\n"
      << indent << "MaximumNumberOfIterations: " << m_MaximumNumberOfIterations << "\n"
      << indent << "NumberOfThreads: " << m_NumberOfThreads << " (0 = all cores)\n"

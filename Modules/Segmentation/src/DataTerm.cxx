@@ -1,20 +1,32 @@
 #include "dsc/segmentation/DataTerm.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/SeparableFilter.h"
 
 namespace dsc {
 
-DataTerm DataTerm::intensity(ImageField image, int phases, std::vector<std::uint8_t> excluded) {
+DataTerm DataTerm::intensity(ImageField image, int phases, std::vector<std::uint8_t> excluded,
+                             double blurSigma) {
   if (phases < 2 || phases > 255) throw ParameterError("phases must be in 2..255");
+  if (!(std::isfinite(blurSigma) && blurSigma >= 0.0)) throw ParameterError("blur sigma must be >= 0");
   DataTerm d;
   d.phases_ = phases;
   d.image_ = std::move(image);
   d.excluded_ = std::move(excluded);
   if (!d.excluded_.empty() && d.excluded_.size() != d.image_.voxels().size())
     throw InternalError("DataTerm: one exclusion flag per voxel expected");
+  d.blurSigma_ = blurSigma;
+  if (blurSigma > 0.0) {
+    d.original_ = d.image_.voxels();
+    for (int a = 0; a < 3; ++a) {  // as gaussianBlur: an axis of a practically zero width stays
+      const double sigmaVoxels = blurSigma / d.image_.spacing()[a];
+      if (sigmaVoxels >= 1e-3) d.blurTaps_[a] = gaussianKernel(sigmaVoxels);
+    }
+  }
   d.means_.resize(phases);
   for (int k = 0; k < phases; ++k) d.means_[k] = static_cast<double>(k) / (phases - 1);
   return d;
@@ -127,9 +139,12 @@ void sumRuns(const ImageField& image, const std::vector<std::uint8_t>& excluded,
 
 double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
   if (!isProbability() && !labelling.runs.empty()) {
+    // With a blur the image changes at every update, and the energy is the blur model's.
+    const bool blur = blurSigma_ > 0.0;
     std::vector<double> squares;
-    sumRuns(image_, excluded_, labelling.runs, runSums_, runExcluded_, sumSquaresKnown_ ? nullptr : &squares);
-    if (!sumSquaresKnown_) {
+    sumRuns(image_, excluded_, labelling.runs, runSums_, runExcluded_,
+            sumSquaresKnown_ || blur ? nullptr : &squares);
+    if (!sumSquaresKnown_ && !blur) {
       sumSquares_ = 0.0;
       for (const double c : squares) sumSquares_ += c;
       sumSquaresKnown_ = true;
@@ -148,6 +163,10 @@ double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
       if (count[k] > 0) means_[k] = s1[k] / count[k];
       energy += count[k] * means_[k] * means_[k] - 2.0 * means_[k] * s1[k];
     }
+    if (blur) {
+      if (labelling.labels.empty()) throw InternalError("updateMeansAndEnergy: the blur needs the voxel labels");
+      return compensateBlur(labelling.labels);
+    }
     return std::max(energy, 0.0);
   }
   const std::size_t n = labelling.labels.size();
@@ -163,9 +182,42 @@ double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
     }
     for (int k = 0; k < phases_; ++k)
       if (count[k] > 0) means_[k] = sum[k] / count[k];
+    if (blurSigma_ > 0.0) return compensateBlur(labelling.labels);
   }
   double energy = 0.0;
   for (std::size_t v = 0; v < n; ++v) energy += voxelCost(labelling.labels[v], v);
+  return energy;
+}
+
+double DataTerm::compensateBlur(const std::vector<std::uint8_t>& labels) {
+  const std::size_t n = original_.size();
+  if (labels.size() != n) throw InternalError("compensateBlur: one label per voxel expected");
+  const bool masked = !excluded_.empty();
+  // u: each voxel its phase's mean; an excluded voxel its own value, so that the padding
+  // outside a CT's circle neither blurs into the model nor leaves a residual.
+  segmentation_.resize(n);
+  constexpr std::size_t kGrain = std::size_t{1} << 16;
+  parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+      segmentation_[v] = masked && excluded_[v] ? original_[v] : static_cast<float>(means_[labels[v]]);
+  });
+  convolveSeparable(segmentation_, blurred_, blurScratch_, image_.size(), blurTaps_);
+  // I' = I + u - G*u, and sum (I - G*u)^2 over the model's voxels, summed per chunk of
+  // fixed size in chunk order: the same double for any thread count.
+  std::vector<double> partial(chunkCount(n, kGrain), 0.0);
+  std::vector<float>& image = image_.data_;
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    double e = 0.0;
+    for (std::size_t v = begin; v < end; ++v) {
+      if (masked && excluded_[v]) continue;
+      const double residual = static_cast<double>(original_[v]) - blurred_[v];
+      e += residual * residual;
+      image[v] = static_cast<float>(residual + segmentation_[v]);
+    }
+    partial[chunk] = e;
+  });
+  double energy = 0.0;
+  for (const double e : partial) energy += e;
   return energy;
 }
 

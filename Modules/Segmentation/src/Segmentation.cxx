@@ -14,6 +14,7 @@
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/MixtureThresholds.h"
 #include "dsc/image/OtsuThresholds.h"
+#include "dsc/image/SeparableFilter.h"
 #include "dsc/image/ThresholdClasses.h"
 #include "dsc/segmentation/InitialComplex.h"
 #include "dsc/segmentation/MemoryBudget.h"
@@ -44,6 +45,7 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   if (p.phases != kAutoPhases) require(ranges::phases, p.phases, " (or automatic for intensities)");
   if (p.phases == kAutoPhases) require(ranges::autoMaxPhases, p.autoMaxPhases, "");
   require(ranges::alpha, p.alpha, "");
+  require(ranges::blurSigma, p.blurSigma, " (0 = none)");
   require(ranges::edgeLength, p.edgeLength, " (0 = from the image)");
   require(ranges::maxIterations, p.maxIterations, "");
   require(ranges::relabelInterval, p.relabelInterval, " (0 = never)");
@@ -61,6 +63,12 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   const double largest = std::max({g.spacing[0], g.spacing[1], g.spacing[2]});
   if (!(smallest >= 1e-6 && largest <= 1e6))
     throw InputError("voxel spacing must lie in [1e-6, 1e6] mm along every axis");
+  if (p.blurSigma > kMaxGaussianScaleVoxels * smallest) {  // a blur per iteration of that width
+    std::ostringstream msg;
+    msg << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths (" << kMaxGaussianScaleVoxels * smallest
+        << " mm for this image), got " << p.blurSigma;
+    throw ParameterError(msg.str());
+  }
   // The mesh is built in physical coordinates: an origin so far out that a voxel is
   // below its rounding error would leave no orientation to compute.
   for (int a = 0; a < 3; ++a)
@@ -172,7 +180,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   int calm = 0;  // iterations in a row below stopDisplacement
   const double freeze = p.freezeDisplacement * s0;
   auto t0 = Clock::now();
-  labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
+  labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.needsVoxelLabels());
   double eExt = data.updateMeansAndEnergy(r.voxels);
   r.stats.secondsLabelling += since(t0);
 
@@ -304,7 +312,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
 
     // Labels and means for the next iteration, and the energy.
     t0 = Clock::now();
-    labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.isProbability());
+    labelVoxels(c, vg, r.voxels, /*fillVoxels=*/data.needsVoxelLabels());
     eExt = data.updateMeansAndEnergy(r.voxels);
     r.stats.secondsLabelling += since(t0);
 
@@ -493,7 +501,8 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
                                              std::vector<std::uint8_t> start = {}) {
   const auto started = Clock::now();
   // The memory this run may reach, fixed now, before the smoothed copies are made.
-  const MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
+  MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
+  if (given.blurSigma > 0.0) budget.addBlurModel();
   budget.require(MemoryStage::Start, 0.0, 0.0, "the smoothed start");
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
@@ -554,7 +563,8 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters q = p;
   if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
 
-  DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded));
+  DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded),
+                                      p.blurSigma);
   Complex initial;
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
@@ -620,6 +630,8 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
                                                  const ProgressCallback& progress) {
   const auto started = Clock::now();
   if (maps.size() < 2) throw ParameterError("the probability model needs at least 2 maps");
+  if (p.blurSigma > 0.0)
+    throw ParameterError("the blur model applies to intensity images, not to probability maps (blur sigma 0)");
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
   validateParameters(q, maps[0].geometry);

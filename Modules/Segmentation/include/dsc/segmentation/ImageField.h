@@ -87,6 +87,7 @@ class ImageField {
   }
 
  private:
+  friend class DataTerm;  // the blur model rewrites its image's values (DataTerm.h)
   std::array<int, 3> size_{0, 0, 0};
   std::array<double, 3> spacing_{1, 1, 1};
   std::array<double, 3> inv_{1, 1, 1};

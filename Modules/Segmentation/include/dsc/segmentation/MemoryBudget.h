@@ -39,6 +39,13 @@ struct MemoryBudget {
   // (4 bytes per map and voxel) in place of the intensity model's image and start.
   static MemoryBudget forProbabilityRun(double limitMB, std::uint64_t voxels, int maps);
 
+  // The blur model (SegmentationParameters::blurSigma) holds the image as read beside
+  // the one it rewrites, from the initial mesh on (4 bytes per voxel), and at each mean
+  // update the segmentation's image, its blurred copy and the blur's scratch (12 more).
+  void addBlurModel() {
+    initialMesh.bytesPerVoxel += 4.0;
+    iterations.bytesPerVoxel += 16.0;
+  }
   const MemoryStageCost& cost(MemoryStage stage) const;
   double peakBytes(MemoryStage stage, double tetrahedra) const {
     const MemoryStageCost& k = cost(stage);

@@ -14,6 +14,8 @@ namespace ranges {
 
 inline constexpr ParameterRange phases{"phases", 2, 255, true, ""};
 inline constexpr ParameterRange alpha{"alpha", 0, 1000, false, ""};
+// mm; also at most kMaxGaussianScaleVoxels voxel lengths of the image (validated with it).
+inline constexpr ParameterRange blurSigma{"blur sigma", 0, 1e6, false, "mm"};
 // mm; 0 = from the image (SegmentationParameters::edgeLength).
 inline constexpr ParameterRange edgeLength{"edge length", 0, 1e6, false, "mm"};
 // The command line's alternative in voxel lengths; 0 = from the image.

@@ -75,6 +75,12 @@ struct SegmentationParameters {
   int phases = 3;
   int autoMaxPhases = 6;
   double alpha = 0.1;            // weight of the interface area, in voxel units (see README)
+  // The scanner's blur (intensity model): the standard deviation, in mm, of a Gaussian
+  // point-spread function. Above 0 the image is compared with the segmentation blurred
+  // by it (DataTerm.h), so that a phase thinner than the blur keeps its own mean and is
+  // not taken in by a neighbour for looking dimmer; at most kMaxGaussianScaleVoxels
+  // voxel lengths of the smallest spacing. 0: the paper's model.
+  double blurSigma = 0.0;
   // Initial edge near interfaces, mm. 0: from the image (intensity model): 2 voxel
   // lengths for a sharp image (mixedness below kSharpMixedness) where an equilateral
   // triangle of that edge averages enough voxels to tell the two closest phases apart at
