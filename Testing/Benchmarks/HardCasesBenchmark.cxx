@@ -78,9 +78,10 @@ const char* startName(Start s) {
   return "";
 }
 
-// The electrode segmented from `start` for a blur, an alpha and an edge (0: the default).
-// "start %": the initial mesh's right voxels (for Staged: the first stage's result's).
-void ceilingRow(int size, Start from, double blur, double alpha, double edge) {
+// The electrode segmented from `start` for a blur, an alpha, an edge (0: the default) and
+// the blur the model is told of (SegmentationParameters::blurSigma). "start %": the
+// initial mesh's right voxels (for Staged: the first stage's result's).
+void ceilingRow(int size, Start from, double blur, double alpha, double edge, double modelBlur = 0.0) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Electrode;
   pp.size = {size, size, size};
@@ -91,6 +92,7 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge) {
   sp.phases = 3;
   sp.alpha = alpha;
   sp.edgeLength = edge;
+  sp.blurSigma = modelBlur;
   SegmentationParameters none = sp;  // the initial mesh as it is
   none.maxIterations = 0;
   none.interfaceFairing = false;
@@ -115,16 +117,20 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge) {
   const auto t0 = Clock::now();
   const SegmentationResult r = run(sp);
   const double seconds = firstStage + std::chrono::duration<double>(Clock::now() - t0).count();
-  std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n", startName(from), blur, alpha,
-              r.stats.edgeLength, start, percentCorrect(r.voxels.labels, ph.labels),
+  std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n", startName(from), blur,
+              modelBlur, alpha, r.stats.edgeLength, start, percentCorrect(r.voxels.labels, ph.labels),
               fractions(ph.labels.voxels, 3).c_str(), fractions(r.voxels.labels, 3).c_str(), r.stats.iterations,
               r.stats.converged ? "" : " (cap)", seconds, validateComplex(r.complex).ok() ? "" : " INVALID");
   std::fflush(stdout);
 }
 
+void ceilingHeader() {
+  std::printf("| start | blur | model's blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | "
+              "DSCSeg fractions %% | iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
+}
+
 int ceilingTable(int size) {
-  std::printf("| start | blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | DSCSeg fractions %% | "
-              "iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
+  ceilingHeader();
   ceilingRow(size, Start::Truth, 0.4, 0.1, 0.0);
   ceilingRow(size, Start::Truth, 0.4, 0.1, 1.5);
   ceilingRow(size, Start::Truth, 0.4, 0.03, 1.5);
@@ -140,6 +146,17 @@ int ceilingTable(int size) {
   return 0;
 }
 
+// The same electrode with the model told of its blur (0.4 voxel).
+int blurTable(int size) {
+  ceilingHeader();
+  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.0, 0.4);
+  ceilingRow(size, Start::Thresholds, 0.4, 0.1, 0.0, 0.4);
+  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.5, 0.4);
+  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.0, 0.4);
+  ceilingRow(size, Start::Staged, 0.4, 0.03, 1.0, 0.4);
+  return 0;
+}
+
 }  // namespace
 
 int hardCasesBenchmark(int argc, char** argv) {
@@ -150,6 +167,7 @@ int hardCasesBenchmark(int argc, char** argv) {
     return 2;
   }
   if (cases == "ceiling") return ceilingTable(size ? size : 128);
+  if (cases == "blur") return blurTable(size ? size : 128);
   std::printf("| case | DSCSeg %% | Otsu %% | Gauss+Otsu %% | CurvDiff+Otsu %% | Potts ICM best %% (beta) | "
               "true fractions %% | DSCSeg fractions %% | DSCSeg means | warnings | iterations | DSCSeg s |\n"
               "|---|---:|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");

@@ -1,4 +1,4 @@
-// DSCSegmentationBenchmark hard [cases] [size], or hard ceiling [size]
+// DSCSegmentationBenchmark hard [cases] [size], hard ceiling [size] or hard blur [size]
 //   cases  comma-separated: electrode, five (default both)
 //          electrode  the electrode phantom (ElectrodePhantom.h), blur 0.4 voxel, noise
 //                     variance 0.03, at size^3 (default 128)
@@ -15,6 +15,9 @@
 // and 0.03 (1.5 and 1 mm); from DSCSeg's own start at alpha 0.03 (1.5 and 1 mm); and in
 // two stages, 1.5 mm and then 1 mm from the first stage's labels. Prints the initial
 // mesh's share of right voxels (for the stages, the first stage's result's) and the run's.
+// blur: the same with the model told of the 0.4-voxel blur (SegmentationParameters::
+// blurSigma): from the truth at alpha 0.03, 1 mm; from DSCSeg's own start at the defaults
+// and at alpha 0.03 (1.5 and 1 mm); and in two stages to 1 mm.
 #pragma once
 
 namespace dsc::bench {
