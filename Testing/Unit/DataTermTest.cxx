@@ -80,21 +80,28 @@ TEST(DataTerm, EmptyRunsCountForNothing) {
   EXPECT_EQ(a.means(), b.means());
 }
 
-TEST(DataTerm, RunSumsAreTheSameForAnyThreadCount) {
+// The run sums, and the blur model's energy and rewritten image, are the same for any
+// thread count.
+TEST(DataTerm, MeansAndEnergyAreTheSameForAnyThreadCount) {
   const Case c = randomCase({40, 33, 50}, 4, true);
-  std::vector<double> means[2];
-  double energy[2] = {0, 0};
-  int i = 0;
-  for (const int threads : {1, 3}) {
-    withThreads(threads, [&] {
-      DataTerm d = DataTerm::intensity(ImageField(c.image), 4, c.excluded);
-      energy[i] = d.updateMeansAndEnergy(c.runs);
-      means[i] = d.means();
-    });
-    ++i;
+  VoxelLabelling both = c.labels;
+  both.runs = c.runs.runs;
+  for (const double blur : {0.0, 1.2}) {
+    std::vector<double> means[2];
+    double energy[2] = {0, 0};
+    int i = 0;
+    for (const int threads : {1, 3}) {
+      withThreads(threads, [&] {
+        DataTerm d = DataTerm::intensity(ImageField(c.image), 4, c.excluded, blur);
+        d.updateMeansAndEnergy(both);
+        energy[i] = d.updateMeansAndEnergy(both);  // with a blur, the second works on I'
+        means[i] = d.means();
+      });
+      ++i;
+    }
+    EXPECT_EQ(energy[0], energy[1]) << "blur " << blur;
+    EXPECT_EQ(means[0], means[1]) << "blur " << blur;
   }
-  EXPECT_EQ(energy[0], energy[1]);
-  EXPECT_EQ(means[0], means[1]);
 }
 
 TEST(DataTerm, RunsThatDoNotTileTheImageAreRefused) {
@@ -156,24 +163,6 @@ TEST(DataTerm, ZeroBlurIsThePlainModel) {
   EXPECT_EQ(zero.updateMeansAndEnergy(c.runs), plain.updateMeansAndEnergy(c.runs));
   EXPECT_EQ(zero.means(), plain.means());
   EXPECT_THROW(DataTerm::intensity(ImageField(c.image), 2, {}, -1.0), ParameterError);
-}
-
-TEST(DataTerm, BlurModelIsTheSameForAnyThreadCount) {
-  const Case c = randomCase({40, 33, 50}, 4, true);
-  std::vector<double> means[2];
-  double energy[2] = {0, 0};
-  int i = 0;
-  for (const int threads : {1, 3}) {
-    withThreads(threads, [&] {
-      DataTerm d = DataTerm::intensity(ImageField(c.image), 4, c.excluded, 1.2);
-      d.updateMeansAndEnergy(c.labels);
-      energy[i] = d.updateMeansAndEnergy(c.labels);  // the second on I'
-      means[i] = d.means();
-    });
-    ++i;
-  }
-  EXPECT_EQ(energy[0], energy[1]);
-  EXPECT_EQ(means[0], means[1]);
 }
 
 }  // namespace
