@@ -199,6 +199,23 @@ TEST_F(CLIStats, SayWhatTheImageMadeOfTheDefaults) {
   EXPECT_NE(forced.find("\"sampling\": \"linear\", \"edge_length_mm\": 3}"), std::string::npos) << forced;
 }
 
+// --blur reaches the model: the stats name it, and the phases' means move (the model
+// compares the image with the blurred segmentation).
+TEST_F(CLIStats, BlurReachesTheModelAndTheStats) {
+  const std::string plain = statsOf("");
+  const std::string blurred = statsOf("--blur 0.8");
+  EXPECT_NE(plain.find("\"blur_mm\": 0,"), std::string::npos) << plain;
+  EXPECT_NE(blurred.find("\"blur_mm\": 0.8,"), std::string::npos) << blurred;
+  const auto means = [](const std::string& text) {
+    std::string all;
+    for (std::size_t at = text.find("\"mean\": "); at != std::string::npos; at = text.find("\"mean\": ", at + 1))
+      all += text.substr(at, text.find(',', at) - at) + " ";
+    return all;
+  };
+  EXPECT_FALSE(means(plain).empty()) << plain;
+  EXPECT_NE(means(plain), means(blurred));
+}
+
 TEST(CLISegmentation, UnwritableMeasurementsFailBeforeAnyWork) {
   dsc::test::TempDir dir;
   const std::string image = dir.file("phantom.nrrd");

@@ -65,8 +65,8 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
     throw InputError("voxel spacing must lie in [1e-6, 1e6] mm along every axis");
   if (p.blurSigma > kMaxGaussianScaleVoxels * smallest) {  // a blur per iteration of that width
     std::ostringstream msg;
-    msg << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths (" << kMaxGaussianScaleVoxels * smallest
-        << " mm for this image), got " << p.blurSigma;
+    msg << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths ("
+        << kMaxGaussianScaleVoxels * smallest << " mm for this image), got " << p.blurSigma;
     throw ParameterError(msg.str());
   }
   // The mesh is built in physical coordinates: an origin so far out that a voxel is
