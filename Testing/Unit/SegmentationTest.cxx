@@ -583,6 +583,12 @@ TEST(Segmentation, IdenticalForAnyThreadCount) {
     sp.threads = threads;
     expectIdentical(one, segmentIntensity(ph.image, sp), std::to_string(threads) + " threads, intensities");
   }
+  SegmentationParameters blurred = sp;  // the blur model's rewritten image too
+  blurred.blurSigma = 0.6;
+  blurred.threads = 1;
+  const SegmentationResult blurOne = segmentIntensity(ph.image, blurred);
+  blurred.threads = 4;
+  expectIdentical(blurOne, segmentIntensity(ph.image, blurred), "4 threads, intensities with a blur");
   std::vector<FloatVolume> maps(3, ph.image);
   for (int k = 0; k < 3; ++k)
     for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)
