@@ -43,7 +43,8 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   js << "{\n  \"input\": " << quoted(o.input) << ",\n";
   js << "  \"model\": " << quoted(o.probabilityModel() ? "probability" : "intensity") << ",\n";
   js << "  \"parameters\": {\"phases\": " << o.phases << ", \"alpha\": " << num(o.alpha)
-     << ", \"blur_mm\": " << num(o.blurSigma) << ", \"edge_length_mm\": " << num(o.edgeLength) << ", \"max_iterations\": " << o.maxIterations
+     << ", \"blur_mm\": " << num(o.blurSigma) << ", \"edge_length_mm\": " << num(o.edgeLength)
+     << ", \"max_iterations\": " << o.maxIterations
      << ", \"relabel_interval\": " << o.relabelInterval << ", \"init\": "
      << quoted(o.initialLabels.empty() ? initialisationName(o.initialisation) : "labels")
      << ", \"initial_labels\": " << (o.initialLabels.empty() ? std::string("null") : quoted(o.initialLabels))

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,7 +82,7 @@ const char* startName(Start s) {
 // The electrode segmented from `start` for a blur, an alpha, an edge (0: the default) and
 // the blur the model is told of (SegmentationParameters::blurSigma). "start %": the
 // initial mesh's right voxels (for Staged: the first stage's result's).
-void ceilingRow(int size, Start from, double blur, double alpha, double edge, double modelBlur = 0.0) {
+void ceilingRow(int size, Start from, double blur, double alpha, double edge, double modelBlur) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Electrode;
   pp.size = {size, size, size};
@@ -124,37 +125,42 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge, do
   std::fflush(stdout);
 }
 
-void ceilingHeader() {
+// One row of a table: where the run starts, the phantom's blur, alpha, the edge (0: the
+// default) and the blur the model is told of.
+struct CeilingRun {
+  Start from;
+  double blur, alpha, edge, modelBlur;
+};
+
+int printTable(int size, std::initializer_list<CeilingRun> rows) {
   std::printf("| start | blur | model's blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | "
               "DSCSeg fractions %% | iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
+  for (const CeilingRun& r : rows) ceilingRow(size, r.from, r.blur, r.alpha, r.edge, r.modelBlur);
+  return 0;
 }
 
 int ceilingTable(int size) {
-  ceilingHeader();
-  ceilingRow(size, Start::Truth, 0.4, 0.1, 0.0);
-  ceilingRow(size, Start::Truth, 0.4, 0.1, 1.5);
-  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.5);
-  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.0);
-  ceilingRow(size, Start::Truth, 0.4, 0.01, 1.5);
-  ceilingRow(size, Start::Truth, 0.0, 0.03, 1.5);
-  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.1, 0.0);
-  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.03, 1.5);
-  ceilingRow(size, Start::CurvDiffOtsu, 0.4, 0.03, 1.0);
-  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.5);
-  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.0);
-  ceilingRow(size, Start::Staged, 0.4, 0.03, 1.0);
-  return 0;
+  return printTable(size, {{Start::Truth, 0.4, 0.1, 0.0, 0.0},
+                           {Start::Truth, 0.4, 0.1, 1.5, 0.0},
+                           {Start::Truth, 0.4, 0.03, 1.5, 0.0},
+                           {Start::Truth, 0.4, 0.03, 1.0, 0.0},
+                           {Start::Truth, 0.4, 0.01, 1.5, 0.0},
+                           {Start::Truth, 0.0, 0.03, 1.5, 0.0},
+                           {Start::CurvDiffOtsu, 0.4, 0.1, 0.0, 0.0},
+                           {Start::CurvDiffOtsu, 0.4, 0.03, 1.5, 0.0},
+                           {Start::CurvDiffOtsu, 0.4, 0.03, 1.0, 0.0},
+                           {Start::Thresholds, 0.4, 0.03, 1.5, 0.0},
+                           {Start::Thresholds, 0.4, 0.03, 1.0, 0.0},
+                           {Start::Staged, 0.4, 0.03, 1.0, 0.0}});
 }
 
 // The same electrode with the model told of its blur (0.4 voxel).
 int blurTable(int size) {
-  ceilingHeader();
-  ceilingRow(size, Start::Truth, 0.4, 0.03, 1.0, 0.4);
-  ceilingRow(size, Start::Thresholds, 0.4, 0.1, 0.0, 0.4);
-  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.5, 0.4);
-  ceilingRow(size, Start::Thresholds, 0.4, 0.03, 1.0, 0.4);
-  ceilingRow(size, Start::Staged, 0.4, 0.03, 1.0, 0.4);
-  return 0;
+  return printTable(size, {{Start::Truth, 0.4, 0.03, 1.0, 0.4},
+                           {Start::Thresholds, 0.4, 0.1, 0.0, 0.4},
+                           {Start::Thresholds, 0.4, 0.03, 1.5, 0.4},
+                           {Start::Thresholds, 0.4, 0.03, 1.0, 0.4},
+                           {Start::Staged, 0.4, 0.03, 1.0, 0.4}});
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ void convolvePlanarGaussian(const std::vector<float>& in, std::vector<float>& ou
     throw ParameterError("planar Gaussian: the input does not hold the grid's voxels");
   const double smallest = std::min({spacing[0], spacing[1], spacing[2]});
   if (!(std::isfinite(kernel.alongMm) && std::isfinite(kernel.acrossMm) && kernel.acrossMm > 0.0 &&
-        kernel.alongMm >= kernel.acrossMm && kernel.alongMm <= kMaxGaussianScaleVoxels * smallest &&
+        kernel.alongMm >= kernel.acrossMm && kernel.alongMm <= widestGaussianScaleMm(spacing) &&
         kernel.acrossMm >= 1e-6 * smallest))
     throw ParameterError("planar Gaussian: the scales must be finite with 0 < across <= along <= " +
                          std::to_string(static_cast<int>(kMaxGaussianScaleVoxels)) + " voxel lengths");

@@ -490,8 +490,7 @@ OrientationMaps orientationProbabilityMaps(const FloatVolume& image, const Orien
     throw ParameterError(text);
   }
   {  // each scale a neighbourhood of the image, not a sweep over it (and its cost bounded)
-    const double voxel = std::min({geometry.spacing[0], geometry.spacing[1], geometry.spacing[2]});
-    const double widest = kMaxGaussianScaleVoxels * voxel;
+    const double widest = widestGaussianScaleMm(geometry.spacing);
     const std::pair<const char*, double> named[] = {
         {"sigma", scales.sigmaMm},
         {"rho", scales.rhoMm},

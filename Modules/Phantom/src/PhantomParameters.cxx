@@ -38,11 +38,10 @@ void validate(const PhantomParameters& p) {
     }
   }
   if (!(std::isfinite(p.blurSigma) && p.blurSigma >= 0.0)) throw ParameterError("blur sigma must be >= 0");
-  const double voxel = std::min({p.spacing[0], p.spacing[1], p.spacing[2]});
-  if (p.blurSigma > kMaxGaussianScaleVoxels * voxel) {
+  if (p.blurSigma > widestGaussianScaleMm(p.spacing)) {
     std::ostringstream text;
     text << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths ("
-         << kMaxGaussianScaleVoxels * voxel << " mm)";
+         << widestGaussianScaleMm(p.spacing) << " mm)";
     throw ParameterError(text.str());
   }
   if (!(std::isfinite(p.noiseVariance) && p.noiseVariance >= 0.0)) {

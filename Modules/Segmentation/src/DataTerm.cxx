@@ -5,6 +5,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "dsc/image/GaussianBlur.h"
 #include "dsc/image/SeparableFilter.h"
 
 namespace dsc {
@@ -22,10 +23,7 @@ DataTerm DataTerm::intensity(ImageField image, int phases, std::vector<std::uint
   d.blurSigma_ = blurSigma;
   if (blurSigma > 0.0) {
     d.original_ = d.image_.voxels();
-    for (int a = 0; a < 3; ++a) {  // as gaussianBlur: an axis of a practically zero width stays
-      const double sigmaVoxels = blurSigma / d.image_.spacing()[a];
-      if (sigmaVoxels >= 1e-3) d.blurTaps_[a] = gaussianKernel(sigmaVoxels);
-    }
+    d.blurTaps_ = gaussianTaps(blurSigma, d.image_.spacing());
   }
   d.means_.resize(phases);
   for (int k = 0; k < phases; ++k) d.means_[k] = static_cast<double>(k) / (phases - 1);
@@ -163,10 +161,7 @@ double DataTerm::updateMeansAndEnergy(const VoxelLabelling& labelling) {
       if (count[k] > 0) means_[k] = s1[k] / count[k];
       energy += count[k] * means_[k] * means_[k] - 2.0 * means_[k] * s1[k];
     }
-    if (blur) {
-      if (labelling.labels.empty()) throw InternalError("updateMeansAndEnergy: the blur needs the voxel labels");
-      return compensateBlur(labelling.labels);
-    }
+    if (blur) return compensateBlur(labelling.labels);  // InternalError without the voxel labels
     return std::max(energy, 0.0);
   }
   const std::size_t n = labelling.labels.size();

@@ -63,10 +63,10 @@ void validateParameters(const SegmentationParameters& p, const ImageGeometry& g)
   const double largest = std::max({g.spacing[0], g.spacing[1], g.spacing[2]});
   if (!(smallest >= 1e-6 && largest <= 1e6))
     throw InputError("voxel spacing must lie in [1e-6, 1e6] mm along every axis");
-  if (p.blurSigma > kMaxGaussianScaleVoxels * smallest) {  // a blur per iteration of that width
+  if (p.blurSigma > widestGaussianScaleMm(g.spacing)) {  // a blur per iteration of that width
     std::ostringstream msg;
     msg << "blur sigma must be at most " << kMaxGaussianScaleVoxels << " voxel lengths ("
-        << kMaxGaussianScaleVoxels * smallest << " mm for this image), got " << p.blurSigma;
+        << widestGaussianScaleMm(g.spacing) << " mm for this image), got " << p.blurSigma;
     throw ParameterError(msg.str());
   }
   // The mesh is built in physical coordinates: an origin so far out that a voxel is

@@ -2,6 +2,7 @@
 // smoothing and of Gaussian derivatives (the structure tensor's gradient).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -11,6 +12,11 @@ namespace dsc {
 // a kernel of 385 taps. Wider is no longer a local filter, and the cost grows with the
 // width: a scale of thousands of voxels would run for hours on a large volume.
 inline constexpr double kMaxGaussianScaleVoxels = 64.0;
+
+// That widest scale in mm on a grid of this spacing (of its smallest spacing).
+inline double widestGaussianScaleMm(const std::array<double, 3>& spacing) {
+  return kMaxGaussianScaleVoxels * std::min({spacing[0], spacing[1], spacing[2]});
+}
 
 // A normalised Gaussian of standard deviation sigmaVoxels (> 0), taps for the offsets
 // -r..r with r = max(1, ceil(3 sigma)).
