@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <itkImageFileReader.h>
 #include <itkImageIOFactory.h>
@@ -26,6 +28,7 @@
 #include "ItkImageIOFactories.h"
 #include "dsc/io/ItkVolumeConversion.h"
 #include "dsc/Error.h"
+#include "dsc/image/Volume.h"
 #include "dsc/image/VolumeStatistics.h"
 
 namespace dsc {
@@ -97,6 +100,22 @@ LoadedImage readImageFile(const std::string& path) {
   if (io->GetDimensions(2) == 1) {
     throw InputError(path + ": 2-D image (" + sizeText.str() + ", a single slice); a 3-D volume is needed");
   }
+
+  // The geometry before the voxels: ITK refuses a zero spacing or a singular direction
+  // only while reading them, in words that blame the data.
+  std::array<double, 9> direction{};
+  for (unsigned a = 0; a < 3; ++a) {
+    const double spacing = io->GetSpacing(a);
+    if (!(std::isfinite(spacing) && spacing > 0.0)) {
+      std::ostringstream text;
+      text << path << ": the header gives axis " << a << " a voxel spacing of " << spacing << "; it must be positive";
+      throw InputError(text.str());
+    }
+    const std::vector<double> axis = io->GetDirection(a);
+    for (unsigned r = 0; r < 3; ++r) direction[r * 3 + a] = r < axis.size() ? axis[r] : 0.0;
+  }
+  if (!isOrthonormal(direction, 1e-3))
+    throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
 
   detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
   using ImageType = itk::Image<float, 3>;
