@@ -46,7 +46,8 @@ std::string formatName(const itk::ImageIOBase& io) {
   return cls;
 }
 
-LoadedImage readImageFile(const std::string& path) {
+// spacingGiven: the caller replaces the header's spacing (ReadOptions::spacing).
+LoadedImage readImageFile(const std::string& path, bool spacingGiven) {
   // Before ITK picks a reader: its probes parse the header already (libtiff follows a
   // looping or bogus page chain for ever, NrrdIO and MetaIO abort on a long unparsable
   // line, niftilib's orientation never returns on denormals). The NRRD and TIFF checks
@@ -106,7 +107,7 @@ LoadedImage readImageFile(const std::string& path) {
   std::array<double, 9> direction{};
   for (unsigned a = 0; a < 3; ++a) {
     const double spacing = io->GetSpacing(a);
-    if (!(std::isfinite(spacing) && spacing > 0.0)) {
+    if (!spacingGiven && !(std::isfinite(spacing) && spacing > 0.0)) {
       std::ostringstream text;
       text << path << ": the header gives axis " << a << " a voxel spacing of " << spacing << "; it must be positive";
       throw InputError(text.str());
@@ -156,7 +157,7 @@ LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
       out = detail::readDicomDirectory(path, options);
     } else {
       if (!options.seriesUid.empty()) throw InputError(path + ": --series-uid applies to a DICOM directory only");
-      out = readImageFile(path);
+      out = readImageFile(path, options.spacing.has_value());
     }
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path + ": " + detail::describe(e));
