@@ -142,7 +142,7 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
     done.assign(candidates.size(), 0);
     deferred.clear();
 
-    // The blocks of a grid and of two shifted grids run on all threads; what none could
+    // The blocks of a grid and of its shifted grids run on all threads; what none could
     // do runs on this thread after them. Whether blocks run depends on the problem,
     // never on the thread count.
     const bool inBlocks = p.blockSide > 0.0 && candidates.size() >= p.minBlockCandidates;

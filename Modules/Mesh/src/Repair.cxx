@@ -277,7 +277,7 @@ RepairStats repairAround(Complex& c, std::vector<Vertex>& vertices, const Repair
 namespace {
 
 // repairAround(seeds) by blocks: the stars of the seeds, repaired in the blocks of the
-// grid and of two shifted grids on all threads (BlockPartition.h), what no block could
+// grid and of its shifted grids on all threads (BlockPartition.h), what no block could
 // repair on this thread after them.
 // afterShift (optional): called after each grid shift, for signs of life.
 RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const RepairParameters& p, double side,

@@ -110,9 +110,11 @@ struct BlockGuard {
   void adopt(Vertex v) { partition->adopt(v, block); }
 };
 
-// The grids of the block passes, in order: the grid, then the grid shifted by 1/2 and by
-// 1/4 of a block (a vertex near the borders of one lies inside a block of another).
-inline constexpr double kBlockGridShifts[] = {0.0, 0.5, 0.25};
+// The grids of the block passes, in order: the grid, then the grid shifted by 1/2, 1/4
+// and 3/4 of a block (a vertex near the borders of one lies inside a block of another).
+// What no grid takes runs on one thread after them, and on many cores that part decides:
+// each grid takes some of it for one more pass over the partition.
+inline constexpr double kBlockGridShifts[] = {0.0, 0.5, 0.25, 0.75};
 
 // The defaults of the passes that run in blocks (deform, coarsen, improveQuality): the
 // block side in edge lengths, and the least work (vertices) for which blocks are used.
