@@ -598,21 +598,24 @@ TEST_F(CLIBadInput, NonOrthonormalDirectionIsRefused) {
 TEST_F(CLIBadInput, SingularGeometryIsNamedFromTheHeader) {
   std::string bytes(64, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i);
+  auto write = [&](const std::string& name, const std::string& header) {
+    const std::string path = dir.file(name);
+    std::ofstream(path, std::ios::binary) << header << bytes;
+    return path;
+  };
   const std::string nrrd = "NRRD0004\ntype: unsigned char\ndimension: 3\nspace: left-posterior-superior\nsizes: 4 4 4\n";
-  const std::string singular = dir.file("singular.nrrd");
-  std::ofstream(singular, std::ios::binary) << nrrd << "space directions: (1,0,0) (0,1,0) (1,0,0)\nencoding: raw\n\n"
-                                            << bytes;
-  expectInputError(singular, "the direction matrix is not orthonormal");
-  const std::string flat = dir.file("flat.nrrd");
-  std::ofstream(flat, std::ios::binary) << nrrd << "space directions: (1e-300,0,0) (0,1,0) (0,0,1)\nencoding: raw\n\n"
-                                        << bytes;
-  expectInputError(flat, "the header gives axis 0 a voxel spacing of 0; it must be positive");
-  const std::string meta = dir.file("singular.mha");
-  std::ofstream(meta, std::ios::binary) << "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\n"
-                                           "TransformMatrix = 1 0 0 0 1 0 1 0 0\nElementType = MET_UCHAR\n"
-                                           "ElementDataFile = LOCAL\n"
-                                        << bytes;
-  expectInputError(meta, "the direction matrix is not orthonormal");
+  expectInputError(write("singular.nrrd", nrrd + "space directions: (1,0,0) (0,1,0) (1,0,0)\nencoding: raw\n\n"),
+                   "the direction matrix is not orthonormal");
+  expectInputError(write("flat.nrrd", nrrd + "space directions: (1e-300,0,0) (0,1,0) (0,0,1)\nencoding: raw\n\n"),
+                   "the header gives axis 0 a voxel spacing of 0; it must be positive");
+  expectInputError(write("singular.mha", "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\n"
+                                         "TransformMatrix = 1 0 0 0 1 0 1 0 0\nElementType = MET_UCHAR\n"
+                                         "ElementDataFile = LOCAL\n"),
+                   "the direction matrix is not orthonormal");
+  // The caller's spacing replaces the header's: the direction is still checked.
+  expectError(quote(write("sheared.nrrd", nrrd + "space directions: (1,0,0) (0,1,0) (1,0,0)\nencoding: raw\n\n")) +
+                  " " + quote(output) + " --info --spacing 1,1,1",
+              "the direction matrix is not orthonormal");
 }
 
 // Inputs whose trouble could pass for something else: the message names the real one.
