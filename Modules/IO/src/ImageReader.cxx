@@ -46,6 +46,13 @@ std::string formatName(const itk::ImageIOBase& io) {
   return cls;
 }
 
+// The mesh is placed by the direction matrix (row-major, columns = axes): a shear or a
+// scale in it would distort and possibly invert it (ITK tolerates such headers).
+void requireOrthonormalDirection(const std::string& path, const std::array<double, 9>& direction) {
+  if (!isOrthonormal(direction, 1e-3))
+    throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
+}
+
 // spacingGiven: the caller replaces the header's spacing (ReadOptions::spacing).
 LoadedImage readImageFile(const std::string& path, bool spacingGiven) {
   // Before ITK picks a reader: its probes parse the header already (libtiff follows a
@@ -115,8 +122,7 @@ LoadedImage readImageFile(const std::string& path, bool spacingGiven) {
     const std::vector<double> axis = io->GetDirection(a);
     for (unsigned r = 0; r < 3; ++r) direction[r * 3 + a] = r < axis.size() ? axis[r] : 0.0;
   }
-  if (!isOrthonormal(direction, 1e-3))
-    throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
+  requireOrthonormalDirection(path, direction);
 
   detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
   using ImageType = itk::Image<float, 3>;
@@ -166,10 +172,8 @@ LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
   requireFiniteNonEmpty(out.volume, path,
                         out.info.pixelType == "double" ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
                                                        : "NaN or infinite");
-  // The mesh is placed by the direction matrix: a shear or a scale in it would distort
-  // and possibly invert it (ITK tolerates such headers).
-  if (!isOrthonormal(out.volume.geometry.direction, 1e-3))
-    throw InputError(path + ": the direction matrix is not orthonormal (a shear or scale in the header)");
+  // Again on the volume as read: a DICOM series' direction comes from its slices.
+  requireOrthonormalDirection(path, out.volume.geometry.direction);
   if (options.spacing) {
     out.volume.geometry.spacing = *options.spacing;
     out.info.notes.push_back("spacing overridden by the user");
