@@ -353,6 +353,36 @@ TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
   EXPECT_TRUE(validateComplex(r.complex).ok());
 }
 
+// The initial mesh holds the first classification: a network one to three voxels thick
+// between the pores and the particles (the electrode phantom without noise or blur, so
+// the classification is the truth) keeps its class before any iteration. Reading the
+// image between voxel centres would give the pore-network transitions the particles'
+// intermediate grey.
+TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Electrode;
+  pp.size = {48, 48, 48};
+  pp.noiseVariance = 0.0;
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = 3;
+  sp.edgeLength = 1.0;
+  sp.maxIterations = 0;
+  sp.interfaceFairing = false;
+  sp.finalQualityPass = false;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  EXPECT_TRUE(validateComplex(r.complex).ok());
+  long network = 0, kept = 0;
+  for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v) {
+    if (ph.labels.voxels[v] != 2) continue;
+    ++network;
+    kept += r.voxels.labels[v] == 2;
+  }
+  ASSERT_GT(network, 0);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.97);
+  EXPECT_GE(static_cast<double>(kept) / static_cast<double>(network), 0.9) << kept << " of " << network;
+}
+
 // The scanner's blur in the model: a bright slab two voxels thick, dimmed by a blur of
 // 0.7 voxel, comes out at its own intensity when the run knows the blur, and at the
 // dimmed one without; both keep its thickness, and the meshes stay valid.
@@ -674,8 +704,9 @@ TEST(Segmentation, StartsFromAGivenLabelling) {
 
 TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
   // The active set leaves vertices at their noise floor where they are: fewer moves in
-  // all, the same accuracy within a few voxels of 40^3.
-  const PhantomVolumes ph = generatePhantom(smallPhantom(3, 0.05, 40));
+  // all, the same accuracy within a few voxels of 40^3 on average over four noise seeds
+  // (one run differs from the other by up to 60 voxels either way, as any change of the
+  // order of the moves does).
   long movesAll = 0, movesActive = 0;
   auto counter = [](long& moves) {
     return [&moves](double, const IterationReport& r) {
@@ -683,17 +714,24 @@ TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
       return true;
     };
   };
-  SegmentationParameters sp;
-  sp.freezeDisplacement = 0.0;
-  const SegmentationResult all = segmentIntensity(ph.image, sp, counter(movesAll));
-  sp.freezeDisplacement = 0.05;
-  const SegmentationResult active = segmentIntensity(ph.image, sp, counter(movesActive));
-  EXPECT_TRUE(validateComplex(active.complex).ok());
+  double correctAll = 0.0, correctActive = 0.0;
+  for (const std::uint64_t seed : {11, 1, 2, 3}) {
+    PhantomParameters pp = smallPhantom(3, 0.05, 40);
+    pp.seed = seed;
+    const PhantomVolumes ph = generatePhantom(pp);
+    SegmentationParameters sp;
+    sp.freezeDisplacement = 0.0;
+    correctAll += correctFraction(segmentIntensity(ph.image, sp, counter(movesAll)).voxels.labels, ph.labels) / 4;
+    sp.freezeDisplacement = 0.05;
+    const SegmentationResult active = segmentIntensity(ph.image, sp, counter(movesActive));
+    EXPECT_TRUE(validateComplex(active.complex).ok());
+    correctActive += correctFraction(active.voxels.labels, ph.labels) / 4;
+  }
   EXPECT_LT(movesActive, movesAll * 9 / 10);
-  EXPECT_NEAR(correctFraction(active.voxels.labels, ph.labels), correctFraction(all.voxels.labels, ph.labels),
-              2e-4);
-  sp.freezeDisplacement = -0.1;
-  EXPECT_THROW(segmentIntensity(ph.image, sp), ParameterError);
+  EXPECT_NEAR(correctActive, correctAll, 2e-4);
+  SegmentationParameters bad;
+  bad.freezeDisplacement = -0.1;
+  EXPECT_THROW(segmentIntensity(generatePhantom(smallPhantom(3, 0.05, 16)).image, bad), ParameterError);
 }
 
 TEST(Segmentation, RejectsBadParametersAndInput) {

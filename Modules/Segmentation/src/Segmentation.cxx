@@ -554,7 +554,6 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     model = estimateImageModel(rescaled, gaussianClasses, p.phases);
   }
   setUpAlive(progress);
-  auto classOf = [&](double value) { return thresholdClass(thresholds, value); };
 
   // The defaults the image decides: its sampling and the edge length.
   const bool nearest = p.sampling == Sampling::Nearest ||
@@ -568,18 +567,22 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   Complex initial;
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
-    // Where the first classification holds more than one class, the initial mesh is fine.
+    // The initial mesh holds the first classification, a voxel classification: the
+    // smoothed image is read at the nearest voxel, as the classes were made. Trilinear
+    // reads would blur a structure one or two voxels thick into its neighbours' class
+    // before the first iteration. Where the classification holds more than one class,
+    // the initial mesh is fine.
     std::optional<ImageField> smoothField;
     if (smoothed) {
-      smoothField.emplace(std::move(*smoothed));
+      smoothField.emplace(std::move(*smoothed), ImageField::Interpolation::Nearest);
       smoothed.reset();
     }
-    auto classAt = [&](const Vec3& x) { return fromLabels ? classes.nearest(x) : classOf(smoothField->sample(x)); };
+    auto classAt = [&](const Vec3& x) { return classes.nearest(x); };
     auto init = [&](const Complex& c) {
       // The thresholds on each tetrahedron's mean intensity in the smoothed image they
-      // were found on (sampled about once per voxel), or, from a given labelling, the
-      // label most of those samples' nearest voxels hold (the lowest of a tie); the
-      // class of its uniform surroundings where they have one.
+      // were found on (the nearest voxels' values at about one sample per voxel), or,
+      // from a given labelling, the label most of those samples' nearest voxels hold
+      // (the lowest of a tie); the class of its uniform surroundings where they have one.
       std::vector<Label> labels(c.tetCapacity(), 0);
       const ImageField& f = data.grid();
       parallelFor(static_cast<std::size_t>(c.tetCapacity()), 2048, [&](std::size_t begin, std::size_t end) {
