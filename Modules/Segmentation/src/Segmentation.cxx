@@ -570,8 +570,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
     // The initial mesh holds the first classification, a voxel classification: the
     // smoothed image is read at the nearest voxel, as the classes were made. Trilinear
     // reads would blur a structure one or two voxels thick into its neighbours' class
-    // before the first iteration. Where the classification holds more than one class,
-    // the initial mesh is fine.
+    // before the first iteration.
     std::optional<ImageField> smoothField;
     if (smoothed) {
       smoothField.emplace(std::move(*smoothed), ImageField::Interpolation::Nearest);

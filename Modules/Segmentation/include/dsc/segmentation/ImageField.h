@@ -1,7 +1,8 @@
 // A scalar image in the engine's frame: voxel (i, j, k) sits at (i sx, j sy, k sz) (the
 // spacing applied, the direction and origin not), so the image box is
-// [-s/2, (n - 1/2) s] per axis. Sampling is trilinear (or the nearest voxel's value, for
-// sharp images: see ImageModel.h) with clamping at the border.
+// [-s/2, (n - 1/2) s] per axis. Sampling is trilinear (or the nearest voxel's value: for
+// sharp images, see ImageModel.h, and for the smoothed image the first mesh is labelled
+// from) with clamping at the border.
 #pragma once
 
 #include <algorithm>
