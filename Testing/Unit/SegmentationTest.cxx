@@ -704,7 +704,7 @@ TEST(Segmentation, StartsFromAGivenLabelling) {
 
 TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
   // The active set leaves vertices at their noise floor where they are: fewer moves in
-  // all, the same accuracy on average over four noise seeds, within 26 voxels of 40^3
+  // all, the same accuracy on average over four noise seeds, within 13 voxels of 40^3
   // (single runs differ by tens of voxels either way, as with any change of the order
   // of the moves).
   long movesAll = 0, movesActive = 0;
@@ -728,7 +728,7 @@ TEST(Segmentation, FrozenVerticesKeepTheAccuracyAndSaveMoves) {
     correctActive += correctFraction(active.voxels.labels, ph.labels) / 4;
   }
   EXPECT_LT(movesActive, movesAll * 9 / 10);
-  EXPECT_NEAR(correctActive, correctAll, 4e-4);
+  EXPECT_NEAR(correctActive, correctAll, 2e-4);
   SegmentationParameters bad;
   bad.freezeDisplacement = -0.1;
   EXPECT_THROW(segmentIntensity(generatePhantom(smallPhantom(3, 0.05, 16)).image, bad), ParameterError);
