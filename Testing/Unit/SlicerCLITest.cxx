@@ -544,8 +544,9 @@ TEST_F(SlicerCLI, HumanInterfaceKeepsProgressOnStderr) {
 // Slicer's Cancel: SIGTERM (or SIGHUP) stops the run within a second or so, with a non-zero status,
 // one error line and no output (not even a temporary file).
 TEST_F(SlicerCLI, SigtermStopsQuicklyAndLeavesNoOutput) {
+  // A run of several seconds, so that the latest signal (2.5 s) still finds it segmenting.
   const std::string big = dir.file("big.nrrd");
-  const auto made = runCommand(quote(kPhantom) + " --size 96,96,96 --noise-variance 0.01 " + quote(big) + " " +
+  const auto made = runCommand(quote(kPhantom) + " --size 128,128,128 --noise-variance 0.01 " + quote(big) + " " +
                                quote(dir.file("bigtruth.nrrd")));
   ASSERT_EQ(made.exitCode, 0) << made.output;
   const std::string err = dir.file("err.txt"), out = dir.file("out.txt");
