@@ -36,6 +36,24 @@ TEST(MeshCoarsening, InternalCollapsesKeepEveryPhaseExactly) {
   EXPECT_GT(qualityStats(c).minQuality, 0.3 - 1e-9);
 }
 
+// Vertices that `keep` names stay where they are; the others coarsen as before.
+TEST(MeshCoarsening, KeptVerticesStay) {
+  Complex c = buildLatticeComplex(unitBox(), 1.0 / 12, [](const Vec3& p) { return Label(p.x() < 0.5 ? 0 : 1); });
+  std::vector<Vec3> before;
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    if (c.position(Vertex(v)).z() < 0.5) before.push_back(c.position(Vertex(v)));
+  CoarseningParameters p;
+  p.keep = [](const Vec3& x) { return x.z() < 0.5; };
+  const CoarseningStats s = coarsen(c, p);
+  ASSERT_TRUE(isValid(c));
+  EXPECT_GT(s.internalCollapses + s.interfaceCollapses, 0);
+  std::vector<Vec3> after;
+  for (Index v = 0; v < c.vertexCapacity(); ++v)
+    if (c.isAlive(Vertex(v)) && c.position(Vertex(v)).z() < 0.5) after.push_back(c.position(Vertex(v)));
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t k = 0; k < after.size(); ++k) EXPECT_EQ(after[k], before[k]);
+}
+
 // alive comes after each grid of blocks and changes nothing.
 TEST(MeshCoarsening, CallsAliveInBlocksAndChangesNothing) {
   auto lattice = [] {

@@ -22,6 +22,7 @@ struct CoarseningSweep {
   bool at(Complex& c, Vertex v, CoarseningStats& s, BlockGuard* guard) const {
     const Index vi = v.idx();
     if (fixedAxes(c.boxMask(v)) == 7) return true;  // corners stay
+    if (p.keep && p.keep(c.position(v))) return true;
     if (memory && memory->refusedAt[vi] != 0 && c.neighbourhoodVersion(v) < memory->refusedAt[vi])
       return true;  // refused before, and nothing around it changed since
     const bool onInterface = c.isInterface(v);
@@ -37,7 +38,7 @@ struct CoarseningSweep {
     c.adjacentVertices(v, nbrs);
     candidates.clear();
     for (Vertex w : nbrs)
-      if (!onInterface || c.isInterface(w))
+      if ((!onInterface || c.isInterface(w)) && !(p.keep && p.keep(c.position(w))))  // a kept w may move too
         candidates.emplace_back((c.position(w) - c.position(v)).squaredNorm(), w);
     std::sort(candidates.begin(), candidates.end());
     if (static_cast<int>(candidates.size()) > p.candidates) candidates.resize(p.candidates);

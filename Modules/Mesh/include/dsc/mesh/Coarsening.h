@@ -24,6 +24,10 @@ struct CoarseningParameters {
   double maxMeanCurvature = 0.03;
   double minInterfaceAngleDegrees = 10.0;  // every new interface triangle
   int candidates = 3;               // shortest edges tried per vertex
+  // Vertices where this holds (at their position) stay, and no edge to them collapses,
+  // e.g. around layers the initial mesh was refined for on purpose; empty: none. Called
+  // on several threads at once.
+  std::function<bool(const Vec3&)> keep;
   // The sweep runs in spatial blocks of this side (times L) on all threads when the
   // complex has at least minBlockVertices vertices (0: on one thread); the result
   // depends on these, not on the thread count.
