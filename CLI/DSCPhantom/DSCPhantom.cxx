@@ -37,8 +37,9 @@ PhantomCommandLine parse(int argc, char** argv) {
                                       "shapes (default): seven shapes meeting in junction lines, N phases; electrode: "
                                       "pores, particles and a thin bright network coating them (3 phases); laminate: "
                                       "plies of fibres at 0, 45, 90 and -45 degrees and resin (5 phases; intensities: "
-                                      "resin, fibre)",
-                                      false, "shapes", "shapes|electrode|laminate", cmd);
+                                      "resin, fibre); layers: tilted layers 1, 2, 3 and 1.5 voxels thick of phase 1 "
+                                      "between slabs of phases 0 and 2 (3 phases)",
+                                      false, "shapes", "shapes|electrode|laminate|layers", cmd);
   TCLAP::ValueArg<std::string> size("", "size", "Voxels: n or nx,ny,nz (default 100)", false, "100", "n|nx,ny,nz", cmd);
   TCLAP::ValueArg<int> phases("", "phases", "Number of phases N, 2..8 (default 3; the laminate: 5)", false, 3, "N", cmd);
   TCLAP::ValueArg<std::string> spacing("", "spacing", "Voxel spacing in mm (default 1,1,1)", false, "1,1,1", "sx,sy,sz", cmd);
@@ -94,7 +95,8 @@ PhantomCommandLine parse(int argc, char** argv) {
   }
   if (layout.getValue() == "electrode") p.layout = dsc::PhantomLayout::Electrode;
   else if (layout.getValue() == "laminate") p.layout = dsc::PhantomLayout::Laminate;
-  else if (layout.getValue() != "shapes") throw dsc::ParameterError("--layout: shapes, electrode or laminate");
+  else if (layout.getValue() == "layers") p.layout = dsc::PhantomLayout::Layers;
+  else if (layout.getValue() != "shapes") throw dsc::ParameterError("--layout: shapes, electrode, laminate or layers");
   p.phases = phases.isSet() || p.layout != dsc::PhantomLayout::Laminate ? phases.getValue() : 5;
   const auto s = parseDoubles(spacing.getValue(), 3, "--spacing");
   const auto o = parseDoubles(origin.getValue(), 3, "--origin");
@@ -130,6 +132,7 @@ int run(int argc, char** argv) {
   std::cout << "DSCPhantom: wrote " << cl.imagePath << " and " << cl.labelPath << " ("
             << (p.layout == dsc::PhantomLayout::Electrode  ? "electrode, "
                 : p.layout == dsc::PhantomLayout::Laminate ? "laminate, "
+                : p.layout == dsc::PhantomLayout::Layers   ? "layers, "
                                                            : "") << p.size[0] << "x" << p.size[1]
             << "x" << p.size[2] << ", " << p.phases << " phases, blur " << p.blurSigma << " mm, noise variance "
             << p.noiseVariance << ", seed " << p.seed << ")" << std::endl;

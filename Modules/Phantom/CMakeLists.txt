@@ -6,6 +6,7 @@ add_library(dscphantom
   src/DefaultPhantom.cxx
   src/ElectrodePhantom.cxx
   src/LaminatePhantom.cxx
+  src/LayersPhantom.cxx
   src/GaussianNoise.cxx
   src/GeneratePhantom.cxx
 )

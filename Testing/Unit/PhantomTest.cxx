@@ -3,12 +3,14 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "dsc/Error.h"
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/phantom/DefaultPhantom.h"
 #include "dsc/phantom/GaussianNoise.h"
 #include "dsc/phantom/GeneratePhantom.h"
+#include "dsc/phantom/LayersPhantom.h"
 #include "dsc/phantom/PhantomParameters.h"
 
 namespace {
@@ -275,6 +277,31 @@ TEST(Phantom, ElectrodeHasThinNetworkAndItsVolumeShares) {
   p.seed = 5;
   p.noiseVariance = 0.03;
   EXPECT_EQ(dsc::generatePhantom(p).labels.voxels, v.labels.voxels);
+  p.phases = 4;
+  EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
+}
+
+// The layers layout: along a row through the box centre, slabs of phases 0 and 2 in turn
+// with a layer of phase 1 between each two, as thick as the description says (times the
+// row's slant to the layers' normal, within a voxel); 3 phases only.
+TEST(Phantom, LayersAreAsThickAsTheirDescription) {
+  dsc::PhantomParameters p;
+  p.layout = dsc::PhantomLayout::Layers;
+  p.size = {64, 64, 64};
+  const dsc::PhantomVolumes v = dsc::generatePhantom(p);
+  std::vector<int> classes, lengths;
+  for (int i = 0; i < 64; ++i) {
+    const int l = v.labels.voxels[v.labels.linearIndex(i, 32, 32)];
+    if (classes.empty() || classes.back() != l) {
+      classes.push_back(l);
+      lengths.push_back(0);
+    }
+    ++lengths.back();
+  }
+  ASSERT_EQ(classes, (std::vector<int>{0, 1, 2, 1, 0, 1, 2, 1, 0}));
+  const double slant = std::sqrt(1.0 + 0.3 * 0.3 + 0.2 * 0.2);  // the row is along the normal's x
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(lengths[static_cast<std::size_t>(2 * k + 1)], dsc::kLayerThickness[k] * slant, 1.0) << k;
   p.phases = 4;
   EXPECT_THROW(dsc::generatePhantom(p), dsc::ParameterError);
 }

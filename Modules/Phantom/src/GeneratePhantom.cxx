@@ -9,6 +9,7 @@
 #include "dsc/phantom/ElectrodePhantom.h"
 #include "dsc/phantom/GaussianNoise.h"
 #include "dsc/phantom/LaminatePhantom.h"
+#include "dsc/phantom/LayersPhantom.h"
 
 namespace dsc {
 
@@ -80,6 +81,7 @@ PhantomVolumes rasterizePhantom(const Phantom& phantom, const ImageGeometry& geo
 Phantom makePhantom(const PhantomParameters& parameters) {
   if (parameters.layout == PhantomLayout::Laminate)
     throw ParameterError("the laminate phantom is not made of shapes (its labels are plies, not grey values)");
+  if (parameters.layout == PhantomLayout::Layers) return makeLayersPhantom(parameters);
   return parameters.layout == PhantomLayout::Electrode ? makeElectrodePhantom(parameters)
                                                        : makeDefaultPhantom(parameters);
 }

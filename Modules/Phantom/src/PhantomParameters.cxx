@@ -21,6 +21,8 @@ void validate(const PhantomParameters& p) {
   }
   if (p.layout == PhantomLayout::Electrode && p.phases != 3)
     throw ParameterError("the electrode phantom has 3 phases (pores, particles, network)");
+  if (p.layout == PhantomLayout::Layers && p.phases != 3)
+    throw ParameterError("the layers phantom has 3 phases (two slab phases and the layers between them)");
   if (p.layout == PhantomLayout::Laminate && p.phases != 5)
     throw ParameterError("the laminate phantom has 5 phases (resin and plies of four fibre directions)");
   if (p.layout == PhantomLayout::Laminate && !p.intensities.empty() && p.intensities.size() != 2)

@@ -14,6 +14,7 @@ enum class PhantomLayout {
   Shapes,     // seven shapes with junction lines, N phases (DefaultPhantom.h)
   Electrode,  // packed particles coated by a thin bright network in pores (ElectrodePhantom.h)
   Laminate,   // plies of fibres at 0, 45, 90, -45 degrees and resin, 5 phases (LaminatePhantom.h)
+  Layers,     // tilted layers 1-3 voxels thick between two other phases, 3 phases (LayersPhantom.h)
 };
 
 struct PhantomParameters {
