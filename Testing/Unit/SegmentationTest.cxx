@@ -32,6 +32,17 @@ double correctFraction(const std::vector<std::uint8_t>& a, const LabelVolume& tr
   return static_cast<double>(ok) / static_cast<double>(a.size());
 }
 
+// The share of the truth's voxels of `label` that `a` labels so too; -1 without any.
+double keptFraction(const std::vector<std::uint8_t>& a, const LabelVolume& truth, std::uint8_t label) {
+  long of = 0, kept = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) {
+    if (truth.voxels[v] != label) continue;
+    ++of;
+    kept += a[v] == label;
+  }
+  return of > 0 ? static_cast<double>(kept) / static_cast<double>(of) : -1.0;
+}
+
 TEST(TriangleQuadrature, RulesIntegratePolynomialsExactly) {
   // Over the reference triangle, the mean of xi1^a xi2^b is 2 a! b! / (a + b + 2)!.
   auto exact = [](int a, int b) {
@@ -353,6 +364,29 @@ TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
   EXPECT_TRUE(validateComplex(r.complex).ok());
 }
 
+// Layers of a middle phase 1, 2, 3 and 1.5 voxels thick, tilted against the grid, at low
+// noise (the layers phantom, 48^3): the default edge (2 voxels for this sharp image)
+// keeps 90 % of the layers' voxels, the thin-layer refinement at least 95 %, and the run
+// reports how many voxels it refined around.
+TEST(Segmentation, TheThinLayerRefinementKeepsLayersOneToThreeVoxelsThick) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Layers;
+  pp.size = {48, 48, 48};
+  pp.noiseVariance = 0.01;
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = 3;
+  sp.refineThinLayers = true;
+  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  EXPECT_TRUE(validateComplex(r.complex).ok());
+  EXPECT_GE(keptFraction(r.voxels.labels, ph.labels, 1), 0.95);
+  EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.992);
+  EXPECT_GT(r.stats.thinLayerVoxels, 0);
+  sp.refineThinLayers = false;
+  sp.maxIterations = 0;  // the count is the set-up's
+  EXPECT_EQ(segmentIntensity(ph.image, sp).stats.thinLayerVoxels, 0);
+}
+
 // The initial mesh holds the first classification: a network one to three voxels thick
 // between the pores and the particles (the electrode phantom without noise or blur, so
 // the classification is the truth) keeps its class before any iteration. Reading the
@@ -372,15 +406,8 @@ TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
   sp.finalQualityPass = false;
   const SegmentationResult r = segmentIntensity(ph.image, sp);
   EXPECT_TRUE(validateComplex(r.complex).ok());
-  long network = 0, kept = 0;
-  for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v) {
-    if (ph.labels.voxels[v] != 2) continue;
-    ++network;
-    kept += r.voxels.labels[v] == 2;
-  }
-  ASSERT_GT(network, 0);
   EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.97);
-  EXPECT_GE(static_cast<double>(kept) / static_cast<double>(network), 0.9) << kept << " of " << network;
+  EXPECT_GE(keptFraction(r.voxels.labels, ph.labels, 2), 0.9);
 }
 
 // The scanner's blur in the model: a bright slab two voxels thick, dimmed by a blur of
@@ -619,6 +646,18 @@ TEST(Segmentation, IdenticalForAnyThreadCount) {
   const SegmentationResult blurOne = segmentIntensity(ph.image, blurred);
   blurred.threads = 4;
   expectIdentical(blurOne, segmentIntensity(ph.image, blurred), "4 threads, intensities with a blur");
+  PhantomParameters layers;  // the thin-layer refinement, its kept vertices and finer steps
+  layers.layout = PhantomLayout::Layers;
+  layers.size = {40, 40, 40};
+  layers.noiseVariance = 0.01;
+  const PhantomVolumes lp = generatePhantom(layers);
+  SegmentationParameters thin;
+  thin.refineThinLayers = true;
+  thin.threads = 1;
+  const SegmentationResult thinOne = segmentIntensity(lp.image, thin);
+  EXPECT_GT(thinOne.stats.thinLayerVoxels, 0);
+  thin.threads = 4;
+  expectIdentical(thinOne, segmentIntensity(lp.image, thin), "4 threads, thin-layer refinement");
   std::vector<FloatVolume> maps(3, ph.image);
   for (int k = 0; k < 3; ++k)
     for (std::size_t v = 0; v < ph.labels.voxels.size(); ++v)

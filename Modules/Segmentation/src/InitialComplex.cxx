@@ -71,7 +71,8 @@ double initialLatticeTetrahedra(const Box& box, const InitialMeshParameters& p) 
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
                             const std::function<int(const Vec3&)>& classAt,
                             const std::function<int(const Vec3&, const Vec3&)>& uniformIn,
-                            InitialMeshStats* stats) {
+                            InitialMeshStats* stats,
+                            const std::function<bool(const Vec3&, const Vec3&)>& thinIn) {
   Complex c = buildLatticeComplex(box, coarseEdge(box, p), [](const Vec3&) { return Label(0); });
   c.setEdgeLength(p.edgeLength);  // repair thresholds refer to the fine edge
   InitialMeshStats s;
@@ -80,10 +81,14 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
 
   // Edges up to 1.8 L are fine: the Kuhn lattice of edge L has diagonals of sqrt(3) L.
   const double limit2 = 3.24 * p.edgeLength * p.edgeLength;
+  const bool thin = thinIn && p.thinEdgeLength > 0.0 && p.thinEdgeLength < p.edgeLength;
+  const double thin2 = thin ? 3.24 * p.thinEdgeLength * p.thinEdgeLength : limit2;
+  // A halving of the edge takes about three rounds of longest-edge bisection.
+  const int finerRounds = thin ? 4 * static_cast<int>(std::ceil(std::log2(p.edgeLength / p.thinEdgeLength))) : 0;
   std::vector<Tet> candidates, next, star;
   for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
   std::vector<std::pair<Index, Index>> edges, split;
-  while (!candidates.empty() && !s.cancelled && s.rounds < 4 * (p.coarseLevels + 2)) {
+  while (!candidates.empty() && !s.cancelled && s.rounds < 4 * (p.coarseLevels + 2) + finerRounds) {
     if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
       s.overBudget = true;
       break;
@@ -103,7 +108,14 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
           const Tet t = candidates[k];
           if (!c.isAlive(t)) continue;
           const auto e = longestEdge(c, t);
-          if (e.second > limit2 && isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
+          if (e.second <= thin2) continue;
+          if (e.second > limit2) {
+            if (isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
+          } else {
+            // Below L the samples are too few to tell classes apart: the thin voxels decide.
+            const Box b = c.bounds(t);
+            if (thinIn(b.lo, b.hi)) split[k] = e.first;
+          }
         }
       });
       if (last < candidates.size() && p.alive && !p.alive()) s.cancelled = true;

@@ -23,6 +23,7 @@
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/PhaseWarnings.h"
 #include "dsc/segmentation/Relabelling.h"
+#include "dsc/segmentation/ThinLayers.h"
 #include "dsc/segmentation/VoxelClasses.h"
 
 namespace dsc {
@@ -101,12 +102,20 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 // asks to stop.
 bool setUpAlive(const ProgressCallback& progress) { return !progress || progress(0.0, IterationReport{}); }
 
+// The thin layers of the first classification when the run refines them (none otherwise).
+ThinLayers thinLayersOf(const SegmentationParameters& p, const ImageGeometry& g,
+                        const std::vector<std::uint8_t>& classes) {
+  if (!p.refineThinLayers) return {};
+  return ThinLayers(g.size, g.spacing, classes, kThinLayerVoxels);
+}
+
 // The first complex of both models: the lattice, fine where the first classification
-// (classAt, classes) is not uniform, labelled by `initialLabels`.
+// (classAt, classes) is not uniform and finer where it has thin layers, labelled by
+// `initialLabels`.
 Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, const MemoryBudget& budget,
                        const std::function<int(const Vec3&)>& classAt, const VoxelClasses& classes,
                        const std::function<std::vector<Label>(const Complex&)>& initialLabels,
-                       const ProgressCallback& progress) {
+                       const ProgressCallback& progress, const ThinLayers& thin) {
   const ImageField& grid = data.grid();
   InitialMeshParameters ip;
   ip.edgeLength = latticeEdge(p, grid);
@@ -121,8 +130,14 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   // run, which asks again first, ends there.
   if (progress) ip.alive = [&] { return setUpAlive(progress); };
   InitialMeshStats stats;
+  std::function<bool(const Vec3&, const Vec3&)> thinIn;
+  if (!thin.empty()) {
+    ip.thinEdgeLength = kThinLayerEdgeFactor * ip.edgeLength;
+    thinIn = [&thin](const Vec3& lo, const Vec3& hi) { return thin.anyIn(lo, hi); };
+  }
   Complex c = buildInitialComplex(
-      grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats);
+      grid.box(), ip, classAt, [&](const Vec3& lo, const Vec3& hi) { return classes.uniformIn(lo, hi); }, &stats,
+      thinIn);
   // The refinement stopped at the largest mesh that fits: the whole one does not.
   if (stats.overBudget) budget.refuseGrowth(static_cast<double>(c.tetCount()), ip.edgeLength, "the initial mesh");
   c.setAllLabels(initialLabels(c));
@@ -131,9 +146,10 @@ Complex initialComplex(const DataTerm& data, const SegmentationParameters& p, co
   return c;
 }
 
-// The iteration loop shared by both models, from the initial complex.
+// The iteration loop shared by both models, from the initial complex. The coarsening
+// leaves the vertices within an edge length of `thin`'s voxels where they are.
 SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParameters& p,
-                       const MemoryBudget& budget, const ProgressCallback& progress) {
+                       const MemoryBudget& budget, const ProgressCallback& progress, const ThinLayers& thin) {
   SegmentationResult r;
   // Progress never falls; the iterations take it to kIterationShare, the final fairing
   // and quality pass the rest; the set-up reports 0 (a sign of life on big images).
@@ -169,6 +185,12 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
   std::vector<double> dtFactor, energyHistory;
   std::vector<Vec3> lastMove;
   std::vector<unsigned char> wasInterface;
+  // Whether x lies within an edge length of a thin layer's voxel (ThinLayers.h), where
+  // the initial mesh was refined: there the coarsening keeps the vertices and the steps
+  // are those of the finer edge.
+  const auto nearThin = [&thin, L](const Vec3& x) {
+    return !thin.empty() && thin.anyIn(x - Vec3::Constant(L), x + Vec3::Constant(L));
+  };
   // Per vertex of an iteration: the step's length, or one of these.
   constexpr double kNotOnInterface = -1.0, kFrozen = -2.0;
   std::vector<double> moveLength;
@@ -220,9 +242,11 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
             internal = internal.dot(n) * n;
           }
         }
-        Vec3 move = -(p.timeStep * L * dtFactor[vi]) * (forces.external[vi] + internal);
+        // Steps scale with the edge, the finer one around thin layers included.
+        const double h = nearThin(c.position(v)) ? kThinLayerEdgeFactor * L : L;
+        Vec3 move = -(p.timeStep * h * dtFactor[vi]) * (forces.external[vi] + internal);
         const double len = move.norm();
-        if (len > p.maxDisplacement * L) move *= p.maxDisplacement * L / len;
+        if (len > p.maxDisplacement * h) move *= p.maxDisplacement * h / len;
         // Adaptive step: grow while the direction holds, shrink when it reverses.
         const double turn = move.dot(lastMove[vi]);
         if (turn > 0.0) dtFactor[vi] = std::min(3.0, dtFactor[vi] * 1.1);
@@ -281,6 +305,7 @@ SegmentationResult run(Complex initial, DataTerm& data, const SegmentationParame
       CoarseningParameters cp = p.coarsening;
       cp.maxMeanCurvature = p.coarsening.maxMeanCurvature / s0;
       cp.alive = [&] { report(reported); };  // a cancel is heard after the sweep
+      if (!thin.empty()) cp.keep = nearThin;
       const CoarseningStats cs = coarsen(c, cp, &coarseningMemory);
       r.stats.internalCollapses += cs.internalCollapses;
       r.stats.interfaceCollapses += cs.interfaceCollapses;
@@ -565,6 +590,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded),
                                       p.blurSigma);
   Complex initial;
+  const ThinLayers thin = thinLayersOf(q, geometry, voxelClass);
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
     // The initial mesh holds the first classification, a voxel classification: the
@@ -611,11 +637,12 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
       });
       return labels;
     };
-    initial = initialComplex(data, q, budget, classAt, classes, init, progress);
+    initial = initialComplex(data, q, budget, classAt, classes, init, progress, thin);
   }
   const double secondsStart = since(started);
-  SegmentationResult r = run(std::move(initial), data, q, budget, progress);
+  SegmentationResult r = run(std::move(initial), data, q, budget, progress, thin);
   r.stats.secondsStart = secondsStart;
+  r.stats.thinLayerVoxels = thin.count();
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);
@@ -679,13 +706,15 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
   for (std::size_t i = 0; i < voxelClass.size(); ++i)
     voxelClass[i] = static_cast<std::uint8_t>(mostProbable([&](int k) { return data.map(k).voxel(i); }));
   Complex initial;
+  const ThinLayers thin = thinLayersOf(q, geometry, voxelClass);
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
-    initial = initialComplex(data, q, budget, classAt, classes, init, progress);
+    initial = initialComplex(data, q, budget, classAt, classes, init, progress, thin);
   }
   const double secondsStart = since(started);
-  SegmentationResult r = run(std::move(initial), data, q, budget, progress);
+  SegmentationResult r = run(std::move(initial), data, q, budget, progress, thin);
   r.stats.secondsStart = secondsStart;
+  r.stats.thinLayerVoxels = thin.count();
   r.means.assign(q.phases, 0.0);  // no intensity means in this model
   r.stats.warnings = phaseWarnings(r.voxels.labels, q.phases, {}, 0.0);
   return r;

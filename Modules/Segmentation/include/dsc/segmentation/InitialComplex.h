@@ -21,6 +21,10 @@ struct InitialMeshParameters {
   // The refinement stops once the complex holds this many tetrahedra (0 = no bound);
   // InitialMeshStats::overBudget then says so.
   std::uint64_t maxTetrahedra = 0;
+  // Where thinIn (buildInitialComplex) holds for a mixed tetrahedron's bounding box, the
+  // refinement goes on down to this edge (engine units; 0 or >= edgeLength: no finer
+  // edge anywhere).
+  double thinEdgeLength = 0.0;
   // Called once the lattice is built, between chunks of a round's tests, after each
   // round of bisections and after every aliveSplits bisections, so that a caller can show
   // signs of life; false stops the refinement (InitialMeshStats::cancelled). Empty: not
@@ -42,12 +46,14 @@ double initialLatticeTetrahedra(const Box& box, const InitialMeshParameters& p);
 // classAt: the class (e.g. the Otsu class of the smoothed image) at an engine point.
 // uniformIn (optional): the class of every point of a box when it is known to hold one
 // class only, else -1; a tetrahedron whose bounding box is uniform is not sampled.
-// Both are called on several threads at once.
+// thinIn (optional): whether a box holds a layer too thin for edgeLength (ThinLayers.h).
+// All three are called on several threads at once.
 // Every tetrahedron gets label 0; the caller labels them. O(voxels near interfaces +
 // final tets) with uniformIn, O(voxels + final tets) without.
 Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
                             const std::function<int(const Vec3&)>& classAt,
                             const std::function<int(const Vec3&, const Vec3&)>& uniformIn = {},
-                            InitialMeshStats* stats = nullptr);
+                            InitialMeshStats* stats = nullptr,
+                            const std::function<bool(const Vec3&, const Vec3&)>& thinIn = {});
 
 }  // namespace dsc

@@ -37,6 +37,10 @@ enum class Sampling {
   Nearest,  // each voxel's value on its cell
 };
 constexpr double kSharpMixedness = 0.2;
+// refineThinLayers: layers up to this many voxels thick, refined to this fraction of the
+// edge.
+constexpr int kThinLayerVoxels = 2;
+constexpr double kThinLayerEdgeFactor = 0.5;
 
 // The spellings of the choices, in enum order: the command line's, the Slicer panel's
 // and Python's.
@@ -90,6 +94,14 @@ struct SegmentationParameters {
   // vertex would average too few voxels, and in blurred ones (every scanner's) the blur
   // has rounded them already: there 2 voxels cost about twice the time for little.
   double edgeLength = 0.0;
+  // Layers and strands of the first classification (or of the given labels) at most
+  // kThinLayerVoxels thick, e.g. a coating or a membrane, get a finer initial edge
+  // (kThinLayerEdgeFactor times the edge) around them (ThinLayers.h), so that they are
+  // in the first mesh, and keep it: within an edge length of them the coarsening leaves
+  // the vertices and the steps are those of the finer edge. Elsewhere the edge stays.
+  // Off by default: on a blurred scan a band of partial-volume voxels between two phases
+  // is thin as well, and refining it costs 2-3 times the time.
+  bool refineThinLayers = false;
   // The initial lattice is 2^initialCoarseLevels times coarser where the first
   // classification is uniform, refined by bisection near its interfaces (0: uniform).
   int initialCoarseLevels = 1;
@@ -165,6 +177,7 @@ struct SegmentationStats {
   // What the defaults were derived from, and what they became.
   ImageModelEstimate imageModel;  // intensity model only
   bool nearestSampling = false;
+  long thinLayerVoxels = 0;  // voxels of thin layers refined (refineThinLayers)
   double edgeLength = 0.0;        // mm, the lattice edge used
   // phases = kAutoPhases: the counts tried and their energies (PhaseCount.h).
   std::vector<PhaseCountCandidate> phaseCountCandidates;
