@@ -33,7 +33,7 @@ const std::vector<HelpSection>& helpSections() {
       {"Fibre orientation",
        {"orientation", "orientation-directions", "orientation-scales", "orientation-plane", "matrix-phase",
         "probability-output"}},
-      {"Mesh", {"edge-length", "edge-voxels", "threads", "memory-limit"}},
+      {"Mesh", {"edge-length", "edge-voxels", "thin-layers", "threads", "memory-limit"}},
       {"Outputs", {"labelmap", "stats", "measurements", "preview", "export", "phase-names", "quiet"}},
       {"FEM pass", {"fem-quality", "fem-min-dihedral", "fem-radius-edge"}},
       {"3D Slicer (the module's command line)",

@@ -151,6 +151,12 @@ std::vector<ParameterSpec> buildTable() {
                                   "noise is low against the contrast between phases, 3 otherwise",
                               numberText(defaults.edgeLength), "F"),
                       ranges::edgeVoxels, 0, "0.5"));
+  t.push_back(flagged("segmentation", K::Boolean, "thinLayers", "thin-layers", "Refine thin layers",
+                      "Halve the initial edge around layers of the first classification (or of the initial "
+                      "labels) at most 2 voxels thick, e.g. a coating or a membrane, so that they are in the "
+                      "first mesh; elsewhere the edge stays. For sharp images with thin phases; on a blurred "
+                      "scan the partial-volume bands between phases are thin too, and refining them costs time",
+                      "false", ""));
   t.push_back(bounded(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
                               "Iteration cap (" + rangeText(ranges::maxIterations) + ")",
                               std::to_string(defaults.maxIterations), "N"),

@@ -269,6 +269,7 @@ ParsedCommandLine parseSegmentationOptions(int argc, const char* const* argv) {
     throw ParameterError(std::string("--init: ") + e.what());
   }
   o.fairing = !a.flag("noFairing");
+  o.thinLayers = a.flag("thinLayers");
   try {
     o.sampling = samplingNamed(a.text("sampling"));
   } catch (const ParameterError& e) {

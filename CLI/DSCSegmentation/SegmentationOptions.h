@@ -38,6 +38,7 @@ struct SegmentationOptions {
   std::string initialLabels;  // --initial-labels: the labelling to start from instead of --init
   bool fairing = SegmentationParameters{}.interfaceFairing;  // interface fairing at the end (--no-fairing turns it off)
   Sampling sampling = SegmentationParameters{}.sampling;  // --sampling (intensity model)
+  bool thinLayers = SegmentationParameters{}.refineThinLayers;  // --thin-layers
   std::vector<std::string> probability;  // probability maps, one per phase (instead of intensity)
                                          // (--probability list or --probability-1..6)
   // Orientation-filter maps (OrientationStage.h) instead of the intensity model.

@@ -60,6 +60,7 @@ SegmentationOutput runSegmentation(const SegmentationOptions& o, LoadedInput& in
   filter->SetRelabelInterval(static_cast<unsigned>(o.relabelInterval));
   filter->SetUseOtsuInitialisation(o.initialisation == Initialisation::Otsu);
   filter->SetInterfaceFairing(o.fairing);
+  filter->SetRefineThinLayers(o.thinLayers);
   filter->SetSampling(o.sampling == Sampling::Linear    ? Filter::SamplingEnum::Linear
                       : o.sampling == Sampling::Nearest ? Filter::SamplingEnum::Nearest
                                                         : Filter::SamplingEnum::Auto);

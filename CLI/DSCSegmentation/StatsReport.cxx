@@ -49,6 +49,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
      << quoted(o.initialLabels.empty() ? initialisationName(o.initialisation) : "labels")
      << ", \"initial_labels\": " << (o.initialLabels.empty() ? std::string("null") : quoted(o.initialLabels))
      << ", \"fairing\": " << (o.fairing ? "true" : "false") << ", \"sampling\": " << quoted(samplingName(o.sampling))
+     << ", \"thin_layers\": " << (o.thinLayers ? "true" : "false")
      << ", \"threads\": " << usableThreads(o.threads) << "},\n";
   if (orientation) {  // what the orientation filter used and found
     const int first = orientation->matrixMap == 0 ? 1 : 0;
@@ -156,6 +157,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
     js << "]},\n";
   }
   js << "  \"excluded_voxels\": " << s.excludedVoxels << ",\n";
+  js << "  \"thin_layer_voxels\": " << s.thinLayerVoxels << ",\n";
   js << "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) js << (i ? ", " : "") << quoted(s.warnings[i]);
   js << "]\n}\n";

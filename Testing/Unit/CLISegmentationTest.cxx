@@ -199,6 +199,18 @@ TEST_F(CLIStats, SayWhatTheImageMadeOfTheDefaults) {
   EXPECT_NE(forced.find("\"sampling\": \"linear\", \"edge_length_mm\": 3}"), std::string::npos) << forced;
 }
 
+// --thin-layers reaches the model: the phantom's slab, about one voxel thick at 24^3, is
+// refined around, and the stats say so.
+TEST_F(CLIStats, ThinLayersReachTheModelAndTheStats) {
+  const std::string plain = statsOf("");
+  const std::string refined = statsOf("--thin-layers");
+  EXPECT_NE(plain.find("\"thin_layers\": false"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("\"thin_layer_voxels\": 0,"), std::string::npos) << plain;
+  EXPECT_NE(refined.find("\"thin_layers\": true"), std::string::npos) << refined;
+  EXPECT_EQ(refined.find("\"thin_layer_voxels\": 0,"), std::string::npos) << refined;
+  EXPECT_NE(refined.find("\"thin_layer_voxels\": "), std::string::npos) << refined;
+}
+
 // --blur reaches the model: the stats name it, and the phases' means move (the model
 // compares the image with the blurred segmentation).
 TEST_F(CLIStats, BlurReachesTheModelAndTheStats) {

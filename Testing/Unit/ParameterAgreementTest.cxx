@@ -82,6 +82,7 @@ TEST(ParameterAgreement, CommandLineDefaultsAreTheLibrarys) {
   EXPECT_EQ(o.threads, kDefaults.threads);
   EXPECT_EQ(o.memoryLimit, kDefaults.memoryLimitMB);
   EXPECT_EQ(o.fairing, kDefaults.interfaceFairing);
+  EXPECT_EQ(o.thinLayers, kDefaults.refineThinLayers);
   EXPECT_EQ(o.initialisation, kDefaults.initialisation);
   EXPECT_EQ(o.sampling, kDefaults.sampling);
 }
@@ -167,6 +168,7 @@ TEST(ParameterAgreement, ItkFilterStartsFromTheLibrarysDefaults) {
   EXPECT_EQ(static_cast<int>(f->GetNumberOfThreads()), kDefaults.threads);
   EXPECT_EQ(f->GetMemoryLimit(), kDefaults.memoryLimitMB);
   EXPECT_EQ(f->GetInterfaceFairing(), kDefaults.interfaceFairing);
+  EXPECT_EQ(f->GetRefineThinLayers(), kDefaults.refineThinLayers);
 }
 
 TEST(ParameterAgreement, HelpListsEveryOptionOnceInItsGroup) {

@@ -152,6 +152,7 @@ py::dict statsOf(const dsc::SegmentationStats& s) {
   d["energy_external"] = s.energyExternal;
   d["energy_internal"] = s.energyInternal;
   d["excluded_voxels"] = s.excludedVoxels;
+  d["thin_layer_voxels"] = s.thinLayerVoxels;
   d["seconds_start"] = s.secondsStart;
   d["seconds_forces"] = s.secondsForces;
   d["seconds_mesh"] = s.secondsMesh;
@@ -168,7 +169,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
                  const std::array<double, 2>& percentiles, const std::string& init, bool fairing,
                  const std::string& sampling, int threads, double memoryLimitMB,
                  const std::optional<py::function>& progress, const std::optional<py::array>& initialLabels,
-                 double blurSigma) {
+                 double blurSigma, bool thinLayers) {
   const dsc::ImageGeometry g = geometryOf(spacing, origin, direction);
   // An array: intensities. A list or tuple of arrays: one probability map per phase.
   const bool probabilities = py::isinstance<py::list>(input) || py::isinstance<py::tuple>(input);
@@ -195,6 +196,7 @@ py::dict segment(const py::object& input, int phases, double alpha, double edgeL
   p.edgeLength = edgeLength;
   p.maxIterations = maxIterations;
   p.interfaceFairing = fairing;
+  p.refineThinLayers = thinLayers;
   p.threads = threads;
   p.memoryLimitMB = memoryLimitMB;
   try {
@@ -422,7 +424,10 @@ PYBIND11_MODULE(dscseg, m) {
       "voxel (a previous segmentation; phases left at 3 or 0 takes N; the result's labels\n"
       "are ordered by their means); blur = the scanner's blur, the standard deviation in mm\n"
       "of a Gaussian point-spread function that the image is compared with the segmentation\n"
-      "blurred by (0 = none; intensities only). Raises ValueError on bad input.";
+      "blurred by (0 = none; intensities only); thin_layers = a finer initial edge (half)\n"
+      "around layers of the first classification at most two voxels thick (a coating, a\n"
+      "membrane; for sharp images: on blurred scans the bands between phases are thin too).\n"
+      "Raises ValueError on bad input.";
   m.def("segment", &segment, py::arg("image"), py::arg("phases") = d.phases, py::arg("alpha") = d.alpha,
         py::arg("edge_length") = d.edgeLength, py::arg("max_iterations") = d.maxIterations,
         py::arg("spacing") = std::array<double, 3>{1, 1, 1}, py::arg("origin") = std::array<double, 3>{0, 0, 0},
@@ -433,7 +438,8 @@ PYBIND11_MODULE(dscseg, m) {
         py::arg("init") = dsc::initialisationName(d.initialisation),
         py::arg("fairing") = d.interfaceFairing, py::arg("sampling") = dsc::samplingName(d.sampling), py::arg("threads") = d.threads,
         py::arg("memory_limit_mb") = d.memoryLimitMB, py::arg("progress") = py::none(),
-        py::arg("initial_labels") = py::none(), py::arg("blur") = d.blurSigma, segmentDoc.c_str());
+        py::arg("initial_labels") = py::none(), py::arg("blur") = d.blurSigma,
+        py::arg("thin_layers") = d.refineThinLayers, segmentDoc.c_str());
   m.def("orientation_maps", &orientationMaps, py::arg("image"),
         py::arg("directions") = std::vector<std::array<double, 3>>{}, py::arg("angles") = std::vector<double>{},
         py::arg("classes") = 0, py::arg("sigma") = 0.0, py::arg("rho") = 0.0,
@@ -482,6 +488,7 @@ PYBIND11_MODULE(dscseg, m) {
         out["threads"] = kDefaults.threads;
         out["memory_limit_mb"] = kDefaults.memoryLimitMB;
         out["fairing"] = kDefaults.interfaceFairing;
+        out["thin_layers"] = kDefaults.refineThinLayers;
         return out;
       },
       "The library's defaults (SegmentationParameters), as segment() uses them.");

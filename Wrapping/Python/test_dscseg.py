@@ -52,6 +52,17 @@ def main():
     lin = dscseg.segment(image, phases=3, spacing=spacing, sampling="linear", edge_length=3.0)
     assert lin["sampling"] == "linear" and abs(lin["edge_length_used"] - 3.0) < 1e-9
     assert float(np.mean(lin["labelmap"] == truth)) > 0.97
+    # thin_layers=True refines around a sheet one voxel thick, and the stats count its voxels.
+    sheet = np.zeros((n, n, n), np.uint8)
+    sheet[:, :, 17:] = 2
+    sheet[:, :, 16] = 1
+    noisy = sheet.astype(np.float32) / 2 + rng.normal(0, 0.05, sheet.shape).astype(np.float32)
+    plain = dscseg.segment(noisy, phases=3)
+    refined = dscseg.segment(noisy, phases=3, thin_layers=True)
+    assert plain["stats"]["thin_layer_voxels"] == 0
+    assert refined["stats"]["thin_layer_voxels"] > 0, refined["stats"]["thin_layer_voxels"]
+    kept = [float(np.mean(r["labelmap"][sheet == 1] == 1)) for r in (plain, refined)]
+    assert kept[1] > kept[0] + 0.15, kept  # 0.38 without, 0.74 with
     # The same mesh for any thread count.
     one = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=1)
     two = dscseg.segment(image, phases=3, spacing=spacing, origin=(5.0, -2.0, 1.0), threads=2)

@@ -106,6 +106,11 @@ class DSCSegmentationImageFilter : public ProcessObject {
   itkSetMacro(InterfaceFairing, bool);
   itkGetConstMacro(InterfaceFairing, bool);
   itkBooleanMacro(InterfaceFairing);
+  // A finer initial edge around layers of the first classification at most two voxels
+  // thick (dsc::SegmentationParameters::refineThinLayers; off by default).
+  itkSetMacro(RefineThinLayers, bool);
+  itkGetConstMacro(RefineThinLayers, bool);
+  itkBooleanMacro(RefineThinLayers);
   // How the intensity model reads the image between voxel centres: Auto (default) the
   // nearest voxel for sharp images and trilinear for partial-volume ones, as the image's
   // transitions show (dsc::Sampling); Linear or Nearest forced.
@@ -157,6 +162,7 @@ class DSCSegmentationImageFilter : public ProcessObject {
   unsigned m_RelabelInterval = static_cast<unsigned>(kDefaults.relabelInterval);
   bool m_UseOtsuInitialisation = kDefaults.initialisation == ::dsc::Initialisation::Otsu;
   bool m_InterfaceFairing = kDefaults.interfaceFairing;
+  bool m_RefineThinLayers = kDefaults.refineThinLayers;
   SamplingEnum m_Sampling = SamplingEnum::Auto;
   bool m_UseProbabilityInputs = false;
   bool m_ReleaseInputsBeforeRun = false;

@@ -69,6 +69,7 @@ void DSCSegmentationImageFilter<TInputImage>::GenerateData() {
   p.relabelInterval = static_cast<int>(m_RelabelInterval);
   p.initialisation = m_UseOtsuInitialisation ? ::dsc::Initialisation::Otsu : ::dsc::Initialisation::Mixture;
   p.interfaceFairing = m_InterfaceFairing;
+  p.refineThinLayers = m_RefineThinLayers;
   p.sampling = m_Sampling == SamplingEnum::Linear    ? ::dsc::Sampling::Linear
                : m_Sampling == SamplingEnum::Nearest ? ::dsc::Sampling::Nearest
                                                      : ::dsc::Sampling::Auto;
@@ -199,6 +200,7 @@ void DSCSegmentationImageFilter<TInputImage>::PrintSelf(std::ostream& os, Indent
      << indent << "MemoryLimit: " << m_MemoryLimit << " MB (0 = what is free)\n"
      << indent << "RelabelInterval: " << m_RelabelInterval << "\n"
      << indent << "InterfaceFairing: " << m_InterfaceFairing << "\n"
+     << indent << "RefineThinLayers: " << m_RefineThinLayers << "\n"
      << indent << "Sampling: "
      << (m_Sampling == SamplingEnum::Linear ? "Linear" : m_Sampling == SamplingEnum::Nearest ? "Nearest" : "Auto") << "\n"
      << indent << "UseOtsuInitialisation: " << m_UseOtsuInitialisation << "\n"
