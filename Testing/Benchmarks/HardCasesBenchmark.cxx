@@ -34,10 +34,11 @@ std::string fractions(const std::vector<std::uint8_t>& labels, int phases) {
   return os.str();
 }
 
-void row(const char* name, const PhantomParameters& pp) {
+void row(const char* name, const PhantomParameters& pp, bool thinLayers = false) {
   const PhantomVolumes ph = generatePhantom(pp);
   SegmentationParameters sp;
   sp.phases = pp.phases;
+  sp.refineThinLayers = thinLayers;
   const auto t0 = Clock::now();
   const SegmentationResult r = segmentIntensity(ph.image, sp);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -188,6 +189,17 @@ int hardCasesBenchmark(int argc, char** argv) {
       pp.blurSigma = 0.4;
       pp.noiseVariance = 0.03;
       row("electrode, blur 0.4, variance 0.03", pp);
+    } else if (name == "layers") {
+      for (const double variance : {0.01, 0.05}) {
+        PhantomParameters pp;
+        pp.layout = PhantomLayout::Layers;
+        const int n = size ? size : 96;
+        pp.size = {n, n, n};
+        pp.noiseVariance = variance;
+        const std::string label = "layers 1-3 voxels thick, variance " + std::to_string(variance).substr(0, 4);
+        row(label.c_str(), pp);
+        row((label + ", thin-layer refinement").c_str(), pp, true);
+      }
     } else if (name == "five") {
       for (int seed = 1; seed <= 5; ++seed) {
         PhantomParameters pp;
@@ -200,7 +212,7 @@ int hardCasesBenchmark(int argc, char** argv) {
         row(label.c_str(), pp);
       }
     } else {
-      std::fprintf(stderr, "DSCSegmentationBenchmark: error: unknown hard case '%s' (electrode, five)\n",
+      std::fprintf(stderr, "DSCSegmentationBenchmark: error: unknown hard case '%s' (electrode, five, layers)\n",
                    name.c_str());
       return 2;
     }

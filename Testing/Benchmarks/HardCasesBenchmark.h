@@ -1,9 +1,11 @@
 // DSCSegmentationBenchmark hard [cases] [size], hard ceiling [size] or hard blur [size]
-//   cases  comma-separated: electrode, five (default both)
+//   cases  comma-separated: electrode, five, layers (default electrode,five)
 //          electrode  the electrode phantom (ElectrodePhantom.h), blur 0.4 voxel, noise
 //                     variance 0.03, at size^3 (default 128)
 //          five       the accuracy table's five phases at variance 0.1, noise seeds 1-5, at
 //                     size^3 (default 100)
+//          layers     the layers phantom (LayersPhantom.h), noise variance 0.01 and 0.05, at size^3
+//                     (default 96), at the defaults and with the thin-layer refinement
 // Prints, per case: DSCSeg at its defaults beside multi-level Otsu, Gaussian smoothing +
 // Otsu, curvature diffusion + Otsu and the best Potts model; DSCSeg's volume fractions,
 // phase means, warnings and time.
