@@ -156,7 +156,7 @@ std::vector<ParameterSpec> buildTable() {
                       "labels) at most 2 voxels thick, e.g. a coating or a membrane, so that they are in the "
                       "first mesh; elsewhere the edge stays. For sharp images with thin phases; on a blurred "
                       "scan the partial-volume bands between phases are thin too, and refining them costs time",
-                      "false", ""));
+                      defaults.refineThinLayers ? "true" : "false", ""));
   t.push_back(bounded(flagged("segmentation", K::Integer, "maxIterations", "max-iterations", "Maximum iterations",
                               "Iteration cap (" + rangeText(ranges::maxIterations) + ")",
                               std::to_string(defaults.maxIterations), "N"),

@@ -365,9 +365,9 @@ TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
 }
 
 // Layers of a middle phase 1, 2, 3 and 1.5 voxels thick, tilted against the grid, at low
-// noise (the layers phantom, 48^3): the default edge (2 voxels for this sharp image)
-// keeps 90 % of the layers' voxels, the thin-layer refinement at least 95 %, and the run
-// reports how many voxels it refined around.
+// noise (the layers phantom, 48^3): the thin-layer refinement keeps at least 95 % of the
+// layers' voxels (the default edge, 2 voxels for this sharp image, about 90 %), and the
+// run reports how many voxels it refined around.
 TEST(Segmentation, TheThinLayerRefinementKeepsLayersOneToThreeVoxelsThick) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Layers;

@@ -26,7 +26,7 @@ Phantom makeLayersPhantom(const PhantomParameters& p) {
   const double voxel = std::min({p.spacing[0], p.spacing[1], p.spacing[2]});
   const int side = std::min({p.size[0], p.size[1], p.size[2]});
   // The phantom's local frame: x, y in the layers' plane, z along their normal, all in the
-  // image's index frame; the origin at the box centre.
+  // frame of the image's axes (mm); the origin at the box centre.
   const Point3 n = normalised(Point3{1.0, 0.3, 0.2});
   const Point3 u = normalised(cross(Point3{0.0, 0.0, 1.0}, n));
   const Point3 v = cross(n, u);
@@ -48,7 +48,7 @@ Phantom makeLayersPhantom(const PhantomParameters& p) {
   Phantom phantom(centre, direction, 3);
   // Each plane paints everything beyond it (a half-space as a box far larger than the
   // image): 0 | layer | 2 | layer | 0 | layer | 2 | layer | 0.
-  const double far = 8.0 * voxel * std::max({p.size[0], p.size[1], p.size[2]});
+  const double far = 8.0 * std::max({p.size[0] * p.spacing[0], p.size[1] * p.spacing[1], p.size[2] * p.spacing[2]});
   auto beyond = [&](double z, int phase) {
     phantom.addShape(Cuboid{Point3{0.0, 0.0, 0.5 * (z + far)}, Point3{far, far, 0.5 * (far - z)}}, phase);
   };

@@ -83,7 +83,7 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
   const double limit2 = 3.24 * p.edgeLength * p.edgeLength;
   const bool thin = thinIn && p.thinEdgeLength > 0.0 && p.thinEdgeLength < p.edgeLength;
   const double thin2 = thin ? 3.24 * p.thinEdgeLength * p.thinEdgeLength : limit2;
-  // A halving of the edge takes about three rounds of longest-edge bisection.
+  // A halving of the edge takes three rounds of longest-edge bisection; one to spare.
   const int finerRounds = thin ? 4 * static_cast<int>(std::ceil(std::log2(p.edgeLength / p.thinEdgeLength))) : 0;
   std::vector<Tet> candidates, next, star;
   for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
@@ -110,7 +110,12 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
           const auto e = longestEdge(c, t);
           if (e.second <= thin2) continue;
           if (e.second > limit2) {
-            if (isMixed(c, t, p, classAt, uniformIn, pts, counts)) split[k] = e.first;
+            if (isMixed(c, t, p, classAt, uniformIn, pts, counts)) {
+              split[k] = e.first;
+            } else if (thin) {  // a layer the samples missed
+              const Box b = c.bounds(t);
+              if (thinIn(b.lo, b.hi)) split[k] = e.first;
+            }
           } else {
             // Below L the samples are too few to tell classes apart: the thin voxels decide.
             const Box b = c.bounds(t);

@@ -103,10 +103,16 @@ double latticeEdge(const SegmentationParameters& p, const ImageField& f) {
 bool setUpAlive(const ProgressCallback& progress) { return !progress || progress(0.0, IterationReport{}); }
 
 // The thin layers of the first classification when the run refines them (none otherwise).
+// Voxels outside the model (a CT's padding) have no class: a band of them along the
+// reconstruction circle is no layer.
 ThinLayers thinLayersOf(const SegmentationParameters& p, const ImageGeometry& g,
-                        const std::vector<std::uint8_t>& classes) {
+                        const std::vector<std::uint8_t>& classes, const std::vector<std::uint8_t>& excluded = {}) {
   if (!p.refineThinLayers) return {};
-  return ThinLayers(g.size, g.spacing, classes, kThinLayerVoxels);
+  if (excluded.empty()) return ThinLayers(g.size, g.spacing, classes, kThinLayerVoxels);
+  std::vector<std::uint8_t> inside = classes;
+  for (std::size_t i = 0; i < excluded.size(); ++i)
+    if (excluded[i]) inside[i] = 255;
+  return ThinLayers(g.size, g.spacing, inside, kThinLayerVoxels);
 }
 
 // The first complex of both models: the lattice, fine where the first classification
@@ -528,6 +534,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   // The memory this run may reach, fixed now, before the smoothed copies are made.
   MemoryBudget budget = MemoryBudget::forRun(given.memoryLimitMB, rescaled.voxels.size());
   if (given.blurSigma > 0.0) budget.addBlurModel();
+  if (given.refineThinLayers) budget.addThinLayers();
   budget.require(MemoryStage::Start, 0.0, 0.0, "the smoothed start");
   requireFinite(rescaled, "image");
   SegmentationParameters p = given;
@@ -587,10 +594,10 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationParameters q = p;
   if (q.edgeLength == 0.0) q.edgeLength = defaultEdgeLength(model, rescaled.geometry);
 
+  const ThinLayers thin = thinLayersOf(q, geometry, voxelClass, excluded);
   DataTerm data = DataTerm::intensity(ImageField(std::move(rescaled), interpolation), p.phases, std::move(excluded),
                                       p.blurSigma);
   Complex initial;
-  const ThinLayers thin = thinLayersOf(q, geometry, voxelClass);
   {
     const VoxelClasses classes(geometry.size, geometry.spacing, std::move(voxelClass));
     // The initial mesh holds the first classification, a voxel classification: the
@@ -664,8 +671,9 @@ SegmentationResult segmentProbabilitiesOnThreads(std::vector<FloatVolume>&& maps
   SegmentationParameters q = p;
   q.phases = static_cast<int>(maps.size());
   validateParameters(q, maps[0].geometry);
-  const MemoryBudget budget =
+  MemoryBudget budget =
       MemoryBudget::forProbabilityRun(q.memoryLimitMB, maps[0].voxels.size(), static_cast<int>(maps.size()));
+  if (q.refineThinLayers) budget.addThinLayers();
   budget.require(MemoryStage::Start, 0.0, 0.0, "the probability model");
   for (const FloatVolume& m : maps) {
     requireFinite(m, "probability map");

@@ -21,9 +21,9 @@ struct InitialMeshParameters {
   // The refinement stops once the complex holds this many tetrahedra (0 = no bound);
   // InitialMeshStats::overBudget then says so.
   std::uint64_t maxTetrahedra = 0;
-  // Where thinIn (buildInitialComplex) holds for a mixed tetrahedron's bounding box, the
-  // refinement goes on down to this edge (engine units; 0 or >= edgeLength: no finer
-  // edge anywhere).
+  // Where thinIn (buildInitialComplex) holds for a tetrahedron's bounding box, the
+  // refinement goes on below edgeLength down to this edge (engine units; 0 or >=
+  // edgeLength: no finer edge anywhere).
   double thinEdgeLength = 0.0;
   // Called once the lattice is built, between chunks of a round's tests, after each
   // round of bisections and after every aliveSplits bisections, so that a caller can show

@@ -46,6 +46,12 @@ struct MemoryBudget {
     initialMesh.bytesPerVoxel += 4.0;
     iterations.bytesPerVoxel += 16.0;
   }
+  // The thin-layer refinement (SegmentationParameters::refineThinLayers) holds one flag
+  // per voxel through the run, and a second while it finds them.
+  void addThinLayers() {
+    initialMesh.bytesPerVoxel += 2.0;
+    iterations.bytesPerVoxel += 1.0;
+  }
   const MemoryStageCost& cost(MemoryStage stage) const;
   double peakBytes(MemoryStage stage, double tetrahedra) const {
     const MemoryStageCost& k = cost(stage);

@@ -94,7 +94,7 @@ struct SegmentationParameters {
   // vertex would average too few voxels, and in blurred ones (every scanner's) the blur
   // has rounded them already: there 2 voxels cost about twice the time for little.
   double edgeLength = 0.0;
-  // Layers and strands of the first classification (or of the given labels) at most
+  // Layers (sheets) of the first classification (or of the given labels) at most
   // kThinLayerVoxels thick, e.g. a coating or a membrane, get a finer initial edge
   // (kThinLayerEdgeFactor times the edge) around them (ThinLayers.h), so that they are
   // in the first mesh, and keep it: within an edge length of them the coarsening leaves

@@ -24,7 +24,8 @@ class ThinLayers {
              const std::vector<std::uint8_t>& classes, int maxThickness);
 
   // Whether any thin voxel's centre lies in [lo, hi] (engine coordinates, as
-  // ImageField's grid). O(blocks + voxels of the flagged blocks in the box).
+  // ImageField's grid; a box beyond the grid is clamped onto its border voxels).
+  // O(blocks + voxels of the flagged blocks in the box).
   bool anyIn(const Vec3& lo, const Vec3& hi) const;
   long count() const { return count_; }
   bool empty() const { return count_ == 0; }
