@@ -108,19 +108,15 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
           const Tet t = candidates[k];
           if (!c.isAlive(t)) continue;
           const auto e = longestEdge(c, t);
-          if (e.second <= thin2) continue;
-          if (e.second > limit2) {
-            if (isMixed(c, t, p, classAt, uniformIn, pts, counts)) {
-              split[k] = e.first;
-            } else if (thin) {  // a layer the samples missed
-              const Box b = c.bounds(t);
-              if (thinIn(b.lo, b.hi)) split[k] = e.first;
-            }
-          } else {
-            // Below L the samples are too few to tell classes apart: the thin voxels decide.
+          if (e.second <= thin2) continue;  // only thin2 < e.second <= limit2 needs `thin`
+          // Above L the samples tell classes apart; below they are too few, and the thin
+          // voxels decide (above L too, where the samples missed a layer).
+          const bool mixed = e.second > limit2 && isMixed(c, t, p, classAt, uniformIn, pts, counts);
+          const auto thinAround = [&] {
             const Box b = c.bounds(t);
-            if (thinIn(b.lo, b.hi)) split[k] = e.first;
-          }
+            return thinIn(b.lo, b.hi);
+          };
+          if (mixed || (thin && thinAround())) split[k] = e.first;
         }
       });
       if (last < candidates.size() && p.alive && !p.alive()) s.cancelled = true;

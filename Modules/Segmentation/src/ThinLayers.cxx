@@ -56,31 +56,9 @@ ThinLayers::ThinLayers(const std::array<int, 3>& size, const std::array<double, 
     });
   }
   // A voxel is thin when kAcross of its neighbours across an axis are candidates along
-  // it too, of its class.
+  // it too, of its class. One z-row of kBlock^3 blocks per task, so that each task
+  // writes its own voxels and blocks of the summary.
   thin_.assign(classes.size(), 0);
-  parallelFor(nz, 1, [&](std::size_t z0, std::size_t z1) {
-    for (std::size_t z = z0; z < z1; ++z)
-      for (std::size_t y = 0; y < ny; ++y)
-        for (std::size_t x = 0; x < nx; ++x) {
-          const std::size_t v = x + nx * (y + ny * z);
-          if (!candidate[v]) continue;
-          const std::size_t at[3] = {x, y, z};
-          for (int a = 0; a < 3 && !thin_[v]; ++a) {
-            if (!(candidate[v] & (1u << a))) continue;
-            int same = 0;
-            for (int q = 1; q <= 2; ++q) {
-              const int across = (a + q) % 3;
-              const std::size_t s = stride[across];
-              if (at[across] > 0 && classes[v - s] == classes[v] && (candidate[v - s] & (1u << a))) ++same;
-              if (at[across] + 1 < static_cast<std::size_t>(size[across]) && classes[v + s] == classes[v] &&
-                  (candidate[v + s] & (1u << a)))
-                ++same;
-            }
-            if (same >= kAcross) thin_[v] = 1;
-          }
-        }
-  });
-  // The block summary, one z-row of blocks per task (each writes its own blocks).
   blockThin_.assign(static_cast<std::size_t>(blocks_[0]) * blocks_[1] * blocks_[2], 0);
   std::vector<long> counts(static_cast<std::size_t>(blocks_[2]), 0);
   parallelFor(counts.size(), 1, [&](std::size_t b0, std::size_t b1) {
@@ -88,7 +66,23 @@ ThinLayers::ThinLayers(const std::array<int, 3>& size, const std::array<double, 
       for (std::size_t z = bz * kBlock; z < std::min(nz, bz * kBlock + kBlock); ++z)
         for (std::size_t y = 0; y < ny; ++y)
           for (std::size_t x = 0; x < nx; ++x) {
-            if (!thin_[x + nx * (y + ny * z)]) continue;
+            const std::size_t v = x + nx * (y + ny * z);
+            if (!candidate[v]) continue;
+            const std::size_t at[3] = {x, y, z};
+            for (int a = 0; a < 3 && !thin_[v]; ++a) {
+              if (!(candidate[v] & (1u << a))) continue;
+              int same = 0;
+              for (int q = 1; q <= 2; ++q) {
+                const int across = (a + q) % 3;
+                const std::size_t s = stride[across];
+                if (at[across] > 0 && classes[v - s] == classes[v] && (candidate[v - s] & (1u << a))) ++same;
+                if (at[across] + 1 < static_cast<std::size_t>(size[across]) && classes[v + s] == classes[v] &&
+                    (candidate[v + s] & (1u << a)))
+                  ++same;
+              }
+              if (same >= kAcross) thin_[v] = 1;
+            }
+            if (!thin_[v]) continue;
             ++counts[bz];
             blockThin_[(bz * blocks_[1] + y / kBlock) * blocks_[0] + x / kBlock] = 1;
           }
