@@ -126,6 +126,7 @@ TEST_F(CLIBadInput, UnknownOptionAndMissingArguments) {
   expectError("", "missing");
   expectError(quote(dir.file("x.nrrd")), "missing OUTPUT.vtu");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --quiet=yes", "--quiet=yes");
+  expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --thin-layers=1", "--thin-layers=1");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --rescale cubic", "cubic");
   expectError(quote(dir.file("x.nrrd")) + " " + quote(output) + " --window 5", "--window");
   // Without OUTPUT (--info), an unknown option must not pass for the mesh's name.
@@ -231,6 +232,14 @@ TEST_F(CLIBadInput, PhantomProgramRefusesBadParameters) {
   EXPECT_EQ(wide.exitCode, 2) << wide.output;
   EXPECT_NE(wide.output.find("at most 64 voxel lengths"), std::string::npos) << wide.output;
   EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
+  for (const char* layout : {"--layout layers --phases 4", "--layout layer"}) {
+    const CommandResult bad = runCommand(quote(kPhantom) + " " + layout + " " + quote(outDir.file("i.nrrd")) + " " +
+                                         quote(outDir.file("l.nrrd")));
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_EQ(bad.output.rfind("DSCPhantom: error: ", 0), 0u) << bad.output;
+    EXPECT_EQ(std::count(bad.output.begin(), bad.output.end(), '\n'), 1) << bad.output;
+    EXPECT_EQ(dsc::test::fileCount(outDir.path()), 0u);
+  }
 }
 
 // --help as a user reads it: the program as invoked, the options in groups, examples.
