@@ -96,11 +96,17 @@ bool BlockGuard::mayChange(const Complex& c, Tet t) {
 }
 
 void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
-               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work) {
+               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work,
+               const std::vector<std::size_t>* weight) {
   partition.fit(c);  // the arenas' new vertex slots
+  std::vector<std::size_t> order(busy.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (weight)
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return (*weight)[x] > (*weight)[y]; });
   parallelChunks(busy.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      const int b = busy[i];
+      const int b = busy[order[i]];
       const Complex::ArenaScope scope(c, arenas[b]);
       BlockGuard guard{&partition, b, {}};
       work(b, guard);
@@ -125,14 +131,19 @@ std::vector<Vertex> visitInBlocks(Complex& c, double side, const std::vector<Ver
     arenas.resize(blocks);
     for (Vertex v : pending) lists[partition.owner(v)].push_back(v);
     std::vector<int> busy;
+    std::vector<std::size_t> weight;
     for (std::size_t b = 0; b < blocks; ++b)
-      if (!lists[b].empty()) busy.push_back(static_cast<int>(b));
-    runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
+      if (!lists[b].empty()) {
+        busy.push_back(static_cast<int>(b));
+        weight.push_back(lists[b].size());
+      }
+    const auto visitBlock = [&](int b, BlockGuard& guard) {
       for (Vertex v : lists[b]) {
         if (!c.isAlive(v)) continue;
         if (!partition.inside(c, v) || !visit(v, guard)) left[b].push_back(v);
       }
-    });
+    };
+    runBlocks(c, partition, busy, arenas, visitBlock, &weight);
     pending.clear();
     for (int b : busy) pending.insert(pending.end(), left[b].begin(), left[b].end());
     std::sort(pending.begin(), pending.end());

@@ -160,13 +160,15 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
       deferred.handOut(c, partition, [&](int b) -> DeferredRepair& { return blocks[b].given; });
       deferred.clear();
       std::vector<int> busy;
+      std::vector<std::size_t> weight;
       for (int b = 0; b < partition.blockCount(); ++b) {
         BlockWork& w = blocks[b];
         if (w.candidates.empty() && w.given.empty()) continue;
         busy.push_back(b);
+        weight.push_back(w.candidates.size() + w.given.seeds.size() + w.given.smooth.size() + w.given.tets.size());
         fillBlockArena(c, arenas[b], w.candidates.size() + w.given.seeds.size() + w.given.tets.size());
       }
-      runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
+      const auto moveInBlock = [&](int b, BlockGuard& guard) {
         static thread_local std::vector<Tet> blockStar;
         static thread_local std::vector<Vertex> seeds, stuck;
         BlockWork& w = blocks[b];
@@ -189,7 +191,8 @@ DeformStats deform(Complex& c, Destinations& d, const DeformParameters& p) {
         seeds.insert(seeds.end(), stuck.begin(), stuck.end());
         w.repair = seeds.empty() && w.given.empty() ? RepairStats{} : repairAround(c, seeds, rp, &guard, &w.given);
         std::swap(w.left, guard.deferred);
-      });
+      };
+      runBlocks(c, partition, busy, arenas, moveInBlock, &weight);
       for (int b : busy) {
         BlockWork& w = blocks[b];
         s.moves += w.moves;

@@ -10,6 +10,7 @@
 #include "dsc/mesh/InterfaceFan.h"
 #include "dsc/mesh/MultiFaceRemoval.h"
 #include "dsc/mesh/Smoothing.h"
+#include "dsc/Parallel.h"
 #include "VisitedSet.h"
 
 namespace dsc {
@@ -299,17 +300,20 @@ RepairStats repairInBlocks(Complex& c, const std::vector<Vertex>& seeds, const R
     deferred.handOut(c, partition, [&](int b) -> DeferredRepair& { return given[static_cast<std::size_t>(b)]; });
     deferred.clear();
     std::vector<int> busy;
+    std::vector<std::size_t> weight;
     for (std::size_t b = 0; b < n; ++b) {
       if (given[b].empty()) continue;
       busy.push_back(static_cast<int>(b));
+      weight.push_back(given[b].seeds.size() + given[b].smooth.size() + given[b].tets.size());
       fillBlockArena(c, arenas[b], given[b].seeds.size() + given[b].tets.size());
     }
-    runBlocks(c, partition, busy, arenas, [&](int b, BlockGuard& guard) {
+    const auto repairBlock = [&](int b, BlockGuard& guard) {
       static thread_local std::vector<Vertex> none;
       none.clear();
       stats[static_cast<std::size_t>(b)] = repairAround(c, none, p, &guard, &given[static_cast<std::size_t>(b)]);
       std::swap(left[static_cast<std::size_t>(b)], guard.deferred);
-    });
+    };
+    runBlocks(c, partition, busy, arenas, repairBlock, &weight);
     for (int b : busy) {
       s += stats[static_cast<std::size_t>(b)];
       deferred.append(left[static_cast<std::size_t>(b)]);
@@ -351,17 +355,39 @@ RepairStats improveQuality(Complex& c, int passes, double blockSide, const std::
   // within the tangent plane, then repair once more.
   std::vector<Vertex> touched;
   std::vector<Tet> star;
+  std::vector<double> worst;
+  std::vector<unsigned char> stale;
+  const auto worstAround = [&c](Vertex v, std::vector<Tet>& around) {
+    c.star(v, around);
+    double w = 1.0;
+    for (Tet t : around) w = std::min(w, c.quality(t));
+    return w;
+  };
   for (int round = 0; round < passes; ++round) {
     touched.clear();
+    // Each interface vertex's worst tetrahedron, on all threads; one whose star a slide
+    // changed earlier in the round is measured again at its turn, so the round does what
+    // one pass in index order does.
+    const std::size_t nv = static_cast<std::size_t>(c.vertexCapacity());
+    worst.assign(nv, 1.0);
+    stale.assign(nv, 0);
+    parallelFor(nv, 2048, [&](std::size_t begin, std::size_t end) {
+      static thread_local std::vector<Tet> around;
+      for (std::size_t vi = begin; vi < end; ++vi) {
+        const Vertex v(static_cast<Index>(vi));
+        if (c.isAlive(v) && c.isInterface(v)) worst[vi] = worstAround(v, around);
+      }
+    });
     for (Index vi = 0; vi < c.vertexCapacity(); ++vi) {
       const Vertex v(vi);
       if (!c.isAlive(v) || !c.isInterface(v)) continue;
-      c.star(v, star);
-      double worst = 1.0;
-      for (Tet t : star) worst = std::min(worst, c.quality(t));
-      if (worst < p.lowQuality && smoothInterfaceVertexTangentially(c, v)) {
+      const double w = stale[vi] ? worstAround(v, star) : worst[vi];
+      if (w < p.lowQuality && smoothInterfaceVertexTangentially(c, v)) {
         ++s.smoothed;
         touched.push_back(v);
+        c.star(v, star);
+        for (Tet t : star)
+          for (Index x : c.tetVertices(t)) stale[x] = 1;
       }
     }
     if (touched.empty()) break;

@@ -85,7 +85,10 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
   const double thin2 = thin ? 3.24 * p.thinEdgeLength * p.thinEdgeLength : limit2;
   // A halving of the edge takes three rounds of longest-edge bisection; one to spare.
   const int finerRounds = thin ? 4 * static_cast<int>(std::ceil(std::log2(p.edgeLength / p.thinEdgeLength))) : 0;
-  std::vector<Tet> candidates, next, star;
+  std::vector<Tet> candidates, star;
+  // The next round's candidates: the stars of this round's new vertices, marked here and
+  // listed in index order (each once) after the round.
+  std::vector<unsigned char> marked;
   for (Index t = 0; t < c.tetCapacity(); ++t) candidates.push_back(Tet(t));
   std::vector<std::pair<Index, Index>> edges, split;
   while (!candidates.empty() && !s.cancelled && s.rounds < 4 * (p.coarseLevels + 2) + finerRounds) {
@@ -127,7 +130,7 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
       if (e.first != kNoIndex) edges.push_back(e);
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    next.clear();
+    marked.assign(static_cast<std::size_t>(c.tetCapacity()), 0);
     for (const auto& e : edges) {
       if (p.maxTetrahedra && static_cast<std::uint64_t>(c.tetCount()) > p.maxTetrahedra) {
         s.overBudget = true;  // tetCount() is O(1): checked at every split, a round can be large
@@ -142,11 +145,14 @@ Complex buildInitialComplex(const Box& box, const InitialMeshParameters& p,
         break;
       }
       c.star(m, star);
-      next.insert(next.end(), star.begin(), star.end());
+      marked.resize(static_cast<std::size_t>(c.tetCapacity()), 0);
+      for (Tet t : star) marked[t.idx()] = 1;
     }
-    std::sort(next.begin(), next.end());
-    next.erase(std::unique(next.begin(), next.end()), next.end());
-    candidates.swap(next);
+    const auto markedIn = [&](std::size_t begin, std::size_t end, std::vector<Tet>& out) {
+      for (std::size_t t = begin; t < end; ++t)
+        if (marked[t]) out.push_back(Tet(static_cast<Index>(t)));
+    };
+    candidates = collectInChunks<Tet>(marked.size(), 1 << 16, markedIn);
     if (s.overBudget || s.cancelled) break;
     if (p.alive && !p.alive()) {
       s.cancelled = true;

@@ -123,9 +123,12 @@ inline constexpr std::size_t kMinBlockWork = 256;
 
 // Runs work(b, guard) for each block b of `busy` on all threads, under its own guard and
 // with arenas[b] as its arena (filled by the caller); then drains the arenas in the
-// order of `busy`.
+// order of `busy`. `weight` (optional, one per entry of `busy`): the blocks start
+// heaviest first, so that no thread is left with a heavy block at the end. The blocks
+// are independent, so the order they run in changes no result.
 void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
-               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work);
+               std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work,
+               const std::vector<std::size_t>* weight = nullptr);
 
 // Fills a block's arena for `work` vertices and tetrahedra handed to it: room for the
 // new elements of the operations around them, with a floor for small blocks.
