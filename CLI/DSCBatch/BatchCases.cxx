@@ -1,5 +1,6 @@
 #include "BatchCases.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,8 +15,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void setEstimate(BatchCase& c, std::uint64_t voxels) {
-  const RunEstimate e = estimateRun(voxels);
+// minSpacingMm: the case's smallest voxel spacing, 0 where it is not known yet.
+void setEstimate(BatchCase& c, std::uint64_t voxels, const CaseEstimateOptions& o, double minSpacingMm) {
+  RunEstimateParameters p = o.run;
+  if (o.edgeLengthMm > 0.0 && minSpacingMm > 0.0) p.edgeVoxels = o.edgeLengthMm / minSpacingMm;
+  const RunEstimate e = estimateRun(voxels, p);
   c.estimateMB = e.peakMB;
   c.estimateMinutes = static_cast<std::uint64_t>(e.seconds / 60.0) + 1;
 }
@@ -41,7 +45,7 @@ bool inside(const fs::path& child, const fs::path& parent) {
 }
 
 void addSeries(const std::string& root, const fs::path& out, const DicomInventoryParameters& p,
-               std::vector<BatchCase>& cases) {
+               const CaseEstimateOptions& estimate, std::vector<BatchCase>& cases) {
   if (inside(out, root))
     throw InputError(out.string() + ": the output folder lies inside the input folder " + root +
                      "; write the outputs elsewhere");
@@ -53,8 +57,11 @@ void addSeries(const std::string& root, const fs::path& out, const DicomInventor
     c.outputDir = (out / safeName(s.patientId, "unknown-patient") / safeName(s.studyUid, "unknown-study") /
                    safeName(s.seriesUid, "unknown-series"))
                       .string();
+    double spacing = std::min(s.pixelSpacing[0], s.pixelSpacing[1]);
+    if (s.sliceGap > 0.0) spacing = std::min(spacing, s.sliceGap);
     setEstimate(c, static_cast<std::uint64_t>(std::max(0, s.rows)) * static_cast<std::uint64_t>(std::max(0, s.columns)) *
-                       s.files.size());
+                       s.files.size(),
+                estimate, spacing);
     c.series = std::move(s);
     cases.push_back(std::move(c));
   }
@@ -100,8 +107,8 @@ std::string volumeStem(const fs::path& file) {
 }
 
 // One volume file as a case, its folder named for the file (made unique by `stems`).
-void addVolume(const fs::path& file, const fs::path& out, std::map<std::string, int>& stems,
-               std::vector<BatchCase>& cases) {
+void addVolume(const fs::path& file, const fs::path& out, const CaseEstimateOptions& estimate,
+               std::map<std::string, int>& stems, std::vector<BatchCase>& cases) {
   std::error_code ec;
   BatchCase c;
   c.volume = file.string();
@@ -109,25 +116,25 @@ void addVolume(const fs::path& file, const fs::path& out, std::map<std::string, 
   std::string name = safeName(stem.empty() ? file.filename().string() : stem, "volume");
   if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
   c.outputDir = (out / "volumes" / name).string();
-  setEstimate(c, static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2);
+  setEstimate(c, static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2, estimate, 0.0);
   cases.push_back(std::move(c));
 }
 
 }  // namespace
 
 std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
-                                    const DicomInventoryParameters& p) {
+                                    const DicomInventoryParameters& p, const CaseEstimateOptions& estimate) {
   std::error_code ec;
   const fs::path out(outputDir);
   std::vector<BatchCase> cases;
   if (fs::is_directory(input, ec)) {
-    addSeries(input, out, p, cases);
+    addSeries(input, out, p, estimate, cases);
     return cases;
   }
   if (!fs::is_regular_file(input, ec)) throw InputError(input + ": no such file or directory");
   std::map<std::string, int> stems;
   if (!volumeStem(input).empty()) {  // one volume: a batch of one case
-    addVolume(input, out, stems, cases);
+    addVolume(input, out, estimate, stems, cases);
     return cases;
   }
   std::ifstream list(input);
@@ -144,9 +151,9 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
     if (entry.is_relative()) entry = base / entry;
     const std::string where = input + ":" + std::to_string(number);
     if (fs::is_directory(entry, ec)) {
-      addSeries(entry.string(), out, p, cases);
+      addSeries(entry.string(), out, p, estimate, cases);
     } else if (fs::is_regular_file(entry, ec)) {
-      addVolume(entry, out, stems, cases);
+      addVolume(entry, out, estimate, stems, cases);
     } else {
       throw InputError(where + ": " + entry.string() + ": no such file or directory");
     }

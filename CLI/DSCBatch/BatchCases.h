@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsc/io/DicomInventory.h"
+#include "dsc/segmentation/RunEstimate.h"
 
 namespace dsc::batch {
 
@@ -32,6 +33,15 @@ struct BatchCase {
 // other byte '_', at most 64 characters, never "", "." or "..".
 std::string safeName(const std::string& text, const std::string& fallback);
 
+// How every case will be run, for its estimate: the segmentation options' parameters,
+// and --edge-length in mm (0: not given), which a series' spacing turns into voxel
+// lengths. A volume file's spacing is known only once it is read: its estimate takes
+// the default edge for an edge given in mm.
+struct CaseEstimateOptions {
+  RunEstimateParameters run;
+  double edgeLengthMm = 0.0;
+};
+
 // INPUT is a folder (searched for DICOM series), one volume file (by its extension:
 // .nrrd .nhdr .nii .nii.gz .mha .mhd .tif .tiff) or a text file of paths, one per line
 // (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
@@ -39,6 +49,6 @@ std::string safeName(const std::string& text, const std::string& fallback);
 // entry, or an output folder inside an input folder (outputs must not be written
 // into the input tree).
 std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
-                                    const DicomInventoryParameters& p);
+                                    const DicomInventoryParameters& p, const CaseEstimateOptions& estimate = {});
 
 }  // namespace dsc::batch

@@ -27,6 +27,7 @@
 #include "BatchSummary.h"
 #include "CaseProcess.h"
 #include "CaseResult.h"
+#include "SegmentationOptions.h"
 #include "SegmentationProcess.h"
 #include "CommaList.h"
 #include "ErrorReporting.h"
@@ -73,8 +74,9 @@ std::string usage() {
     "  --jobs N              Cases run at once (1..256) [1]; each gets the cores / N\n"
     "                        threads unless --threads is given\n"
     "  --memory-limit MB     Memory the running cases may take together, by their\n"
-    "                        estimates (about 60 bytes per voxel + 200 MB) [what the\n"
-    "                        machine has free]\n"
+    "                        estimates (about 60 bytes per voxel + 200 MB at the\n"
+    "                        default edge; finer edges, --thin-layers and --blur\n"
+    "                        add theirs) [what the machine has free]\n"
     "  --force               Run every case again, also those done before\n"
     "  --retry-failed        Run the cases that failed before again\n"
     "  --only KEY            Run only the case of this SeriesInstanceUID (or volume\n"
@@ -245,6 +247,23 @@ void checkSegmentationOptions(const std::string& exe, const std::vector<std::str
   throw dsc::ParameterError("segmentation options: " + (last.empty() ? "refused by DSCSegmentation" : last));
 }
 
+// What the segmentation options change in each case's estimate, read by DSCSegmentation's
+// own parser.
+CaseEstimateOptions estimateOptions(const std::vector<std::string>& options) {
+  std::vector<std::string> args = {"DSCSegmentation", "case.nrrd", "case.vtu"};
+  args.insert(args.end(), options.begin(), options.end());
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  const dsc::cli::SegmentationOptions s =
+      dsc::cli::parseSegmentationOptions(static_cast<int>(argv.size()), argv.data()).options;
+  CaseEstimateOptions e;
+  e.run.edgeVoxels = s.edgeVoxels;
+  e.edgeLengthMm = s.edgeVoxels > 0.0 ? 0.0 : s.edgeLength;
+  e.run.thinLayers = s.thinLayers;
+  e.run.blurModel = s.blurSigma > 0.0;
+  return e;
+}
+
 bool hasOption(const std::vector<std::string>& options, const std::string& flag) {
   for (const std::string& o : options)
     if (o == flag || o.rfind(flag + "=", 0) == 0) return true;
@@ -267,7 +286,8 @@ int run(int argc, char** argv) {
   if (!o.listOnly) checkSegmentationOptions(command.segmentation, command.options);
   dsc::DicomInventoryParameters inventory;
   inventory.minSlices = static_cast<std::size_t>(o.minSlices);
-  std::vector<BatchCase> cases = collectCases(o.input, o.output, inventory);  // refuses OUTPUT inside INPUT
+  // refuses OUTPUT inside INPUT
+  std::vector<BatchCase> cases = collectCases(o.input, o.output, inventory, estimateOptions(o.segmentation));
   std::error_code ec;
   fs::create_directories(o.output, ec);
   if (ec || !fs::is_directory(o.output)) throw dsc::OutputError(o.output + ": cannot create the output folder");

@@ -78,9 +78,12 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
   }
   // What a run would take, for a scheduler's request (an upper bound, RunEstimate.h).
   const double minSpacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
-  const double edgeVoxels = options.edgeVoxels > 0.0 ? options.edgeVoxels
-                            : options.edgeLength > 0.0 ? options.edgeLength / minSpacing : 0.0;
-  const RunEstimate e = estimateRun(input.image.volume.voxels.size(), edgeVoxels);
+  RunEstimateParameters ep;
+  ep.edgeVoxels = options.edgeVoxels > 0.0 ? options.edgeVoxels
+                  : options.edgeLength > 0.0 ? options.edgeLength / minSpacing : 0.0;
+  ep.thinLayers = options.thinLayers;
+  ep.blurModel = options.blurSigma > 0.0;
+  const RunEstimate e = estimateRun(input.image.volume.voxels.size(), ep);
   os << "estimate:   peak memory up to " << e.peakMB << " MB; run time " << e.timeClass << " (about "
      << static_cast<long>(e.seconds + 0.5) << " s on 2 cores for a real scan)\n";
   os.flush();

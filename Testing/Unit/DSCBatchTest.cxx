@@ -3,8 +3,8 @@
 // series, a series too short, one with a truncated slice, one with uneven gaps, and a
 // file that is not DICOM. Checks the summary, the case folders and markers, resuming
 // (also after a kill), --retry-failed, --force, --list-only, the Snakemake workflow
-// (locally and on SLURM), and the refusals (an output inside the input, an unknown
-// segmentation option).
+// (locally and on SLURM), the refusals (an output inside the input, an unknown
+// segmentation option), and the memory estimates the scheduling goes by.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <fstream>
@@ -68,9 +69,9 @@ std::vector<std::string> fields(const std::string& line) {
   return out;
 }
 
-// summary.csv as rows of (series -> column -> value).
-std::map<std::string, std::map<std::string, std::string>> summary(const fs::path& out) {
-  std::ifstream in(out / "summary.csv");
+// A batch's table (summary.csv, inventory.csv) as rows of (series -> column -> value).
+std::map<std::string, std::map<std::string, std::string>> table(const fs::path& file) {
+  std::ifstream in(file);
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = fields(line);
@@ -82,6 +83,10 @@ std::map<std::string, std::map<std::string, std::string>> summary(const fs::path
     rows[row["series"]] = row;
   }
   return rows;
+}
+
+std::map<std::string, std::map<std::string, std::string>> summary(const fs::path& out) {
+  return table(out / "summary.csv");
 }
 
 class DSCBatch : public ::testing::Test {
@@ -326,6 +331,37 @@ TEST(DSCBatchResume, AKilledBatchFinishesTheRestOnly) {
   EXPECT_NE(r.output.find("6 cases, " + std::to_string(6 - doneBefore) + " to run"), std::string::npos) << r.output;
   EXPECT_EQ(doneCount(), 6);
   for (const auto& [uid, time] : logs) EXPECT_EQ(fs::last_write_time(dir(uid) / "case.log"), time) << uid;
+}
+
+// Each case's memory estimate, which --memory-limit schedules by, follows the options
+// that change a run's peak: a finer edge (in voxel lengths, or in mm through the
+// series' spacing), the thin-layer refinement and the blur model.
+TEST(DSCBatchEstimate, FollowsTheSegmentationOptions) {
+  dsc::test::TempDir in, outRoot;
+  const std::string uid = "1.2.826.0.1.3680043.2.1125.8.9";
+  auto big = series(uid, 64, "big");
+  big.columns = big.rows = 128;  // 1 M voxels, 0.5 mm apart in-plane
+  dsc::test::writeSyntheticSeries(in.path().string() + "/big", "b", big);
+  auto estimateMB = [&](const std::string& name, const std::string& options) {
+    const fs::path out = outRoot.path() / name;
+    const CommandResult r = runCommand(quote(kBatch) + " " + quote(in.path().string()) + " " + quote(out.string()) +
+                                       " --list-only --quiet " + options);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return std::atol(table(out / "inventory.csv")[uid]["estimate_mb"].c_str());
+  };
+  const long base = estimateMB("base", "");
+  EXPECT_GT(base, 200);
+  const long fine = estimateMB("fine", "--edge-voxels 1");
+  EXPECT_GT(fine, base + 500);  // 700 bytes per voxel more
+  EXPECT_EQ(estimateMB("mm", "--edge-length 0.5"), fine);  // 0.5 mm = one voxel length
+  EXPECT_EQ(estimateMB("coarse", "--edge-length 3"), base);
+  EXPECT_GT(estimateMB("thin", "--thin-layers"), base + 80);
+  EXPECT_GT(estimateMB("blur", "--blur 0.5"), base + 10);
+  // A bad value is refused before anything is listed.
+  const CommandResult bad = runCommand(quote(kBatch) + " " + quote(in.path().string()) + " " +
+                                       quote((outRoot.path() / "bad").string()) + " --list-only --edge-voxels x");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(outRoot.path() / "bad" / "inventory.csv"));
 }
 
 TEST(DSCBatchList, RunsTheVolumesAListNamesAndRefusesAMissingEntry) {

@@ -4,14 +4,20 @@
 
 namespace dsc {
 
-RunEstimate estimateRun(std::uint64_t voxels, double edgeVoxels) {
+RunEstimate estimateRun(std::uint64_t voxels, const RunEstimateParameters& p) {
   RunEstimate e;
-  double bytes = 200e6 + 60.0 * static_cast<double>(voxels);
-  if (edgeVoxels > 0.0 && edgeVoxels < 2.0)  // the default's lattice is in the 60 bytes
-    bytes += 200.0 * 4.0 * static_cast<double>(voxels) * (1.0 / std::pow(edgeVoxels, 3) - 1.0 / 8.0);
+  const double n = static_cast<double>(voxels);
+  const double edge = p.edgeVoxels;
+  double bytes = 200e6 + 60.0 * n;
+  if (edge > 0.0 && edge < 2.0)  // the default's lattice is in the 60 bytes
+    bytes += 200.0 * 4.0 * n * (1.0 / std::pow(edge, 3) - 1.0 / 8.0);
+  if (p.thinLayers) bytes += kThinLayerBytesPerVoxel * n;
+  if (p.blurModel) bytes += kBlurModelBytesPerVoxel * n;
   e.peakMB = static_cast<std::uint64_t>(bytes / (1 << 20)) + 1;
-  e.seconds = 13e-6 * static_cast<double>(voxels);
-  if (edgeVoxels > 0.0 && edgeVoxels < 2.0) e.seconds *= 8.0 / std::pow(edgeVoxels, 3);
+  e.seconds = 13e-6 * n;
+  if (edge > 0.0 && edge < 2.0) e.seconds *= 8.0 / std::pow(edge, 3);
+  if (p.thinLayers) e.seconds *= kThinLayerTimeFactor;
+  if (p.blurModel) e.seconds *= kBlurModelTimeFactor;
   e.timeClass = e.seconds < 60 ? "under a minute"
                 : e.seconds < 600 ? "1-10 minutes"
                 : e.seconds < 3600 ? "10-60 minutes" : "over an hour";
