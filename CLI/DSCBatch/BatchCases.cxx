@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "dsc/Error.h"
+#include "dsc/io/ImageReader.h"
 #include "dsc/segmentation/RunEstimate.h"
 
 namespace dsc::batch {
@@ -116,7 +117,19 @@ void addVolume(const fs::path& file, const fs::path& out, const CaseEstimateOpti
   std::string name = safeName(stem.empty() ? file.filename().string() : stem, "volume");
   if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
   c.outputDir = (out / "volumes" / name).string();
-  setEstimate(c, static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2, estimate, 0.0);
+  std::uint64_t voxels = static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2;
+  double spacing = 0.0;
+  try {
+    ReadOptions header;
+    header.headerOnly = true;
+    header.spacing = estimate.spacing;
+    const ImageGeometry g = readImage(file.string(), header).volume.geometry;
+    voxels = g.voxelCount();
+    spacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  } catch (const std::exception&) {
+    // the case's own read reports what is wrong with the file
+  }
+  setEstimate(c, voxels, estimate, spacing);
   cases.push_back(std::move(c));
 }
 

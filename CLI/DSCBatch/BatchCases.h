@@ -3,7 +3,9 @@
 // decision (segment it, or skip it and why).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,18 +36,20 @@ struct BatchCase {
 std::string safeName(const std::string& text, const std::string& fallback);
 
 // How every case will be run, for its estimate: the segmentation options' parameters,
-// and --edge-length in mm (0: not given), which a series' spacing turns into voxel
-// lengths. A volume file's spacing is known only once it is read: its estimate takes
-// the default edge for an edge given in mm.
+// --edge-length in mm (0: not given), which a case's smallest spacing turns into voxel
+// lengths, and --spacing (which replaces a volume file's).
 struct CaseEstimateOptions {
   RunEstimateParameters run;
   double edgeLengthMm = 0.0;
+  std::optional<std::array<double, 3>> spacing;
 };
 
 // INPUT is a folder (searched for DICOM series), one volume file (by its extension:
 // .nrrd .nhdr .nii .nii.gz .mha .mhd .tif .tiff) or a text file of paths, one per line
 // (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
-// folder or a volume file. Throws InputError for a missing input, an unreadable list
+// folder or a volume file. A volume file's header is read (in a child process, with
+// every check of a run) for its size and spacing; one that fails there is still a case,
+// estimated by its size on disk, and fails when it runs. Throws InputError for a missing input, an unreadable list
 // entry, or an output folder inside an input folder (outputs must not be written
 // into the input tree).
 std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,

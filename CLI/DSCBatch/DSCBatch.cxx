@@ -261,6 +261,7 @@ CaseEstimateOptions estimateOptions(const std::vector<std::string>& options) {
   e.edgeLengthMm = s.edgeVoxels > 0.0 ? 0.0 : s.edgeLength;
   e.run.thinLayers = s.thinLayers;
   e.run.blurModel = s.blurSigma > 0.0;
+  e.spacing = s.spacing;
   return e;
 }
 

@@ -357,6 +357,24 @@ TEST(DSCBatchEstimate, FollowsTheSegmentationOptions) {
   EXPECT_EQ(estimateMB("coarse", "--edge-length 3"), base);
   EXPECT_GT(estimateMB("thin", "--thin-layers"), base + 80);
   EXPECT_GT(estimateMB("blur", "--blur 0.5"), base + 10);
+  // A volume file by its header, not by its size on disk: a phantom of 96^3 voxels
+  // without noise takes a few kilobytes compressed.
+  const std::string phantom = dsc::test::binDir() + "/DSCPhantom";
+  const std::string volume = (in.path() / "v.nrrd").string();
+  ASSERT_EQ(runCommand(quote(phantom) + " --size 96 " + quote(volume) + " " + quote((in.path() / "t.nrrd").string()))
+                .exitCode,
+            0);
+  ASSERT_LT(fs::file_size(volume), 96u * 96 * 96 / 4);
+  auto volumeMB = [&](const std::string& name, const std::string& options) {
+    const fs::path out = outRoot.path() / name;
+    const CommandResult r =
+        runCommand(quote(kBatch) + " " + quote(volume) + " " + quote(out.string()) + " --list-only --quiet " + options);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return std::atol(table(out / "inventory.csv")[volume]["estimate_mb"].c_str());
+  };
+  const long volumeBase = volumeMB("vbase", "");
+  EXPECT_GT(volumeMB("vfine", "--edge-voxels 1"), volumeBase + 500 * 96 * 96 * 96 / (1 << 20));
+  EXPECT_EQ(volumeMB("vmm", "--edge-length 1"), volumeMB("vfine", "--edge-voxels 1"));  // 1 mm voxels
   // A bad value is refused before anything is listed.
   const CommandResult bad = runCommand(quote(kBatch) + " " + quote(in.path().string()) + " " +
                                        quote((outRoot.path() / "bad").string()) + " --list-only --edge-voxels x");

@@ -80,6 +80,33 @@ TEST(ImageReader, RotatedAnisotropicGeometryRoundTripsInEveryFormat) {
   EXPECT_EQ(dsc::readImage(dir.file("rt.nii.gz")).info.format, "NIfTI");
 }
 
+// The header alone, what a scheduler's estimate needs: the geometry a full read gives,
+// no voxels, and the same checks of the header and of the data's size on disk.
+TEST(ImageReader, HeaderOnlyGivesTheGeometryWithoutTheVoxels) {
+  const auto p = rotatedAnisotropic();
+  const auto v = dsc::generatePhantom(p);
+  dsc::test::TempDir dir;
+  dsc::ReadOptions header;
+  header.headerOnly = true;
+  const std::pair<const char*, double> formats[] = {{"h.nrrd", 1e-12}, {"h.mha", 1e-12}, {"h.nii.gz", 1e-6}};
+  for (const auto& [name, tolerance] : formats) {
+    dsc::writeVolume(v.image, dir.file(name));
+    const auto h = dsc::readImage(dir.file(name), header);
+    expectGeometryNear(h.volume.geometry, v.image.geometry, tolerance, name);
+    EXPECT_TRUE(h.volume.voxels.empty()) << name;
+    EXPECT_EQ(h.info.pixelType, "float") << name;
+  }
+  // Data shorter than the header announces, a 2-D image: refused as by a full read.
+  std::ofstream(dir.file("short.nrrd"), std::ios::binary)
+      << dsc::test::nrrd("dimension: 3\nsizes: 4 4 4", dsc::test::rawFloats(std::vector<float>(40, 0.5f)));
+  EXPECT_THROW(dsc::readImage(dir.file("short.nrrd"), header), dsc::InputError);
+  std::ofstream(dir.file("flat.nrrd"), std::ios::binary)
+      << dsc::test::nrrd("dimension: 2\nsizes: 4 4", dsc::test::rawFloats(std::vector<float>(16, 0.5f)));
+  EXPECT_THROW(dsc::readImage(dir.file("flat.nrrd"), header), dsc::InputError);
+  // A DICOM directory's series are read whole.
+  EXPECT_THROW(dsc::readImage(dir.path().string(), header), dsc::ParameterError);
+}
+
 TEST(ImageReader, TiffKeepsSizeAndValuesAndTakesASpacingOverride) {
   itk::TIFFImageIOFactory::RegisterOneFactory();
   using ImageType = itk::Image<unsigned char, 3>;

@@ -54,7 +54,8 @@ void requireOrthonormalDirection(const std::string& path, const std::array<doubl
 }
 
 // spacingGiven: the caller replaces the header's spacing (ReadOptions::spacing).
-LoadedImage readImageFile(const std::string& path, bool spacingGiven) {
+// headerOnly: the checks and the geometry, no voxels (ReadOptions::headerOnly).
+LoadedImage readImageFile(const std::string& path, bool spacingGiven, bool headerOnly) {
   // Before ITK picks a reader: its probes parse the header already (libtiff follows a
   // looping or bogus page chain for ever, NrrdIO and MetaIO abort on a long unparsable
   // line, niftilib's orientation never returns on denormals). The NRRD and TIFF checks
@@ -125,6 +126,16 @@ LoadedImage readImageFile(const std::string& path, bool spacingGiven) {
   requireOrthonormalDirection(path, direction);
 
   detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
+  if (headerOnly) {
+    ImageGeometry& g = out.volume.geometry;
+    for (unsigned a = 0; a < 3; ++a) {
+      g.size[a] = static_cast<int>(io->GetDimensions(a));
+      g.spacing[a] = io->GetSpacing(a);
+      g.origin[a] = io->GetOrigin(a);
+    }
+    g.direction = direction;
+    return out;
+  }
   using ImageType = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(path);
@@ -160,18 +171,20 @@ LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
   const detail::StderrCapture quiet;  // the readers' own lines stay off the terminal
   try {
     if (fs::is_directory(status)) {
+      if (options.headerOnly) throw ParameterError(path + ": a header-only read is for image files, not DICOM directories");
       out = detail::readDicomDirectory(path, options);
     } else {
       if (!options.seriesUid.empty()) throw InputError(path + ": --series-uid applies to a DICOM directory only");
-      out = readImageFile(path, options.spacing.has_value());
+      out = readImageFile(path, options.spacing.has_value(), options.headerOnly);
     }
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path + ": " + detail::describe(e));
   }
   // Voxels are computed in single precision: a double beyond its range arrives infinite.
-  requireFiniteNonEmpty(out.volume, path,
-                        out.info.pixelType == "double" ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
-                                                       : "NaN or infinite");
+  if (!options.headerOnly)
+    requireFiniteNonEmpty(out.volume, path,
+                          out.info.pixelType == "double" ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
+                                                         : "NaN or infinite");
   // Again on the volume as read: a DICOM series' direction comes from its slices.
   requireOrthonormalDirection(path, out.volume.geometry.direction);
   if (options.spacing) {

@@ -27,6 +27,10 @@ struct ReadOptions {
   // fuzzer needs, to see the crash).
   enum class Isolation { ChildProcess, InProcess };
   Isolation isolation = Isolation::ChildProcess;
+  // An image file's header only: its geometry, format and pixel type, after every check
+  // of the header and of the data's size on disk; the volume comes back without voxels
+  // (what a scheduler needs to know before the run). Not for a DICOM directory.
+  bool headerOnly = false;
 };
 
 struct DicomSeriesSummary {
