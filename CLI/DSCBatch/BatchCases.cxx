@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -15,15 +16,6 @@ namespace dsc::batch {
 namespace {
 
 namespace fs = std::filesystem;
-
-// minSpacingMm: the case's smallest voxel spacing, 0 where it is not known yet.
-void setEstimate(BatchCase& c, std::uint64_t voxels, const CaseEstimateOptions& o, double minSpacingMm) {
-  RunEstimateParameters p = o.run;
-  if (o.edgeLengthMm > 0.0 && minSpacingMm > 0.0) p.edgeVoxels = o.edgeLengthMm / minSpacingMm;
-  const RunEstimate e = estimateRun(voxels, p);
-  c.estimateMB = e.peakMB;
-  c.estimateMinutes = static_cast<std::uint64_t>(e.seconds / 60.0) + 1;
-}
 
 std::string trimmed(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -46,7 +38,7 @@ bool inside(const fs::path& child, const fs::path& parent) {
 }
 
 void addSeries(const std::string& root, const fs::path& out, const DicomInventoryParameters& p,
-               const CaseEstimateOptions& estimate, std::vector<BatchCase>& cases) {
+               std::vector<BatchCase>& cases) {
   if (inside(out, root))
     throw InputError(out.string() + ": the output folder lies inside the input folder " + root +
                      "; write the outputs elsewhere");
@@ -58,11 +50,6 @@ void addSeries(const std::string& root, const fs::path& out, const DicomInventor
     c.outputDir = (out / safeName(s.patientId, "unknown-patient") / safeName(s.studyUid, "unknown-study") /
                    safeName(s.seriesUid, "unknown-series"))
                       .string();
-    double spacing = std::min(s.pixelSpacing[0], s.pixelSpacing[1]);
-    if (s.sliceGap > 0.0) spacing = std::min(spacing, s.sliceGap);
-    setEstimate(c, static_cast<std::uint64_t>(std::max(0, s.rows)) * static_cast<std::uint64_t>(std::max(0, s.columns)) *
-                       s.files.size(),
-                estimate, spacing);
     c.series = std::move(s);
     cases.push_back(std::move(c));
   }
@@ -108,46 +95,32 @@ std::string volumeStem(const fs::path& file) {
 }
 
 // One volume file as a case, its folder named for the file (made unique by `stems`).
-void addVolume(const fs::path& file, const fs::path& out, const CaseEstimateOptions& estimate,
-               std::map<std::string, int>& stems, std::vector<BatchCase>& cases) {
-  std::error_code ec;
+void addVolume(const fs::path& file, const fs::path& out, std::map<std::string, int>& stems,
+               std::vector<BatchCase>& cases) {
   BatchCase c;
   c.volume = file.string();
   const std::string stem = volumeStem(file);
   std::string name = safeName(stem.empty() ? file.filename().string() : stem, "volume");
   if (const int n = stems[name]++; n > 0) name += "-" + std::to_string(n + 1);
   c.outputDir = (out / "volumes" / name).string();
-  std::uint64_t voxels = static_cast<std::uint64_t>(fs::file_size(file, ec)) / 2;
-  double spacing = 0.0;
-  try {
-    ReadOptions header;
-    header.headerOnly = true;
-    header.spacing = estimate.spacing;
-    const ImageGeometry g = readImage(file.string(), header).volume.geometry;
-    voxels = g.voxelCount();
-    spacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
-  } catch (const std::exception&) {
-    // the case's own read reports what is wrong with the file
-  }
-  setEstimate(c, voxels, estimate, spacing);
   cases.push_back(std::move(c));
 }
 
 }  // namespace
 
 std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
-                                    const DicomInventoryParameters& p, const CaseEstimateOptions& estimate) {
+                                    const DicomInventoryParameters& p) {
   std::error_code ec;
   const fs::path out(outputDir);
   std::vector<BatchCase> cases;
   if (fs::is_directory(input, ec)) {
-    addSeries(input, out, p, estimate, cases);
+    addSeries(input, out, p, cases);
     return cases;
   }
   if (!fs::is_regular_file(input, ec)) throw InputError(input + ": no such file or directory");
   std::map<std::string, int> stems;
   if (!volumeStem(input).empty()) {  // one volume: a batch of one case
-    addVolume(input, out, estimate, stems, cases);
+    addVolume(input, out, stems, cases);
     return cases;
   }
   std::ifstream list(input);
@@ -164,14 +137,58 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
     if (entry.is_relative()) entry = base / entry;
     const std::string where = input + ":" + std::to_string(number);
     if (fs::is_directory(entry, ec)) {
-      addSeries(entry.string(), out, p, estimate, cases);
+      addSeries(entry.string(), out, p, cases);
     } else if (fs::is_regular_file(entry, ec)) {
-      addVolume(entry, out, estimate, stems, cases);
+      addVolume(entry, out, stems, cases);
     } else {
       throw InputError(where + ": " + entry.string() + ": no such file or directory");
     }
   }
   return cases;
+}
+
+namespace {
+
+// The smallest of the positive values (0 when none is).
+double smallestPositive(std::initializer_list<double> values) {
+  double m = 0.0;
+  for (const double v : values)
+    if (v > 0.0 && (m == 0.0 || v < m)) m = v;
+  return m;
+}
+
+}  // namespace
+
+void estimateCases(std::vector<BatchCase>& cases, const CaseEstimateOptions& o) {
+  for (BatchCase& c : cases) {
+    std::uint64_t voxels = 0;
+    double spacing = 0.0;  // the smallest, mm; 0: not known
+    if (c.dicom) {
+      const DicomSeriesRecord& s = c.series;
+      voxels = static_cast<std::uint64_t>(std::max(0, s.rows)) * static_cast<std::uint64_t>(std::max(0, s.columns)) *
+               s.files.size();
+      spacing = smallestPositive({s.pixelSpacing[0], s.pixelSpacing[1], s.sliceGap});
+    } else {
+      std::error_code ec;
+      voxels = static_cast<std::uint64_t>(fs::file_size(c.volume, ec)) / 2;
+      try {
+        ReadOptions header;
+        header.headerOnly = true;
+        header.spacing = o.spacing;
+        const ImageGeometry g = readImage(c.volume, header).volume.geometry;
+        voxels = g.voxelCount();
+        spacing = smallestPositive({g.spacing[0], g.spacing[1], g.spacing[2]});
+      } catch (const std::exception&) {
+        // the case's own read reports what is wrong with the file
+      }
+    }
+    if (o.spacing) spacing = smallestPositive({(*o.spacing)[0], (*o.spacing)[1], (*o.spacing)[2]});
+    RunEstimateParameters p = o.run;
+    if (o.edgeLengthMm > 0.0 && spacing > 0.0) p.edgeVoxels = o.edgeLengthMm / spacing;
+    const RunEstimate e = estimateRun(voxels, p);
+    c.estimateMB = e.peakMB;
+    c.estimateMinutes = static_cast<std::uint64_t>(e.seconds / 60.0) + 1;
+  }
 }
 
 }  // namespace dsc::batch

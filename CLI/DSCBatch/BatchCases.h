@@ -35,24 +35,28 @@ struct BatchCase {
 // other byte '_', at most 64 characters, never "", "." or "..".
 std::string safeName(const std::string& text, const std::string& fallback);
 
+// INPUT is a folder (searched for DICOM series), one volume file (by its extension:
+// .nrrd .nhdr .nii .nii.gz .mha .mhd .tif .tiff) or a text file of paths, one per line
+// (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
+// folder or a volume file. Throws InputError for a missing input, an unreadable list
+// entry, or an output folder inside an input folder (outputs must not be written
+// into the input tree).
+std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
+                                    const DicomInventoryParameters& p);
+
 // How every case will be run, for its estimate: the segmentation options' parameters,
 // --edge-length in mm (0: not given), which a case's smallest spacing turns into voxel
-// lengths, and --spacing (which replaces a volume file's).
+// lengths, and --spacing (which replaces the spacing a series or a file states).
 struct CaseEstimateOptions {
   RunEstimateParameters run;
   double edgeLengthMm = 0.0;
   std::optional<std::array<double, 3>> spacing;
 };
 
-// INPUT is a folder (searched for DICOM series), one volume file (by its extension:
-// .nrrd .nhdr .nii .nii.gz .mha .mhd .tif .tiff) or a text file of paths, one per line
-// (a CSV's first column; '#' starts a comment; relative to the list's folder), each a
-// folder or a volume file. A volume file's header is read (in a child process, with
-// every check of a run) for its size and spacing; one that fails there is still a case,
-// estimated by its size on disk, and fails when it runs. Throws InputError for a missing input, an unreadable list
-// entry, or an output folder inside an input folder (outputs must not be written
-// into the input tree).
-std::vector<BatchCase> collectCases(const std::string& input, const std::string& outputDir,
-                                    const DicomInventoryParameters& p, const CaseEstimateOptions& estimate = {});
+// Sets each case's estimate (RunEstimate.h): a series by its rows, columns, slices and
+// spacing; a volume file by its header, read in the reader's child process with the
+// header's checks (ReadOptions::headerOnly). A file whose header fails them is
+// estimated by its size on disk; its case then fails when it runs.
+void estimateCases(std::vector<BatchCase>& cases, const CaseEstimateOptions& options);
 
 }  // namespace dsc::batch

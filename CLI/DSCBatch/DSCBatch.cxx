@@ -285,10 +285,10 @@ int run(int argc, char** argv) {
   command.options = o.segmentation;
   command.exportExtensions = o.exportExtensions;
   if (!o.listOnly) checkSegmentationOptions(command.segmentation, command.options);
+  const CaseEstimateOptions estimate = estimateOptions(o.segmentation);
   dsc::DicomInventoryParameters inventory;
   inventory.minSlices = static_cast<std::size_t>(o.minSlices);
-  // refuses OUTPUT inside INPUT
-  std::vector<BatchCase> cases = collectCases(o.input, o.output, inventory, estimateOptions(o.segmentation));
+  std::vector<BatchCase> cases = collectCases(o.input, o.output, inventory);  // refuses OUTPUT inside INPUT
   std::error_code ec;
   fs::create_directories(o.output, ec);
   if (ec || !fs::is_directory(o.output)) throw dsc::OutputError(o.output + ": cannot create the output folder");
@@ -298,6 +298,7 @@ int run(int argc, char** argv) {
                 cases.end());
     if (cases.empty()) throw dsc::InputError(o.only + ": no such case in " + o.input);
   }
+  estimateCases(cases, estimate);
   if (o.listOnly) {
     writeInventory(o.output, cases);
     if (!o.quiet) std::cerr << kProgram << ": " << cases.size() << " cases listed in " << o.output << "/inventory.csv\n";

@@ -81,7 +81,7 @@ TEST(ImageReader, RotatedAnisotropicGeometryRoundTripsInEveryFormat) {
 }
 
 // The header alone, what a scheduler's estimate needs: the geometry a full read gives,
-// no voxels, and the same checks of the header and of the data's size on disk.
+// no voxels, the same checks of the header; the data is not looked at.
 TEST(ImageReader, HeaderOnlyGivesTheGeometryWithoutTheVoxels) {
   const auto p = rotatedAnisotropic();
   const auto v = dsc::generatePhantom(p);
@@ -96,13 +96,24 @@ TEST(ImageReader, HeaderOnlyGivesTheGeometryWithoutTheVoxels) {
     EXPECT_TRUE(h.volume.voxels.empty()) << name;
     EXPECT_EQ(h.info.pixelType, "float") << name;
   }
-  // Data shorter than the header announces, a 2-D image: refused as by a full read.
+  // Data shorter than the header announces: the header is read, the full read refuses.
   std::ofstream(dir.file("short.nrrd"), std::ios::binary)
       << dsc::test::nrrd("dimension: 3\nsizes: 4 4 4", dsc::test::rawFloats(std::vector<float>(40, 0.5f)));
-  EXPECT_THROW(dsc::readImage(dir.file("short.nrrd"), header), dsc::InputError);
+  EXPECT_EQ(dsc::readImage(dir.file("short.nrrd"), header).volume.geometry.voxelCount(), 64u);
+  EXPECT_THROW(dsc::readImage(dir.file("short.nrrd")), dsc::InputError);
+  // A 2-D image, an axis beyond 2^31 - 1 voxels: refused by both.
   std::ofstream(dir.file("flat.nrrd"), std::ios::binary)
       << dsc::test::nrrd("dimension: 2\nsizes: 4 4", dsc::test::rawFloats(std::vector<float>(16, 0.5f)));
   EXPECT_THROW(dsc::readImage(dir.file("flat.nrrd"), header), dsc::InputError);
+  std::ofstream(dir.file("long.mha"), std::ios::binary)
+      << "ObjectType = Image\nNDims = 3\nDimSize = 4294967297 2 2\nElementType = MET_FLOAT\n"
+         "CompressedData = True\nCompressedDataSize = 8\nElementDataFile = LOCAL\n"
+      << std::string(8, '\0');
+  for (const bool only : {true, false}) {
+    dsc::ReadOptions o;
+    o.headerOnly = only;
+    EXPECT_THROW(dsc::readImage(dir.file("long.mha"), o), dsc::InputError) << only;
+  }
   // A DICOM directory's series are read whole.
   EXPECT_THROW(dsc::readImage(dir.path().string(), header), dsc::ParameterError);
 }

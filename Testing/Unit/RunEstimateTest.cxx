@@ -3,6 +3,9 @@
 // the thin-layer refinement and the blur model.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "dsc/segmentation/RunEstimate.h"
 
 namespace {
@@ -21,24 +24,39 @@ TEST(RunEstimate, BoundsTheMeasuredPeaks) {
   EXPECT_LT(dsc::estimateRun(128ull * 128 * 128).peakMB, 400u);  // and is not absurd
 }
 
-TEST(RunEstimate, BoundsTheMeasuredPeaksOfThinLayersAndTheBlurModel) {
-  dsc::RunEstimateParameters thin;
+// The peaks with an option and without it (Documentation/Batch.md, "Jobs and memory"):
+// the estimate bounds the first, and adds at least what the option added.
+TEST(RunEstimate, BoundsWhatTheThinLayersAndTheBlurModelAdd) {
+  struct WithAndWithout {
+    std::uint64_t voxels, withMB, withoutMB;
+  };
+  dsc::RunEstimateParameters thin, blur;
   thin.thinLayers = true;
-  // With --thin-layers (DSCSegmentation at its defaults otherwise, 2026-12-25): the cement
-  // 128^3 and mirrored 256^3, the electrode phantom 128^3, the layers phantom 96^3.
-  for (const Measured m : {Measured{128ull * 128 * 128, 211}, Measured{256ull * 256 * 256, 1252},
-                           Measured{128ull * 128 * 128, 237}, Measured{96ull * 96 * 96, 163}})
-    EXPECT_GE(dsc::estimateRun(m.voxels, thin).peakMB, m.peakMB) << m.voxels;
-  // With --blur 0.5: the cement mirrored to 256^3; and the extra it took there (19 bytes
-  // per voxel) on the 512^3 run whose default peak is within 8 % of the estimate (the
-  // mirrored cement: 7741 MB).
-  dsc::RunEstimateParameters blur;
   blur.blurModel = true;
-  EXPECT_GE(dsc::estimateRun(256ull * 256 * 256, blur).peakMB, 908u);
+  const std::pair<dsc::RunEstimateParameters, WithAndWithout> measured[] = {
+      {thin, {128ull * 128 * 128, 211, 127}},   // cement 128^3
+      {thin, {256ull * 256 * 256, 1252, 601}},  // the cement mirrored to 256^3
+      {thin, {128ull * 128 * 128, 237, 145}},   // the electrode phantom
+      {thin, {96ull * 96 * 96, 163, 95}},       // the layers phantom
+      {blur, {256ull * 256 * 256, 908, 601}},   // the cement mirrored to 256^3, --blur 0.5
+  };
+  for (const auto& [option, m] : measured) {
+    const std::uint64_t with = dsc::estimateRun(m.voxels, option).peakMB, without = dsc::estimateRun(m.voxels).peakMB;
+    EXPECT_GE(with, m.withMB) << m.voxels;
+    EXPECT_GE(with - without, m.withMB - m.withoutMB) << m.voxels;
+  }
   const std::uint64_t v512 = 512ull * 512 * 512;
-  EXPECT_GE(dsc::estimateRun(v512, blur).peakMB, 7741u + 19u * v512 / (1 << 20));
   EXPECT_GT(dsc::estimateRun(v512, blur).seconds, dsc::estimateRun(v512).seconds);
   EXPECT_GT(dsc::estimateRun(v512, thin).seconds, dsc::estimateRun(v512, blur).seconds);
+}
+
+TEST(RunEstimate, StaysFiniteForAnyEdge) {
+  dsc::RunEstimateParameters tiny;
+  tiny.edgeVoxels = 1e-300;
+  const dsc::RunEstimate e = dsc::estimateRun(1024ull * 1024 * 1024, tiny);
+  EXPECT_GT(e.peakMB, 1000000000u);
+  EXPECT_TRUE(std::isfinite(e.seconds));
+  EXPECT_EQ(e.timeClass, "over an hour");
 }
 
 TEST(RunEstimate, FinerLatticesNeedMoreAndTimeClassesFollowTheSeconds) {

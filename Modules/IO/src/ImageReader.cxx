@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -99,6 +100,8 @@ LoadedImage readImageFile(const std::string& path, bool spacingGiven, bool heade
   }
   for (unsigned a = 0; a < 3; ++a) {
     if (io->GetDimensions(a) == 0) throw InputError(path + ": empty image (" + sizeText.str() + ", 0 voxels)");
+    if (io->GetDimensions(a) > static_cast<itk::SizeValueType>(std::numeric_limits<int>::max()))
+      throw InputError(path + ": " + sizeText.str() + " voxels; at most 2^31 - 1 along an axis");
   }
   if (io->GetNumberOfComponents() != 1) {
     throw InputError(path + ": pixels have " + std::to_string(io->GetNumberOfComponents()) +
@@ -125,8 +128,7 @@ LoadedImage readImageFile(const std::string& path, bool spacingGiven, bool heade
   }
   requireOrthonormalDirection(path, direction);
 
-  detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
-  if (headerOnly) {
+  if (headerOnly) {  // the data is not looked at (a compressed stream is not inflated)
     ImageGeometry& g = out.volume.geometry;
     for (unsigned a = 0; a < 3; ++a) {
       g.size[a] = static_cast<int>(io->GetDimensions(a));
@@ -136,6 +138,7 @@ LoadedImage readImageFile(const std::string& path, bool spacingGiven, bool heade
     g.direction = direction;
     return out;
   }
+  detail::requireCompleteData(path, out.info.format, static_cast<std::uint64_t>(io->GetImageSizeInBytes()));
   using ImageType = itk::Image<float, 3>;
   auto reader = itk::ImageFileReader<ImageType>::New();
   reader->SetFileName(path);
@@ -171,7 +174,8 @@ LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
   const detail::StderrCapture quiet;  // the readers' own lines stay off the terminal
   try {
     if (fs::is_directory(status)) {
-      if (options.headerOnly) throw ParameterError(path + ": a header-only read is for image files, not DICOM directories");
+      if (options.headerOnly)
+        throw ParameterError(path + ": a header-only read is for image files, not DICOM directories");
       out = detail::readDicomDirectory(path, options);
     } else {
       if (!options.seriesUid.empty()) throw InputError(path + ": --series-uid applies to a DICOM directory only");
@@ -183,8 +187,9 @@ LoadedImage readImageHere(const std::string& path, const ReadOptions& options) {
   // Voxels are computed in single precision: a double beyond its range arrives infinite.
   if (!options.headerOnly)
     requireFiniteNonEmpty(out.volume, path,
-                          out.info.pixelType == "double" ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
-                                                         : "NaN or infinite");
+                          out.info.pixelType == "double"
+                              ? "NaN, infinite or beyond the single-precision range (+-3.4e38)"
+                              : "NaN or infinite");
   // Again on the volume as read: a DICOM series' direction comes from its slices.
   requireOrthonormalDirection(path, out.volume.geometry.direction);
   if (options.spacing) {

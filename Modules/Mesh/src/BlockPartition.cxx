@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsc/Error.h"
 #include "dsc/Parallel.h"
 
 namespace dsc {
@@ -99,6 +100,7 @@ void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& bu
                std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work,
                const std::vector<std::size_t>* weight) {
   partition.fit(c);  // the arenas' new vertex slots
+  if (weight && weight->size() != busy.size()) throw InternalError("runBlocks: one weight per busy block expected");
   std::vector<std::size_t> order(busy.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (weight)

@@ -27,9 +27,10 @@ struct ReadOptions {
   // fuzzer needs, to see the crash).
   enum class Isolation { ChildProcess, InProcess };
   Isolation isolation = Isolation::ChildProcess;
-  // An image file's header only: its geometry, format and pixel type, after every check
-  // of the header and of the data's size on disk; the volume comes back without voxels
-  // (what a scheduler needs to know before the run). Not for a DICOM directory.
+  // An image file's header only: its geometry, format and pixel type, after the checks
+  // of the header (not of the data, which is not looked at: a compressed stream is not
+  // inflated); the volume comes back without voxels (what a scheduler needs to know
+  // before the run). Not for a DICOM directory.
   bool headerOnly = false;
 };
 

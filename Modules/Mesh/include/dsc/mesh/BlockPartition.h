@@ -125,7 +125,8 @@ inline constexpr std::size_t kMinBlockWork = 256;
 // with arenas[b] as its arena (filled by the caller); then drains the arenas in the
 // order of `busy`. `weight` (optional, one per entry of `busy`): the blocks start
 // heaviest first, so that no thread is left with a heavy block at the end. The blocks
-// are independent, so the order they run in changes no result.
+// are independent, so the order they run in changes no result (where blocks throw, the
+// exception passed on is that of the first in this order).
 void runBlocks(Complex& c, BlockPartition& partition, const std::vector<int>& busy,
                std::vector<Complex::Arena>& arenas, const std::function<void(int, BlockGuard&)>& work,
                const std::vector<std::size_t>* weight = nullptr);
