@@ -58,13 +58,22 @@ void addSeries(const std::string& root, const fs::path& out, const DicomInventor
 }  // namespace
 
 std::string BatchCase::sizeText() const {
-  if (!dicom) return "";
+  if (!dicom) {
+    if (!header) return "";
+    const auto& n = header->size;
+    return std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
+  }
   return std::to_string(series.columns) + "x" + std::to_string(series.rows) + "x" + std::to_string(series.files.size());
 }
 
 std::string BatchCase::spacingText() const {
-  if (!dicom || series.pixelSpacing[0] <= 0.0) return "";
   std::ostringstream s;
+  if (!dicom) {
+    if (!header) return "";
+    s << header->spacing[0] << "x" << header->spacing[1] << "x" << header->spacing[2];
+    return s.str();
+  }
+  if (series.pixelSpacing[0] <= 0.0) return "";
   s << series.pixelSpacing[1] << "x" << series.pixelSpacing[0] << "x" << series.sliceGap;
   return s.str();
 }
@@ -176,6 +185,7 @@ void estimateCases(std::vector<BatchCase>& cases, const CaseEstimateOptions& o) 
         header.headerOnly = true;
         header.spacing = o.spacing;
         const ImageGeometry g = readImage(c.volume, header).volume.geometry;
+        c.header = g;
         voxels = g.voxelCount();
         spacing = smallestPositive({g.spacing[0], g.spacing[1], g.spacing[2]});
       } catch (const std::exception&) {

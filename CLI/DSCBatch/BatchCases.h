@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dsc/image/Volume.h"
 #include "dsc/io/DicomInventory.h"
 #include "dsc/segmentation/RunEstimate.h"
 
@@ -18,6 +19,7 @@ struct BatchCase {
   bool dicom = false;
   DicomSeriesRecord series;  // dicom: the series (files, identity, decision)
   std::string volume;        // else: the volume file
+  std::optional<ImageGeometry> header;  // a volume file's, once estimateCases read it
   std::string outputDir;     // OUTPUT_DIR/<PatientID>/<StudyInstanceUID>/<SeriesInstanceUID>, or
                              // OUTPUT_DIR/volumes/<file stem>
   bool segment = true;
@@ -26,7 +28,8 @@ struct BatchCase {
   std::uint64_t estimateMinutes = 1;  // its run time on 2 cores, rounded up
 
   std::string key() const { return dicom ? series.seriesUid : volume; }
-  // "256x256x35" for a series, "" for a volume (its size is known once read).
+  // "256x256x35" (and "0.5x0.5x2.5" mm) for a series or a volume file whose header was
+  // read, "" otherwise.
   std::string sizeText() const;
   std::string spacingText() const;
 };

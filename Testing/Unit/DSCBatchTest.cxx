@@ -373,6 +373,9 @@ TEST(DSCBatchEstimate, FollowsTheSegmentationOptions) {
     return std::atol(table(out / "inventory.csv")[volume]["estimate_mb"].c_str());
   };
   const long volumeBase = volumeMB("vbase", "");
+  const auto listed = table(outRoot.path() / "vbase" / "inventory.csv")[volume];
+  EXPECT_EQ(listed.at("size"), "96x96x96");  // from the header, as for a series
+  EXPECT_EQ(listed.at("spacing_mm"), "1x1x1");
   EXPECT_GT(volumeMB("vfine", "--edge-voxels 1"), volumeBase + 500 * 96 * 96 * 96 / (1 << 20));
   EXPECT_EQ(volumeMB("vmm", "--edge-length 1"), volumeMB("vfine", "--edge-voxels 1"));  // 1 mm voxels
   // A bad value is refused before anything is listed.
