@@ -1,10 +1,11 @@
 #include "BatchCases.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -158,12 +159,14 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
 
 namespace {
 
-// The smallest of the positive values (0 when none is).
-double smallestPositive(std::initializer_list<double> values) {
-  double m = 0.0;
-  for (const double v : values)
-    if (v > 0.0 && (m == 0.0 || v < m)) m = v;
-  return m;
+// The spacing as far as it is known: a missing (not positive) value takes the largest
+// known one, which errs towards a larger estimate; nothing when none is known.
+std::optional<std::array<double, 3>> knownSpacing(std::array<double, 3> s) {
+  const double largest = std::max({s[0], s[1], s[2]});
+  if (!(largest > 0.0)) return std::nullopt;
+  for (double& v : s)
+    if (!(v > 0.0)) v = largest;
+  return s;
 }
 
 }  // namespace
@@ -171,12 +174,12 @@ double smallestPositive(std::initializer_list<double> values) {
 void estimateCases(std::vector<BatchCase>& cases, const CaseEstimateOptions& o) {
   for (BatchCase& c : cases) {
     std::uint64_t voxels = 0;
-    double spacing = 0.0;  // the smallest, mm; 0: not known
+    std::optional<std::array<double, 3>> spacing;  // mm
     if (c.dicom) {
       const DicomSeriesRecord& s = c.series;
       voxels = static_cast<std::uint64_t>(std::max(0, s.rows)) * static_cast<std::uint64_t>(std::max(0, s.columns)) *
                s.files.size();
-      spacing = smallestPositive({s.pixelSpacing[0], s.pixelSpacing[1], s.sliceGap});
+      spacing = knownSpacing({s.pixelSpacing[0], s.pixelSpacing[1], s.sliceGap});
     } else {
       std::error_code ec;
       voxels = static_cast<std::uint64_t>(fs::file_size(c.volume, ec)) / 2;
@@ -187,14 +190,14 @@ void estimateCases(std::vector<BatchCase>& cases, const CaseEstimateOptions& o) 
         const ImageGeometry g = readImage(c.volume, header).volume.geometry;
         c.header = g;
         voxels = g.voxelCount();
-        spacing = smallestPositive({g.spacing[0], g.spacing[1], g.spacing[2]});
+        spacing = g.spacing;
       } catch (const std::exception&) {
         // the case's own read reports what is wrong with the file
       }
     }
-    if (o.spacing) spacing = smallestPositive({(*o.spacing)[0], (*o.spacing)[1], (*o.spacing)[2]});
+    if (o.spacing) spacing = o.spacing;
     RunEstimateParameters p = o.run;
-    if (o.edgeLengthMm > 0.0 && spacing > 0.0) p.edgeVoxels = o.edgeLengthMm / spacing;
+    if (o.edgeLengthMm > 0.0 && spacing) p.edgeVoxels = edgeInVoxelLengths(o.edgeLengthMm, *spacing);
     const RunEstimate e = estimateRun(voxels, p);
     c.estimateMB = e.peakMB;
     c.estimateMinutes = static_cast<std::uint64_t>(e.seconds / 60.0) + 1;

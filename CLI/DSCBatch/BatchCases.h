@@ -48,8 +48,9 @@ std::vector<BatchCase> collectCases(const std::string& input, const std::string&
                                     const DicomInventoryParameters& p);
 
 // How every case will be run, for its estimate: the segmentation options' parameters,
-// --edge-length in mm (0: not given), which a case's smallest spacing turns into voxel
-// lengths, and --spacing (which replaces the spacing a series or a file states).
+// --edge-length in mm (0: not given), which a case's spacing turns into voxel lengths
+// (edgeInVoxelLengths), and --spacing (which replaces the spacing a series or a file
+// states).
 struct CaseEstimateOptions {
   RunEstimateParameters run;
   double edgeLengthMm = 0.0;

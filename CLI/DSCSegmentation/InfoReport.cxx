@@ -77,10 +77,10 @@ void printInfo(std::ostream& os, const LoadedInput& input, const SegmentationOpt
     os << " (input units)\n";
   }
   // What a run would take, for a scheduler's request (an upper bound, RunEstimate.h).
-  const double minSpacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
   RunEstimateParameters ep;
-  ep.edgeVoxels = options.edgeVoxels > 0.0 ? options.edgeVoxels
-                  : options.edgeLength > 0.0 ? options.edgeLength / minSpacing : 0.0;
+  ep.edgeVoxels = options.edgeVoxels > 0.0   ? options.edgeVoxels
+                  : options.edgeLength > 0.0 ? edgeInVoxelLengths(options.edgeLength, g.spacing)
+                                             : 0.0;
   ep.thinLayers = options.thinLayers;
   ep.blurModel = options.blurSigma > 0.0;
   const RunEstimate e = estimateRun(input.image.volume.voxels.size(), ep);

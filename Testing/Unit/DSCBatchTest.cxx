@@ -353,7 +353,8 @@ TEST(DSCBatchEstimate, FollowsTheSegmentationOptions) {
   EXPECT_GT(base, 200);
   const long fine = estimateMB("fine", "--edge-voxels 1");
   EXPECT_GT(fine, base + 500);  // 700 bytes per voxel more
-  EXPECT_EQ(estimateMB("mm", "--edge-length 0.5"), fine);  // 0.5 mm = one voxel length
+  // One voxel length of 0.5 x 0.5 x 2 mm voxels: the cube root of their volume, 0.5 mm^3.
+  EXPECT_EQ(estimateMB("mm", "--edge-length 0.7937005259840998"), fine);
   EXPECT_EQ(estimateMB("coarse", "--edge-length 3"), base);
   EXPECT_GT(estimateMB("thin", "--thin-layers"), base + 80);
   EXPECT_GT(estimateMB("blur", "--blur 0.5"), base + 10);

@@ -66,6 +66,9 @@ TEST(RunEstimate, FinerLatticesNeedMoreAndTimeClassesFollowTheSeconds) {
   coarse.edgeVoxels = 3.0;
   EXPECT_GT(dsc::estimateRun(v, fine).peakMB, dsc::estimateRun(v).peakMB);
   EXPECT_EQ(dsc::estimateRun(v, coarse).peakMB, dsc::estimateRun(v).peakMB);
+  // Voxel lengths are cube roots of the voxel volume, as --edge-voxels counts them.
+  EXPECT_DOUBLE_EQ(dsc::edgeInVoxelLengths(1.0, {0.5, 0.5, 4.0}), 1.0);
+  EXPECT_DOUBLE_EQ(dsc::edgeInVoxelLengths(3.0, {1.0, 1.0, 1.0}), 3.0);
   EXPECT_EQ(dsc::estimateRun(1000).timeClass, "under a minute");
   EXPECT_EQ(dsc::estimateRun(512ull * 512 * 512).timeClass, "10-60 minutes");
   EXPECT_EQ(dsc::estimateRun(1024ull * 1024 * 1024).timeClass, "over an hour");

@@ -28,4 +28,8 @@ RunEstimate estimateRun(std::uint64_t voxels, const RunEstimateParameters& p) {
   return e;
 }
 
+double edgeInVoxelLengths(double edgeMm, const std::array<double, 3>& spacingMm) {
+  return edgeMm / std::cbrt(spacingMm[0] * spacingMm[1] * spacingMm[2]);
+}
+
 }  // namespace dsc

@@ -7,6 +7,7 @@
 // change these add their own measured rates (RunEstimateParameters).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -20,8 +21,8 @@ struct RunEstimate {
 
 // The options of a run that change its memory and time.
 struct RunEstimateParameters {
-  // The lattice edge in voxel lengths, 0 for the default (2-3 voxels); finer lattices add
-  // their tetrahedra (4 per cube of the edge, 200 bytes each).
+  // The lattice edge in voxel lengths (edgeInVoxelLengths), 0 for the default (2-3
+  // voxels); finer lattices add their tetrahedra (4 per cube of the edge, 200 bytes each).
   double edgeVoxels = 0.0;
   // The thin-layer refinement (SegmentationParameters::refineThinLayers): the finer mesh
   // around the layers added 41-79 bytes per voxel and took 2.3-2.6 times as long on the
@@ -39,5 +40,9 @@ inline constexpr double kThinLayerBytesPerVoxel = 96.0, kThinLayerTimeFactor = 3
 inline constexpr double kBlurModelBytesPerVoxel = 24.0, kBlurModelTimeFactor = 1.5;
 
 RunEstimate estimateRun(std::uint64_t voxels, const RunEstimateParameters& p = {});
+
+// An edge in mm in voxel lengths, the cube root of the voxel volume: what --edge-voxels
+// counts, and what the lattice's tetrahedra per voxel go by (4 per cube of the edge).
+double edgeInVoxelLengths(double edgeMm, const std::array<double, 3>& spacingMm);
 
 }  // namespace dsc
