@@ -158,6 +158,7 @@ void writeStatsJson(const std::string& path, const SegmentationOptions& o, const
   }
   js << "  \"excluded_voxels\": " << s.excludedVoxels << ",\n";
   js << "  \"thin_layer_voxels\": " << s.thinLayerVoxels << ",\n";
+  js << "  \"ramp_band_voxels\": " << s.rampBandVoxels << ",\n";
   js << "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) js << (i ? ", " : "") << quoted(s.warnings[i]);
   js << "]\n}\n";

@@ -10,6 +10,7 @@ add_library(dscsegmentation
   src/PhaseWarnings.cxx
   src/Relabelling.cxx
   src/Segmentation.cxx
+  src/RampBands.cxx
   src/ThinLayers.cxx
   src/TriangleQuadrature.cxx
   src/VoxelClasses.cxx

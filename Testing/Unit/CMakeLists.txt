@@ -64,6 +64,7 @@ endif()
 
 # The segmentation model (no ITK).
 dscseg_add_gtest(SegmentationTest SOURCES SegmentationTest.cxx LIBS dscsegmentation dscphantom)
+dscseg_add_gtest(RampBandsTest SOURCES RampBandsTest.cxx LIBS dscsegmentation)
 dscseg_add_gtest(ThinLayersTest SOURCES ThinLayersTest.cxx LIBS dscsegmentation)
 dscseg_add_gtest(ImageModelTest SOURCES ImageModelTest.cxx LIBS dscsegmentation dscphantom)
 dscseg_add_gtest(DataTermTest SOURCES DataTermTest.cxx LIBS dscsegmentation)

@@ -38,7 +38,7 @@ TEST(RunEstimate, BoundsWhatTheThinLayersAndTheBlurModelAdd) {
       {thin, {256ull * 256 * 256, 1252, 601}},  // the cement mirrored to 256^3
       {thin, {128ull * 128 * 128, 237, 145}},   // the electrode phantom
       {thin, {96ull * 96 * 96, 163, 95}},       // the layers phantom
-      {blur, {256ull * 256 * 256, 908, 601}},   // the cement mirrored to 256^3, --blur 0.5
+      {blur, {256ull * 256 * 256, 925, 601}},   // the cement mirrored to 256^3, --blur 0.5
   };
   for (const auto& [option, m] : measured) {
     const std::uint64_t with = dsc::estimateRun(m.voxels, option).peakMB, without = dsc::estimateRun(m.voxels).peakMB;

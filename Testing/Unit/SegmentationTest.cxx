@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -410,6 +411,37 @@ TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
   EXPECT_GE(keptFraction(r.voxels.labels, ph.labels, 2), 0.9);
 }
 
+// With the scanner's blur in the model the first classification's ramps are re-decided on
+// the unsmoothed image (RampBands.h): on the blurred electrode the pore-network edges'
+// band of particle grey goes in part, and the initial mesh holds more right voxels than
+// the thresholds alone give it.
+TEST(Segmentation, WithTheBlurTheStartsRampsAreRedecided) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Electrode;
+  pp.size = {48, 48, 48};
+  pp.blurSigma = 0.4;
+  pp.noiseVariance = 0.03;
+  const PhantomVolumes ph = generatePhantom(pp);
+  SegmentationParameters sp;
+  sp.phases = 3;
+  sp.alpha = 0.03;
+  sp.edgeLength = 1.5;
+  sp.maxIterations = 0;
+  sp.interfaceFairing = false;
+  sp.finalQualityPass = false;
+  const SegmentationResult plain = segmentIntensity(ph.image, sp);
+  sp.blurSigma = 0.4;
+  const SegmentationResult blurred = segmentIntensity(ph.image, sp);
+  EXPECT_EQ(plain.stats.rampBandVoxels, 0);
+  EXPECT_GT(blurred.stats.rampBandVoxels, 0);
+  const double before = correctFraction(plain.voxels.labels, ph.labels);
+  const double after = correctFraction(blurred.voxels.labels, ph.labels);
+  std::printf("initial mesh: %.4f without the ramps re-decided, %.4f with; %ld voxels changed\n", before, after,
+              blurred.stats.rampBandVoxels);
+  EXPECT_GE(after, before + 0.0015);  // 0.5782 and 0.5802 measured (at 128^3: 0.7806 and 0.8043)
+  EXPECT_TRUE(validateComplex(blurred.complex).ok());
+}
+
 // The scanner's blur in the model: a bright slab two voxels thick, dimmed by a blur of
 // 0.7 voxel, comes out at its own intensity when the run knows the blur, and at the
 // dimmed one without; both keep its thickness, and the meshes stay valid.
@@ -644,6 +676,7 @@ TEST(Segmentation, IdenticalForAnyThreadCount) {
   blurred.blurSigma = 0.6;
   blurred.threads = 1;
   const SegmentationResult blurOne = segmentIntensity(ph.image, blurred);
+  EXPECT_GT(blurOne.stats.rampBandVoxels, 0);  // and its ramps re-decided
   blurred.threads = 4;
   expectIdentical(blurOne, segmentIntensity(ph.image, blurred), "4 threads, intensities with a blur");
   PhantomParameters layers;  // the thin-layer refinement, its kept vertices and finer steps

@@ -153,6 +153,7 @@ py::dict statsOf(const dsc::SegmentationStats& s) {
   d["energy_internal"] = s.energyInternal;
   d["excluded_voxels"] = s.excludedVoxels;
   d["thin_layer_voxels"] = s.thinLayerVoxels;
+  d["ramp_band_voxels"] = s.rampBandVoxels;
   d["seconds_start"] = s.secondsStart;
   d["seconds_forces"] = s.secondsForces;
   d["seconds_mesh"] = s.secondsMesh;

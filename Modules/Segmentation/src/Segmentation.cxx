@@ -23,6 +23,7 @@
 #include "dsc/segmentation/InterfaceForces.h"
 #include "dsc/segmentation/PhaseWarnings.h"
 #include "dsc/segmentation/Relabelling.h"
+#include "dsc/segmentation/RampBands.h"
 #include "dsc/segmentation/ThinLayers.h"
 #include "dsc/segmentation/VoxelClasses.h"
 
@@ -566,6 +567,12 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   std::vector<double> thresholds;
   std::vector<std::uint8_t> voxelClass =
       fromLabels ? std::move(start) : classify(*smoothed, startHistogram, thresholds);
+  // With the scanner's blur in the model, the ramps of the smoothed edges are re-decided
+  // on the unsmoothed image (RampBands.h); the blur model then keeps the phases apart.
+  RampBandStats ramps;
+  if (!fromLabels && p.blurSigma > 0.0)
+    ramps = resolveRampBands(rescaled.geometry.size, rescaled.voxels, excluded, voxelClass, kThinLayerVoxels,
+                             &smoothed->voxels);
   setUpAlive(progress);
   // The image model (sharpness, noise, contrast) is measured on the classes of the image
   // smoothed by a Gaussian of one voxel, the classification its thresholds (kSharpMixedness,
@@ -650,6 +657,7 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   SegmentationResult r = run(std::move(initial), data, q, budget, progress, thin);
   r.stats.secondsStart = secondsStart;
   r.stats.thinLayerVoxels = thin.count();
+  r.stats.rampBandVoxels = ramps.changed;
   r.stats.imageModel = model;
   r.stats.nearestSampling = nearest;
   orderLabelsByMean(r);

@@ -178,6 +178,7 @@ struct SegmentationStats {
   ImageModelEstimate imageModel;  // intensity model only
   bool nearestSampling = false;
   long thinLayerVoxels = 0;  // voxels of thin layers refined (refineThinLayers)
+  long rampBandVoxels = 0;   // voxels of the first classification's ramps re-decided (blurSigma; RampBands.h)
   double edgeLength = 0.0;        // mm, the lattice edge used
   // phases = kAutoPhases: the counts tried and their energies (PhaseCount.h).
   std::vector<PhaseCountCandidate> phaseCountCandidates;
