@@ -81,9 +81,10 @@ const char* startName(Start s) {
 }
 
 // The electrode segmented from `start` for a blur, an alpha, an edge (0: the default) and
-// the blur the model is told of (SegmentationParameters::blurSigma). "start %": the
-// initial mesh's right voxels (for Staged: the first stage's result's).
-void ceilingRow(int size, Start from, double blur, double alpha, double edge, double modelBlur) {
+// the blur the model is told of (SegmentationParameters::blurSigma); Staged runs its first
+// stage at firstAlpha. "start %": the initial mesh's right voxels (for Staged: the first
+// stage's result's).
+void ceilingRow(int size, Start from, double blur, double alpha, double edge, double modelBlur, double firstAlpha) {
   PhantomParameters pp;
   pp.layout = PhantomLayout::Electrode;
   pp.size = {size, size, size};
@@ -106,6 +107,7 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge, do
   if (from == Start::Staged) {
     SegmentationParameters first = sp;
     first.edgeLength = 1.5;
+    first.alpha = firstAlpha;
     const auto t = Clock::now();
     labels = segmentIntensity(ph.image, first).voxels.labels;
     firstStage = std::chrono::duration<double>(Clock::now() - t).count();
@@ -119,8 +121,13 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge, do
   const auto t0 = Clock::now();
   const SegmentationResult r = run(sp);
   const double seconds = firstStage + std::chrono::duration<double>(Clock::now() - t0).count();
-  std::printf("| %s | %.1f | %.1f | %.2f | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n", startName(from), blur,
-              modelBlur, alpha, r.stats.edgeLength, start, percentCorrect(r.voxels.labels, ph.labels),
+  char alphas[40];
+  if (from == Start::Staged)
+    std::snprintf(alphas, sizeof alphas, "%.2f, then %.2f", firstAlpha, alpha);
+  else
+    std::snprintf(alphas, sizeof alphas, "%.2f", alpha);
+  std::printf("| %s | %.1f | %.1f | %s | %.1f | %.2f | %.2f | %s | %s | %d%s | %.1f%s |\n", startName(from), blur,
+              modelBlur, alphas, r.stats.edgeLength, start, percentCorrect(r.voxels.labels, ph.labels),
               fractions(ph.labels.voxels, 3).c_str(), fractions(r.voxels.labels, 3).c_str(), r.stats.iterations,
               r.stats.converged ? "" : " (cap)", seconds, validateComplex(r.complex).ok() ? "" : " INVALID");
   std::fflush(stdout);
@@ -131,12 +138,13 @@ void ceilingRow(int size, Start from, double blur, double alpha, double edge, do
 struct CeilingRun {
   Start from;
   double blur, alpha, edge, modelBlur;
+  double firstAlpha = 0.03;  // Staged: the first stage's alpha
 };
 
 int printTable(int size, std::initializer_list<CeilingRun> rows) {
   std::printf("| start | blur | model's blur | alpha | edge mm | start %% | DSCSeg %% | true fractions %% | "
               "DSCSeg fractions %% | iterations | DSCSeg s |\n|---|---:|---:|---:|---:|---:|---:|---|---|---:|---:|\n");
-  for (const CeilingRun& r : rows) ceilingRow(size, r.from, r.blur, r.alpha, r.edge, r.modelBlur);
+  for (const CeilingRun& r : rows) ceilingRow(size, r.from, r.blur, r.alpha, r.edge, r.modelBlur, r.firstAlpha);
   return 0;
 }
 
@@ -161,7 +169,8 @@ int blurTable(int size) {
                            {Start::Thresholds, 0.4, 0.1, 0.0, 0.4},
                            {Start::Thresholds, 0.4, 0.03, 1.5, 0.4},
                            {Start::Thresholds, 0.4, 0.03, 1.0, 0.4},
-                           {Start::Staged, 0.4, 0.03, 1.0, 0.4}});
+                           {Start::Staged, 0.4, 0.03, 1.0, 0.4},
+                           {Start::Staged, 0.4, 0.05, 1.0, 0.4}});
 }
 
 }  // namespace
