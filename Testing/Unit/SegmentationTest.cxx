@@ -347,16 +347,22 @@ TEST(Segmentation, FivePhases) {
   EXPECT_TRUE(validateComplex(r.complex).ok());
 }
 
+// The electrode phantom (pores, particles and a network one to three voxels thick) of
+// size^3 voxels, blurred by `blur` voxels, with noise of that variance.
+PhantomVolumes electrodePhantom(int size, double blur, double variance) {
+  PhantomParameters pp;
+  pp.layout = PhantomLayout::Electrode;
+  pp.size = {size, size, size};
+  pp.blurSigma = blur;
+  pp.noiseVariance = variance;
+  return generatePhantom(pp);
+}
+
 // Never a phase lost in silence: on the electrode phantom (a network one to three voxels
 // thick, 1.7 noise sigmas from the particles) the run at the defaults either keeps the
 // network or says, with the evidence, that a phase went.
 TEST(Segmentation, AThinPhaseIsKeptOrItsLossReported) {
-  PhantomParameters pp;
-  pp.layout = PhantomLayout::Electrode;
-  pp.size = {64, 64, 64};
-  pp.blurSigma = 0.4;
-  pp.noiseVariance = 0.03;
-  const PhantomVolumes ph = generatePhantom(pp);
+  const PhantomVolumes ph = electrodePhantom(64, 0.4, 0.03);
   SegmentationParameters sp;
   sp.phases = 3;
   const SegmentationResult r = segmentIntensity(ph.image, sp);
@@ -394,11 +400,7 @@ TEST(Segmentation, TheThinLayerRefinementKeepsLayersOneToThreeVoxelsThick) {
 // image between voxel centres would give the pore-network transitions the particles'
 // intermediate grey.
 TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
-  PhantomParameters pp;
-  pp.layout = PhantomLayout::Electrode;
-  pp.size = {48, 48, 48};
-  pp.noiseVariance = 0.0;
-  const PhantomVolumes ph = generatePhantom(pp);
+  const PhantomVolumes ph = electrodePhantom(48, 0.0, 0.0);
   SegmentationParameters sp;
   sp.phases = 3;
   sp.edgeLength = 1.0;
@@ -416,12 +418,7 @@ TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
 // band of particle grey goes in part, and the initial mesh holds more right voxels than
 // the thresholds alone give it.
 TEST(Segmentation, WithTheBlurTheStartsRampsAreRedecided) {
-  PhantomParameters pp;
-  pp.layout = PhantomLayout::Electrode;
-  pp.size = {48, 48, 48};
-  pp.blurSigma = 0.4;
-  pp.noiseVariance = 0.03;
-  const PhantomVolumes ph = generatePhantom(pp);
+  const PhantomVolumes ph = electrodePhantom(48, 0.4, 0.03);
   SegmentationParameters sp;
   sp.phases = 3;
   sp.alpha = 0.03;
