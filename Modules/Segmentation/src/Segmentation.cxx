@@ -567,8 +567,9 @@ SegmentationResult segmentIntensityOnThreads(FloatVolume&& rescaled, const Segme
   std::vector<double> thresholds;
   std::vector<std::uint8_t> voxelClass =
       fromLabels ? std::move(start) : classify(*smoothed, startHistogram, thresholds);
-  // With the scanner's blur in the model, the ramps of the smoothed edges are re-decided
-  // on the unsmoothed image (RampBands.h); the blur model then keeps the phases apart.
+  // With the scanner's blur in the model, the bands that the smoothing's ramps leave of an
+  // intermediate class are re-decided on the unsmoothed image (RampBands.h): the blur
+  // model explains a ramp, and a band left in the first mesh stays there.
   RampBandStats ramps;
   if (!fromLabels && p.blurSigma > 0.0)
     ramps = resolveRampBands(rescaled.geometry.size, rescaled.voxels, excluded, voxelClass, kThinLayerVoxels,

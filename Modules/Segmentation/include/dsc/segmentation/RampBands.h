@@ -20,13 +20,14 @@ struct RampBandStats {
 };
 
 // classes: one per voxel, x fastest, 0 the darkest. image: the unsmoothed intensities on
-// the same grid. excluded: empty, or one per voxel, non-zero for a voxel outside the model
-// (a CT's padding), which is never in a band nor one of its ends and counts for no mean. A band is a run of one class k, at most maxWidth voxels long along an axis,
-// with a class below k at one end and one above k at the other. The class means are
-// those of `image` over `classes` before the change. The same result for any thread
-// count; O(voxels), on all threads, two bytes per voxel besides the inputs.
-// smoothed: null, or the image the classes were thresholded on; each voxel that takes
-// another class then takes that class's mean there too, so that the two still agree.
+// the same grid. excluded: empty, or one per voxel, non-zero for a voxel outside the
+// model (a CT's padding), which is never in a band nor one of its ends and counts for no
+// mean. smoothed: null, or the image the classes were thresholded on; each voxel that
+// takes another class then takes that class's mean there too, so that the two still
+// agree. A band is a run of one class k, at most maxWidth voxels long along an axis, with
+// a class below k at one end and one above k at the other. The class means are those of
+// `image` over `classes` before the change. The same result for any thread count;
+// O(voxels), on all threads, two bytes per voxel besides the inputs.
 RampBandStats resolveRampBands(const std::array<int, 3>& size, const std::vector<float>& image,
                                const std::vector<std::uint8_t>& excluded, std::vector<std::uint8_t>& classes,
                                int maxWidth, std::vector<float>* smoothed = nullptr);
