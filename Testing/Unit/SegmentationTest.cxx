@@ -358,6 +358,18 @@ PhantomVolumes electrodePhantom(int size, double blur, double variance) {
   return generatePhantom(pp);
 }
 
+// Three phases, the run stopped at its initial mesh as it is: no iteration, fairing or
+// quality pass.
+SegmentationParameters initialMeshOnly(double edgeLength) {
+  SegmentationParameters sp;
+  sp.phases = 3;
+  sp.edgeLength = edgeLength;
+  sp.maxIterations = 0;
+  sp.interfaceFairing = false;
+  sp.finalQualityPass = false;
+  return sp;
+}
+
 // Never a phase lost in silence: on the electrode phantom (a network one to three voxels
 // thick, 1.7 noise sigmas from the particles) the run at the defaults either keeps the
 // network or says, with the evidence, that a phase went.
@@ -401,13 +413,7 @@ TEST(Segmentation, TheThinLayerRefinementKeepsLayersOneToThreeVoxelsThick) {
 // intermediate grey.
 TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
   const PhantomVolumes ph = electrodePhantom(48, 0.0, 0.0);
-  SegmentationParameters sp;
-  sp.phases = 3;
-  sp.edgeLength = 1.0;
-  sp.maxIterations = 0;
-  sp.interfaceFairing = false;
-  sp.finalQualityPass = false;
-  const SegmentationResult r = segmentIntensity(ph.image, sp);
+  const SegmentationResult r = segmentIntensity(ph.image, initialMeshOnly(1.0));
   EXPECT_TRUE(validateComplex(r.complex).ok());
   EXPECT_GE(correctFraction(r.voxels.labels, ph.labels), 0.97);
   EXPECT_GE(keptFraction(r.voxels.labels, ph.labels, 2), 0.9);
@@ -419,13 +425,8 @@ TEST(Segmentation, TheInitialMeshHoldsTheVoxelClassification) {
 // the thresholds alone give it.
 TEST(Segmentation, WithTheBlurTheStartsRampsAreRedecided) {
   const PhantomVolumes ph = electrodePhantom(48, 0.4, 0.03);
-  SegmentationParameters sp;
-  sp.phases = 3;
+  SegmentationParameters sp = initialMeshOnly(1.5);
   sp.alpha = 0.03;
-  sp.edgeLength = 1.5;
-  sp.maxIterations = 0;
-  sp.interfaceFairing = false;
-  sp.finalQualityPass = false;
   const SegmentationResult plain = segmentIntensity(ph.image, sp);
   sp.blurSigma = 0.4;
   const SegmentationResult blurred = segmentIntensity(ph.image, sp);
