@@ -4,6 +4,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "AxisRuns.h"
 
 namespace dsc {
 
@@ -64,25 +65,17 @@ RampBandStats resolveRampBands(const std::array<int, 3>& size, const std::vector
     const int b = (a + 1) % 3, c = (a + 2) % 3;
     const std::size_t len = static_cast<std::size_t>(size[a]);
     const std::uint8_t bit = static_cast<std::uint8_t>(1u << a);
-    // Calls visit(first voxel of the run, run length, lo, hi) for each band of a line.
+    // Calls visit(first voxel of the run, run length, lo, hi) for each band of a line:
+    // runs of one class, all in the model or all out of it.
     const auto eachBand = [&](std::size_t line, const auto& visit) {
-      const std::size_t first = line % static_cast<std::size_t>(size[b]) * stride[b] +
-                                line / static_cast<std::size_t>(size[b]) * stride[c];
-      std::size_t k = 0;
-      while (k < len) {
-        const std::size_t at = first + k * stride[a];
-        const std::uint8_t own = classes[at];
-        const bool model = inModel(at);
-        std::size_t e = k + 1;
-        while (e < len && classes[first + e * stride[a]] == own && inModel(first + e * stride[a]) == model) ++e;
-        if (model && k > 0 && e < len && e - k <= static_cast<std::size_t>(maxWidth)) {
-          const std::size_t before = first + (k - 1) * stride[a], after = first + e * stride[a];
-          const std::uint8_t lo = classes[before], hi = classes[after];
-          if (inModel(before) && inModel(after) && ((lo < own && own < hi) || (hi < own && own < lo)))
-            visit(at, e - k, lo, hi);
-        }
-        k = e;
-      }
+      detail::forEachRunOnLine(
+          size, a, line, [&](std::size_t v) { return classes[v] | (inModel(v) ? 0x100 : 0); },
+          [&](std::size_t k, std::size_t e, const auto& at) {
+            if (!inModel(at(k)) || k == 0 || e >= len || e - k > static_cast<std::size_t>(maxWidth)) return;
+            const std::uint8_t own = classes[at(k)], lo = classes[at(k - 1)], hi = classes[at(e)];
+            if (inModel(at(k - 1)) && inModel(at(e)) && ((lo < own && own < hi) || (hi < own && own < lo)))
+              visit(at(k), e - k, lo, hi);
+          });
     };
     parallelFor(n / len, 1024, [&](std::size_t begin, std::size_t end) {
       for (std::size_t line = begin; line < end; ++line)

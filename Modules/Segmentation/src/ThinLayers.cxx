@@ -5,6 +5,7 @@
 
 #include "dsc/Error.h"
 #include "dsc/Parallel.h"
+#include "AxisRuns.h"
 
 namespace dsc {
 
@@ -33,26 +34,18 @@ ThinLayers::ThinLayers(const std::array<int, 3>& size, const std::array<double, 
   // Bit a of candidate[v]: v's run along axis a is short and bounded by other classes.
   std::vector<std::uint8_t> candidate(classes.size(), 0);
   for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;  // the axes across
     const std::size_t n = static_cast<std::size_t>(size[a]);
     const std::size_t lines = classes.size() / n;
     // Each line along the axis is one task and writes its own voxels.
     parallelFor(lines, 1024, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t line = begin; line < end; ++line) {
-        const std::size_t first = line % static_cast<std::size_t>(size[b]) * stride[b] +
-                                  line / static_cast<std::size_t>(size[b]) * stride[c];
-        std::size_t k = 0;
-        while (k < n) {
-          const std::uint8_t own = classes[first + k * stride[a]];
-          std::size_t e = k + 1;
-          while (e < n && classes[first + e * stride[a]] == own) ++e;
-          const bool bounded = k > 0 && e < n && classes[first + (k - 1) * stride[a]] != kNoClass &&
-                               classes[first + e * stride[a]] != kNoClass;
-          if (own != kNoClass && bounded && e - k <= static_cast<std::size_t>(maxThickness))
-            for (std::size_t r = k; r < e; ++r) candidate[first + r * stride[a]] |= static_cast<std::uint8_t>(1u << a);
-          k = e;
-        }
-      }
+      for (std::size_t line = begin; line < end; ++line)
+        detail::forEachRunOnLine(
+            size, a, line, [&](std::size_t v) { return classes[v]; },
+            [&](std::size_t k, std::size_t e, const auto& at) {
+              const bool bounded = k > 0 && e < n && classes[at(k - 1)] != kNoClass && classes[at(e)] != kNoClass;
+              if (classes[at(k)] != kNoClass && bounded && e - k <= static_cast<std::size_t>(maxThickness))
+                for (std::size_t r = k; r < e; ++r) candidate[at(r)] |= static_cast<std::uint8_t>(1u << a);
+            });
     });
   }
   // A voxel is thin when kAcross of its neighbours across an axis are candidates along
