@@ -17,16 +17,17 @@
 namespace dsc {
 namespace {
 
-// A bright ball (0.8) in a dark box (0.2), with noise.
-FloatVolume ballImage() {
+// A bright ball (0.8) in a dark box (0.2) of n^3 voxels, with noise of this variance.
+FloatVolume ballImage(int n, double variance) {
   FloatVolume v;
-  v.geometry.size = {20, 20, 20};
+  v.geometry.size = {n, n, n};
   v.voxels.resize(v.geometry.voxelCount());
-  for (int k = 0; k < 20; ++k)
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 20; ++i)
-        v.voxels[v.linearIndex(i, j, k)] = std::hypot(i - 9.5, j - 9.5, k - 9.5) < 6.0 ? 0.8f : 0.2f;
-  addGaussianNoise(v, 0.01, 3);
+  const double centre = 0.5 * (n - 1), radius = 0.3 * n;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        v.voxels[v.linearIndex(i, j, k)] = std::hypot(i - centre, j - centre, k - centre) < radius ? 0.8f : 0.2f;
+  addGaussianNoise(v, variance, 3);
   return v;
 }
 
@@ -65,17 +66,21 @@ void relabelByDefinition(Complex& c, const DataTerm& data, double alpha) {
   }
 }
 
-TEST(Relabelling, SweepsAsDefinedAndLeavesTheFlagsOfTheNewLabels) {
-  DataTerm data = DataTerm::intensity(ImageField(ballImage()), 2);
+// relabelTets against the definition on a ball's lattice of edge `edge`, the lattice's
+// ball too large by `grow` voxel lengths: as its outer tetrahedra go dark, vertices
+// further in join the interface and tetrahedra later in the sweep become candidates.
+// The image's noise has this variance, the area this weight.
+void expectSweepAsDefined(int n, double edge, double grow, double variance = 0.01, double alpha = 0.1) {
+  DataTerm data = DataTerm::intensity(ImageField(ballImage(n, variance)), 2);
   data.setMeans({0.2, 0.8});
-  // A ball too large: as its outer tetrahedra go dark, vertices further in join the
-  // interface and tetrahedra later in the sweep become candidates.
-  Complex c = buildLatticeComplex(data.grid().box(), 2.0, [](const Vec3& x) {
-    return Label((x - Vec3(10, 10, 10)).norm() < 9.0 ? 1 : 0);
+  const Vec3 centre = Vec3::Constant(0.5 * n);
+  const double radius = 0.3 * n + grow;
+  Complex c = buildLatticeComplex(data.grid().box(), edge, [&](const Vec3& x) {
+    return Label((x - centre).norm() < radius ? 1 : 0);
   });
   Complex expected = c;
   RelabelParameters p;
-  p.alpha = 0.1;
+  p.alpha = alpha;
   const long changed = relabelTets(c, data, p);
   relabelByDefinition(expected, data, p.alpha);
   EXPECT_GT(changed, 100);
@@ -88,6 +93,16 @@ TEST(Relabelling, SweepsAsDefinedAndLeavesTheFlagsOfTheNewLabels) {
   }
   EXPECT_TRUE(test::isValid(c));
 }
+
+TEST(Relabelling, SweepsAsDefinedAndLeavesTheFlagsOfTheNewLabels) { expectSweepAsDefined(20, 2.0, 3.0); }
+
+// The sweep precomputes its costs a range of tetrahedra at a time: on a mesh of several
+// ranges (384,000 tetrahedra) it still decides as one sweep in index order.
+TEST(Relabelling, AMeshOfManyRangesSweepsAsOne) { expectSweepAsDefined(64, 1.6, 2.0); }
+
+// Strong noise and a weak area term: the labels flip back and forth within a vertex's
+// star during one sweep, and each later decision sees the interface they left.
+TEST(Relabelling, FlipsWithinOneStarAreSeenByTheLaterDecisions) { expectSweepAsDefined(24, 1.2, 2.0, 0.3, 0.01); }
 
 }  // namespace
 }  // namespace dsc

@@ -71,12 +71,20 @@ void tetMeanCosts(const Complex& c, const DataTerm& data, std::vector<double>& c
 
 long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   const int n = data.phases();
+  const std::size_t phases = static_cast<std::size_t>(n);
   const double voxelArea = p.voxelLength * p.voxelLength;
   // The vertex flags are recomputed once, on all threads, after the sweep; meanwhile the
-  // interface at a vertex of a relabelled tetrahedron is read from its star.
-  std::vector<unsigned char> touched(static_cast<std::size_t>(c.vertexCapacity()), 0);
+  // interface at a vertex of a relabelled tetrahedron is read from its star, and kept
+  // until a tetrahedron of that star is relabelled again (only those change it).
+  enum : unsigned char { kFlags = 0, kUnknown, kMixed, kUniform };
+  std::vector<unsigned char> state(static_cast<std::size_t>(c.vertexCapacity()), kFlags);
   std::vector<Vertex> relabelledVertices;
-  auto onInterface = [&](Index v) { return touched[v] ? c.hasMixedStar(Vertex(v)) : c.isInterface(Vertex(v)); };
+  auto onInterface = [&](Index v) {
+    unsigned char& s = state[static_cast<std::size_t>(v)];
+    if (s == kFlags) return c.isInterface(Vertex(v));
+    if (s == kUnknown) s = c.hasMixedStar(Vertex(v)) ? kMixed : kUniform;
+    return s == kMixed;
+  };
   auto candidate = [&](Tet t) {
     if (!c.isAlive(t)) return false;
     if (!p.interfaceOnly) return true;
@@ -84,36 +92,60 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
       if (onInterface(v)) return true;
     return false;
   };
-  // The data costs do not depend on the labels: those of the next block of candidates
-  // are computed in parallel when the sweep reaches them (a block at a time bounds the
-  // memory; a rough start's interface holds most of a large mesh's tetrahedra). A
-  // tetrahedron that becomes a candidate during the sweep (a neighbour's relabelling put
-  // one of its vertices on the interface) gets its own then. Either way the cost is the
-  // same function of the geometry, so the blocks do not change the result.
-  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  // What can become a candidate while the sweep runs through a range: read only, so it
+  // runs on all threads (a vertex whose star was relabelled counts).
+  auto mayBeCandidate = [&](Tet t) {
+    if (!c.isAlive(t)) return false;
+    if (!p.interfaceOnly) return true;
+    for (Index v : c.tetVertices(t))
+      if (state[static_cast<std::size_t>(v)] != kFlags || c.isInterface(Vertex(v))) return true;
+    return false;
+  };
+  // The interface area a face of t adds where its neighbour has another label (0 for a
+  // box face), in voxel areas.
+  auto faceArea = [&](Tet t, int i) {
+    if (!c.neighbour(t, i).isValid()) return 0.0;  // the box costs nothing
+    const auto& tv = c.tetVertices(t);
+    const auto& f = kFaceVertex[i];
+    return triangleArea(c.position(Vertex(tv[f[0]])), c.position(Vertex(tv[f[1]])),
+                        c.position(Vertex(tv[f[2]]))) / voxelArea;
+  };
+  // The data costs and the face areas do not depend on the labels: those of the
+  // possible candidates of the next range of tetrahedra are computed on all threads when
+  // the sweep reaches it (a range at a time bounds the memory). A tetrahedron that
+  // becomes a candidate otherwise gets its own then. Either way they are the same
+  // functions of the geometry, so the ranges do not change the result.
+  constexpr std::size_t kRange = std::size_t{1} << 17;
   std::vector<Index> blockTet;  // per call: not kept per host thread afterwards
-  std::vector<double> dataCost;
+  std::vector<double> dataCost, area;
   std::size_t inBlock = 0;  // the sweep's position in blockTet
   Index scanned = 0;        // tetrahedra before this were considered for a block
   auto nextBlock = [&] {
-    blockTet.clear();
-    while (scanned < c.tetCapacity() && blockTet.size() < kBlock) {
-      if (candidate(Tet(scanned))) blockTet.push_back(scanned);
-      ++scanned;
-    }
-    dataCost.resize(blockTet.size() * static_cast<std::size_t>(n));
+    const std::size_t first = static_cast<std::size_t>(scanned);
+    const std::size_t count = std::min(kRange, static_cast<std::size_t>(c.tetCapacity()) - first);
+    blockTet = collectInChunks<Index>(count, 4096, [&](std::size_t b, std::size_t e, std::vector<Index>& out) {
+      for (std::size_t k = b; k < e; ++k)
+        if (mayBeCandidate(Tet(static_cast<Index>(first + k)))) out.push_back(static_cast<Index>(first + k));
+    });
+    scanned += static_cast<Index>(count);
+    dataCost.resize(blockTet.size() * phases);
+    area.resize(blockTet.size() * 4);
     parallelFor(blockTet.size(), 1024, [&](std::size_t begin, std::size_t end) {
       static thread_local std::vector<Vec3> pts;
       static thread_local std::vector<double> k;
-      for (std::size_t s = begin; s < end; ++s)
-        tetDataCosts(c, data, Tet(blockTet[s]), pts, k, &dataCost[s * static_cast<std::size_t>(n)]);
+      for (std::size_t s = begin; s < end; ++s) {
+        const Tet t(blockTet[s]);
+        tetDataCosts(c, data, t, pts, k, &dataCost[s * phases]);
+        for (int i = 0; i < 4; ++i) area[s * 4 + static_cast<std::size_t>(i)] = faceArea(t, i);
+      }
     });
     inBlock = 0;
   };
 
   static thread_local std::vector<Vec3> pts;
   static thread_local std::vector<double> k;
-  std::vector<double> cost(n);
+  std::vector<double> cost(phases);
+  double faces[4];
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
     if (ti >= scanned) nextBlock();
@@ -124,31 +156,29 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
     if (precomputed) {
-      const double* d = &dataCost[(inBlock - 1) * static_cast<std::size_t>(n)];
+      const double* d = &dataCost[(inBlock - 1) * phases];
       std::copy(d, d + n, cost.begin());
+      std::copy(&area[(inBlock - 1) * 4], &area[(inBlock - 1) * 4] + 4, faces);
     } else {
       tetDataCosts(c, data, t, pts, k, cost.data());
+      for (int i = 0; i < 4; ++i) faces[i] = faceArea(t, i);
     }
     for (int i = 0; i < 4; ++i) {
       const Tet nb = c.neighbour(t, i);
-      if (!nb.isValid()) continue;  // the box costs nothing
-      const auto& tv = c.tetVertices(t);
-      const auto& f = kFaceVertex[i];
-      const double a = triangleArea(c.position(Vertex(tv[f[0]])), c.position(Vertex(tv[f[1]])),
-                                    c.position(Vertex(tv[f[2]]))) / voxelArea;
+      if (!nb.isValid()) continue;
       for (int l = 0; l < n; ++l)
-        if (c.label(nb) != l) cost[l] += p.alpha * a;
+        if (c.label(nb) != l) cost[static_cast<std::size_t>(l)] += p.alpha * faces[i];
     }
     int best = current;
     for (int l = 0; l < n; ++l)
-      if (cost[l] < cost[best] - 1e-12) best = l;
+      if (cost[static_cast<std::size_t>(l)] < cost[static_cast<std::size_t>(best)] - 1e-12) best = l;
     if (best != current) {
       c.setLabelKeepingFlags(t, best);
-      for (Index v : c.tetVertices(t))
-        if (!touched[v]) {
-          touched[v] = 1;
-          relabelledVertices.push_back(Vertex(v));
-        }
+      for (Index v : c.tetVertices(t)) {
+        unsigned char& s = state[static_cast<std::size_t>(v)];
+        if (s == kFlags) relabelledVertices.push_back(Vertex(v));
+        s = kUnknown;
+      }
       ++changed;
     }
   }
