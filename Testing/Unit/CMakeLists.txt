@@ -43,6 +43,8 @@ dscseg_add_gtest(ImageReaderTest SOURCES ImageReaderTest.cxx SyntheticDicom.cxx 
 target_compile_definitions(ImageReaderTest PRIVATE DSCSEG_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/ImageReaderFuzzer")
 dscseg_add_gtest(ChildProcessReadTest SOURCES ChildProcessReadTest.cxx LIBS dscio)
 target_include_directories(ChildProcessReadTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
+dscseg_add_gtest(DicomFileCheckTest SOURCES DicomFileCheckTest.cxx LIBS dscio)
+target_include_directories(DicomFileCheckTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/IO/src)
 dscseg_add_gtest(DSCBatchTest SOURCES DSCBatchTest.cxx SyntheticDicom.cxx LIBS dscseg_itk_for_tests)
 add_dependencies(DSCBatchTest DSCBatch DSCSegmentation)
 target_compile_definitions(DSCBatchTest PRIVATE DSCSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

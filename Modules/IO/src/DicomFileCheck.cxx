@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <vector>
 
 namespace dsc::detail {
@@ -239,17 +238,42 @@ bool isUpper(unsigned char c) { return c >= 'A' && c <= 'Z'; }
 // A dataset without preamble and file meta information (ACR-NEMA style), as GDCM also
 // reads them: its first element is a group length (gggg,0000) of group 0000 or 0008, or
 // an element of group 0008 (identifying information).
+// Whether the file's first bytes are those of a dataset without the preamble: a first
+// element of group 0008, or a group length (0000,0000).
+bool startsLikeBareDataset(const std::vector<unsigned char>& d) {
+  if (d.size() < 8) return false;
+  const unsigned group = d[0] | (d[1] << 8), element = d[2] | (d[3] << 8);
+  return group == 0x0008 || (group == 0x0000 && element == 0x0000);
+}
+
+// d: the whole file, which startsLikeBareDataset.
 DicomFileCheck checkBareDataset(const std::vector<unsigned char>& d) {
   DicomFileCheck out;
-  if (d.size() < 8) return out;
-  const unsigned group = d[0] | (d[1] << 8), element = d[2] | (d[3] << 8);
-  if (!(group == 0x0008 || (group == 0x0000 && element == 0x0000))) return out;
   out.dicom = true;
   const bool explicitVr = isUpper(d[4]) && isUpper(d[5]);
   Walker w(d, &out.values);
   out.problem = datasetProblem(w, 0, d.size(), explicitVr ? "1.2.840.10008.1.2.1" : "1.2.840.10008.1.2", "");
   if (!out.problem.empty()) out.problem = "a dataset without the DICOM preamble: " + out.problem;
   return out;
+}
+
+// The first `n` bytes of the stream (fewer in a shorter file).
+std::vector<unsigned char> readStart(std::istream& in, std::size_t n) {
+  std::vector<unsigned char> d(n);
+  in.read(reinterpret_cast<char*>(d.data()), static_cast<std::streamsize>(n));
+  d.resize(static_cast<std::size_t>(in.gcount()));
+  return d;
+}
+
+// Appends the rest of the stream to d, a megabyte at a time (a pipe has no size).
+void readRest(std::istream& in, std::vector<unsigned char>& d) {
+  constexpr std::size_t kPiece = std::size_t{1} << 20;
+  while (in) {
+    const std::size_t have = d.size();
+    d.resize(have + kPiece);
+    in.read(reinterpret_cast<char*>(d.data() + have), static_cast<std::streamsize>(kPiece));
+    d.resize(have + static_cast<std::size_t>(in.gcount()));
+  }
 }
 
 }  // namespace
@@ -275,7 +299,10 @@ DicomFileCheck checkDicomFile(const std::string& path) {
   DicomFileCheck out;
   std::ifstream in(path, std::ios::binary);
   if (!in) return out;
-  const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Whether a file is DICOM at all is told by its first kilobyte; only a DICOM file is
+  // read whole (its walk visits every element). An image of gigabytes is not.
+  constexpr std::size_t kStartBytes = 1024;
+  std::vector<unsigned char> d = readStart(in, kStartBytes);
   // A file named .dcm too short for the preamble is a slice cut short, not some other
   // file: GDCM would skip it and the series would lose a slice without a word.
   std::string lower = path.size() >= 4 ? path.substr(path.size() - 4) : "";
@@ -285,12 +312,15 @@ DicomFileCheck checkDicomFile(const std::string& path) {
   if (d.size() < 132 || d[128] != 'D' || d[129] != 'I' || d[130] != 'C' || d[131] != 'M') {
     // The marker elsewhere near the start: a Part 10 file with bytes inserted or lost,
     // which GDCM then parses from byte 0 (it allocated gigabytes on such a file).
-    const std::string start(d.begin(), d.begin() + static_cast<long>(std::min<std::size_t>(d.size(), 1024)));
+    const std::string start(d.begin(), d.end());
     const std::size_t marker = start.find("DICM");
     if (marker != std::string::npos && marker != 128)
       return {true, "the DICOM marker 'DICM' is at byte " + std::to_string(marker) + ", not 128 (bytes inserted or lost)", {}};
+    if (!startsLikeBareDataset(d)) return out;
+    readRest(in, d);
     return checkBareDataset(d);
   }
+  readRest(in, d);
   out.dicom = true;
   Walker w(d, &out.values);
   std::string syntax, sopClass;

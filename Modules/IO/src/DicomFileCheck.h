@@ -27,7 +27,7 @@ struct DicomFileCheck {
   static const std::size_t kIdentityCount;
 };
 
-// Reads the file once.
+// Reads the first kilobyte of the file, and the rest only when the file is DICOM.
 DicomFileCheck checkDicomFile(const std::string& path);
 
 }  // namespace dsc::detail
