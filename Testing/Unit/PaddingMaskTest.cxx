@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "PaddedCtPhantom.h"
+#include "dsc/Parallel.h"
 #include "dsc/image/PaddingMask.h"
 
 TEST(PaddingMask, FindsTheReconstructionCirclesPadding) {
@@ -44,4 +45,20 @@ TEST(PaddingMask, NoneInOtherImages) {
     if (ct.padded[i]) ct.hu.voxels[i] = -1000.0f;
   ct.hu.voxels[0] = -3000.0f;
   EXPECT_FALSE(dsc::detectPadding(ct.hu).found);
+}
+
+// A scanner's slice size: the pass runs in chunks on all threads, and finds the same
+// padding for any thread count.
+TEST(PaddingMask, ALargeSliceIsMaskedTheSameOnAnyThreadCount) {
+  const dsc::test::PaddedCt ct = dsc::test::paddedCtPhantom(256, 12);  // 786,432 voxels
+  for (const int threads : {1, 4}) {
+    dsc::PaddingMask m;
+    dsc::withThreads(threads, [&] { m = dsc::detectPadding(ct.hu); });
+    ASSERT_TRUE(m.found) << threads;
+    EXPECT_EQ(m.value, -1500.0);
+    EXPECT_EQ(m.padded, ct.padded) << threads;
+    long padded = 0;
+    for (const std::uint8_t b : ct.padded) padded += b;
+    EXPECT_EQ(m.voxels, padded);
+  }
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/image/IntensityRescale.h"
 #include "dsc/image/VolumeStatistics.h"
 
@@ -97,4 +98,31 @@ TEST(VolumeStatistics, FindsNonFiniteVoxels) {
   }
   dsc::FloatVolume empty;
   EXPECT_THROW(dsc::requireFiniteNonEmpty(empty, "e"), dsc::InputError);
+}
+
+// Over many chunks of voxels (on all threads): the first non-finite voxel by index, the
+// range and the mean, the same for any thread count.
+TEST(VolumeStatistics, ManyChunksGiveOneAnswer) {
+  dsc::FloatVolume v;
+  v.geometry.size = {100, 100, 100};
+  v.voxels.resize(v.geometry.voxelCount());
+  for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<float>((i * 7919) % 1000) / 10.0f - 20.0f;
+  v.voxels[700001] = std::numeric_limits<float>::infinity();
+  v.voxels[300007] = std::numeric_limits<float>::quiet_NaN();
+  long double finite = 0.0L;
+  for (const float x : v.voxels)
+    if (std::isfinite(x)) finite += x;
+  dsc::VolumeStatistics one, four;
+  dsc::withThreads(1, [&] { one = dsc::computeStatistics(v); });
+  dsc::withThreads(4, [&] { four = dsc::computeStatistics(v); });
+  EXPECT_EQ(one.nonFiniteCount, 2u);
+  EXPECT_EQ(one.firstNonFinite, 300007u);
+  EXPECT_EQ(one.minimum, -20.0);
+  EXPECT_NEAR(one.maximum, 79.9, 1e-5);
+  EXPECT_NEAR(one.mean, static_cast<double>(finite / (v.voxels.size() - 2)), 1e-9);
+  EXPECT_EQ(four.nonFiniteCount, one.nonFiniteCount);
+  EXPECT_EQ(four.firstNonFinite, one.firstNonFinite);
+  EXPECT_EQ(four.minimum, one.minimum);
+  EXPECT_EQ(four.maximum, one.maximum);
+  EXPECT_EQ(four.mean, one.mean);
 }

@@ -1,33 +1,74 @@
 #include "dsc/image/PaddingMask.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
+
+#include "dsc/Parallel.h"
 
 namespace dsc {
 
 namespace {
 
-PaddingMask declaredPadding(const FloatVolume& volume, double lo, double hi) {
-  PaddingMask out;
+constexpr std::size_t kGrain = std::size_t{1} << 18;
+
+// What one pass over the voxels gathers: how many lie in a class, the lowest of them,
+// and the lowest of the others; per chunk on all threads, joined in chunk order (every
+// figure exact, whatever the order).
+struct ClassCount {
   long count = 0;
   double lowest = std::numeric_limits<double>::infinity();
   double next = std::numeric_limits<double>::infinity();
-  for (float v : volume.voxels) {
-    if (v >= lo && v <= hi) {
-      ++count;
-      lowest = std::min(lowest, static_cast<double>(v));
-    } else {
-      next = std::min(next, static_cast<double>(v));
+};
+
+template <class InClass>
+ClassCount countClass(const FloatVolume& volume, InClass&& inClass) {
+  const std::size_t n = volume.voxels.size();
+  std::vector<ClassCount> parts(chunkCount(n, kGrain));
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    ClassCount q;  // local, written once: the chunks' parts share cache lines
+    const float* x = volume.voxels.data();
+    for (std::size_t i = begin; i < end; ++i) {
+      const float v = x[i];
+      if (inClass(v)) {
+        ++q.count;
+        q.lowest = std::min(q.lowest, static_cast<double>(v));
+      } else {
+        q.next = std::min(q.next, static_cast<double>(v));
+      }
     }
+    parts[chunk] = q;
+  });
+  ClassCount all;
+  for (const ClassCount& q : parts) {
+    all.count += q.count;
+    all.lowest = std::min(all.lowest, q.lowest);
+    all.next = std::min(all.next, q.next);
   }
-  if (count == 0 || count == static_cast<long>(volume.voxels.size())) return out;  // none, or nothing else
+  return all;
+}
+
+template <class InClass>
+std::vector<std::uint8_t> classMask(const FloatVolume& volume, InClass&& inClass) {
+  std::vector<std::uint8_t> mask(volume.voxels.size());
+  parallelFor(mask.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) mask[i] = inClass(volume.voxels[i]) ? 1 : 0;
+  });
+  return mask;
+}
+
+PaddingMask declaredPadding(const FloatVolume& volume, double lo, double hi) {
+  PaddingMask out;
+  const auto inRange = [lo, hi](float v) { return v >= lo && v <= hi; };
+  const ClassCount c = countClass(volume, inRange);
+  if (c.count == 0 || c.count == static_cast<long>(volume.voxels.size())) return out;  // none, or nothing else
   out.found = out.declared = true;
-  out.value = lowest;
-  out.nextValue = next;
-  out.voxels = count;
-  out.padded.resize(volume.voxels.size());
-  for (std::size_t i = 0; i < volume.voxels.size(); ++i)
-    out.padded[i] = volume.voxels[i] >= lo && volume.voxels[i] <= hi ? 1 : 0;
+  out.value = c.lowest;
+  out.nextValue = c.next;
+  out.voxels = c.count;
+  out.padded = classMask(volume, inRange);
   return out;
 }
 
@@ -42,23 +83,31 @@ PaddingMask detectPadding(const FloatVolume& volume, const PaddingParameters& p)
     PaddingMask declared = declaredPadding(volume, lo, hi);
     if (declared.found) return declared;
   }
-  const auto [lo, hi] = std::minmax_element(volume.voxels.begin(), volume.voxels.end());
-  const float minimum = *lo, maximum = *hi;
-  if (!(maximum > minimum) || !(minimum < p.belowValue)) return out;
-  long count = 0;
-  float next = std::numeric_limits<float>::infinity();
-  for (float v : volume.voxels) {
-    if (v == minimum) ++count;
-    else next = std::min(next, v);
+  // The volume's range (finite voxels: readImage refuses others), and then how many
+  // voxels hold its minimum and the next value above it.
+  const std::size_t n = volume.voxels.size();
+  std::vector<std::pair<float, float>> ranges(chunkCount(n, kGrain));
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    const auto [lo, hi] = std::minmax_element(volume.voxels.begin() + static_cast<std::ptrdiff_t>(begin),
+                                              volume.voxels.begin() + static_cast<std::ptrdiff_t>(end));
+    ranges[chunk] = {*lo, *hi};
+  });
+  float minimum = ranges[0].first, maximum = ranges[0].second;
+  for (const auto& r : ranges) {
+    minimum = std::min(minimum, r.first);
+    maximum = std::max(maximum, r.second);
   }
-  const double share = static_cast<double>(count) / static_cast<double>(volume.voxels.size());
+  if (!(maximum > minimum) || !(minimum < p.belowValue)) return out;
+  const auto atMinimum = [minimum](float v) { return v == minimum; };
+  const ClassCount c = countClass(volume, atMinimum);
+  const float next = static_cast<float>(c.next);  // a voxel value: exact
+  const double share = static_cast<double>(c.count) / static_cast<double>(n);
   if (share < p.minFraction || (next - minimum) < p.minGap * (maximum - minimum)) return out;
   out.found = true;
   out.value = minimum;
   out.nextValue = next;
-  out.voxels = count;
-  out.padded.resize(volume.voxels.size());
-  for (std::size_t i = 0; i < volume.voxels.size(); ++i) out.padded[i] = volume.voxels[i] == minimum ? 1 : 0;
+  out.voxels = c.count;
+  out.padded = classMask(volume, atMinimum);
   return out;
 }
 

@@ -1,35 +1,59 @@
 #include "dsc/image/VolumeStatistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 
 namespace dsc {
 
 VolumeStatistics computeStatistics(const FloatVolume& volume) {
-  VolumeStatistics s;
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  double sum = 0.0;
-  std::size_t finite = 0;
-  for (std::size_t n = 0; n < volume.voxels.size(); ++n) {
-    const double v = volume.voxels[n];
-    if (!std::isfinite(v)) {
-      if (s.nonFiniteCount == 0) s.firstNonFinite = n;
-      ++s.nonFiniteCount;
-      continue;
+  // Per chunk of voxels on all threads, joined in chunk order: the chunks do not depend
+  // on the thread count, so neither does the mean's last bit.
+  struct Part {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    double sum = 0.0;
+    std::size_t finite = 0, nonFinite = 0, firstNonFinite = 0;
+  };
+  constexpr std::size_t kGrain = std::size_t{1} << 18;
+  const std::size_t n = volume.voxels.size();
+  std::vector<Part> parts(chunkCount(n, kGrain));
+  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    Part q;  // local, written once: the chunks' parts share cache lines
+    const float* x = volume.voxels.data();
+    for (std::size_t k = begin; k < end; ++k) {
+      const double v = x[k];
+      if (!std::isfinite(v)) {
+        if (q.nonFinite == 0) q.firstNonFinite = k;
+        ++q.nonFinite;
+        continue;
+      }
+      q.lo = std::min(q.lo, v);
+      q.hi = std::max(q.hi, v);
+      q.sum += v;
+      ++q.finite;
     }
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-    sum += v;
-    ++finite;
+    parts[chunk] = q;
+  });
+  VolumeStatistics s;
+  Part all;
+  for (const Part& q : parts) {
+    if (q.nonFinite > 0 && s.nonFiniteCount == 0) s.firstNonFinite = q.firstNonFinite;
+    s.nonFiniteCount += q.nonFinite;
+    all.lo = std::min(all.lo, q.lo);
+    all.hi = std::max(all.hi, q.hi);
+    all.sum += q.sum;
+    all.finite += q.finite;
   }
-  if (finite > 0) {
-    s.minimum = lo;
-    s.maximum = hi;
-    s.mean = sum / static_cast<double>(finite);
+  if (all.finite > 0) {
+    s.minimum = all.lo;
+    s.maximum = all.hi;
+    s.mean = all.sum / static_cast<double>(all.finite);
   }
   return s;
 }

@@ -16,7 +16,7 @@ struct VolumeStatistics {
   std::size_t firstNonFinite = 0;  // linear index of the first one (valid if count > 0)
 };
 
-// One pass over the voxels. An empty volume gives all zeros. O(#voxels).
+// One pass over the voxels, on all threads. An empty volume gives all zeros. O(#voxels).
 VolumeStatistics computeStatistics(const FloatVolume& volume);
 
 // Throws InputError("<what>: ...") if the volume is empty, or if any voxel is NaN or
