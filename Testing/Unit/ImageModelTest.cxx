@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 #include "dsc/image/GaussianBlur.h"
 #include "dsc/image/IntensityHistogram.h"
 #include "dsc/image/MixtureThresholds.h"
@@ -91,6 +92,26 @@ TEST(ImageModel, APhaseSplitByThresholdsIsNoTransition) {
   EXPECT_TRUE(std::isnan(one.mixedness));
   EXPECT_EQ(one.minContrast, 0.0);
   EXPECT_NEAR(one.noiseSigma, 0.1, 0.01);
+}
+
+// A volume of several chunks of slices (the pass runs on all threads): the estimate of
+// one thread, the same for four, and like that of the same phantom at half the size.
+TEST(ImageModel, TheSameOnAnyThreadCount) {
+  PhantomParameters p = phantom(0.01);
+  p.size = {96, 96, 96};  // 28 slices a chunk: 4 chunks
+  const PhantomVolumes v = generatePhantom(p);
+  const std::vector<std::uint8_t> classes = firstClasses(v.image, 3);
+  ImageModelEstimate one, four;
+  withThreads(1, [&] { one = estimateImageModel(v.image, classes, 3); });
+  withThreads(4, [&] { four = estimateImageModel(v.image, classes, 3); });
+  EXPECT_EQ(one.noiseSigma, four.noiseSigma);
+  EXPECT_EQ(one.minContrast, four.minContrast);
+  EXPECT_EQ(one.mixedness, four.mixedness);
+  EXPECT_EQ(one.transitionVoxels, four.transitionVoxels);
+  const ImageModelEstimate small = estimateOf(phantom(0.01));
+  EXPECT_NEAR(one.noiseSigma, small.noiseSigma, 0.01);
+  EXPECT_NEAR(one.minContrast, small.minContrast, 0.02);
+  EXPECT_GT(one.transitionVoxels, 3 * small.transitionVoxels);  // twice the size: four times the area
 }
 
 TEST(ImageModel, RejectsMismatchedClasses) {

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "dsc/Error.h"
+#include "dsc/Parallel.h"
 
 namespace dsc {
 namespace {
@@ -16,6 +18,11 @@ struct Moments {
     n += 1.0;
     sum += v;
     sumSq += v * v;
+  }
+  void add(const Moments& o) {
+    n += o.n;
+    sum += o.sum;
+    sumSq += o.sumSq;
   }
   double mean() const { return sum / n; }
   double meanSq() const { return sumSq / n; }
@@ -35,34 +42,49 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
 
   // One pass: the voxels inside one class (the voxel and its 6 neighbours agree, border
   // voxels left out), and the voxels between two classes along an axis, per unordered
-  // class pair.
-  std::vector<Moments> inside(K), between(K * K);
+  // class pair. On all threads, a few slices at a time, the sums joined in slice order:
+  // the chunks depend on the image, not on the thread count.
+  struct Sums {
+    std::vector<Moments> inside, between;
+  };
   const std::size_t n[3] = {nx, ny, nz};
-  for (std::size_t k = 0; k < nz; ++k)
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        const std::size_t v = i + nx * (j + ny * k);
-        const std::uint8_t c = classes[v];
-        if (i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz) {
-          bool uniform = true;
-          for (std::size_t s : stride) uniform = uniform && classes[v - s] == c && classes[v + s] == c;
-          if (uniform && c < K) inside[c].add(image.voxels[v]);
+  const std::size_t slicesPerChunk = std::max<std::size_t>(1, (std::size_t{1} << 18) / std::max<std::size_t>(1, nx * ny));
+  std::vector<Sums> parts(chunkCount(nz, slicesPerChunk));
+  parallelChunks(nz, slicesPerChunk, [&](std::size_t chunk, std::size_t k0, std::size_t k1) {
+    Sums& q = parts[chunk];
+    q.inside.assign(K, Moments{});
+    q.between.assign(K * K, Moments{});
+    for (std::size_t k = k0; k < k1; ++k)
+      for (std::size_t j = 0; j < ny; ++j)
+        for (std::size_t i = 0; i < nx; ++i) {
+          const std::size_t v = i + nx * (j + ny * k);
+          const std::uint8_t c = classes[v];
+          if (i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz) {
+            bool uniform = true;
+            for (std::size_t s : stride) uniform = uniform && classes[v - s] == c && classes[v + s] == c;
+            if (uniform && c < K) q.inside[c].add(image.voxels[v]);
+          }
+          const std::size_t at[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a) {
+            if (at[a] < 2 || at[a] + 2 >= n[a]) continue;
+            const std::size_t d = stride[a];
+            const std::uint8_t lo = classes[v - d], hi = classes[v + d];
+            // The voxel itself classed as one of the two (a third class between them is a
+            // thin layer of another phase), and two voxels of each class on either side: a
+            // layer one voxel thick, or a class boundary next to a step between two other
+            // phases, puts values of a third phase among the transition's and pulls the
+            // mixedness below what the image's sharpness gives.
+            if (lo == hi || lo >= K || hi >= K || (c != lo && c != hi)) continue;
+            if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
+            q.between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
+          }
         }
-        const std::size_t at[3] = {i, j, k};
-        for (int a = 0; a < 3; ++a) {
-          if (at[a] < 2 || at[a] + 2 >= n[a]) continue;
-          const std::size_t d = stride[a];
-          const std::uint8_t lo = classes[v - d], hi = classes[v + d];
-          // The voxel itself classed as one of the two (a third class between them is a
-          // thin layer of another phase), and two voxels of each class on either side: a
-          // layer one voxel thick, or a class boundary next to a step between two other
-          // phases, puts values of a third phase among the transition's and pulls the
-          // mixedness below what the image's sharpness gives.
-          if (lo == hi || lo >= K || hi >= K || (c != lo && c != hi)) continue;
-          if (classes[v - 2 * d] != lo || classes[v + 2 * d] != hi) continue;
-          between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
-        }
-      }
+  });
+  std::vector<Moments> inside(K), between(K * K);
+  for (const Sums& q : parts) {
+    for (std::size_t c = 0; c < K; ++c) inside[c].add(q.inside[c]);
+    for (std::size_t c = 0; c < K * K; ++c) between[c].add(q.between[c]);
+  }
 
   ImageModelEstimate e;
   double pooled = 0.0, count = 0.0;
