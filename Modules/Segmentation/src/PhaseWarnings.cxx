@@ -1,7 +1,11 @@
 #include "dsc/segmentation/PhaseWarnings.h"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+
+#include "dsc/Parallel.h"
 
 namespace dsc {
 
@@ -19,9 +23,17 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
                                        const std::vector<double>& means, double noiseSigma) {
   std::vector<std::string> out;
   if (labels.empty() || phases < 2) return out;
+  // The voxels per phase, by chunks on all threads (exact counts, in any order).
+  constexpr std::size_t kGrain = std::size_t{1} << 20;
+  std::vector<std::array<std::uint64_t, 256>> parts(chunkCount(labels.size(), kGrain));
+  parallelChunks(labels.size(), kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    std::array<std::uint64_t, 256> c{};
+    for (std::size_t i = begin; i < end; ++i) ++c[labels[i]];
+    parts[chunk] = c;
+  });
   std::vector<double> count(static_cast<std::size_t>(phases), 0.0);
-  for (std::uint8_t l : labels)
-    if (l < phases) count[l] += 1.0;
+  for (const auto& c : parts)
+    for (int k = 0; k < phases; ++k) count[static_cast<std::size_t>(k)] += static_cast<double>(c[static_cast<std::size_t>(k)]);
   const double n = static_cast<double>(labels.size());
   const bool intensity = static_cast<int>(means.size()) == phases;
   for (int k = 0; k < phases; ++k) {
