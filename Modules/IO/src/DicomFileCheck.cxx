@@ -237,16 +237,14 @@ bool isUpper(unsigned char c) { return c >= 'A' && c <= 'Z'; }
 
 // A dataset without preamble and file meta information (ACR-NEMA style), as GDCM also
 // reads them: its first element is a group length (gggg,0000) of group 0000 or 0008, or
-// an element of group 0008 (identifying information).
-// Whether the file's first bytes are those of a dataset without the preamble: a first
-// element of group 0008, or a group length (0000,0000).
+// an element of group 0008 (identifying information). Whether d starts like one:
 bool startsLikeBareDataset(const std::vector<unsigned char>& d) {
   if (d.size() < 8) return false;
   const unsigned group = d[0] | (d[1] << 8), element = d[2] | (d[3] << 8);
   return group == 0x0008 || (group == 0x0000 && element == 0x0000);
 }
 
-// d: the whole file, which startsLikeBareDataset.
+// The walk of such a dataset, d the whole file.
 DicomFileCheck checkBareDataset(const std::vector<unsigned char>& d) {
   DicomFileCheck out;
   out.dicom = true;

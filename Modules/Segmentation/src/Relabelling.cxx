@@ -116,30 +116,30 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   // becomes a candidate otherwise gets its own then. Either way they are the same
   // functions of the geometry, so the ranges do not change the result.
   constexpr std::size_t kRange = std::size_t{1} << 17;
-  std::vector<Index> blockTet;  // per call: not kept per host thread afterwards
+  std::vector<Index> rangeTets;  // the range's possible candidates; per call, not kept per host thread
   std::vector<double> dataCost, area;
-  std::size_t inBlock = 0;  // the sweep's position in blockTet
-  Index scanned = 0;        // tetrahedra before this were considered for a block
-  auto nextBlock = [&] {
+  std::size_t inRange = 0;   // the sweep's position in rangeTets
+  Index scanned = 0;         // the ranges so far end here
+  auto nextRange = [&] {
     const std::size_t first = static_cast<std::size_t>(scanned);
     const std::size_t count = std::min(kRange, static_cast<std::size_t>(c.tetCapacity()) - first);
-    blockTet = collectInChunks<Index>(count, 4096, [&](std::size_t b, std::size_t e, std::vector<Index>& out) {
+    rangeTets = collectInChunks<Index>(count, 4096, [&](std::size_t b, std::size_t e, std::vector<Index>& out) {
       for (std::size_t k = b; k < e; ++k)
         if (mayBeCandidate(Tet(static_cast<Index>(first + k)))) out.push_back(static_cast<Index>(first + k));
     });
     scanned += static_cast<Index>(count);
-    dataCost.resize(blockTet.size() * phases);
-    area.resize(blockTet.size() * 4);
-    parallelFor(blockTet.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    dataCost.resize(rangeTets.size() * phases);
+    area.resize(rangeTets.size() * 4);
+    parallelFor(rangeTets.size(), 1024, [&](std::size_t begin, std::size_t end) {
       static thread_local std::vector<Vec3> pts;
       static thread_local std::vector<double> k;
       for (std::size_t s = begin; s < end; ++s) {
-        const Tet t(blockTet[s]);
+        const Tet t(rangeTets[s]);
         tetDataCosts(c, data, t, pts, k, &dataCost[s * phases]);
         for (int i = 0; i < 4; ++i) area[s * 4 + static_cast<std::size_t>(i)] = faceArea(t, i);
       }
     });
-    inBlock = 0;
+    inRange = 0;
   };
 
   static thread_local std::vector<Vec3> pts;
@@ -148,17 +148,17 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   double faces[4];
   long changed = 0;
   for (Index ti = 0; ti < c.tetCapacity(); ++ti) {
-    if (ti >= scanned) nextBlock();
-    const bool precomputed = inBlock < blockTet.size() && blockTet[inBlock] == ti;
-    if (precomputed) ++inBlock;
+    if (ti >= scanned) nextRange();
+    const bool precomputed = inRange < rangeTets.size() && rangeTets[inRange] == ti;
+    if (precomputed) ++inRange;
     const Tet t(ti);
     if (!candidate(t)) continue;
     const Label current = c.label(t);
     // Energy of each label, relative: data (voxel units) + alpha * non-matching face area.
     if (precomputed) {
-      const double* d = &dataCost[(inBlock - 1) * phases];
+      const double* d = &dataCost[(inRange - 1) * phases];
       std::copy(d, d + n, cost.begin());
-      std::copy(&area[(inBlock - 1) * 4], &area[(inBlock - 1) * 4] + 4, faces);
+      std::copy(&area[(inRange - 1) * 4], &area[(inRange - 1) * 4] + 4, faces);
     } else {
       tetDataCosts(c, data, t, pts, k, cost.data());
       for (int i = 0; i < 4; ++i) faces[i] = faceArea(t, i);
