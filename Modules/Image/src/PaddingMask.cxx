@@ -25,22 +25,21 @@ struct ClassCount {
 
 template <class InClass>
 ClassCount countClass(const FloatVolume& volume, InClass&& inClass) {
-  const std::size_t n = volume.voxels.size();
-  std::vector<ClassCount> parts(chunkCount(n, kGrain));
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    ClassCount q;  // local, written once: the chunks' parts share cache lines
-    const float* x = volume.voxels.data();
-    for (std::size_t i = begin; i < end; ++i) {
-      const float v = x[i];
-      if (inClass(v)) {
-        ++q.count;
-        q.lowest = std::min(q.lowest, static_cast<double>(v));
-      } else {
-        q.next = std::min(q.next, static_cast<double>(v));
-      }
-    }
-    parts[chunk] = q;
-  });
+  const std::vector<ClassCount> parts =
+      resultsInChunks<ClassCount>(volume.voxels.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+        ClassCount q;
+        const float* x = volume.voxels.data();
+        for (std::size_t i = begin; i < end; ++i) {
+          const float v = x[i];
+          if (inClass(v)) {
+            ++q.count;
+            q.lowest = std::min(q.lowest, static_cast<double>(v));
+          } else {
+            q.next = std::min(q.next, static_cast<double>(v));
+          }
+        }
+        return q;
+      });
   ClassCount all;
   for (const ClassCount& q : parts) {
     all.count += q.count;
@@ -86,12 +85,12 @@ PaddingMask detectPadding(const FloatVolume& volume, const PaddingParameters& p)
   // The volume's range (finite voxels: readImage refuses others), and then how many
   // voxels hold its minimum and the next value above it.
   const std::size_t n = volume.voxels.size();
-  std::vector<std::pair<float, float>> ranges(chunkCount(n, kGrain));
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    const auto [lo, hi] = std::minmax_element(volume.voxels.begin() + static_cast<std::ptrdiff_t>(begin),
-                                              volume.voxels.begin() + static_cast<std::ptrdiff_t>(end));
-    ranges[chunk] = {*lo, *hi};
-  });
+  const std::vector<std::pair<float, float>> ranges =
+      resultsInChunks<std::pair<float, float>>(n, kGrain, [&](std::size_t begin, std::size_t end) {
+        const auto [lo, hi] = std::minmax_element(volume.voxels.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                  volume.voxels.begin() + static_cast<std::ptrdiff_t>(end));
+        return std::pair<float, float>(*lo, *hi);
+      });
   float minimum = ranges[0].first, maximum = ranges[0].second;
   for (const auto& r : ranges) {
     minimum = std::min(minimum, r.first);

@@ -21,25 +21,24 @@ VolumeStatistics computeStatistics(const FloatVolume& volume) {
     std::size_t finite = 0, nonFinite = 0, firstNonFinite = 0;
   };
   constexpr std::size_t kGrain = std::size_t{1} << 18;
-  const std::size_t n = volume.voxels.size();
-  std::vector<Part> parts(chunkCount(n, kGrain));
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    Part q;  // local, written once: the chunks' parts share cache lines
-    const float* x = volume.voxels.data();
-    for (std::size_t k = begin; k < end; ++k) {
-      const double v = x[k];
-      if (!std::isfinite(v)) {
-        if (q.nonFinite == 0) q.firstNonFinite = k;
-        ++q.nonFinite;
-        continue;
-      }
-      q.lo = std::min(q.lo, v);
-      q.hi = std::max(q.hi, v);
-      q.sum += v;
-      ++q.finite;
-    }
-    parts[chunk] = q;
-  });
+  const std::vector<Part> parts =
+      resultsInChunks<Part>(volume.voxels.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+        Part q;
+        const float* x = volume.voxels.data();
+        for (std::size_t k = begin; k < end; ++k) {
+          const double v = x[k];
+          if (!std::isfinite(v)) {
+            if (q.nonFinite == 0) q.firstNonFinite = k;
+            ++q.nonFinite;
+            continue;
+          }
+          q.lo = std::min(q.lo, v);
+          q.hi = std::max(q.hi, v);
+          q.sum += v;
+          ++q.finite;
+        }
+        return q;
+      });
   VolumeStatistics s;
   Part all;
   for (const Part& q : parts) {

@@ -49,9 +49,8 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
   };
   const std::size_t n[3] = {nx, ny, nz};
   const std::size_t slicesPerChunk = std::max<std::size_t>(1, (std::size_t{1} << 18) / std::max<std::size_t>(1, nx * ny));
-  std::vector<Sums> parts(chunkCount(nz, slicesPerChunk));
-  parallelChunks(nz, slicesPerChunk, [&](std::size_t chunk, std::size_t k0, std::size_t k1) {
-    Sums& q = parts[chunk];
+  const std::vector<Sums> parts = resultsInChunks<Sums>(nz, slicesPerChunk, [&](std::size_t k0, std::size_t k1) {
+    Sums q;
     q.inside.assign(K, Moments{});
     q.between.assign(K * K, Moments{});
     for (std::size_t k = k0; k < k1; ++k)
@@ -79,6 +78,7 @@ ImageModelEstimate estimateImageModel(const FloatVolume& image, const std::vecto
             q.between[std::min(lo, hi) * K + std::max(lo, hi)].add(image.voxels[v]);
           }
         }
+    return q;
   });
   std::vector<Moments> inside(K), between(K * K);
   for (const Sums& q : parts) {

@@ -25,11 +25,11 @@ std::vector<std::string> phaseWarnings(const std::vector<std::uint8_t>& labels, 
   if (labels.empty() || phases < 2) return out;
   // The voxels per phase, by chunks on all threads (exact counts, in any order).
   constexpr std::size_t kGrain = std::size_t{1} << 20;
-  std::vector<std::array<std::uint64_t, 256>> parts(chunkCount(labels.size(), kGrain));
-  parallelChunks(labels.size(), kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    std::array<std::uint64_t, 256> c{};
+  using Counts = std::array<std::uint64_t, 256>;
+  const std::vector<Counts> parts = resultsInChunks<Counts>(labels.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    Counts c{};
     for (std::size_t i = begin; i < end; ++i) ++c[labels[i]];
-    parts[chunk] = c;
+    return c;
   });
   std::vector<double> count(static_cast<std::size_t>(phases), 0.0);
   for (const auto& c : parts)

@@ -69,6 +69,17 @@ std::vector<T> collectInChunks(std::size_t n, std::size_t grain, Body&& body) {
   return all;
 }
 
+// What body(begin, end) returns for each chunk of [0, n), computed in parallel, in chunk
+// order: the parts of a reduction, to be joined in that order (sums whose last bit then
+// depends on the chunks, never on the thread count). Each body works on its own locals
+// and writes its part once.
+template <class T, class Body>
+std::vector<T> resultsInChunks(std::size_t n, std::size_t grain, Body&& body) {
+  std::vector<T> parts(chunkCount(n, grain));
+  parallelChunks(n, grain, [&](std::size_t chunk, std::size_t b, std::size_t e) { parts[chunk] = body(b, e); });
+  return parts;
+}
+
 // Sorts `items` ascending: pieces sorted on all threads, then merged pairwise. For items
 // whose equal values are indistinguishable (distinct pairs, plain numbers or tuples of
 // them) the result is the one sorted sequence, whatever the pieces.
