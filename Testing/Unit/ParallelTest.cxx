@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -83,4 +84,33 @@ TEST(Parallel, SortOnThreadsGivesTheSortedSequenceForAnyThreadCount) {
   dsc::sortOnThreads(none);
   EXPECT_EQ(few, ten);
   EXPECT_TRUE(none.empty());
+}
+
+// A reduction's parts come back in chunk order, one per chunk, whatever the threads: a
+// sum joined from them has the same last bit for any thread count.
+TEST(Parallel, ResultsInChunksAreInChunkOrder) {
+  const std::size_t n = 100003, grain = 1000;
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i) values[i] = 1.0 / static_cast<double>(i + 1);
+  double first = 0.0;
+  for (const int threads : {1, 2, 4}) {
+    std::vector<std::pair<std::size_t, double>> parts;
+    dsc::withThreads(threads, [&] {
+      parts = dsc::resultsInChunks<std::pair<std::size_t, double>>(n, grain, [&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) s += values[i];
+        return std::make_pair(b, s);
+      });
+    });
+    ASSERT_EQ(parts.size(), dsc::chunkCount(n, grain));
+    double sum = 0.0;
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      EXPECT_EQ(parts[c].first, c * grain);
+      sum += parts[c].second;
+    }
+    if (threads == 1) first = sum;
+    EXPECT_EQ(sum, first) << threads << " threads";
+  }
+  EXPECT_NEAR(first, std::log(static_cast<double>(n)) + 0.5772156649, 1e-4);
+  EXPECT_TRUE((dsc::resultsInChunks<int>(0, 10, [](std::size_t, std::size_t) { return 1; })).empty());
 }
