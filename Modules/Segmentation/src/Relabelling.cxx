@@ -115,7 +115,7 @@ long relabelTets(Complex& c, const DataTerm& data, const RelabelParameters& p) {
   // the sweep reaches it (a range at a time bounds the memory). A tetrahedron that
   // becomes a candidate otherwise gets its own then. Either way they are the same
   // functions of the geometry, so the ranges do not change the result.
-  constexpr std::size_t kRange = std::size_t{1} << 17;
+  constexpr std::size_t kRange = std::size_t{1} << 16;
   std::vector<Index> rangeTets;  // the range's possible candidates; per call, not kept per host thread
   std::vector<double> dataCost, area;
   std::size_t inRange = 0;   // the sweep's position in rangeTets
