@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "dsc/HugePages.h"
 #include "dsc/Parallel.h"
@@ -100,9 +101,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
   parts.resize(chunkCount(capacity, kGrain));
   out.runs = std::vector<VoxelRun>{};  // the last call's runs are not kept beside the new ones
   parallelChunks(capacity, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    Part& part = parts[chunk];
-    part.crossings.clear();
-    part.claims.clear();
+    Part part;  // moved into parts once filled: neighbouring chunks' lists share cache lines
     for (std::size_t ti = begin; ti < end; ++ti) {
       const Tet t(static_cast<Index>(ti));
       if (!c.isAlive(t)) continue;
@@ -134,6 +133,7 @@ void labelVoxels(const Complex& c, const VoxelGrid& g, VoxelLabelling& out, bool
         });
       }
     }
+    parts[chunk] = std::move(part);
   });
   std::vector<std::int16_t> start;
   std::vector<Crossing> sorted;
