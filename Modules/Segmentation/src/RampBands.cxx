@@ -1,5 +1,6 @@
 #include "dsc/segmentation/RampBands.h"
 
+#include <array>
 #include <cmath>
 
 #include "dsc/Error.h"
@@ -29,21 +30,21 @@ RampBandStats resolveRampBands(const std::array<int, 3>& size, const std::vector
   // The class means, summed per chunk of fixed size and joined in chunk order.
   constexpr std::size_t kGrain = std::size_t{1} << 16;
   const auto classMeans = [&](const std::vector<float>& values) {
-    std::vector<double> partial(chunkCount(n, kGrain) * kClasses * 2, 0.0);
-    parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-      double* sum = &partial[chunk * kClasses * 2];
-      double* count = sum + kClasses;
+    using Sums = std::array<double, kClasses * 2>;  // the sums, then the counts
+    const std::vector<Sums> parts = resultsInChunks<Sums>(n, kGrain, [&](std::size_t begin, std::size_t end) {
+      Sums s{};
       for (std::size_t v = begin; v < end; ++v)
         if (inModel(v)) {
-          sum[classes[v]] += values[v];
-          count[classes[v]] += 1.0;
+          s[classes[v]] += values[v];
+          s[kClasses + classes[v]] += 1.0;
         }
+      return s;
     });
     std::vector<double> mean(kClasses, 0.0), count(kClasses, 0.0);
-    for (std::size_t chunk = 0; chunk < partial.size() / (kClasses * 2); ++chunk)
+    for (const Sums& s : parts)
       for (std::size_t k = 0; k < kClasses; ++k) {
-        mean[k] += partial[chunk * kClasses * 2 + k];
-        count[k] += partial[chunk * kClasses * 2 + kClasses + k];
+        mean[k] += s[k];
+        count[k] += s[kClasses + k];
       }
     for (std::size_t k = 0; k < kClasses; ++k)
       if (count[k] > 0.0) mean[k] /= count[k];
@@ -111,22 +112,24 @@ RampBandStats resolveRampBands(const std::array<int, 3>& size, const std::vector
   }
 
   // The choices made, with their counts per chunk.
-  std::vector<long> bands(chunkCount(n, kGrain), 0), changes(bands.size(), 0);
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    for (std::size_t v = begin; v < end; ++v) {
-      if (choice[v] == kUndecided) continue;
-      ++bands[chunk];
-      if (choice[v] != classes[v]) {
-        classes[v] = choice[v];
-        if (smoothed) (*smoothed)[v] = static_cast<float>(smoothedMean[choice[v]]);
-        ++changes[chunk];
-      }
-    }
-  });
+  const std::vector<RampBandStats> parts =
+      resultsInChunks<RampBandStats>(n, kGrain, [&](std::size_t begin, std::size_t end) {
+        RampBandStats c;
+        for (std::size_t v = begin; v < end; ++v) {
+          if (choice[v] == kUndecided) continue;
+          ++c.bandVoxels;
+          if (choice[v] != classes[v]) {
+            classes[v] = choice[v];
+            if (smoothed) (*smoothed)[v] = static_cast<float>(smoothedMean[choice[v]]);
+            ++c.changed;
+          }
+        }
+        return c;
+      });
   RampBandStats s;
-  for (std::size_t i = 0; i < bands.size(); ++i) {
-    s.bandVoxels += bands[i];
-    s.changed += changes[i];
+  for (const RampBandStats& c : parts) {
+    s.bandVoxels += c.bandVoxels;
+    s.changed += c.changed;
   }
   return s;
 }
