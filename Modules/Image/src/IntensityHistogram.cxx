@@ -22,16 +22,16 @@ IntensityHistogram computeHistogram(const FloatVolume& volume, int bins, double 
   // Counts per chunk on all threads (at most 64 chunks), added up after: exact.
   const std::size_t n = volume.voxels.size();
   const std::size_t grain = std::max<std::size_t>(std::size_t{1} << 20, (n + 63) / 64);
-  std::vector<std::vector<std::uint64_t>> partial(chunkCount(n, grain));
-  parallelChunks(n, grain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    std::vector<std::uint64_t>& counts = partial[chunk];
-    counts.assign(nb, 0);
-    for (std::size_t i = begin; i < end; ++i) {
-      const double x = (static_cast<double>(volume.voxels[i]) - low) * scale;
-      const int b = x <= 0.0 ? 0 : (x >= bins ? bins - 1 : static_cast<int>(std::floor(x)));
-      ++counts[static_cast<std::size_t>(b)];
-    }
-  });
+  const std::vector<std::vector<std::uint64_t>> partial =
+      resultsInChunks<std::vector<std::uint64_t>>(n, grain, [&](std::size_t begin, std::size_t end) {
+        std::vector<std::uint64_t> counts(nb, 0);
+        for (std::size_t i = begin; i < end; ++i) {
+          const double x = (static_cast<double>(volume.voxels[i]) - low) * scale;
+          const int b = x <= 0.0 ? 0 : (x >= bins ? bins - 1 : static_cast<int>(std::floor(x)));
+          ++counts[static_cast<std::size_t>(b)];
+        }
+        return counts;
+      });
   for (const std::vector<std::uint64_t>& counts : partial)
     for (std::size_t b = 0; b < nb; ++b) h.counts[b] += counts[b];
   return h;

@@ -190,9 +190,8 @@ QualityStats qualityStats(const Complex& c) {
   };
   constexpr std::size_t kChunk = 8192;
   const std::size_t n = static_cast<std::size_t>(c.tetCapacity());
-  std::vector<Partial> part(chunkCount(n, kChunk));
-  parallelChunks(n, kChunk, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    Partial& s = part[chunk];
+  const std::vector<Partial> part = resultsInChunks<Partial>(n, kChunk, [&](std::size_t begin, std::size_t end) {
+    Partial s;
     for (std::size_t ti = begin; ti < end; ++ti) {
       const Tet t(static_cast<Index>(ti));
       if (!c.isAlive(t)) continue;
@@ -210,6 +209,7 @@ QualityStats qualityStats(const Complex& c) {
       }
       ++s.tetrahedra;
     }
+    return s;
   });
   QualityStats s;
   s.minQuality = 1.0;

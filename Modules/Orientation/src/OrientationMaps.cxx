@@ -199,17 +199,16 @@ std::vector<float> matrixProbability(const FloatVolume& image, double range, con
 std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, const std::vector<VoxelDirection>& own,
                                 const std::vector<float>& matrix, double noGradient, const OrientationParameters& p) {
   const std::size_t n = tensors.size();
-  const std::size_t chunks = chunkCount(n, kGrain);
-  std::vector<std::vector<double>> partial(chunks);
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
-    std::vector<double>& h = partial[chunk];
-    h.assign(kBins, 0.0);
-    for (std::size_t v = b; v < e; ++v) {
-      const double a = anisotropyOf(own[v]);  // > 0 only where there is a gradient
-      if (!(a > 0.0)) continue;
-      h[static_cast<std::size_t>(directionBin(directionOf(own[v])))] += a * fibreWeightOf(matrix, v);
-    }
-  });
+  const std::vector<std::vector<double>> partial =
+      resultsInChunks<std::vector<double>>(n, kGrain, [&](std::size_t b, std::size_t e) {
+        std::vector<double> h(kBins, 0.0);
+        for (std::size_t v = b; v < e; ++v) {
+          const double a = anisotropyOf(own[v]);  // > 0 only where there is a gradient
+          if (!(a > 0.0)) continue;
+          h[static_cast<std::size_t>(directionBin(directionOf(own[v])))] += a * fibreWeightOf(matrix, v);
+        }
+        return h;
+      });
   std::vector<double> histogram(kBins, 0.0);
   for (const auto& h : partial)
     for (int b = 0; b < kBins; ++b) histogram[static_cast<std::size_t>(b)] += h[static_cast<std::size_t>(b)];
@@ -221,10 +220,8 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
   // k-means on the tensors.
   const std::size_t k = axes.size();
   for (int round = 0; round < p.kmeansRounds; ++round) {
-    std::vector<std::vector<double>> sums(chunks);
-    parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t b, std::size_t e) {
-      std::vector<double>& s = sums[chunk];
-      s.assign(k * 7, 0.0);  // six entries and the weight per class
+    const auto sums = resultsInChunks<std::vector<double>>(n, kGrain, [&](std::size_t b, std::size_t e) {
+      std::vector<double> s(k * 7, 0.0);  // six entries and the weight per class
       for (std::size_t v = b; v < e; ++v) {
         const double tr = trace(tensors[v]);
         if (!(tr > noGradient)) continue;
@@ -251,6 +248,7 @@ std::vector<Dir> findDirections(const std::vector<SymmetricTensor>& tensors, con
         for (std::size_t i = 0; i < 6; ++i) s[best * 7 + i] += scale * tensors[v][i];
         s[best * 7 + 6] += w;
       }
+      return s;
     });
     std::vector<double> total(k * 7, 0.0);
     for (const auto& s : sums)

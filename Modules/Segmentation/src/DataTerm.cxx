@@ -199,9 +199,8 @@ double DataTerm::compensateBlur(const std::vector<std::uint8_t>& labels) {
   convolveSeparable(segmentation_, blurred_, blurScratch_, image_.size(), blurTaps_);
   // I' = I + u - G*u, and sum (I - G*u)^2 over the model's voxels, summed per chunk of
   // fixed size in chunk order: the same double for any thread count.
-  std::vector<double> partial(chunkCount(n, kGrain), 0.0);
   std::vector<float>& image = image_.data_;
-  parallelChunks(n, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+  const std::vector<double> partial = resultsInChunks<double>(n, kGrain, [&](std::size_t begin, std::size_t end) {
     double e = 0.0;
     for (std::size_t v = begin; v < end; ++v) {
       if (masked && excluded_[v]) continue;
@@ -209,7 +208,7 @@ double DataTerm::compensateBlur(const std::vector<std::uint8_t>& labels) {
       e += residual * residual;
       image[v] = static_cast<float>(residual + segmentation_[v]);
     }
-    partial[chunk] = e;
+    return e;
   });
   double energy = 0.0;
   for (const double e : partial) energy += e;
