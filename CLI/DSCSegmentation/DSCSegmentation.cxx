@@ -21,6 +21,7 @@
 #include "StatsReport.h"
 #include "dsc/image/PhaseCount.h"
 #include "dsc/Error.h"
+#include "dsc/HeapRetention.h"
 #include "dsc/OutputTransaction.h"
 #include "OrientationStage.h"
 #include "dsc/StagedFile.h"
@@ -252,6 +253,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsc::retainFreedHeapMemory();
   return dsc::cli::runGuarded("DSCSegmentation", [&] {
     try {
       return run(argc, argv);

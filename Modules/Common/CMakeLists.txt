@@ -2,7 +2,8 @@
 # output (write to a temporary name, rename when complete; a run's files together),
 # deterministic threads, the memory the process may use, and parameter ranges.
 find_package(Threads REQUIRED)
-add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx src/ParameterRange.cxx src/HugePages.cxx)
+add_library(dsccommon src/Parallel.cxx src/StagedFile.cxx src/OutputTransaction.cxx src/SystemMemory.cxx src/ParameterRange.cxx src/HugePages.cxx
+  src/HeapRetention.cxx)
 dscseg_library(dsccommon Common)
 target_link_libraries(dsccommon PUBLIC Threads::Threads)
 dscseg_warnings(dsccommon)

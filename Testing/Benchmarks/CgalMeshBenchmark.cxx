@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "InterfaceDistances.h"
+#include "dsc/HeapRetention.h"
 #include "dsc/export/LabelRasterizer.h"
 #include "dsc/io/ImageReader.h"
 #include "dsc/segmentation/PhysicalOutput.h"
@@ -304,6 +305,7 @@ int meshLabelFile(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsc::retainFreedHeapMemory();  // as the programs it is compared with
   if (argc == 3 && std::string(argv[1]) == "labels") {
     try {
       return meshLabelFile(argv[2]);

@@ -27,6 +27,7 @@
 #include "PhaseCountBenchmark.h"
 #include "PercentCorrect.h"
 #include "SpeedBenchmark.h"
+#include "dsc/HeapRetention.h"
 #include "dsc/baselines/CurvatureDiffusionOtsuLabels.h"
 #include "dsc/baselines/GaussianOtsuLabels.h"
 #include "dsc/baselines/LabelAgreement.h"
@@ -334,6 +335,7 @@ void tradeoff() {
 }
 
 int main(int argc, char** argv) {
+  dsc::retainFreedHeapMemory();  // as DSCSegmentation runs
   const std::string what = argc > 1 ? argv[1] : "all";
   if (what == "speed") return bench::speedBenchmark(argc, argv);
   if (what == "hard") return bench::hardCasesBenchmark(argc, argv);
