@@ -72,7 +72,7 @@ Outcome moveVertex(Complex& c, const Candidate& k, const std::vector<Tet>& star,
   // Never below the quality floor: back off by halves.
   for (int tries = 0; tries < 6; ++tries, move *= 0.5) {
     const Vec3 at = pos + k.dir * (move / k.length);
-    const double worst = worstStarQualityAt(c, star, k.v, at);
+    const double worst = worstStarQualityAt(c, star, k.v, at, p.repair.minQuality);
     if (worst > p.repair.minQuality) {
       c.setPosition(k.v, at);
       return worst < goodQuality || hasLongInterfaceEdge(c, star, k.v, longEdge2) ? Outcome::Moved

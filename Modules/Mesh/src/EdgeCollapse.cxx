@@ -205,8 +205,9 @@ namespace {
 double geometricCollapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3& at,
                                 const CollapseParameters& p, const LinkScratch& s) {
   if (!isCollapsePositionAllowed(c, u, v, at)) return -1.0;
+  // Refused at the first new tetrahedron below the bound: most tried collapses are.
   double worst = 1.0;
-  auto check = [&](Tet t) {
+  auto acceptable = [&](Tet t) {
     const auto& tv = c.tetVertices(t);
     Vec3 q[4];
     for (int k = 0; k < 4; ++k) {
@@ -214,12 +215,13 @@ double geometricCollapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3
       q[k] = (w == u || w == v) ? at : c.position(w);
     }
     worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
+    return !(worst < p.minQuality);
   };
   for (Tet t : s.su)
-    if (c.localIndex(t, v) < 0) check(t);
+    if (c.localIndex(t, v) < 0 && !acceptable(t)) return -1.0;
   if (at != c.position(v))
     for (Tet t : s.sv)
-      if (c.localIndex(t, u) < 0) check(t);
+      if (c.localIndex(t, u) < 0 && !acceptable(t)) return -1.0;
   if (worst < p.minQuality) return -1.0;
   if (p.preserveInterface && !keepsInterface(c, u, v, at, p, s.su)) return -1.0;
   return worst;

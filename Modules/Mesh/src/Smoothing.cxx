@@ -16,7 +16,7 @@ bool moveIfBetter(Complex& c, const std::vector<Tet>& star, Vertex v, const Vec3
   const double before = worstStarQualityAt(c, star, v, p0);
   for (double f = 1.0; f > 0.1; f *= 0.5) {
     const Vec3 at = p0 + f * step;
-    if (worstStarQualityAt(c, star, v, at) > before) {
+    if (worstStarQualityAt(c, star, v, at, before) > before) {
       c.setPosition(v, at);
       return true;
     }
