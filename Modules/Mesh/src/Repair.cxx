@@ -146,6 +146,8 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
   RepairStats s;
   static thread_local CurvatureMemo curvature;
   static thread_local std::vector<Tet> star, work;
+  static thread_local std::vector<double> quality;  // of work's tetrahedra
+  constexpr double kDead = std::numeric_limits<double>::infinity();
   static thread_local std::vector<Vertex> smoothList;
   static thread_local VisitedSet seen;
   for (int pass = 0; pass < p.passes; ++pass) {
@@ -203,18 +205,30 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
         if (seen.insert(t.idx())) work.push_back(t);
       }
     if (!everyTet) std::sort(work.begin(), work.end());
+    // The qualities the first loop measured after its last change still hold in the
+    // second, up to its first change.
     bool changed = false;
-    for (Tet t : work) {
-      if (!c.isAlive(t) || c.quality(t) >= p.lowQuality) continue;
-      changed |= improveTet(c, t, p, s, guard);
+    std::size_t measuredFrom = 0;
+    quality.resize(work.size());
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      const Tet t = work[i];
+      quality[i] = c.isAlive(t) ? c.quality(t) : kDead;
+      if (quality[i] >= p.lowQuality) continue;  // kDead included
+      if (improveTet(c, t, p, s, guard)) {
+        changed = true;
+        measuredFrom = i + 1;
+      }
     }
-    for (Tet t : work) {
-      if (!c.isAlive(t) || c.quality(t) >= p.degenerateQuality) continue;
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      const Tet t = work[i];
+      const double q = i >= measuredFrom ? quality[i] : c.isAlive(t) ? c.quality(t) : kDead;
+      if (q >= p.degenerateQuality) continue;
       if (guard && !guard->mayChange(c, t)) {
         guard->deferred.tets.push_back(t);
         continue;
       }
       const Vertex kept = removeDegenerateTet(c, t, p, s, guard);
+      measuredFrom = work.size();  // the rest may have changed: measured again
       if (kept.isValid()) {
         vertices.push_back(kept);
         changed = true;
