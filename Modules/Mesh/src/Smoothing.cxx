@@ -13,10 +13,21 @@ namespace {
 // of its star above its current worst. Returns true if it moved.
 bool moveIfBetter(Complex& c, const std::vector<Tet>& star, Vertex v, const Vec3& step) {
   const Vec3 p0 = c.position(v);
-  const double before = worstStarQualityAt(c, star, v, p0);
+  // The worst tetrahedron first: a try that fails mostly fails there, and the test
+  // stops at the first failure (the minimum does not depend on the order).
+  static thread_local std::vector<Tet> ordered;
+  ordered = star;
+  double before = 1.0;
+  for (std::size_t k = 0; k < ordered.size(); ++k) {
+    const double q = c.quality(ordered[k]);
+    if (q < before) {
+      before = q;
+      std::swap(ordered[0], ordered[k]);
+    }
+  }
   for (double f = 1.0; f > 0.1; f *= 0.5) {
     const Vec3 at = p0 + f * step;
-    if (worstStarQualityAt(c, star, v, at, before) > before) {
+    if (worstStarQualityAt(c, ordered, v, at, before) > before) {
       c.setPosition(v, at);
       return true;
     }
