@@ -200,12 +200,13 @@ bool keepsInterface(const Complex& c, Vertex u, Vertex v, const Vec3& at,
 
 namespace {
 
-// Worst quality of the new star of v, or -1 when a position or interface rule refuses.
-// Cheap checks first; the link condition (which sorts) is the caller's, last.
+// Worst quality of the new star of v, or -1 when a position or interface rule refuses
+// or when it would not exceed `beat` (a better option's). Cheap checks first; the link
+// condition (which sorts) is the caller's, last.
 double geometricCollapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3& at,
-                                const CollapseParameters& p, const LinkScratch& s) {
+                                const CollapseParameters& p, const LinkScratch& s, double beat = -1.0) {
   if (!isCollapsePositionAllowed(c, u, v, at)) return -1.0;
-  // Refused at the first new tetrahedron below the bound: most tried collapses are.
+  // Refused at the first new tetrahedron below the bounds: most tried collapses are.
   double worst = 1.0;
   auto acceptable = [&](Tet t) {
     const auto& tv = c.tetVertices(t);
@@ -215,7 +216,7 @@ double geometricCollapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3
       q[k] = (w == u || w == v) ? at : c.position(w);
     }
     worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
-    return !(worst < p.minQuality);
+    return !(worst < p.minQuality) && worst > beat;
   };
   for (Tet t : s.su)
     if (c.localIndex(t, v) < 0 && !acceptable(t)) return -1.0;
@@ -292,7 +293,7 @@ Vertex collapseEdgeBest(Complex& c, Vertex a, Vertex b, const CollapseParameters
   for (int i = 0; i < 3; ++i) {
     s.su = options[i].u == a ? starA : starB;
     s.sv = options[i].u == a ? starB : starA;
-    const double q = geometricCollapseQuality(c, options[i].u, options[i].v, options[i].at, p, s);
+    const double q = geometricCollapseQuality(c, options[i].u, options[i].v, options[i].at, p, s, best);
     if (q > best) {
       best = q;
       pick = i;
