@@ -72,8 +72,18 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
   for (int it = 0; it < p.iterations; ++it) {
     const float* u = out.voxels.data();
     float* un = next.data();
-    parallelFor(nz, 1, [&](std::size_t k0, std::size_t k1) {
-      for (std::size_t k = k0; k < k1; ++k)
+    // The flux between two neighbours is computed once: the back flux of a voxel is
+    // minus the forward flux of the neighbour behind it (exactly, in floating point),
+    // kept from the previous voxel, row or slice of the chunk where that was an interior
+    // one. The sums are the same, in the same order. Chunks of a few slices, so that
+    // most slices find the one behind them in their chunk.
+    constexpr std::size_t kSlicesPerChunk = 4;
+    parallelFor(nz, kSlicesPerChunk, [&](std::size_t k0, std::size_t k1) {
+      std::vector<double> forwardX(nx), forwardY(nx), forwardZ(nx), previousY(nx), previousZ(nx * ny);
+      for (std::size_t k = k0; k < k1; ++k) {
+        // Slice k - 1's forward fluxes along z are in previousZ when it was this chunk's
+        // and an interior slice.
+        const bool haveZ = k > k0 && k > 1;
         for (std::size_t j = 0; j < ny; ++j) {
           const std::size_t row = nx * (j + ny * k);
           // Zero flux across the border (the edge voxel mirrored).
@@ -97,19 +107,29 @@ FloatVolume edgePreservingDiffusion(const FloatVolume& volume, const DiffusionPa
           const float* r = u + row;
           const float *below = r - stride[1], *above = r + stride[1];
           const float *back = r - stride[2], *front = r + stride[2];
+          const bool haveY = j > 1;  // row j - 1 was an interior row of this slice
+          for (std::size_t i = 0; i + 1 < nx; ++i) forwardX[i] = flux(double(r[i + 1]) - double(r[i]), 0);
+          for (std::size_t i = 1; i + 1 < nx; ++i) {
+            forwardY[i] = flux(double(above[i]) - double(r[i]), 1);
+            forwardZ[i] = flux(double(front[i]) - double(r[i]), 2);
+          }
+          double* z = previousZ.data() + nx * j;
           for (std::size_t i = 1; i + 1 < nx; ++i) {
             const double c = r[i];
             double f = 0.0;
-            f += flux(r[i - 1] - c, 0);
-            f += flux(r[i + 1] - c, 0);
-            f += flux(below[i] - c, 1);
-            f += flux(above[i] - c, 1);
-            f += flux(back[i] - c, 2);
-            f += flux(front[i] - c, 2);
+            f += -forwardX[i - 1];
+            f += forwardX[i];
+            f += haveY ? -previousY[i] : flux(below[i] - c, 1);
+            f += forwardY[i];
+            f += haveZ ? -z[i] : flux(back[i] - c, 2);
+            f += forwardZ[i];
             un[row + i] = static_cast<float>(c + dt * f);
           }
           atBorder(nx - 1);
+          std::swap(previousY, forwardY);
+          std::copy(forwardZ.begin() + 1, forwardZ.end() - 1, z + 1);
         }
+      }
     });
     out.voxels.swap(next);
     if (p.afterStep) p.afterStep();
