@@ -55,6 +55,8 @@ add_dependencies(CLIBadInputTest DSCSegmentation DSCPhantom)
 
 # The DSC engine: no ITK; the validator runs after every operation.
 dscseg_add_gtest(MeshComplexTest SOURCES MeshComplexTest.cxx LIBS dscmesh)
+dscseg_add_gtest(HandleSortTest SOURCES HandleSortTest.cxx LIBS dscmesh)
+target_include_directories(HandleSortTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Mesh/src)  # an internal header
 dscseg_add_gtest(MeshOperationsTest SOURCES MeshOperationsTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshDeformTest SOURCES MeshDeformTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshMeasuresTest SOURCES MeshMeasuresTest.cxx LIBS dscmesh)

@@ -11,6 +11,7 @@
 #include "dsc/mesh/MultiFaceRemoval.h"
 #include "dsc/mesh/Smoothing.h"
 #include "dsc/Parallel.h"
+#include "HandleSort.h"
 #include "VisitedSet.h"
 
 namespace dsc {
@@ -204,7 +205,7 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
         }
         if (seen.insert(t.idx())) work.push_back(t);
       }
-    if (!everyTet) std::sort(work.begin(), work.end());
+    if (!everyTet) sortByIndex(work);
     // The qualities the first loop measured after its last change still hold in the
     // second, up to its first change.
     bool changed = false;
