@@ -91,6 +91,28 @@ TEST(TriangleQuadrature, AtLeastTheSampleDensityAtEveryArea) {
   }
 }
 
+TEST(TriangleQuadrature, KeptRulesAndRulesMadeInScratchIntegrateExactly) {
+  // Up to 896 voxel areas the rule is one kept for the program's life; above it,
+  // the scratch holds it. Either way the 7-point rule on each sub-triangle integrates
+  // polynomials up to degree 5 exactly, and a kept rule stays right after a large one.
+  auto exact = [](int a, int b) {
+    return 2.0 * std::tgamma(a + 1) * std::tgamma(b + 1) / std::tgamma(a + b + 3);
+  };
+  std::vector<QuadraturePoint> scratch;
+  for (double area : {0.4, 2.0, 40.0, 890.0, 900.0, 3000.0, 40.0}) {
+    const std::vector<QuadraturePoint>& rule = quadratureRuleForArea(area, scratch);
+    EXPECT_EQ(&rule == &scratch, area > 896.0) << "area " << area;
+    EXPECT_GE(static_cast<double>(rule.size()), kQuadraturePointsPerVoxelArea * area) << "area " << area;
+    const int degree = area <= 0.5 ? 1 : area <= 1.5 ? 2 : area <= 3.0 ? 4 : 5;
+    for (int a = 0; a <= degree; ++a)
+      for (int b = 0; a + b <= degree; ++b) {
+        double sum = 0.0;
+        for (const auto& q : rule) sum += q.w * std::pow(q.xi[1], a) * std::pow(q.xi[2], b);
+        EXPECT_NEAR(sum, exact(a, b), 1e-9) << "area " << area << " monomial " << a << "," << b;
+      }
+  }
+}
+
 TEST(ImageFieldSampling, TrilinearAndClamped) {
   FloatVolume v;
   v.geometry.size = {3, 3, 3};

@@ -42,7 +42,7 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
   for (std::size_t first = 0; first < faces.size(); first += kBlock) {
     const std::size_t count = std::min(kBlock, faces.size() - first);
     parallelFor(count, 512, [&](std::size_t begin, std::size_t end) {
-      static thread_local std::vector<QuadraturePoint> rule;
+      static thread_local std::vector<QuadraturePoint> scratch;  // the rules of large triangles
       for (std::size_t j = begin; j < end; ++j) {
         const Tet t(faces[first + j].tet);
         const int i = faces[first + j].face;
@@ -63,10 +63,8 @@ void computeInterfaceForces(const Complex& c, const DataTerm& data, double alpha
         ff.areaNormal = area * nHat;
 
         // Data term: dE/dp_k = n * integral over the face of (cost_a - cost_b) xi_k dA.
-        rule.clear();
-        quadratureForArea(area / voxelArea, rule);
         double g[3] = {0.0, 0.0, 0.0};
-        for (const QuadraturePoint& q : rule) {
+        for (const QuadraturePoint& q : quadratureRuleForArea(area / voxelArea, scratch)) {
           const Vec3 x = q.xi[0] * p[0] + q.xi[1] * p[1] + q.xi[2] * p[2];
           const double d = q.w * data.costDifference(a, b, x);
           for (int k = 0; k < 3; ++k) g[k] += d * q.xi[k];

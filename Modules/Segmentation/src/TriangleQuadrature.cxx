@@ -45,24 +45,10 @@ const std::vector<QuadraturePoint>& triangleRule(int degree) {
   return rules[3];
 }
 
-void quadratureForArea(double area, std::vector<QuadraturePoint>& out) {
-  // The integrand (the image, trilinear between voxel centres, times the hat functions)
-  // varies on the voxel scale, so the rule is chosen by sample density, not by degree.
-  const double wanted = kQuadraturePointsPerVoxelArea * area;
-  if (wanted <= 1.0) {
-    out.push_back(triangleRule(1)[0]);
-    return;
-  }
-  if (wanted <= 3.0) {
-    for (const auto& q : triangleRule(2)) out.push_back(q);
-    return;
-  }
-  if (wanted <= 6.0) {
-    for (const auto& q : triangleRule(4)) out.push_back(q);
-    return;
-  }
-  // Split into n^2 congruent sub-triangles with the 7-point rule each.
-  const int n = std::min(64, static_cast<int>(std::ceil(std::sqrt(wanted / 7.0))));
+namespace {
+
+// n^2 congruent sub-triangles with the 7-point rule each.
+void appendSubdivided(int n, std::vector<QuadraturePoint>& out) {
   const auto& rule = triangleRule(5);
   const double w = 1.0 / (n * n);
   // Sub-triangle corners on the barycentric grid with step 1/n: upward (i, j), (i+1, j),
@@ -87,6 +73,38 @@ void quadratureForArea(double area, std::vector<QuadraturePoint>& out) {
           out.push_back({{1.0 - u - v, u, v}, q.w * w});
         }
       }
+}
+
+}  // namespace
+
+const std::vector<QuadraturePoint>& quadratureRuleForArea(double area, std::vector<QuadraturePoint>& scratch) {
+  // The integrand (the image, trilinear between voxel centres, times the hat functions)
+  // varies on the voxel scale, so the rule is chosen by sample density, not by degree.
+  const double wanted = kQuadraturePointsPerVoxelArea * area;
+  if (wanted <= 1.0) return triangleRule(1);
+  if (wanted <= 3.0) return triangleRule(2);
+  if (wanted <= 6.0) return triangleRule(4);
+  const int n = std::min(64, static_cast<int>(std::ceil(std::sqrt(wanted / 7.0))));
+  // The subdivisions of the triangles a mesh has (edges up to a few voxel lengths) are
+  // made once; larger ones at each call, in `scratch`.
+  constexpr int kKept = 16;
+  if (n <= kKept) {
+    static const std::vector<std::vector<QuadraturePoint>> kept = [] {
+      std::vector<std::vector<QuadraturePoint>> r(kKept + 1);
+      for (int k = 1; k <= kKept; ++k) appendSubdivided(k, r[static_cast<std::size_t>(k)]);
+      return r;
+    }();
+    return kept[static_cast<std::size_t>(n)];
+  }
+  scratch.clear();
+  appendSubdivided(n, scratch);
+  return scratch;
+}
+
+void quadratureForArea(double area, std::vector<QuadraturePoint>& out) {
+  std::vector<QuadraturePoint> scratch;
+  const std::vector<QuadraturePoint>& rule = quadratureRuleForArea(area, scratch);
+  out.insert(out.end(), rule.begin(), rule.end());
 }
 
 }  // namespace dsc

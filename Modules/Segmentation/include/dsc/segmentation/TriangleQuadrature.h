@@ -29,4 +29,8 @@ inline constexpr double kQuadraturePointsPerVoxelArea = 2.0;
 // with the 7-point rule each. Weights sum to 1. Appends to out.
 void quadratureForArea(double area, std::vector<QuadraturePoint>& out);
 
+// The same points, without the copy: a rule kept for the program's life, or for large
+// triangles (above 896 voxel areas) `scratch`, filled anew.
+const std::vector<QuadraturePoint>& quadratureRuleForArea(double area, std::vector<QuadraturePoint>& scratch);
+
 }  // namespace dsc
