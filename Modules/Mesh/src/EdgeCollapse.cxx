@@ -261,9 +261,10 @@ void commitCollapse(Complex& c, Vertex u, Vertex v, const Vec3& at, LinkScratch&
   }
   c.relocate(v, at);
   // Off the interface a vertex's star can only lose labels, so it stays off; v may gain
-  // u's interface, so it is updated in any case.
+  // u's interface, so it is updated in any case (by replaceTets if it was on it).
+  const bool vOnInterface = c.isInterface(v);
   c.replaceTets(old, fresh, nullptr, Complex::FlagUpdate::InterfaceOnly);
-  c.updateVertexFlags(v);
+  if (!vOnInterface) c.updateVertexFlags(v);
   c.removeVertex(u);
 }
 
