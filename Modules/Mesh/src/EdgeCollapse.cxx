@@ -1,6 +1,7 @@
 #include "dsc/mesh/EdgeCollapse.h"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace dsc {
@@ -204,7 +205,8 @@ namespace {
 // or when it would not exceed `beat` (a better option's). Cheap checks first; the link
 // condition (which sorts) is the caller's, last.
 double geometricCollapseQuality(const Complex& c, Vertex u, Vertex v, const Vec3& at,
-                                const CollapseParameters& p, const LinkScratch& s, double beat = -1.0) {
+                                const CollapseParameters& p, const LinkScratch& s,
+                                double beat = -std::numeric_limits<double>::infinity()) {
   if (!isCollapsePositionAllowed(c, u, v, at)) return -1.0;
   // Refused at the first new tetrahedron below the bounds: most tried collapses are.
   double worst = 1.0;
