@@ -6,6 +6,7 @@
 // scaling (1 and all threads) and the progress cadence.
 #include "SpeedBenchmark.h"
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -147,16 +149,49 @@ double runCase(const Case& k, int threads, bool trace) {
   return m.wall;
 }
 
-// DSCCgalMeshBenchmark beside this program, or "" where CGAL was not found at configure
-// time.
-std::string cgalProgram() {
+// The program `name` beside this one, or "" where it was not built (DSCCgalMeshBenchmark
+// where CGAL was not found at configure time).
+std::string siblingProgram(const char* name) {
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) return {};
   std::string dir(self, static_cast<std::size_t>(n));
   dir.erase(dir.rfind('/') + 1);
-  const std::string program = dir + "DSCCgalMeshBenchmark";
+  const std::string program = dir + name;
   return ::access(program.c_str(), X_OK) == 0 ? program : std::string();
+}
+
+// Runs argv in a child process, its output discarded: its wall and CPU seconds and its
+// peak memory. False if it did not exit with 0.
+bool runChild(const std::vector<std::string>& args, Measured& m) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const auto t0 = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {  // only async-signal-safe calls until exec: the parent has threads
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+    }
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage u{};
+  const bool ok = pid > 0 && ::wait4(pid, &status, 0, &u) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  m.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  m.cpu = u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  m.peakMb = u.ru_maxrss / 1024;
+  return ok;
+}
+
+// The number after "key": in a JSON text, searched from `from` on; NaN if absent.
+double jsonNumber(const std::string& text, const std::string& key, std::size_t from = 0) {
+  const std::size_t at = text.find("\"" + key + "\":", from);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + key.size() + 3, nullptr);
 }
 
 // Mesh_3 on `labels` in a child process (its own peak memory): the label map goes through
@@ -197,6 +232,59 @@ bool runMesh3(const std::string& program, const LabelVolume& labels, Measured& m
   return ok;
 }
 
+// DSCSegmentation at its defaults (--phases 3) on the volume, written to a temporary
+// NRRD, in a process of its own as a user runs it: a row with the command's wall, CPU
+// and peak and the segmentation's own seconds (`total` of its statistics, without the
+// reading, the writing and the start-up). Returns those seconds, 0 if it failed.
+double runCommandLine(const Case& k, int threads, double& commandWall) {
+  static const std::string program = siblingProgram("DSCSegmentation");
+  commandWall = 0.0;
+  if (program.empty()) return 0.0;
+  char dir[] = "/tmp/dscseg-speed-XXXXXX";
+  if (!::mkdtemp(dir)) return 0.0;
+  const std::string d(dir), in = d + "/in.nrrd", out = d + "/out.vtu", stats = d + "/stats.json",
+                    labelmap = d + "/labels.nrrd";
+  writeVolume(k.image, in);
+  Measured m;
+  const bool ok = runChild({program, in, out, "--phases", "3", "--threads", std::to_string(threads), "--quiet",
+                            "--stats", stats, "--labelmap", labelmap},
+                           m);
+  std::string text;
+  if (ok) {
+    std::ifstream f(stats);
+    text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  const double seconds = jsonNumber(text, "total", text.find("\"seconds\""));
+  std::string fractionsText, correct;
+  if (ok) {
+    const FloatVolume read = readImage(labelmap).volume;
+    LabelVolume labels{read.geometry, std::vector<std::uint8_t>(read.voxels.size())};
+    for (std::size_t i = 0; i < read.voxels.size(); ++i) labels.voxels[i] = static_cast<std::uint8_t>(read.voxels[i]);
+    fractionsText = join(fractions(labels.voxels, 3));
+    if (k.truth) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3f", 100.0 * baselines::correctVoxelFraction(labels, *k.truth));
+      correct = buf;
+    }
+  }
+  for (const std::string& f : {in, out, stats, labelmap}) std::remove(f.c_str());
+  const std::string ctbl = d + "/labels.ctbl";
+  std::remove(ctbl.c_str());
+  ::rmdir(dir);
+  if (!ok || !(seconds > 0.0)) {
+    std::fprintf(stderr, "speed: DSCSegmentation failed on %s\n", k.name.c_str());
+    return 0.0;
+  }
+  commandWall = m.wall;
+  const std::size_t tets = text.find("\"tetrahedra\""), dihedral = text.find("\"dihedral_degrees\"");
+  std::printf("| %s | DSCSegmentation command, %d thread%s | %.2f | %.2f | %ld | %.0f | %.1f-%.1f | %s | %s | %.0f | segmentation %.2f s | |\n",
+              k.name.c_str(), threads, threads == 1 ? "" : "s", m.wall, m.cpu, m.peakMb, jsonNumber(text, "final", tets),
+              jsonNumber(text, "min", dihedral), jsonNumber(text, "max", dihedral), fractionsText.c_str(),
+              correct.c_str(), jsonNumber(text, "iterations"), seconds);
+  std::fflush(stdout);
+  return seconds;
+}
+
 // The voxel pipeline: diffusion + Otsu, then Mesh_3 on its labels where it is built.
 // Returns the pipeline's wall time (0 when Mesh_3 did not run).
 double runPipeline(const Case& k) {
@@ -211,7 +299,7 @@ double runPipeline(const Case& k) {
   std::printf("| %s | CurvDiff + Otsu (ITK) | %.2f | %.2f | %ld | | | %s | %s | | | |\n", k.name.c_str(), m.wall,
               m.cpu, m.peakMb, join(fractions(labels.voxels, 3)).c_str(), correct.c_str());
   std::fflush(stdout);
-  static const std::string program = cgalProgram();
+  static const std::string program = siblingProgram("DSCCgalMeshBenchmark");
   if (program.empty()) return 0.0;
   Measured mesh;
   std::string line;
@@ -232,10 +320,12 @@ double runPipeline(const Case& k) {
 }  // namespace
 
 int speedBenchmark(int argc, char** argv) {
-  // speed [cases=cement,cement256,phantom100] [threads=0] [trace]
+  // speed [cases=cement,cement256,phantom100] [threads=0] [trace|command]
+  // "command" adds DSCSegmentation's own runs, each in a process of its own.
   const std::string cases = argc > 2 ? argv[2] : "cement,phantom100,cement256";
   const int threads = argc > 3 ? std::atoi(argv[3]) : 0;
   const bool trace = argc > 4 && std::string(argv[4]) == "trace";
+  const bool command = argc > 4 && std::string(argv[4]) == "command";
   const std::string cementPath = "../shared/data/qim3d/cement_128x128x128.tif";
   auto has = [&](const char* name) { return ("," + cases + ",").find("," + std::string(name) + ",") != std::string::npos; };
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -286,6 +376,26 @@ int speedBenchmark(int argc, char** argv) {
       const double one = runCase(k, 1, false);
       std::snprintf(buf, sizeof buf, "%s: from 1 to %d threads %.2f x", k.name.c_str(), n, one / all);
       notes.push_back(buf);
+    }
+    if (!command) continue;
+    // As a user runs it: each run starts in a fresh process, the state of the runs
+    // before it (the heap's pages, the threads' tables) left behind.
+    double allWall = 0.0, oneWall = 0.0;
+    const double allSeconds = runCommandLine(k, n, allWall);
+    if (allSeconds > 0.0 && pipeline > 0.0) {
+      std::snprintf(buf, sizeof buf,
+                    "%s: through the command line on %d threads the segmentation takes %.2f x the voxel pipeline's "
+                    "time, the whole command %.2f x",
+                    k.name.c_str(), n, allSeconds / pipeline, allWall / pipeline);
+      notes.push_back(buf);
+    }
+    if (allSeconds > 0.0 && threads == 0 && hw > 1) {
+      const double oneSeconds = runCommandLine(k, 1, oneWall);
+      if (oneSeconds > 0.0) {
+        std::snprintf(buf, sizeof buf, "%s: through the command line from 1 to %d threads %.2f x (the whole command %.2f x)",
+                      k.name.c_str(), n, oneSeconds / allSeconds, oneWall / allWall);
+        notes.push_back(buf);
+      }
     }
   }
   std::printf("\n");
