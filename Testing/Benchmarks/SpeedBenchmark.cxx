@@ -256,12 +256,17 @@ double runCommandLine(const Case& k, int threads, double& commandWall) {
   }
   const double seconds = jsonNumber(text, "total", text.find("\"seconds\""));
   std::string fractionsText, correct;
+  bool labelsRead = false;
   if (ok) {
     const FloatVolume read = readImage(labelmap).volume;
     LabelVolume labels{read.geometry, std::vector<std::uint8_t>(read.voxels.size())};
-    for (std::size_t i = 0; i < read.voxels.size(); ++i) labels.voxels[i] = static_cast<std::uint8_t>(read.voxels[i]);
-    fractionsText = join(fractions(labels.voxels, 3));
-    if (k.truth) {
+    labelsRead = read.voxels.size() == k.image.voxels.size();
+    for (std::size_t i = 0; i < read.voxels.size(); ++i) {
+      labelsRead = labelsRead && read.voxels[i] >= 0.0f && read.voxels[i] < 3.0f;  // phases 0, 1, 2
+      labels.voxels[i] = static_cast<std::uint8_t>(read.voxels[i]);
+    }
+    if (labelsRead) fractionsText = join(fractions(labels.voxels, 3));
+    if (labelsRead && k.truth) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.3f", 100.0 * baselines::correctVoxelFraction(labels, *k.truth));
       correct = buf;
@@ -271,7 +276,7 @@ double runCommandLine(const Case& k, int threads, double& commandWall) {
   const std::string ctbl = d + "/labels.ctbl";
   std::remove(ctbl.c_str());
   ::rmdir(dir);
-  if (!ok || !(seconds > 0.0)) {
+  if (!ok || !labelsRead || !(seconds > 0.0)) {
     std::fprintf(stderr, "speed: DSCSegmentation failed on %s\n", k.name.c_str());
     return 0.0;
   }
