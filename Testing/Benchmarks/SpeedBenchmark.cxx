@@ -161,6 +161,18 @@ std::string siblingProgram(const char* name) {
   return ::access(program.c_str(), X_OK) == 0 ? program : std::string();
 }
 
+// Waits for the child started at t0: its wall and CPU seconds and its peak memory. False
+// if it did not exit with 0.
+bool waitForChild(pid_t pid, Clock::time_point t0, Measured& m) {
+  int status = 0;
+  rusage u{};
+  const bool ok = pid > 0 && ::wait4(pid, &status, 0, &u) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  m.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  m.cpu = u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  m.peakMb = u.ru_maxrss / 1024;
+  return ok;
+}
+
 // Runs argv in a child process, its output discarded: its wall and CPU seconds and its
 // peak memory. False if it did not exit with 0.
 bool runChild(const std::vector<std::string>& args, Measured& m) {
@@ -178,13 +190,7 @@ bool runChild(const std::vector<std::string>& args, Measured& m) {
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  int status = 0;
-  rusage u{};
-  const bool ok = pid > 0 && ::wait4(pid, &status, 0, &u) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  m.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  m.cpu = u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  m.peakMb = u.ru_maxrss / 1024;
-  return ok;
+  return waitForChild(pid, t0, m);
 }
 
 // The number after "key": in a JSON text, searched from `from` on; NaN if absent.
@@ -221,12 +227,7 @@ bool runMesh3(const std::string& program, const LabelVolume& labels, Measured& m
   char buf[512];
   for (ssize_t n; (n = ::read(out[0], buf, sizeof buf)) > 0;) result.append(buf, static_cast<std::size_t>(n));
   ::close(out[0]);
-  int status = 0;
-  rusage u{};
-  const bool ok = pid > 0 && ::wait4(pid, &status, 0, &u) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  m.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  m.cpu = u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  m.peakMb = u.ru_maxrss / 1024;
+  const bool ok = waitForChild(pid, t0, m);
   std::remove(file.c_str());
   ::rmdir(dir);
   return ok;
