@@ -245,7 +245,7 @@ constexpr std::size_t kSmallStar = 48;  // stars up to this size are walked on t
 // the same order. A move or a relabelling bumps the version but changes no tetrahedron:
 // keepRememberedStar carries the star over.
 struct StarMemo {
-  static constexpr std::size_t kSlots = 8192;  // 1.8 MB per thread
+  static constexpr std::size_t kSlots = 16384;  // 3.5 MB per thread
   struct Slot {
     std::uint64_t layout = 0, version = 0;
     Index vertex = kNoIndex;
