@@ -253,10 +253,12 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
           if (!c.isInterface(a) || !c.isInterface(b)) continue;
           const double len2 = (c.position(a) - c.position(b)).squaredNorm();
           if (len2 <= limit2) continue;
-          // The curvature and the edge's ring are read from the stars of a and b, which
+          // The edge's ring and the curvature are read from the stars of a and b, which
           // the block owns (whatever their neighbours' owners, who cannot move them).
-          if (flatRule && len2 <= flat2 && flatAt(a) && flatAt(b)) continue;
+          // Most such edges cross a phase between two of its interfaces: the ring, a
+          // few tetrahedra, tells them apart before the curvature, two fans, is needed.
           if (c.interfaceFaceCountAroundEdge(a, b, t) < 2) continue;
+          if (flatRule && len2 <= flat2 && flatAt(a) && flatAt(b)) continue;
           if (guard && !guard->mayChange(c, t)) {
             refused = true;
             break;
