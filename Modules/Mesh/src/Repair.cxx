@@ -146,6 +146,7 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
                    const RepairParameters& p, BlockGuard* guard, bool everyTet) {
   RepairStats s;
   static thread_local CurvatureMemo curvature;
+  static thread_local IndexTable<std::uint8_t, std::uint64_t> interfaceEdges;
   static thread_local std::vector<Tet> star, work;
   static thread_local std::vector<double> quality;  // of work's tetrahedra
   constexpr double kDead = std::numeric_limits<double>::infinity();
@@ -244,6 +245,16 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
       // leaves the fans of the edge's ring vertices the same surface).
       curvature.beginSweep(c.vertexCapacity());
       auto flatAt = [&](Vertex x) { return curvature.get(c, x) < p.flatCurvature; };
+      // An edge lies in several tetrahedra of the work list: its ring is walked once per
+      // sweep. A split keeps the interface faces around every other edge (its halves keep
+      // their labels), and the edges it makes have a new vertex, so the answers hold.
+      interfaceEdges.clear();
+      auto interfaceEdge = [&](Vertex a, Vertex b, Tet t) {
+        bool added = false;
+        std::uint8_t& known = interfaceEdges.find(edgeKey(a, b), 0, &added);
+        if (added) known = c.interfaceFaceCountAroundEdge(a, b, t) >= 2 ? 1 : 0;
+        return known != 0;
+      };
       for (Tet t : work) {
         if (!c.isAlive(t)) continue;
         const std::array<Index, 4> v = c.tetVertices(t);
@@ -257,7 +268,7 @@ RepairStats repair(Complex& c, std::vector<Vertex>& vertices, const DeferredRepa
           // the block owns (whatever their neighbours' owners, who cannot move them).
           // Most such edges cross a phase between two of its interfaces: the ring, a
           // few tetrahedra, tells them apart before the curvature, two fans, is needed.
-          if (c.interfaceFaceCountAroundEdge(a, b, t) < 2) continue;
+          if (!interfaceEdge(a, b, t)) continue;
           if (flatRule && len2 <= flat2 && flatAt(a) && flatAt(b)) continue;
           if (guard && !guard->mayChange(c, t)) {
             refused = true;

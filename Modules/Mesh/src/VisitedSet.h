@@ -1,7 +1,8 @@
-// Tables of element indices private to the calling thread: open addressing, no clearing
-// between uses (each use has its own generation), a size that follows the use, not the
-// complex. Traversals of the complex use them instead of marks stored in the complex,
-// so that threads working on disjoint parts of one complex never write to shared state.
+// Tables of element indices (or of edges, pairs of them) private to the calling thread:
+// open addressing, no clearing between uses (each use has its own generation), a size
+// that follows the use, not the complex. Traversals of the complex use them instead of
+// marks stored in the complex, so that threads working on disjoint parts of one complex
+// never write to shared state.
 #pragma once
 
 #include <algorithm>
@@ -15,9 +16,20 @@ namespace dsc {
 
 // The hash of an element index that the tables and Complex::star's stack table use.
 inline std::uint32_t indexHash(Index x) { return static_cast<std::uint32_t>(x) * 2654435761u; }
+// The hash of an edge key (edgeKey), its high bits mixed as indexHash's are.
+inline std::uint32_t indexHash(std::uint64_t x) {
+  return static_cast<std::uint32_t>((x * 0x9E3779B97F4A7C15ull) >> 32);
+}
 
-// A value per index.
-template <class Value>
+// One key for the edge (a, b) whichever way round.
+inline std::uint64_t edgeKey(Vertex a, Vertex b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a.idx(), b.idx()));
+  const auto hi = static_cast<std::uint32_t>(std::max(a.idx(), b.idx()));
+  return (static_cast<std::uint64_t>(hi) << 32) | lo;
+}
+
+// A value per key: an index (>= 0) or an edgeKey.
+template <class Value, class Key = Index>
 class IndexTable {
  public:
   // Starts an empty table.
@@ -29,8 +41,8 @@ class IndexTable {
     }
   }
 
-  // The value of x (>= 0), added as `initial` if x is not in the table; *added tells.
-  Value& find(Index x, const Value& initial, bool* added = nullptr) {
+  // The value of x, added as `initial` if x is not in the table; *added tells.
+  Value& find(Key x, const Value& initial, bool* added = nullptr) {
     if (2 * (count_ + 1) > key_.size()) grow();
     std::size_t i = slot(x);
     while (gen_[i] == now_ && key_[i] != x) i = (i + 1) & mask_;
@@ -45,7 +57,7 @@ class IndexTable {
     return value_[i];
   }
 
-  bool contains(Index x) const {
+  bool contains(Key x) const {
     if (key_.empty()) return false;
     for (std::size_t i = slot(x); gen_[i] == now_; i = (i + 1) & mask_)
       if (key_[i] == x) return true;
@@ -53,10 +65,10 @@ class IndexTable {
   }
 
  private:
-  std::size_t slot(Index x) const { return (indexHash(x) >> 7) & mask_; }
+  std::size_t slot(Key x) const { return (indexHash(x) >> 7) & mask_; }
 
   void grow() {
-    std::vector<std::pair<Index, Value>> old;
+    std::vector<std::pair<Key, Value>> old;
     old.reserve(count_);
     for (std::size_t i = 0; i < key_.size(); ++i)
       if (gen_[i] == now_) old.emplace_back(key_[i], value_[i]);
@@ -70,7 +82,7 @@ class IndexTable {
     for (const auto& e : old) find(e.first, e.second);
   }
 
-  std::vector<Index> key_;
+  std::vector<Key> key_;
   std::vector<std::uint32_t> gen_;
   std::vector<Value> value_;
   std::size_t mask_ = 0;
