@@ -58,6 +58,7 @@ dscseg_add_gtest(MeshComplexTest SOURCES MeshComplexTest.cxx LIBS dscmesh)
 dscseg_add_gtest(HandleSortTest SOURCES HandleSortTest.cxx LIBS dscmesh)
 target_include_directories(HandleSortTest PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Mesh/src)  # an internal header
 dscseg_add_gtest(MeshOperationsTest SOURCES MeshOperationsTest.cxx LIBS dscmesh)
+dscseg_add_gtest(RingTriangulationTest SOURCES RingTriangulationTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshDeformTest SOURCES MeshDeformTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshMeasuresTest SOURCES MeshMeasuresTest.cxx LIBS dscmesh)
 dscseg_add_gtest(MeshMeasuresAnalyticTest SOURCES MeshMeasuresAnalyticTest.cxx LIBS dscmesh)

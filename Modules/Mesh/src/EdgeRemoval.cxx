@@ -1,6 +1,7 @@
 #include "dsc/mesh/EdgeRemoval.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "dsc/mesh/RingTriangulation.h"
 
@@ -26,9 +27,11 @@ struct RemovalPlan {
   }
 };
 
+// toBeat: only a plan better than the ring's worst tetrahedron (by p.minImprovement) is
+// wanted, and the plan's quality is exact only if it is one.
 bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p,
                      Tet seed, std::vector<Tet>& ring, std::vector<Vertex>& rv,
-                     RemovalPlan& plan) {
+                     RemovalPlan& plan, bool toBeat) {
   if (!c.edgeRing(a, b, ring, rv, seed)) return false;
   const int m = static_cast<int>(ring.size());
   if (rv.size() != ring.size() || m < 3 || m > std::min(p.maxRing, kMaxRing)) return false;
@@ -67,7 +70,7 @@ bool planEdgeRemoval(const Complex& c, Vertex a, Vertex b, const EdgeRemovalPara
       [&](int i, int k, int j) {
         return std::min(tetQuality(pa, pos(i), pos(k), pos(j)), tetQuality(pb, pos(i), pos(j), pos(k)));
       },
-      plan.t);
+      plan.t, toBeat ? plan.worstOld + p.minImprovement : -std::numeric_limits<double>::infinity());
   return true;
 }
 
@@ -97,13 +100,13 @@ RemovalScratch& scratch() {
 double edgeRemovalQuality(const Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p,
                           Tet seed) {
   RemovalScratch& s = scratch();
-  if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan)) return -1.0;
+  if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan, false)) return -1.0;
   return s.plan.quality();
 }
 
 bool removeEdge(Complex& c, Vertex a, Vertex b, const EdgeRemovalParameters& p, Tet seed) {
   RemovalScratch& s = scratch();
-  if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan)) return false;
+  if (!planEdgeRemoval(c, a, b, p, seed, s.ring, s.rv, s.plan, true)) return false;
   const double q = s.plan.quality();
   if (!(q > s.plan.worstOld + p.minImprovement) || !(q > 0.0)) return false;  // never invert
   s.fresh.clear();

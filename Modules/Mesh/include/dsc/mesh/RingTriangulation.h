@@ -26,18 +26,24 @@ struct RingTriangulation {
 
 // Fills t for every sub-polygon i..j of 0..last (last < kMaxRingPolygon) from
 // triangleQuality(i, k, j), the worse quality of the two tetrahedra on triangle (i, k, j).
-// Ties keep the smallest k. O(last^3) calls.
+// Ties keep the smallest k. At most O(last^3) calls: a triangle is not measured where the
+// sub-polygons beside it already keep the apex from beating the best so far. With a
+// floor, only the sub-polygons whose best exceeds it are exact (and all of their
+// triangulations); the others hold some value at or below it.
 template <typename TriangleQuality>
-void triangulateRing(int last, const TriangleQuality& triangleQuality, RingTriangulation& t) {
+void triangulateRing(int last, const TriangleQuality& triangleQuality, RingTriangulation& t,
+                     double floor = -std::numeric_limits<double>::infinity()) {
   for (int len = 2; len <= last; ++len)
     for (int i = 0; i + len <= last; ++i) {
       const int j = i + len;
       t.best[i][j] = -std::numeric_limits<double>::infinity();
       t.split[i][j] = -1;
       for (int k = i + 1; k < j; ++k) {
-        double q = triangleQuality(i, k, j);
-        if (k > i + 1) q = std::min(q, t.best[i][k]);
-        if (j > k + 1) q = std::min(q, t.best[k][j]);
+        double sides = std::numeric_limits<double>::infinity();
+        if (k > i + 1) sides = t.best[i][k];
+        if (j > k + 1) sides = std::min(sides, t.best[k][j]);
+        if (sides <= std::max(t.best[i][j], floor)) continue;  // the apex k cannot win
+        const double q = std::min(triangleQuality(i, k, j), sides);
         if (q > t.best[i][j]) {
           t.best[i][j] = q;
           t.split[i][j] = k;
