@@ -198,6 +198,53 @@ TEST(MeshComplex, RememberedStarsFollowEveryChange) {
   EXPECT_TRUE(isValid(c));
 }
 
+// findTetWithEdge gives the first tetrahedron of the star, in walkStar's order, that holds
+// the other end, whether it walks (the star not remembered) or scans a remembered star;
+// on irregular stars, one of them larger than a walk's stack table.
+TEST(MeshComplex, FindTetWithEdgeIsTheFirstOfTheStarWithTheOtherEnd) {
+  Complex c = makeComplex(0.2, [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0.5)).norm() < 0.3; });
+  for (Index t = 0; t < 60; ++t)
+    if (c.isAlive(Tet(t))) splitEdge(c, c.tetVertex(Tet(t), 0), c.tetVertex(Tet(t), 1));
+  const Vertex hub = c.tetVertex(Tet(400), 0);
+  std::vector<Tet> star;
+  for (int k = 0; k < 40; ++k) {  // splits of its link's edges grow the hub's star past 48
+    c.walkStar(hub, star);
+    const Tet t = star[static_cast<std::size_t>(7 * k) % star.size()];
+    std::vector<Vertex> link;
+    for (Index w : c.tetVertices(t))
+      if (w != hub.idx()) link.push_back(Vertex(w));
+    splitEdge(c, link[0], link[1]);
+  }
+  c.walkStar(hub, star);
+  ASSERT_GT(star.size(), 48u);
+  for (int pass = 0; pass < 2; ++pass) {
+    const Complex copy = c;  // a copy remembers no star of its own yet
+    if (pass == 1)
+      for (Index v = 0; v < copy.vertexCapacity(); ++v)
+        if (copy.isAlive(Vertex(v))) copy.star(Vertex(v), star);
+    std::vector<Tet> walked;
+    for (Index a = 0; a < copy.vertexCapacity(); ++a) {
+      if (!copy.isAlive(Vertex(a))) continue;
+      copy.walkStar(Vertex(a), walked);
+      std::vector<Index> ends;
+      for (Tet t : walked)
+        for (Index w : copy.tetVertices(t)) ends.push_back(w);
+      ends.push_back((a + 7) % copy.vertexCapacity());  // mostly not a neighbour
+      for (Index b : ends) {
+        if (b == a || !copy.isAlive(Vertex(b))) continue;
+        Tet expected;
+        for (Tet t : walked)
+          if (copy.localIndex(t, Vertex(b)) >= 0) {
+            expected = t;
+            break;
+          }
+        ASSERT_EQ(copy.findTetWithEdge(Vertex(a), Vertex(b)), expected)
+            << (pass ? "remembered" : "walked") << " star of " << a << ", other end " << b;
+      }
+    }
+  }
+}
+
 TEST(MeshComplex, AFailedImprovementStandsUntilItsStarsChange) {
   Complex c = makeComplex(0.25, [](const Vec3&) { return false; });
   const Tet t(0);

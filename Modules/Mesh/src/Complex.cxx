@@ -349,11 +349,36 @@ void Complex::starAndNeighbours(Vertex v, std::vector<Tet>& st, std::vector<Vert
       if (seen.insert(w)) out.push_back(Vertex(w));
 }
 
+// The first tetrahedron of a's star, in the order star() lists it, that holds b. A
+// remembered star is scanned; otherwise the walk stops there (a's star is about to
+// change in most callers, so it is not remembered).
 Tet Complex::findTetWithEdge(Vertex a, Vertex b) const {
-  static thread_local std::vector<Tet> st;
-  star(a, st);
-  for (Tet t : st)
-    if (localIndex(t, b) >= 0) return t;
+  const StarMemo::Slot& remembered = threadStarMemo().at(a.idx());
+  if (remembered.vertex == a.idx() && remembered.version == vversion_[a.idx()] &&
+      remembered.layout == layout_.value() && vtet_[a.idx()] != kNoIndex) {
+    for (std::uint32_t k = 0; k < remembered.size; ++k)
+      if (localIndex(remembered.tets[k], b) >= 0) return remembered.tets[k];
+    return Tet();
+  }
+  const Index seed = vtet_[a.idx()];
+  if (seed == kNoIndex) return Tet();
+  if (localIndex(Tet(seed), b) >= 0) return Tet(seed);
+  // walkStar's order: breadth first from the seed, neighbours in face order.
+  static thread_local std::vector<Index> queue;
+  static thread_local VisitedSet seen;
+  queue.assign(1, seed);
+  seen.clear();
+  seen.insert(seed);
+  for (std::size_t k = 0; k < queue.size(); ++k) {
+    const Index t = queue[k];
+    for (int i = 0; i < 4; ++i) {
+      if (tv_[t][i] == a.idx()) continue;
+      const Index n = tn_[t][i];
+      if (n < 0 || !seen.insert(n)) continue;
+      if (localIndex(Tet(n), b) >= 0) return Tet(n);
+      queue.push_back(n);
+    }
+  }
   return Tet();
 }
 
