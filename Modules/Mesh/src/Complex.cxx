@@ -329,6 +329,9 @@ void Complex::walkStar(Vertex v, std::vector<Tet>& out) const {
       if (out.size() == kSmallStar) return largeStar(v.idx(), seed, tv_, tn_, out);
       table[h] = n;
       out.push_back(Tet(n));
+      // n is read after the tetrahedra before it in the list: its two rows load meanwhile.
+      __builtin_prefetch(&tv_[n]);
+      __builtin_prefetch(&tn_[n]);
     }
   }
 }
