@@ -251,27 +251,44 @@ struct StarMemo {
     Index vertex = kNoIndex;
     std::uint32_t size = 0;
     Tet tets[kSmallStar];
+    // Whether this is v's star as walked at that version of v and layout of the complex.
+    bool holds(Index v, std::uint64_t atVersion, std::uint64_t atLayout) const {
+      return vertex == v && version == atVersion && layout == atLayout;
+    }
   };
   std::vector<Slot> slots = std::vector<Slot>(kSlots);
   Slot& at(Index v) { return slots[static_cast<std::size_t>(v) & (kSlots - 1)]; }
 };
 
-// The star of a vertex with more tetrahedra than Complex::star's stack table takes, by
-// a traversal that uses the thread's VisitedSet.
-[[gnu::noinline]] void largeStar(Index v, Index seed, const std::vector<std::array<Index, 4>>& tv,
-                                 const std::vector<std::array<Index, 4>>& tn, std::vector<Tet>& out) {
+// The star of v from `seed` into `out`, in walkStar's order (breadth first, neighbours in
+// face order), by a traversal that uses the thread's VisitedSet. It stops at the first
+// tetrahedron t of that order with stop(t), and returns it; kNoIndex once the whole
+// star is listed.
+template <class Stop>
+Index walkStarUntil(Index v, Index seed, const std::vector<std::array<Index, 4>>& tv,
+                    const std::vector<std::array<Index, 4>>& tn, std::vector<Tet>& out, const Stop& stop) {
   static thread_local VisitedSet seen;
   seen.clear();
   out.assign(1, Tet(seed));
   seen.insert(seed);
+  if (stop(seed)) return seed;
   for (std::size_t k = 0; k < out.size(); ++k) {
     const Index t = out[k].idx();
     for (int i = 0; i < 4; ++i) {
       if (tv[t][i] == v) continue;  // the face opposite v does not contain v
       const Index n = tn[t][i];
-      if (n >= 0 && seen.insert(n)) out.push_back(Tet(n));
+      if (n < 0 || !seen.insert(n)) continue;
+      out.push_back(Tet(n));
+      if (stop(n)) return n;
     }
   }
+  return kNoIndex;
+}
+
+// The star of a vertex with more tetrahedra than Complex::star's stack table takes.
+[[gnu::noinline]] void largeStar(Index v, Index seed, const std::vector<std::array<Index, 4>>& tv,
+                                 const std::vector<std::array<Index, 4>>& tn, std::vector<Tet>& out) {
+  walkStarUntil(v, seed, tv, tn, out, [](Index) { return false; });
 }
 
 StarMemo& threadStarMemo() {
@@ -283,15 +300,13 @@ StarMemo& threadStarMemo() {
 
 void Complex::keepRememberedStar(Vertex v, std::uint64_t before) const {
   StarMemo::Slot& remembered = threadStarMemo().at(v.idx());
-  if (remembered.vertex == v.idx() && remembered.version == before && remembered.layout == layout_.value())
-    remembered.version = vversion_[v.idx()];
+  if (remembered.holds(v.idx(), before, layout_.value())) remembered.version = vversion_[v.idx()];
 }
 
 void Complex::star(Vertex v, std::vector<Tet>& out) const {
   StarMemo::Slot& remembered = threadStarMemo().at(v.idx());
   const std::uint64_t version = vversion_[v.idx()];
-  if (remembered.vertex == v.idx() && remembered.version == version && remembered.layout == layout_.value() &&
-      vtet_[v.idx()] != kNoIndex) {
+  if (remembered.holds(v.idx(), version, layout_.value()) && vtet_[v.idx()] != kNoIndex) {
     out.assign(remembered.tets, remembered.tets + remembered.size);
     return;
   }
@@ -357,32 +372,15 @@ void Complex::starAndNeighbours(Vertex v, std::vector<Tet>& st, std::vector<Vert
 // change in most callers, so it is not remembered).
 Tet Complex::findTetWithEdge(Vertex a, Vertex b) const {
   const StarMemo::Slot& remembered = threadStarMemo().at(a.idx());
-  if (remembered.vertex == a.idx() && remembered.version == vversion_[a.idx()] &&
-      remembered.layout == layout_.value() && vtet_[a.idx()] != kNoIndex) {
+  const Index seed = vtet_[a.idx()];
+  if (seed == kNoIndex) return Tet();
+  if (remembered.holds(a.idx(), vversion_[a.idx()], layout_.value())) {
     for (std::uint32_t k = 0; k < remembered.size; ++k)
       if (localIndex(remembered.tets[k], b) >= 0) return remembered.tets[k];
     return Tet();
   }
-  const Index seed = vtet_[a.idx()];
-  if (seed == kNoIndex) return Tet();
-  if (localIndex(Tet(seed), b) >= 0) return Tet(seed);
-  // walkStar's order: breadth first from the seed, neighbours in face order.
-  static thread_local std::vector<Index> queue;
-  static thread_local VisitedSet seen;
-  queue.assign(1, seed);
-  seen.clear();
-  seen.insert(seed);
-  for (std::size_t k = 0; k < queue.size(); ++k) {
-    const Index t = queue[k];
-    for (int i = 0; i < 4; ++i) {
-      if (tv_[t][i] == a.idx()) continue;
-      const Index n = tn_[t][i];
-      if (n < 0 || !seen.insert(n)) continue;
-      if (localIndex(Tet(n), b) >= 0) return Tet(n);
-      queue.push_back(n);
-    }
-  }
-  return Tet();
+  static thread_local std::vector<Tet> walked;
+  return Tet(walkStarUntil(a.idx(), seed, tv_, tn_, walked, [&](Index t) { return localIndex(Tet(t), b) >= 0; }));
 }
 
 bool Complex::edgeRing(Vertex a, Vertex b, std::vector<Tet>& tets, std::vector<Vertex>& ring,
